@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(gaitdds
+  VERSION 0.1.0
+  DESCRIPTION "Gait phase, stair slope and locomotion mode from one shank IMU, as DDS microservices"
+  LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GAITDDS_BUILD_TESTS "Build the test suite" ON)
+option(GAITDDS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(GAITDDS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(GaitddsWarnings)
+include(GaitddsSanitizers)
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+
+add_subdirectory(idl)
+add_subdirectory(core)
+add_subdirectory(tools)
+
+if(GAITDDS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GAITDDS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+include(GaitddsPackage)
