@@ -1,0 +1,20 @@
+# gaitdds_core: every algorithm of the method, with no DDS in it, so each one
+# can be unit-tested without starting a participant.
+add_library(gaitdds_core
+  src/feature_config.cpp
+  src/feature_extractor.cpp
+  src/feature_window.cpp
+  src/gait_phase.cpp
+  src/iir_filter.cpp
+  src/mounting.cpp
+  src/normalization.cpp
+  src/preprocessor.cpp)
+add_library(gaitdds::core ALIAS gaitdds_core)
+set_target_properties(gaitdds_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+target_include_directories(gaitdds_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(gaitdds_core PUBLIC cxx_std_20)
+gaitdds_set_warnings(gaitdds_core)
+
+install(DIRECTORY include/gaitdds DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
