@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Core algorithms: no DDS participant anywhere in these.
+add_executable(gaitdds_core_tests
+  unit/test_filters.cpp
+  unit/test_feature_config.cpp
+  unit/test_feature_window.cpp
+  unit/test_gait_phase.cpp
+  unit/test_mounting.cpp
+  unit/test_normalization.cpp
+  unit/test_preprocessor.cpp)
+target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::core GTest::gtest_main)
+target_compile_definitions(gaitdds_core_tests PRIVATE GAITDDS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+gaitdds_set_warnings(gaitdds_core_tests)
+gtest_discover_tests(gaitdds_core_tests DISCOVERY_MODE PRE_TEST)
+
+# Generated topic types: CDR round trips and instance keys.
+add_executable(gaitdds_types_tests unit/test_topic_types.cpp)
+target_link_libraries(gaitdds_types_tests PRIVATE gaitdds::types GTest::gtest_main)
+gaitdds_set_warnings(gaitdds_types_tests)
+gtest_discover_tests(gaitdds_types_tests DISCOVERY_MODE PRE_TEST)
