@@ -12,8 +12,8 @@ double FilterCoefficients::dc_gain() const { return (b[0] + b[1] + b[2]) / (a[0]
 FilterCoefficients design_butterworth_lowpass_2nd_order(double cutoff_hz, double sample_rate_hz) {
   if (!(sample_rate_hz > 0.0) || !(cutoff_hz > 0.0) || !(cutoff_hz < sample_rate_hz / 2.0)) {
     throw std::invalid_argument("Butterworth low-pass: cutoff " + std::to_string(cutoff_hz) +
-                                " Hz must lie in (0, sample_rate/2) for sample rate " +
-                                std::to_string(sample_rate_hz) + " Hz");
+                                " Hz must lie in (0, sample_rate/2) for sample rate " + std::to_string(sample_rate_hz) +
+                                " Hz");
   }
   const double k = std::tan(std::numbers::pi * cutoff_hz / sample_rate_hz);
   const double k2 = k * k;

@@ -17,9 +17,7 @@ SignedAxis SignedAxis::parse(std::string_view text) {
   throw std::invalid_argument("mounting axis '" + std::string(text) + "' is not one of +x -x +y -y +z -z");
 }
 
-std::string SignedAxis::to_string() const {
-  return std::string(sign < 0 ? "-" : "+") + static_cast<char>('x' + axis);
-}
+std::string SignedAxis::to_string() const { return std::string(sign < 0 ? "-" : "+") + static_cast<char>('x' + axis); }
 
 namespace {
 // Determinant of the signed permutation matrix whose row i is sign_i · e(axis_i).
@@ -53,8 +51,7 @@ MountingConfig::MountingConfig(SignedAxis anterior, SignedAxis proximal, SignedA
   }
 }
 
-MountingConfig MountingConfig::from_text(std::string_view anterior, std::string_view proximal,
-                                         std::string_view right) {
+MountingConfig MountingConfig::from_text(std::string_view anterior, std::string_view proximal, std::string_view right) {
   return MountingConfig(SignedAxis::parse(anterior), SignedAxis::parse(proximal), SignedAxis::parse(right));
 }
 

@@ -24,8 +24,8 @@ void NormalizationStats::validate() const {
     }
     if (!std::isfinite(std[i]) || std[i] <= kMinFeatureStd) {
       throw NormalizationError("normalisation: standard deviation of feature " + name + " is " +
-                               std::to_string(std[i]) + ", must be finite and > " +
-                               std::to_string(kMinFeatureStd) + " (constant or dead channel?)");
+                               std::to_string(std[i]) + ", must be finite and > " + std::to_string(kMinFeatureStd) +
+                               " (constant or dead channel?)");
     }
   }
 }

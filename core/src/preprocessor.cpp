@@ -57,6 +57,10 @@ WindowBatch build_windows(const FeatureConfig& config, const NormalizationStats&
   WindowBatch batch;
   batch.input_size = config.network_input_size();
   batch.status.reserve(samples.size());
+  // At most one row per sample; reserving avoids re-copying a buffer that
+  // reaches hundreds of MB for a training set.
+  batch.inputs.reserve(samples.size() * batch.input_size);
+  batch.sample_indices.reserve(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const PreprocessStatus status = preprocessor.step(samples[i]);
     batch.status.push_back(status);

@@ -28,7 +28,8 @@ TEST(FeatureWindow, FlattensOldestFirstAcrossTheRingWrap) {
   // Holds samples 4, 5, 6, 7, oldest first, features in order.
   for (std::size_t row = 0; row < 4; ++row) {
     for (std::size_t f = 0; f < kFeatureCount; ++f) {
-      EXPECT_EQ(flat[row * kFeatureCount + f], static_cast<float>(10.0 * (4.0 + static_cast<double>(row)) + static_cast<double>(f)));
+      EXPECT_EQ(flat[row * kFeatureCount + f],
+                static_cast<float>(10.0 * (4.0 + static_cast<double>(row)) + static_cast<double>(f)));
     }
   }
 }

@@ -42,8 +42,7 @@ TEST(FilterDesign, ButterworthMatchesDesignDocument) {
 }
 
 TEST(FilterDesign, PseudoIntegratorsMatchDesignDocument) {
-  expect_coefficients_near(filter_named("pseudo_angle"), {0.00249377, 0.00249377, 0.0}, {1.0, -0.99501247, 0.0},
-                           1e-7);
+  expect_coefficients_near(filter_named("pseudo_angle"), {0.00249377, 0.00249377, 0.0}, {1.0, -0.99501247, 0.0}, 1e-7);
   expect_coefficients_near(filter_named("pseudo_velocity"), {0.00744417, 0.00744417, 0.0}, {1.0, -0.98511166, 0.0},
                            1e-7);
 }
@@ -54,7 +53,8 @@ TEST(FilterDesign, AllCoefficientsMatchScipy) {
   for (std::size_t r = 0; r < golden.rows(); ++r) {
     const auto fields = golden.row_text(r);
     SCOPED_TRACE(fields[0]);
-    expect_coefficients_near(filter_named(fields[0]), {std::stod(fields[1]), std::stod(fields[2]), std::stod(fields[3])},
+    expect_coefficients_near(filter_named(fields[0]),
+                             {std::stod(fields[1]), std::stod(fields[2]), std::stod(fields[3])},
                              {std::stod(fields[4]), std::stod(fields[5]), std::stod(fields[6])}, 1e-15);
   }
 }

@@ -98,8 +98,8 @@ TEST(Normalizer, AppliesZScore) {
 }
 
 TEST(Normalizer, RejectsZeroNegativeOrNonFiniteStatistics) {
-  for (const double bad_std : {0.0, -1.0, kMinFeatureStd, std::numeric_limits<double>::quiet_NaN(),
-                               std::numeric_limits<double>::infinity()}) {
+  for (const double bad_std :
+       {0.0, -1.0, kMinFeatureStd, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     NormalizationStats stats;
     stats.mean = {0, 0, 0, 0, 0, 0};
     stats.std = {1, 1, 1, 1, 1, 1};

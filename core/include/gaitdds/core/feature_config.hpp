@@ -26,10 +26,10 @@ using FeatureVector = std::array<double, kFeatureCount>;
 // paper's values; a model file stores the configuration it was trained with.
 struct FeatureConfig {
   double sample_rate_hz = 200.0;
-  double lowpass_cutoff_hz = 12.0;                      // 2nd-order Butterworth
-  double angle_time_constant_s = 1.0;                   // pseudo-integration of the angular rate
-  double velocity_time_constant_s = 1.0 / 3.0;          // pseudo-integration of the accelerations
-  std::size_t window_length_samples = 60;               // 300 ms at 200 Hz
+  double lowpass_cutoff_hz = 12.0;              // 2nd-order Butterworth
+  double angle_time_constant_s = 1.0;           // pseudo-integration of the angular rate
+  double velocity_time_constant_s = 1.0 / 3.0;  // pseudo-integration of the accelerations
+  std::size_t window_length_samples = 60;       // 300 ms at 200 Hz
 
   [[nodiscard]] std::size_t network_input_size() const { return window_length_samples * kFeatureCount; }
 
