@@ -1,0 +1,60 @@
+// Cost of the streaming input path of both networks, per sample: one
+// Preprocessor::step (filters, pseudo-integrators, normalisation, window push)
+// plus copying the 360-float window out, as a service does before inference.
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "gaitdds/core/preprocessor.hpp"
+
+namespace {
+
+using namespace gaitdds::core;
+
+std::vector<SagittalSample> random_signal(std::size_t count) {
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> noise(0.0, 2.0);
+  std::vector<SagittalSample> samples(count);
+  for (auto& s : samples) {
+    s = {9.81 + noise(rng), noise(rng), noise(rng)};
+  }
+  return samples;
+}
+
+NormalizationStats typical_stats() {
+  NormalizationStats stats;
+  stats.mean = {9.81, 0.0, 0.0, 9.81, 0.0, 0.0};
+  stats.std = {3.0, 2.0, 2.5, 0.5, 0.4, 0.3};
+  return stats;
+}
+
+void BM_StreamingFeaturesPerSample(benchmark::State& state) {
+  const auto samples = random_signal(4096);
+  Preprocessor preprocessor(FeatureConfig{}, typical_stats());
+  std::vector<float> window(preprocessor.window().flattened_size());
+  std::size_t n = 0;
+  for (auto _ : state) {
+    const PreprocessStatus status = preprocessor.step(samples[n++ & 4095U]);
+    benchmark::DoNotOptimize(status);
+    preprocessor.window().copy_flattened(window);
+    benchmark::DoNotOptimize(window.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_StreamingFeaturesPerSample);
+
+void BM_BatchWindowsPerSample(benchmark::State& state) {
+  const auto samples = random_signal(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    const WindowBatch batch = build_windows(FeatureConfig{}, typical_stats(), samples);
+    benchmark::DoNotOptimize(batch.inputs.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_BatchWindowsPerSample)->Arg(100'000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
