@@ -20,3 +20,12 @@ add_executable(gaitdds_types_tests unit/test_topic_types.cpp)
 target_link_libraries(gaitdds_types_tests PRIVATE gaitdds::types GTest::gtest_main)
 gaitdds_set_warnings(gaitdds_types_tests)
 gtest_discover_tests(gaitdds_types_tests DISCOVERY_MODE PRE_TEST)
+
+# Whole-repository checks, once per suite run (the sanitizer build skips them).
+if(NOT GAITDDS_SANITIZE)
+  add_test(NAME package.find_package_from_install
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.sh ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/package_consumer)
+  add_test(NAME repository.clang_format
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+endif()

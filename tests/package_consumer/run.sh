@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs the gaitdds build tree into a fresh prefix, builds the consumer
+# against that prefix only, and runs it. Usage: run.sh <gaitdds-build-dir> <work-dir>
+set -euo pipefail
+build_dir=$1
+work_dir=$2
+here=$(cd "$(dirname "$0")" && pwd)
+
+rm -rf "$work_dir"
+cmake --install "$build_dir" --prefix "$work_dir/prefix" > "$work_dir.install.log" 2>&1 ||
+  { cat "$work_dir.install.log"; exit 1; }
+cmake -S "$here" -B "$work_dir/build" -DCMAKE_PREFIX_PATH="$work_dir/prefix" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$work_dir/build"
+"$work_dir/build/package_consumer"
