@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The README's second command, and what CI runs: the whole test suite, twice.
+#   1. Release build (warnings as errors): unit tests, the installed-package
+#      consumer test and the clang-format check.
+#   2. AddressSanitizer + UndefinedBehaviorSanitizer build: the same unit tests.
+# Tests that need ../shared/data skip with a message when it is absent.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+scripts/install-deps.sh
+jobs=$(nproc)
+
+run_suite() {
+  local name=$1
+  shift
+  echo "=== test suite: $name build ==="
+  cmake -S . -B "build/$name" -G Ninja "$@"
+  cmake --build "build/$name"
+  ctest --test-dir "build/$name" --output-on-failure -j "$jobs"
+}
+
+run_suite release -DCMAKE_BUILD_TYPE=Release
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  run_suite asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITDDS_SANITIZE=ON -DGAITDDS_BUILD_BENCHMARKS=OFF
