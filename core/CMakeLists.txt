@@ -1,14 +1,14 @@
 # gaitdds_core: every algorithm of the method, with no DDS in it, so each one
 # can be unit-tested without starting a participant.
 add_library(gaitdds_core
-  src/feature_config.cpp
-  src/feature_extractor.cpp
-  src/feature_window.cpp
-  src/gait_phase.cpp
-  src/iir_filter.cpp
-  src/mounting.cpp
-  src/normalization.cpp
-  src/preprocessor.cpp)
+  src/signal/feature_config.cpp
+  src/signal/feature_extractor.cpp
+  src/signal/feature_window.cpp
+  src/signal/gait_phase.cpp
+  src/signal/iir_filter.cpp
+  src/signal/mounting.cpp
+  src/signal/normalization.cpp
+  src/signal/preprocessor.cpp)
 add_library(gaitdds::core ALIAS gaitdds_core)
 set_target_properties(gaitdds_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 target_include_directories(gaitdds_core PUBLIC

@@ -2,8 +2,8 @@
 // exits non-zero if either does not behave.
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <gaitdds/msg/gaitddsPubSubTypes.h>
-#include <gaitdds/core/gait_phase.hpp>
-#include <gaitdds/core/preprocessor.hpp>
+#include <gaitdds/core/signal/gait_phase.hpp>
+#include <gaitdds/core/signal/preprocessor.hpp>
 
 #include <cmath>
 #include <cstdio>

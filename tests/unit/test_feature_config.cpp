@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "gaitdds/core/feature_config.hpp"
+#include "gaitdds/core/signal/feature_config.hpp"
 
 using namespace gaitdds::core;
 

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "gaitdds/core/feature_window.hpp"
+#include "gaitdds/core/signal/feature_window.hpp"
 
 using namespace gaitdds::core;
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "gaitdds/core/feature_config.hpp"
-#include "gaitdds/core/iir_filter.hpp"
+#include "gaitdds/core/signal/feature_config.hpp"
+#include "gaitdds/core/signal/iir_filter.hpp"
 #include "golden_csv.hpp"
 
 using namespace gaitdds::core;

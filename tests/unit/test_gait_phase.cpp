@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "gaitdds/core/gait_phase.hpp"
+#include "gaitdds/core/signal/gait_phase.hpp"
 
 using namespace gaitdds::core;
 

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "gaitdds/core/mounting.hpp"
+#include "gaitdds/core/signal/mounting.hpp"
 
 using namespace gaitdds::core;
 

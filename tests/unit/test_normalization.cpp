@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "gaitdds/core/normalization.hpp"
+#include "gaitdds/core/signal/normalization.hpp"
 
 using namespace gaitdds::core;
 

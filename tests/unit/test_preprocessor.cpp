@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "gaitdds/core/preprocessor.hpp"
+#include "gaitdds/core/signal/preprocessor.hpp"
 #include "golden_csv.hpp"
 
 using namespace gaitdds::core;

@@ -7,8 +7,8 @@
 #include <span>
 #include <string>
 
-#include "gaitdds/core/gait_phase.hpp"
-#include "gaitdds/core/preprocessor.hpp"
+#include "gaitdds/core/signal/gait_phase.hpp"
+#include "gaitdds/core/signal/preprocessor.hpp"
 #include "synthetic_walk.hpp"
 
 namespace {

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "gaitdds/core/sagittal_sample.hpp"
+#include "gaitdds/core/signal/sagittal_sample.hpp"
 
 namespace gaitdds::demo {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "gaitdds/core/sagittal_sample.hpp"
+#include "gaitdds/core/signal/sagittal_sample.hpp"
 
 namespace gaitdds::core {
 

@@ -1,4 +1,4 @@
-#include "gaitdds/core/feature_extractor.hpp"
+#include "gaitdds/core/signal/feature_extractor.hpp"
 
 #include <cmath>
 

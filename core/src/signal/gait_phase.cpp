@@ -1,4 +1,4 @@
-#include "gaitdds/core/gait_phase.hpp"
+#include "gaitdds/core/signal/gait_phase.hpp"
 
 #include <cmath>
 #include <numbers>

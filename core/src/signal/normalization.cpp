@@ -1,4 +1,4 @@
-#include "gaitdds/core/normalization.hpp"
+#include "gaitdds/core/signal/normalization.hpp"
 
 #include <cmath>
 #include <string>

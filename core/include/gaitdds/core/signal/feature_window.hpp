@@ -4,7 +4,7 @@
 #include <span>
 #include <vector>
 
-#include "gaitdds/core/feature_config.hpp"
+#include "gaitdds/core/signal/feature_config.hpp"
 
 namespace gaitdds::core {
 

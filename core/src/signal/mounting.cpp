@@ -1,4 +1,4 @@
-#include "gaitdds/core/mounting.hpp"
+#include "gaitdds/core/signal/mounting.hpp"
 
 #include <stdexcept>
 

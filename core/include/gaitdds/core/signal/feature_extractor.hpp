@@ -3,9 +3,9 @@
 #include <cstdint>
 #include <optional>
 
-#include "gaitdds/core/feature_config.hpp"
-#include "gaitdds/core/iir_filter.hpp"
-#include "gaitdds/core/sagittal_sample.hpp"
+#include "gaitdds/core/signal/feature_config.hpp"
+#include "gaitdds/core/signal/iir_filter.hpp"
+#include "gaitdds/core/signal/sagittal_sample.hpp"
 
 namespace gaitdds::core {
 

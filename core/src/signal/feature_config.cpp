@@ -1,4 +1,4 @@
-#include "gaitdds/core/feature_config.hpp"
+#include "gaitdds/core/signal/feature_config.hpp"
 
 #include <cmath>
 #include <stdexcept>

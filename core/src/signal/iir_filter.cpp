@@ -1,4 +1,4 @@
-#include "gaitdds/core/iir_filter.hpp"
+#include "gaitdds/core/signal/iir_filter.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -6,11 +6,11 @@
 #include <span>
 #include <vector>
 
-#include "gaitdds/core/feature_config.hpp"
-#include "gaitdds/core/feature_extractor.hpp"
-#include "gaitdds/core/feature_window.hpp"
-#include "gaitdds/core/normalization.hpp"
-#include "gaitdds/core/sagittal_sample.hpp"
+#include "gaitdds/core/signal/feature_config.hpp"
+#include "gaitdds/core/signal/feature_extractor.hpp"
+#include "gaitdds/core/signal/feature_window.hpp"
+#include "gaitdds/core/signal/normalization.hpp"
+#include "gaitdds/core/signal/sagittal_sample.hpp"
 
 namespace gaitdds::core {
 

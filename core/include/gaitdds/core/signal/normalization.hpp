@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <stdexcept>
 
-#include "gaitdds/core/feature_config.hpp"
+#include "gaitdds/core/signal/feature_config.hpp"
 
 namespace gaitdds::core {
 

@@ -1,4 +1,4 @@
-#include "gaitdds/core/preprocessor.hpp"
+#include "gaitdds/core/signal/preprocessor.hpp"
 
 namespace gaitdds::core {
 

@@ -1,4 +1,4 @@
-#include "gaitdds/core/feature_window.hpp"
+#include "gaitdds/core/signal/feature_window.hpp"
 
 #include <algorithm>
 #include <stdexcept>
