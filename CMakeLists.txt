@@ -21,6 +21,8 @@ include(GNUInstallDirs)
 include(GaitddsWarnings)
 include(GaitddsSanitizers)
 
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 

@@ -8,6 +8,8 @@ add_executable(gaitdds_core_tests
   unit/test_feature_window.cpp
   unit/test_gait_phase.cpp
   unit/test_mounting.cpp
+  unit/test_nn_gradients.cpp
+  unit/test_nn_training.cpp
   unit/test_normalization.cpp
   unit/test_preprocessor.cpp)
 target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::core GTest::gtest_main)
