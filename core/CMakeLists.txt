@@ -14,14 +14,18 @@ add_library(gaitdds_core
   src/nn/backprop.cpp
   src/nn/loss.cpp
   src/nn/mlp.cpp
-  src/nn/trainer.cpp)
+  src/nn/trainer.cpp
+  src/io/crc32.cpp
+  src/model/model.cpp
+  src/model/model_file.cpp
+  src/model/predictor.cpp)
 add_library(gaitdds::core ALIAS gaitdds_core)
 set_target_properties(gaitdds_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 target_include_directories(gaitdds_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(gaitdds_core PUBLIC cxx_std_20)
-target_link_libraries(gaitdds_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(gaitdds_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp)
 gaitdds_set_warnings(gaitdds_core)
 
 install(DIRECTORY include/gaitdds DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -7,6 +7,7 @@ add_executable(gaitdds_core_tests
   unit/test_feature_config.cpp
   unit/test_feature_window.cpp
   unit/test_gait_phase.cpp
+  unit/test_model_file.cpp
   unit/test_mounting.cpp
   unit/test_nn_gradients.cpp
   unit/test_nn_training.cpp

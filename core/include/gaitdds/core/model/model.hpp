@@ -1,0 +1,70 @@
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "gaitdds/core/nn/mlp.hpp"
+#include "gaitdds/core/nn/trainer.hpp"
+#include "gaitdds/core/signal/feature_config.hpp"
+
+namespace gaitdds::core::model {
+
+enum class ModelKind {
+  Estimator,   // outputs phase_x, phase_y, slope_deg
+  Classifier,  // outputs the probabilities of LW, SA, SD
+};
+[[nodiscard]] std::string to_string(ModelKind kind);
+[[nodiscard]] ModelKind parse_model_kind(const std::string& text);
+
+// Per-output z-scoring of the training targets, stored with the model and
+// undone at inference: y = y_net · std + mean. Identity for classifiers.
+struct OutputScaling {
+  std::vector<double> mean;
+  std::vector<double> std;
+
+  [[nodiscard]] static OutputScaling identity(std::size_t outputs);
+  // Mean and population std per output over its known targets (mask 1, or all
+  // when the mask is empty). An output with no known target, or σ < 1e-9,
+  // keeps σ = 1 so that it passes through unscaled.
+  [[nodiscard]] static OutputScaling fit(const nn::MatrixX<float>& targets, const nn::MatrixX<float>& mask);
+
+  void normalize_in_place(nn::MatrixX<float>& targets) const;
+  void restore_in_place(nn::MatrixX<float>& outputs) const;
+};
+
+// Where a model came from; written into the model file for the record.
+struct TrainingMetadata {
+  std::vector<std::string> data;  // recordings it was trained on
+  std::uint64_t seed = 0;
+  std::size_t epochs_run = 0;
+  std::size_t best_epoch = 0;
+  double train_loss = 0.0;       // at the best epoch
+  double validation_loss = 0.0;  // at the best epoch
+  std::string created_utc;       // ISO 8601
+  nn::TrainingOptions options;
+};
+
+// A trained network with everything needed to use it correctly.
+struct Model {
+  std::string model_id;
+  ModelKind kind = ModelKind::Estimator;
+  FeatureConfig features;
+  std::vector<std::string> output_names;
+  OutputScaling scaling;
+  TrainingMetadata training;
+  nn::Mlp<float> network{nn::Architecture::estimator()};
+
+  // Throws std::invalid_argument when the parts do not fit together.
+  void validate() const;
+};
+
+// Network outputs in their real units for a batch (inputs × samples).
+[[nodiscard]] nn::MatrixX<float> predict_batch(const Model& model, const Eigen::Ref<const nn::MatrixX<float>>& inputs);
+
+// Throws std::invalid_argument naming the first field in which the model's
+// feature configuration differs from the one a service or tool runs with.
+void check_feature_compatibility(const Model& model, const FeatureConfig& runtime, const std::string& model_path);
+
+}  // namespace gaitdds::core::model

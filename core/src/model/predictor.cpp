@@ -1,0 +1,44 @@
+#include "gaitdds/core/model/predictor.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace gaitdds::core::model {
+
+SingleSamplePredictor::SingleSamplePredictor(const Model& model)
+    : layers_(model.network.layers()),
+      output_(model.network.architecture().outputs()),
+      input_size_(model.network.architecture().inputs) {
+  for (const auto& layer : layers_) {
+    activations_.emplace_back(layer.weights.rows());
+  }
+  for (std::size_t i = 0; i < output_.size(); ++i) {
+    scale_.push_back(static_cast<float>(model.scaling.std[i]));
+    offset_.push_back(static_cast<float>(model.scaling.mean[i]));
+  }
+}
+
+std::span<const float> SingleSamplePredictor::predict(std::span<const float> window) {
+  if (window.size() != input_size_) {
+    throw std::invalid_argument("predictor: window has " + std::to_string(window.size()) + " values, model takes " +
+                                std::to_string(input_size_));
+  }
+  const Eigen::Map<const nn::VectorX<float>> input(window.data(), static_cast<Eigen::Index>(window.size()));
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    nn::VectorX<float>& out = activations_[l];
+    if (l == 0) {
+      out.noalias() = layers_[l].weights * input;
+    } else {
+      out.noalias() = layers_[l].weights * activations_[l - 1];
+    }
+    out += layers_[l].bias;
+    nn::apply_activation(layers_[l].activation, out);
+  }
+  const nn::VectorX<float>& last = activations_.back();
+  for (std::size_t i = 0; i < output_.size(); ++i) {
+    output_[i] = last(static_cast<Eigen::Index>(i)) * scale_[i] + offset_[i];
+  }
+  return output_;
+}
+
+}  // namespace gaitdds::core::model
