@@ -16,6 +16,7 @@ add_library(gaitdds_core
   src/nn/mlp.cpp
   src/nn/trainer.cpp
   src/io/crc32.cpp
+  src/io/recording.cpp
   src/model/model.cpp
   src/model/model_file.cpp
   src/model/predictor.cpp)
