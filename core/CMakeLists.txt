@@ -19,7 +19,11 @@ add_library(gaitdds_core
   src/io/recording.cpp
   src/model/model.cpp
   src/model/model_file.cpp
-  src/model/predictor.cpp)
+  src/model/predictor.cpp
+  src/training/dataset.cpp
+  src/training/train_config.cpp
+  src/eval/evaluate.cpp
+  src/eval/scores.cpp)
 add_library(gaitdds::core ALIAS gaitdds_core)
 set_target_properties(gaitdds_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 target_include_directories(gaitdds_core PUBLIC

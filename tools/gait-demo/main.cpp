@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   }
 
   const FeatureConfig config;
-  auto samples = gaitdds::demo::SyntheticWalk{.seed = seed}.generate(duration_s);
+  auto samples = gaitdds::tools::SyntheticWalk{.seed = seed}.generate(duration_s);
   const std::size_t nan_index = samples.size() / 2;
   samples[nan_index].gyro_ml_radps = std::numeric_limits<double>::quiet_NaN();
 

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "gaitdds/core/io/recording.hpp"
+#include "gaitdds/core/model/model.hpp"
+#include "gaitdds/core/nn/trainer.hpp"
+#include "gaitdds/core/signal/normalization.hpp"
+#include "gaitdds/core/signal/preprocessor.hpp"
+
+namespace gaitdds::core::training {
+
+// true where a sample lies within `margin_samples` of a change of the mode
+// label (either side): the paper excludes 258 samples (1.29 s) around every
+// labelled mode change when it scores continuous recordings.
+[[nodiscard]] std::vector<bool> near_mode_change(const std::vector<io::ModeLabel>& mode, std::size_t margin_samples);
+
+// The paper's per-recording normalisation: statistics of the raw features
+// over the recording's own level walking (mode LW, away from mode changes by
+// `margin_samples`). Throws NormalizationError prefixed with the recording's
+// subject and device if there is too little level walking.
+[[nodiscard]] NormalizationStats level_walking_normalization(const io::Recording& recording,
+                                                             const FeatureConfig& features, std::size_t margin_samples,
+                                                             std::size_t min_samples);
+
+// Network inputs of one recording with the labels of the sample that
+// completed each window.
+struct LabelledWindows {
+  WindowBatch windows;
+  std::vector<double> phase_percent;   // per row, NaN unknown
+  std::vector<double> slope_deg;       // per row, NaN unknown
+  std::vector<io::ModeLabel> mode;     // per row
+  std::vector<bool> near_mode_change;  // per row
+};
+
+[[nodiscard]] LabelledWindows window_recording(const io::Recording& recording, const FeatureConfig& features,
+                                               const NormalizationStats& stats, std::size_t margin_samples);
+
+// Which rows become training samples, and with which targets:
+//  estimator: rows in a gait mode (or unlabelled) with a known phase or
+//             slope; targets (cos, sin of the phase, slope), unknowns masked.
+//  classifier: rows labelled LW, SA or SD; one-hot targets.
+// Rows near a mode change are left out when skip_near_mode_change is set.
+[[nodiscard]] nn::Dataset make_dataset(model::ModelKind kind, const std::vector<LabelledWindows>& recordings,
+                                       bool skip_near_mode_change);
+
+[[nodiscard]] std::vector<std::string> output_names(model::ModelKind kind);
+
+}  // namespace gaitdds::core::training

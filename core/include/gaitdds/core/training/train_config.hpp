@@ -1,0 +1,46 @@
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gaitdds/core/model/model.hpp"
+#include "gaitdds/core/nn/trainer.hpp"
+#include "gaitdds/core/signal/feature_config.hpp"
+
+namespace gaitdds::core::training {
+
+enum class NetworkRole { Estimator, Classifier, Baseline };  // baseline: classifier without time history
+
+// What gait-train does, from its YAML file (docs/training.md). Every field
+// but model, output, train and validation has the paper's value as default.
+struct TrainConfig {
+  NetworkRole role = NetworkRole::Estimator;
+  std::string model_id;
+  std::filesystem::path output;
+  std::filesystem::path log;
+  std::vector<std::filesystem::path> train;
+  std::vector<std::filesystem::path> validation;
+  FeatureConfig features;
+  nn::TrainingOptions options;
+  std::size_t normalization_margin_samples = 258;  // level walking this far from a mode change normalises
+  double min_level_walking_s = 5.0;
+  bool skip_near_mode_change = false;  // leave transition windows out of training
+
+  [[nodiscard]] model::ModelKind kind() const {
+    return role == NetworkRole::Estimator ? model::ModelKind::Estimator : model::ModelKind::Classifier;
+  }
+  [[nodiscard]] nn::Architecture architecture() const;
+};
+
+// "<file>: <field>: <problem>", one line.
+class TrainConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Relative paths in the file are taken relative to the file's folder.
+[[nodiscard]] TrainConfig load_train_config(const std::filesystem::path& path);
+
+}  // namespace gaitdds::core::training

@@ -1,0 +1,45 @@
+#include "gaitdds/core/eval/evaluate.hpp"
+
+#include <cmath>
+
+#include "gaitdds/core/signal/gait_phase.hpp"
+#include "gaitdds/core/training/dataset.hpp"
+
+namespace gaitdds::core::eval {
+
+ModelScores evaluate_model(const model::Model& model, const io::Recording& recording, const NormalizationStats& stats,
+                           std::size_t margin_samples) {
+  const training::LabelledWindows labelled =
+      training::window_recording(recording, model.features, stats, margin_samples);
+  const Eigen::Map<const nn::MatrixX<float>> inputs(labelled.windows.inputs.data(),
+                                                    static_cast<Eigen::Index>(labelled.windows.input_size),
+                                                    static_cast<Eigen::Index>(labelled.windows.rows()));
+  const nn::MatrixX<float> outputs = model::predict_batch(model, inputs);
+
+  ModelScores result;
+  for (std::size_t row = 0; row < labelled.windows.rows(); ++row) {
+    ScoreAccumulator& target = labelled.near_mode_change[row] ? result.transitions : result.steady;
+    const auto c = static_cast<Eigen::Index>(row);
+    const io::ModeLabel mode = labelled.mode[row];
+    if (model.kind == model::ModelKind::Classifier) {
+      if (io::is_gait_mode(mode)) {
+        Eigen::Index predicted = 0;
+        outputs.col(c).maxCoeff(&predicted);
+        target.add_mode(static_cast<std::size_t>(mode), static_cast<std::size_t>(predicted));
+      }
+      continue;
+    }
+    if (!io::is_gait_mode(mode) && mode != io::ModeLabel::Unlabelled) {
+      continue;
+    }
+    if (!std::isnan(labelled.phase_percent[row])) {
+      target.add_phase(labelled.phase_percent[row], vector_to_phase({outputs(0, c), outputs(1, c)}));
+    }
+    if (!std::isnan(labelled.slope_deg[row])) {
+      target.add_slope(labelled.slope_deg[row], outputs(2, c));
+    }
+  }
+  return result;
+}
+
+}  // namespace gaitdds::core::eval

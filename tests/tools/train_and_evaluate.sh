@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# End-to-end test of gait-train and gait-eval on synthetic labelled recordings:
+# all three networks train and evaluate; bad configurations, a missing
+# recording and a corrupted model fail with a one-line message and the
+# documented exit code; Ctrl-C saves the best model so far.
+# Usage: train_and_evaluate.sh <tools-build-dir> <make_synthetic_recordings> <work-dir>
+set -euo pipefail
+tools=$1
+make_recordings=$2
+work=$3
+train="$tools/gait-train/gait-train"
+evaluate="$tools/gait-eval/gait-eval"
+
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+"$make_recordings" . 3 10
+
+fail() { echo "FAIL: $*"; exit 1; }
+
+# expect_failure <exit code> <text the one-line error must contain> <command...>
+expect_failure() {
+  local code=$1 text=$2
+  shift 2
+  set +e
+  "$@" > out.txt 2> err.txt
+  local rc=$?
+  set -e
+  [ "$rc" -eq "$code" ] || fail "$* exited $rc, expected $code: $(cat err.txt)"
+  grep -qF -- "$text" err.txt || fail "$* said '$(cat err.txt)', expected it to mention '$text'"
+  [ "$(wc -l < err.txt)" -eq 1 ] || fail "$* printed more than one error line"
+  echo "PASS: $(head -c 150 err.txt)"
+}
+
+for role in estimator classifier baseline; do
+  cat > "$role.yaml" <<YAML
+model: $role
+output: $role.model
+train: [synthetic-1.csv, synthetic-2.csv]
+validation: [synthetic-3.csv]
+max_epochs: 3
+patience: 100
+YAML
+  "$train" "$role.yaml" > "$role.out"
+  [ -s "$role.model" ] || fail "$role: no model written"
+  [ "$(wc -l < "$role.model.train.csv")" -eq 4 ] || fail "$role: log should have a header and 3 epochs"
+  grep -q "epoch    3" "$role.out" || fail "$role: no progress line for epoch 3"
+  echo "PASS: trained $role"
+done
+
+"$evaluate" --estimator estimator.model --classifier classifier.model --baseline baseline.model \
+  --json scores.json synthetic-3.csv > eval.out
+grep -q "all (steady)" eval.out || fail "gait-eval printed no summary"
+python3 -c "import json,sys; d=json.load(open('scores.json')); sys.exit(0 if d['all_steady']['estimator']['phase_samples'] > 0 else 1)" ||
+  fail "scores.json is not valid or has no phase samples"
+echo "PASS: evaluated all three models"
+
+printf 'model: estimator\noutput: x.model\ntrain: [synthetic-1.csv]\nvalidation: [synthetic-3.csv]\nbatchsize: 12\n' > typo.yaml
+expect_failure 2 "typo.yaml: batchsize: unknown field" "$train" typo.yaml
+printf 'model: estimator\ntrain: [synthetic-1.csv]\nvalidation: [synthetic-3.csv]\n' > no-output.yaml
+expect_failure 2 "no-output.yaml: output: missing" "$train" no-output.yaml
+printf 'model: estimator\noutput: x.model\ntrain: [synthetic-1.csv]\nvalidation: [synthetic-3.csv]\nbatch_size: many\n' > type.yaml
+expect_failure 2 "type.yaml: batch_size: has the wrong type" "$train" type.yaml
+printf 'model: regressor\noutput: x.model\ntrain: [a.csv]\nvalidation: [b.csv]\n' > role.yaml
+expect_failure 2 "role.yaml: model: must be estimator, classifier or baseline" "$train" role.yaml
+printf 'model: estimator\noutput: x.model\ntrain: [absent.csv]\nvalidation: [synthetic-3.csv]\n' > missing-recording.yaml
+expect_failure 1 "absent.yaml: cannot open recording metadata" "$train" missing-recording.yaml
+expect_failure 2 "missing.yaml: cannot open training configuration" "$train" missing.yaml
+
+cp estimator.model corrupted.model
+printf '\x7f' | dd of=corrupted.model bs=1 seek=$(( $(stat -c %s corrupted.model) - 100 )) conv=notrunc status=none
+expect_failure 2 "corrupted.model: weights.crc32: checksum mismatch" "$evaluate" --estimator corrupted.model synthetic-3.csv
+expect_failure 2 "give at least one of" "$evaluate" synthetic-3.csv
+
+# Ctrl-C after the second epoch: the best model so far is saved, exit code 130.
+cat > long.yaml <<YAML
+model: estimator
+output: interrupted.model
+train: [synthetic-1.csv, synthetic-2.csv]
+validation: [synthetic-3.csv]
+max_epochs: 100000
+patience: 100000
+YAML
+"$train" long.yaml > long.out 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do
+  grep -q "epoch    2" long.out && break
+  sleep 0.1
+done
+grep -q "epoch    2" long.out || { kill "$pid"; fail "training never reached epoch 2"; }
+kill -INT "$pid"
+set +e
+wait "$pid"
+rc=$?
+set -e
+[ "$rc" -eq 130 ] || fail "interrupted gait-train exited $rc, expected 130"
+grep -q "interrupted (Ctrl-C)" long.out || fail "no interruption message"
+"$evaluate" --estimator interrupted.model synthetic-3.csv > /dev/null || fail "the interrupted model does not load"
+echo "PASS: Ctrl-C saved the best model so far"
+echo "train_and_evaluate: all checks passed"

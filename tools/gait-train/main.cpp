@@ -1,0 +1,185 @@
+// gait-train: trains the estimator, the classifier or the no-history baseline
+// from labelled recordings (docs/training.md).
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <string>
+
+#include "gaitdds/core/io/recording.hpp"
+#include "gaitdds/core/model/model_file.hpp"
+#include "gaitdds/core/training/dataset.hpp"
+#include "gaitdds/core/training/train_config.hpp"
+
+namespace {
+
+using namespace gaitdds::core;
+
+std::atomic<bool> g_stop_requested{false};
+
+void request_stop(int /*signal*/) { g_stop_requested.store(true); }
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+std::string duration_text(double seconds) {
+  const auto s = static_cast<long>(seconds + 0.5);
+  char text[32];
+  std::snprintf(text, sizeof text, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return text;
+}
+
+// Reads one set of recordings, normalising each by its own level walking.
+std::vector<training::LabelledWindows> load_set(const training::TrainConfig& config,
+                                                const std::vector<std::filesystem::path>& paths, const char* name) {
+  std::vector<training::LabelledWindows> set;
+  const auto min_samples = static_cast<std::size_t>(config.min_level_walking_s * config.features.sample_rate_hz);
+  for (const auto& path : paths) {
+    const io::Recording recording = io::read_recording(path);
+    for (const auto& column : recording.ignored_columns) {
+      std::printf("  note: %s: column %s is not used\n", path.string().c_str(), column.c_str());
+    }
+    if (recording.metadata.sample_rate_hz != config.features.sample_rate_hz) {
+      throw std::runtime_error(path.string() + ": sample_rate_hz " + std::to_string(recording.metadata.sample_rate_hz) +
+                               " differs from the configuration's " + std::to_string(config.features.sample_rate_hz));
+    }
+    NormalizationStats stats;
+    try {
+      stats = training::level_walking_normalization(recording, config.features, config.normalization_margin_samples,
+                                                    min_samples);
+    } catch (const NormalizationError& e) {
+      throw std::runtime_error(path.string() + ": " + e.what());
+    }
+    set.push_back(training::window_recording(recording, config.features, stats, config.normalization_margin_samples));
+    std::printf("  %-10s %s: %zu samples, %zu windows\n", name, path.string().c_str(), recording.size(),
+                set.back().windows.rows());
+  }
+  return set;
+}
+
+class TrainingLog {
+ public:
+  explicit TrainingLog(const std::filesystem::path& path) : out_(path) {
+    if (!out_) {
+      throw std::runtime_error(path.string() + ": cannot write the training log");
+    }
+    out_ << "epoch,train_loss,validation_loss,best_epoch,best_validation_loss,seconds\n";
+  }
+  void add(const nn::EpochReport& r) {
+    out_ << r.epoch << ',' << r.train_loss << ',' << r.validation_loss << ',' << r.best_epoch << ','
+         << r.best_validation_loss << ',' << r.seconds << '\n'
+         << std::flush;
+  }
+
+ private:
+  std::ofstream out_;
+};
+
+int run(const training::TrainConfig& config) {
+  std::printf("gait-train: %s '%s', window %zu samples, %zu inputs\n", to_string(config.kind()).c_str(),
+              config.model_id.c_str(), config.features.window_length_samples, config.features.network_input_size());
+  const auto train_set = load_set(config, config.train, "train");
+  const auto validation_set = load_set(config, config.validation, "validation");
+  nn::Dataset train = training::make_dataset(config.kind(), train_set, config.skip_near_mode_change);
+  nn::Dataset validation = training::make_dataset(config.kind(), validation_set, config.skip_near_mode_change);
+  std::printf("training samples: %zu, validation samples: %zu\n", train.samples(), validation.samples());
+
+  model::Model model;
+  model.model_id = config.model_id;
+  model.kind = config.kind();
+  model.features = config.features;
+  model.output_names = training::output_names(config.kind());
+  model.scaling = config.kind() == model::ModelKind::Estimator ? model::OutputScaling::fit(train.targets, train.mask)
+                                                               : model::OutputScaling::identity(3);
+  model.scaling.normalize_in_place(train.targets);
+  model.scaling.normalize_in_place(validation.targets);
+  model.network = nn::Mlp<float>(config.architecture());
+  model.network.initialize_glorot_uniform(config.options.seed);
+
+  TrainingLog log(config.log);
+  const nn::TrainingOptions& o = config.options;
+  std::printf("batch %zu, learning rate %g, dropout %.2f, patience %zu, at most %zu epochs, seed %llu, %d thread(s)\n",
+              o.batch_size, o.adam.learning_rate, o.dropout_rate, o.patience, o.max_epochs,
+              static_cast<unsigned long long>(o.seed), o.threads);
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  const auto on_epoch = [&](const nn::EpochReport& r) {
+    log.add(r);
+    const std::size_t patience_left = o.patience - (r.epoch - r.best_epoch);
+    std::printf(
+        "epoch %4zu  train %.5f  val %.5f  best %zu (%.5f)  %.1f s  left: at most %s, early stop in %zu epochs "
+        "without improvement\n",
+        r.epoch, r.train_loss, r.validation_loss, r.best_epoch, r.best_validation_loss, r.seconds,
+        duration_text(r.seconds * static_cast<double>(o.max_epochs - r.epoch)).c_str(), patience_left);
+    std::fflush(stdout);
+  };
+  const nn::TrainingResult result =
+      nn::Trainer(o).fit(model.network, train, validation, on_epoch, [] { return g_stop_requested.load(); });
+
+  if (result.best_epoch == 0) {
+    std::fprintf(stderr, "gait-train: interrupted before the first epoch ended: no model written\n");
+    return 130;
+  }
+  const nn::EpochReport& best = result.history[result.best_epoch - 1];
+  model::TrainingMetadata& meta = model.training;
+  for (const auto& p : config.train) {
+    meta.data.push_back(p.string());
+  }
+  meta.seed = o.seed;
+  meta.epochs_run = result.history.size();
+  meta.best_epoch = result.best_epoch;
+  meta.train_loss = best.train_loss;
+  meta.validation_loss = best.validation_loss;
+  meta.created_utc = utc_now();
+  meta.options = o;
+  model::save_model(model, config.output);
+
+  const char* why =
+      result.interrupted ? "interrupted (Ctrl-C)" : (result.early_stopped ? "early stopping" : "max_epochs reached");
+  std::printf("%s after %zu epochs; best epoch %zu, validation loss %.5f\n", why, meta.epochs_run, meta.best_epoch,
+              meta.validation_loss);
+  std::printf("wrote %s and %s\n", config.output.string().c_str(), config.log.string().c_str());
+  return result.interrupted ? 130 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "gait-train: trains a gait phase/slope estimator, a mode classifier or the no-time-history baseline\n"
+      "from labelled recordings. Defaults are the paper's hyper-parameters; see docs/training.md.\n"
+      "Ctrl-C stops and saves the best model so far (exit code 130)."};
+  std::string config_path;
+  int threads = 0;
+  std::size_t max_epochs = 0;
+  app.add_option("config", config_path, "training configuration (YAML)")->required();
+  app.add_option("--threads", threads, "override the config's thread count")->check(CLI::Range(1, 256));
+  app.add_option("--max-epochs", max_epochs, "override the config's max_epochs")->check(CLI::Range(1, 100000));
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    training::TrainConfig config = training::load_train_config(config_path);
+    if (threads > 0) {
+      config.options.threads = threads;
+    }
+    if (max_epochs > 0) {
+      config.options.max_epochs = max_epochs;
+    }
+    return run(config);
+  } catch (const training::TrainConfigError& e) {
+    std::fprintf(stderr, "gait-train: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gait-train: %s\n", e.what());
+    return 1;
+  }
+}
