@@ -15,11 +15,13 @@ endif()
 option(GAITDDS_BUILD_TESTS "Build the test suite" ON)
 option(GAITDDS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GAITDDS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GAITDDS_NATIVE_ARCH "Compile for this machine's CPU (-march=native): AVX2/AVX-512 for the networks" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(GaitddsWarnings)
 include(GaitddsSanitizers)
+include(GaitddsArch)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)

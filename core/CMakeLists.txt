@@ -32,5 +32,8 @@ target_include_directories(gaitdds_core PUBLIC
 target_compile_features(gaitdds_core PUBLIC cxx_std_20)
 target_link_libraries(gaitdds_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp)
 gaitdds_set_warnings(gaitdds_core)
+if(GAITDDS_NATIVE_ARCH)
+  target_compile_options(gaitdds_core INTERFACE $<INSTALL_INTERFACE:-march=native>)
+endif()
 
 install(DIRECTORY include/gaitdds DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

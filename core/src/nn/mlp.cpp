@@ -34,14 +34,20 @@ void Mlp<Scalar>::initialize_glorot_uniform(std::uint64_t seed) {
 
 template <typename Scalar>
 typename Mlp<Scalar>::Matrix Mlp<Scalar>::forward(const Eigen::Ref<const Matrix>& inputs) const {
-  Matrix activations = inputs;
-  for (const auto& layer : layers_) {
-    Matrix next = layer.weights * activations;
+  Matrix current;
+  Matrix next;
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    const auto& layer = layers_[l];
+    if (l == 0) {
+      next.noalias() = layer.weights * inputs;
+    } else {
+      next.noalias() = layer.weights * current;
+    }
     next.colwise() += layer.bias;
     apply_activation(layer.activation, next);
-    activations = std::move(next);
+    current.swap(next);
   }
-  return activations;
+  return current;
 }
 
 template class Mlp<float>;

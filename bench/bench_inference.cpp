@@ -1,0 +1,119 @@
+// Per-sample cost of what the estimator and classifier services do for every
+// IMU sample: the preprocessing step and both networks (paper sizes, random
+// weights: speed does not depend on the values). Besides Google Benchmark's
+// mean time, each benchmark times every single call and reports the median
+// and the 99th percentile in µs as counters.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <random>
+#include <vector>
+
+#include "gaitdds/core/model/predictor.hpp"
+#include "gaitdds/core/signal/preprocessor.hpp"
+
+namespace {
+
+using namespace gaitdds::core;
+using Clock = std::chrono::steady_clock;
+
+model::Model paper_model(model::ModelKind kind, std::size_t window_length) {
+  model::Model m;
+  m.kind = kind;
+  m.features.window_length_samples = window_length;
+  const std::size_t inputs = m.features.network_input_size();
+  m.network = nn::Mlp<float>(kind == model::ModelKind::Estimator ? nn::Architecture::estimator(inputs)
+                                                                 : nn::Architecture::classifier(inputs));
+  m.network.initialize_glorot_uniform(1);
+  m.output_names = {"a", "b", "c"};
+  m.scaling = model::OutputScaling::identity(3);
+  return m;
+}
+
+std::vector<SagittalSample> random_signal(std::size_t count) {
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> noise(0.0, 2.0);
+  std::vector<SagittalSample> samples(count);
+  for (auto& s : samples) {
+    s = {9.81 + noise(rng), noise(rng), noise(rng)};
+  }
+  return samples;
+}
+
+NormalizationStats typical_stats() {
+  NormalizationStats stats;
+  stats.mean = {9.81, 0.0, 0.0, 9.81, 0.0, 0.0};
+  stats.std = {3.0, 2.0, 2.5, 0.5, 0.4, 0.3};
+  return stats;
+}
+
+// Runs `per_sample` on 4096 samples per benchmark iteration, timing each call.
+template <typename PerSample>
+void run_timed(benchmark::State& state, PerSample per_sample) {
+  constexpr std::int64_t kSamples = 4096;
+  std::vector<double> call_us;
+  call_us.reserve(static_cast<std::size_t>(kSamples) * 64);
+  for (auto _ : state) {
+    for (std::int64_t n = 0; n < kSamples; ++n) {
+      const auto start = Clock::now();
+      per_sample(static_cast<std::size_t>(n));
+      call_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+    }
+  }
+  std::sort(call_us.begin(), call_us.end());
+  state.SetItemsProcessed(state.iterations() * kSamples);
+  state.counters["median_us"] = call_us[call_us.size() / 2];
+  state.counters["p99_us"] = call_us[call_us.size() * 99 / 100];
+}
+
+void BM_FeaturesAndBothNetworksPerSample(benchmark::State& state) {
+  const auto samples = random_signal(4096);
+  Preprocessor preprocessor(FeatureConfig{}, typical_stats());
+  model::SingleSamplePredictor estimator(paper_model(model::ModelKind::Estimator, 60));
+  model::SingleSamplePredictor classifier(paper_model(model::ModelKind::Classifier, 60));
+  std::vector<float> window(preprocessor.window().flattened_size());
+  run_timed(state, [&](std::size_t n) {
+    (void)preprocessor.step(samples[n]);
+    preprocessor.window().copy_flattened(window);
+    benchmark::DoNotOptimize(estimator.predict(window).data());
+    benchmark::DoNotOptimize(classifier.predict(window).data());
+  });
+}
+BENCHMARK(BM_FeaturesAndBothNetworksPerSample)->Unit(benchmark::kMicrosecond);
+
+template <model::ModelKind Kind, std::size_t Window>
+void BM_NetworkPerSample(benchmark::State& state) {
+  model::SingleSamplePredictor predictor(paper_model(Kind, Window));
+  std::vector<float> window(predictor.input_size(), 0.5F);
+  run_timed(state, [&](std::size_t n) {
+    window[n % window.size()] = static_cast<float>(n % 7);
+    benchmark::DoNotOptimize(predictor.predict(window).data());
+  });
+}
+BENCHMARK(BM_NetworkPerSample<model::ModelKind::Estimator, 60>)
+    ->Name("BM_EstimatorPerSample")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NetworkPerSample<model::ModelKind::Classifier, 60>)
+    ->Name("BM_ClassifierPerSample")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NetworkPerSample<model::ModelKind::Classifier, 1>)
+    ->Name("BM_BaselinePerSample")
+    ->Unit(benchmark::kMicrosecond);
+
+void BM_BothNetworksBatched(benchmark::State& state) {
+  const model::Model estimator = paper_model(model::ModelKind::Estimator, 60);
+  const model::Model classifier = paper_model(model::ModelKind::Classifier, 60);
+  const nn::MatrixX<float> inputs = nn::MatrixX<float>::Random(360, state.range(0));
+  Eigen::setNbThreads(1);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(model::predict_batch(estimator, inputs).data());
+    benchmark::DoNotOptimize(model::predict_batch(classifier, inputs).data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_BothNetworksBatched)->Arg(8192)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
