@@ -9,8 +9,8 @@ if(GAITDDS_NATIVE_ARCH)
   add_compile_options(-march=native)
 endif()
 
-# GCC before 12.3 reports false "may be used uninitialized" warnings inside its
-# own AVX-512 intrinsics headers when Eigen inlines them (GCC bug 105593).
+# GCC before 12.3 reports false "(may be) used uninitialized" warnings inside
+# its own AVX-512 intrinsics headers when Eigen inlines them (GCC bug 105593).
 if(GAITDDS_NATIVE_ARCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 12.3)
-  add_compile_options(-Wno-maybe-uninitialized)
+  add_compile_options(-Wno-maybe-uninitialized -Wno-uninitialized)
 endif()

@@ -14,6 +14,7 @@ add_library(gaitdds_core
   src/nn/backprop.cpp
   src/nn/loss.cpp
   src/nn/mlp.cpp
+  src/nn/small_gemv.cpp
   src/nn/trainer.cpp
   src/io/crc32.cpp
   src/io/recording.cpp

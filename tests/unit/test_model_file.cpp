@@ -247,3 +247,27 @@ TEST(OutputScaling, FitsKnownTargetsOnlyAndRoundTrips) {
   const nn::MatrixX<float> constant = nn::MatrixX<float>::Constant(1, 5, 3.0F);
   EXPECT_EQ(OutputScaling::fit(constant, {}).std[0], 1.0);
 }
+
+TEST(Predictor, PaperSizedNetworksMatchTheBatchPathAndEigen) {
+  for (const auto kind : {ModelKind::Estimator, ModelKind::Classifier}) {
+    Model m;
+    m.kind = kind;
+    m.network =
+        nn::Mlp<float>(kind == ModelKind::Estimator ? nn::Architecture::estimator() : nn::Architecture::classifier());
+    m.network.initialize_glorot_uniform(3);
+    for (auto& layer : m.network.layers()) {
+      layer.bias.setRandom();
+    }
+    m.output_names = {"a", "b", "c"};
+    m.scaling = OutputScaling::identity(3);
+    SingleSamplePredictor predictor(m);
+    const nn::MatrixX<float> inputs = nn::MatrixX<float>::Random(360, 50) * 3.0F;
+    const nn::MatrixX<float> batch = predict_batch(m, inputs);
+    for (Eigen::Index c = 0; c < inputs.cols(); ++c) {
+      const auto out = predictor.predict(std::span<const float>(inputs.col(c).data(), 360));
+      for (Eigen::Index r = 0; r < 3; ++r) {
+        ASSERT_NEAR(out[static_cast<std::size_t>(r)], batch(r, c), 1e-5F * std::max(1.0F, std::abs(batch(r, c))));
+      }
+    }
+  }
+}

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "gaitdds/core/nn/small_gemv.hpp"
+
 namespace gaitdds::core::model {
 
 SingleSamplePredictor::SingleSamplePredictor(const Model& model)
@@ -23,13 +25,13 @@ std::span<const float> SingleSamplePredictor::predict(std::span<const float> win
     throw std::invalid_argument("predictor: window has " + std::to_string(window.size()) + " values, model takes " +
                                 std::to_string(input_size_));
   }
-  const Eigen::Map<const nn::VectorX<float>> input(window.data(), static_cast<Eigen::Index>(window.size()));
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     nn::VectorX<float>& out = activations_[l];
-    if (l == 0) {
-      out.noalias() = layers_[l].weights * input;
-    } else {
-      out.noalias() = layers_[l].weights * activations_[l - 1];
+    const auto& w = layers_[l].weights;
+    const float* in = l == 0 ? window.data() : activations_[l - 1].data();
+    if (!nn::small_gemv(w.data(), static_cast<std::size_t>(w.rows()), static_cast<std::size_t>(w.cols()), in,
+                        out.data())) {
+      out.noalias() = w * Eigen::Map<const nn::VectorX<float>>(in, w.cols());
     }
     out += layers_[l].bias;
     nn::apply_activation(layers_[l].activation, out);

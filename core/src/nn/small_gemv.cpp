@@ -1,0 +1,42 @@
+#include "gaitdds/core/nn/small_gemv.hpp"
+
+#include <array>
+#include <cstring>
+
+namespace gaitdds::core::nn {
+
+namespace {
+
+// 16 floats: one AVX-512 register, or two AVX / four SSE registers on older
+// CPUs (the compiler splits it). Unaligned and allowed to alias float.
+typedef float Lanes16 __attribute__((vector_size(64), aligned(4), may_alias));
+constexpr std::size_t kLanes = 16;
+
+template <std::size_t Blocks>
+void gemv_blocks(const float* w, std::size_t cols, const float* x, float* y) {
+  Lanes16 acc[Blocks] = {};  // a plain array: std::array would drop the vector attributes
+  for (std::size_t j = 0; j < cols; ++j) {
+    const auto* column = reinterpret_cast<const Lanes16*>(w + j * Blocks * kLanes);
+    const float xj = x[j];
+    for (std::size_t b = 0; b < Blocks; ++b) {
+      acc[b] += column[b] * xj;
+    }
+  }
+  std::memcpy(y, acc, sizeof(acc));
+}
+
+using Kernel = void (*)(const float*, std::size_t, const float*, float*);
+constexpr std::array<Kernel, 8> kKernels = {gemv_blocks<1>, gemv_blocks<2>, gemv_blocks<3>, gemv_blocks<4>,
+                                            gemv_blocks<5>, gemv_blocks<6>, gemv_blocks<7>, gemv_blocks<8>};
+
+}  // namespace
+
+bool small_gemv(const float* weights_col_major, std::size_t rows, std::size_t cols, const float* x, float* y) {
+  if (rows == 0 || rows % kLanes != 0 || rows / kLanes > kKernels.size()) {
+    return false;
+  }
+  kKernels[rows / kLanes - 1](weights_col_major, cols, x, y);
+  return true;
+}
+
+}  // namespace gaitdds::core::nn
