@@ -12,6 +12,7 @@
 
 #include "gaitdds/core/model/predictor.hpp"
 #include "gaitdds/core/signal/preprocessor.hpp"
+#include "gaitdds/core/util/memory.hpp"
 
 namespace {
 
@@ -106,9 +107,11 @@ void BM_BothNetworksBatched(benchmark::State& state) {
   const model::Model classifier = paper_model(model::ModelKind::Classifier, 60);
   const nn::MatrixX<float> inputs = nn::MatrixX<float>::Random(360, state.range(0));
   Eigen::setNbThreads(1);
+  model::BatchPredictor estimate(estimator);
+  model::BatchPredictor classify(classifier);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(model::predict_batch(estimator, inputs).data());
-    benchmark::DoNotOptimize(model::predict_batch(classifier, inputs).data());
+    benchmark::DoNotOptimize(estimate.predict(inputs).data());
+    benchmark::DoNotOptimize(classify.predict(inputs).data());
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
@@ -116,4 +119,10 @@ BENCHMARK(BM_BothNetworksBatched)->Arg(8192)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  gaitdds::core::util::keep_freed_memory_for_reuse();  // as the tools and services do
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -16,6 +16,7 @@
 
 #include "gaitdds/core/model/predictor.hpp"
 #include "gaitdds/core/training/dataset.hpp"
+#include "gaitdds/core/util/memory.hpp"
 #include "synthetic_walk.hpp"
 
 namespace {
@@ -100,6 +101,8 @@ int run(const fs::path& dir, std::size_t epochs, int threads) {
   const model::Model classifier = paper_model(model::ModelKind::Classifier);
   Eigen::setNbThreads(threads);
   const Eigen::Index batch_samples = std::min<Eigen::Index>(n, 65536);
+  model::BatchPredictor estimate_batch(estimator);
+  model::BatchPredictor classify_batch(classifier);
   std::vector<double> batch_rates;
   for (int repeat = 0; repeat < 5; ++repeat) {
     const auto start = Clock::now();
@@ -135,6 +138,7 @@ int run(const fs::path& dir, std::size_t epochs, int threads) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  util::keep_freed_memory_for_reuse();
   try {
     const std::string command = argc > 2 ? argv[1] : "";
     if (command == "write") {

@@ -21,6 +21,7 @@ add_library(gaitdds_core
   src/model/model.cpp
   src/model/model_file.cpp
   src/model/predictor.cpp
+  src/util/memory.cpp
   src/training/dataset.cpp
   src/training/train_config.cpp
   src/eval/evaluate.cpp

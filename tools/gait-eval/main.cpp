@@ -11,6 +11,7 @@
 #include "gaitdds/core/eval/evaluate.hpp"
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/training/dataset.hpp"
+#include "gaitdds/core/util/memory.hpp"
 
 namespace {
 
@@ -76,6 +77,7 @@ int main(int argc, char** argv) {
   app.add_option("--json", json_path, "also write the scores as JSON");
   app.add_option("recordings", recordings, "labelled recordings (CSV)")->required();
   CLI11_PARSE(app, argc, argv);
+  gaitdds::core::util::keep_freed_memory_for_reuse();
 
   std::vector<NamedModel> models{{"estimator", {}}, {"classifier", {}}, {"baseline", {}}};
   try {

@@ -13,6 +13,7 @@
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/training/dataset.hpp"
 #include "gaitdds/core/training/train_config.hpp"
+#include "gaitdds/core/util/memory.hpp"
 
 namespace {
 
@@ -165,6 +166,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "override the config's thread count")->check(CLI::Range(1, 256));
   app.add_option("--max-epochs", max_epochs, "override the config's max_epochs")->check(CLI::Range(1, 100000));
   CLI11_PARSE(app, argc, argv);
+  gaitdds::core::util::keep_freed_memory_for_reuse();
 
   try {
     training::TrainConfig config = training::load_train_config(config_path);

@@ -94,8 +94,14 @@ void Model::validate() const {
 }
 
 nn::MatrixX<float> predict_batch(const Model& model, const Eigen::Ref<const nn::MatrixX<float>>& inputs) {
-  nn::MatrixX<float> outputs = model.network.forward(inputs);
-  model.scaling.restore_in_place(outputs);
+  BatchPredictor predictor(model);
+  return predictor.predict(inputs);
+}
+
+const nn::MatrixX<float>& BatchPredictor::predict(const Eigen::Ref<const nn::MatrixX<float>>& inputs) {
+  model_.network.forward(inputs, buffers_);
+  nn::MatrixX<float>& outputs = buffers_.layer_outputs.back();
+  model_.scaling.restore_in_place(outputs);
   return outputs;
 }
 

@@ -34,20 +34,27 @@ void Mlp<Scalar>::initialize_glorot_uniform(std::uint64_t seed) {
 
 template <typename Scalar>
 typename Mlp<Scalar>::Matrix Mlp<Scalar>::forward(const Eigen::Ref<const Matrix>& inputs) const {
-  Matrix current;
-  Matrix next;
+  ForwardBuffers<Scalar> buffers;
+  forward(inputs, buffers);
+  return std::move(buffers.layer_outputs.back());
+}
+
+template <typename Scalar>
+const typename Mlp<Scalar>::Matrix& Mlp<Scalar>::forward(const Eigen::Ref<const Matrix>& inputs,
+                                                         ForwardBuffers<Scalar>& buffers) const {
+  buffers.layer_outputs.resize(layers_.size());
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     const auto& layer = layers_[l];
+    Matrix& out = buffers.layer_outputs[l];
     if (l == 0) {
-      next.noalias() = layer.weights * inputs;
+      out.noalias() = layer.weights * inputs;
     } else {
-      next.noalias() = layer.weights * current;
+      out.noalias() = layer.weights * buffers.layer_outputs[l - 1];
     }
-    next.colwise() += layer.bias;
-    apply_activation(layer.activation, next);
-    current.swap(next);
+    out.colwise() += layer.bias;
+    apply_activation(layer.activation, out);
   }
-  return current;
+  return buffers.layer_outputs.back();
 }
 
 template class Mlp<float>;

@@ -67,9 +67,10 @@ double evaluate_loss(const Mlp<float>& net, LossKind loss, const Dataset& data, 
   LossAccumulator accumulator(loss, net.architecture().outputs());
   const auto total = static_cast<Eigen::Index>(data.samples());
   const auto chunk = static_cast<Eigen::Index>(chunk_samples);
+  ForwardBuffers<float> buffers;
   for (Eigen::Index start = 0; start < total; start += chunk) {
     const Eigen::Index count = std::min(chunk, total - start);
-    const MatrixX<float> outputs = net.forward(data.inputs.middleCols(start, count));
+    const MatrixX<float>& outputs = net.forward(data.inputs.middleCols(start, count), buffers);
     const MatrixX<float> no_mask;
     accumulator.add<float>(outputs, data.targets.middleCols(start, count),
                            data.mask.size() == 0

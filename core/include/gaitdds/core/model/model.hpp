@@ -63,6 +63,19 @@ struct Model {
 // Network outputs in their real units for a batch (inputs × samples).
 [[nodiscard]] nn::MatrixX<float> predict_batch(const Model& model, const Eigen::Ref<const nn::MatrixX<float>>& inputs);
 
+// predict_batch for repeated calls: keeps its buffers between batches.
+// `model` must outlive the predictor.
+class BatchPredictor {
+ public:
+  explicit BatchPredictor(const Model& model) : model_(model) {}
+  // Valid until the next call.
+  const nn::MatrixX<float>& predict(const Eigen::Ref<const nn::MatrixX<float>>& inputs);
+
+ private:
+  const Model& model_;
+  nn::ForwardBuffers<float> buffers_;
+};
+
 // Throws std::invalid_argument naming the first field in which the model's
 // feature configuration differs from the one a service or tool runs with.
 void check_feature_compatibility(const Model& model, const FeatureConfig& runtime, const std::string& model_path);

@@ -43,6 +43,14 @@ void apply_activation(Activation activation, Eigen::MatrixBase<Derived>& values)
   }
 }
 
+// Reusable layer outputs for Mlp::forward, one matrix per layer so that each
+// keeps its size: Eigen reallocates on any size change, and re-allocating (and
+// page-faulting) megabytes per batch costs more than the products themselves.
+template <typename Scalar>
+struct ForwardBuffers {
+  std::vector<MatrixX<Scalar>> layer_outputs;
+};
+
 // A dense feed-forward network. Samples are columns: a batch of B inputs is
 // an (inputs × B) matrix, which is exactly the memory of a row-major
 // (B × inputs) WindowBatch, so windows feed in without a copy.
@@ -59,6 +67,8 @@ class Mlp {
   void initialize_glorot_uniform(std::uint64_t seed);
 
   [[nodiscard]] Matrix forward(const Eigen::Ref<const Matrix>& inputs) const;
+  // The same into caller-owned buffers; returns the last layer's output.
+  const Matrix& forward(const Eigen::Ref<const Matrix>& inputs, ForwardBuffers<Scalar>& buffers) const;
 
   [[nodiscard]] const Architecture& architecture() const { return architecture_; }
   [[nodiscard]] std::vector<DenseLayer<Scalar>>& layers() { return layers_; }

@@ -4,6 +4,7 @@
 
 #include "gaitdds/core/nn/mlp.hpp"
 #include "gaitdds/core/nn/small_gemv.hpp"
+#include "gaitdds/core/util/memory.hpp"
 
 using namespace gaitdds::core::nn;
 
@@ -34,3 +35,5 @@ TEST(SmallGemv, WorksOnUnalignedDataAndDeclinesOtherShapes) {
   EXPECT_FALSE(small_gemv(storage.data(), 144, 1, x.data(), y.data()));
   EXPECT_FALSE(small_gemv(storage.data(), 0, 1, x.data(), y.data()));
 }
+
+TEST(Memory, TheCLibraryAcceptsKeepingFreedMemory) { EXPECT_TRUE(gaitdds::core::util::keep_freed_memory_for_reuse()); }
