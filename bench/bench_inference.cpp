@@ -5,6 +5,8 @@
 // and the 99th percentile in µs as counters.
 #include <benchmark/benchmark.h>
 
+#include "bench_data.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <random>
@@ -32,22 +34,8 @@ model::Model paper_model(model::ModelKind kind, std::size_t window_length) {
   return m;
 }
 
-std::vector<SagittalSample> random_signal(std::size_t count) {
-  std::mt19937_64 rng(42);
-  std::normal_distribution<double> noise(0.0, 2.0);
-  std::vector<SagittalSample> samples(count);
-  for (auto& s : samples) {
-    s = {9.81 + noise(rng), noise(rng), noise(rng)};
-  }
-  return samples;
-}
-
-NormalizationStats typical_stats() {
-  NormalizationStats stats;
-  stats.mean = {9.81, 0.0, 0.0, 9.81, 0.0, 0.0};
-  stats.std = {3.0, 2.0, 2.5, 0.5, 0.4, 0.3};
-  return stats;
-}
+using gaitdds::bench::random_signal;
+using gaitdds::bench::typical_stats;
 
 // Runs `per_sample` on 4096 samples per benchmark iteration, timing each call.
 template <typename PerSample>

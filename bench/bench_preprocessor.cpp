@@ -3,6 +3,8 @@
 // plus copying the 360-float window out, as a service does before inference.
 #include <benchmark/benchmark.h>
 
+#include "bench_data.hpp"
+
 #include <random>
 #include <vector>
 
@@ -12,22 +14,8 @@ namespace {
 
 using namespace gaitdds::core;
 
-std::vector<SagittalSample> random_signal(std::size_t count) {
-  std::mt19937_64 rng(42);
-  std::normal_distribution<double> noise(0.0, 2.0);
-  std::vector<SagittalSample> samples(count);
-  for (auto& s : samples) {
-    s = {9.81 + noise(rng), noise(rng), noise(rng)};
-  }
-  return samples;
-}
-
-NormalizationStats typical_stats() {
-  NormalizationStats stats;
-  stats.mean = {9.81, 0.0, 0.0, 9.81, 0.0, 0.0};
-  stats.std = {3.0, 2.0, 2.5, 0.5, 0.4, 0.3};
-  return stats;
-}
+using gaitdds::bench::random_signal;
+using gaitdds::bench::typical_stats;
 
 void BM_StreamingFeaturesPerSample(benchmark::State& state) {
   const auto samples = random_signal(4096);

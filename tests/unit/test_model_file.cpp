@@ -9,6 +9,7 @@
 #include "gaitdds/core/io/crc32.hpp"
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/model/predictor.hpp"
+#include "test_support.hpp"
 
 using namespace gaitdds::core;
 using namespace gaitdds::core::model;
@@ -36,16 +37,13 @@ Model small_estimator() {
   return m;
 }
 
-class ModelFileTest : public ::testing::Test {
+class ModelFileTest : public gaitdds::test::TempDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("gaitdds-model-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
+    TempDirTest::SetUp();
     good_ = dir_ / "good.model";
     save_model(small_estimator(), good_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   std::string read(const fs::path& p) const {
     std::ifstream in(p, std::ios::binary);
@@ -74,14 +72,10 @@ class ModelFileTest : public ::testing::Test {
     return "loaded";
   }
 
-  fs::path dir_;
   fs::path good_;
 };
 
-void expect_mentions(const std::string& message, const std::string& part) {
-  EXPECT_NE(message.find(part), std::string::npos) << "message: " << message << "\nmissing: " << part;
-  EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
-}
+const auto expect_mentions = gaitdds::test::expect_one_line_mentioning;
 
 }  // namespace
 

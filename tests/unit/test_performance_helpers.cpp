@@ -36,4 +36,10 @@ TEST(SmallGemv, WorksOnUnalignedDataAndDeclinesOtherShapes) {
   EXPECT_FALSE(small_gemv(storage.data(), 0, 1, x.data(), y.data()));
 }
 
-TEST(Memory, TheCLibraryAcceptsKeepingFreedMemory) { EXPECT_TRUE(gaitdds::core::util::keep_freed_memory_for_reuse()); }
+TEST(Memory, TheCLibraryAcceptsKeepingFreedMemory) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer replaces malloc, and its allocator ignores mallopt";
+#else
+  EXPECT_TRUE(gaitdds::core::util::keep_freed_memory_for_reuse());
+#endif
+}

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "gaitdds/core/io/recording.hpp"
+#include "test_support.hpp"
 
 using namespace gaitdds::core;
 using namespace gaitdds::core::io;
@@ -35,15 +36,8 @@ Recording sample_recording(bool with_contact) {
   return r;
 }
 
-class RecordingTest : public ::testing::Test {
+class RecordingTest : public gaitdds::test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("gaitdds-rec-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // A CSV with the given text and a valid metadata file beside it.
   fs::path csv_with(const std::string& text) const {
     const fs::path csv = dir_ / "r.csv";
@@ -59,18 +53,13 @@ class RecordingTest : public ::testing::Test {
     }
     return "read";
   }
-
-  fs::path dir_;
 };
 
 const std::string kHeader =
     "time_s,acc_anterior_mps2,acc_proximal_mps2,acc_right_mps2,gyro_anterior_radps,gyro_proximal_radps,"
     "gyro_right_radps,phase_percent,slope_deg,mode\n";
 
-void expect_error(const std::string& message, const std::string& part) {
-  EXPECT_NE(message.find(part), std::string::npos) << "message: " << message << "\nmissing: " << part;
-  EXPECT_EQ(message.find('\n'), std::string::npos);
-}
+const auto expect_error = gaitdds::test::expect_one_line_mentioning;
 
 }  // namespace
 

@@ -8,18 +8,26 @@ namespace gaitdds::core::nn {
 namespace {
 
 // 16 floats: one AVX-512 register, or two AVX / four SSE registers on older
-// CPUs (the compiler splits it). Unaligned and allowed to alias float.
-typedef float Lanes16 __attribute__((vector_size(64), aligned(4), may_alias));
+// CPUs (the compiler splits it).
+typedef float Lanes16 __attribute__((vector_size(64)));
 constexpr std::size_t kLanes = 16;
+
+// Weights need not be 64-byte aligned: memcpy is the well-defined unaligned
+// load, and compiles to one (folded into the FMA).
+inline Lanes16 load_lanes(const float* p) {
+  Lanes16 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
 
 template <std::size_t Blocks>
 void gemv_blocks(const float* w, std::size_t cols, const float* x, float* y) {
   Lanes16 acc[Blocks] = {};  // a plain array: std::array would drop the vector attributes
   for (std::size_t j = 0; j < cols; ++j) {
-    const auto* column = reinterpret_cast<const Lanes16*>(w + j * Blocks * kLanes);
+    const float* column = w + j * Blocks * kLanes;
     const float xj = x[j];
     for (std::size_t b = 0; b < Blocks; ++b) {
-      acc[b] += column[b] * xj;
+      acc[b] += load_lanes(column + b * kLanes) * xj;
     }
   }
   std::memcpy(y, acc, sizeof(acc));
