@@ -21,6 +21,8 @@ add_library(gaitdds_core
   src/model/model.cpp
   src/model/model_file.cpp
   src/model/predictor.cpp
+  src/sim/gait_simulator.cpp
+  src/sim/smooth_curves.cpp
   src/util/memory.cpp
   src/training/dataset.cpp
   src/training/train_config.cpp

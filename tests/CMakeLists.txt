@@ -14,6 +14,7 @@ add_executable(gaitdds_core_tests
   unit/test_normalization.cpp
   unit/test_preprocessor.cpp
   unit/test_recording.cpp
+  unit/test_simulator.cpp
   unit/test_performance_helpers.cpp)
 target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::core GTest::gtest_main)
 target_compile_definitions(gaitdds_core_tests PRIVATE GAITDDS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

@@ -1,0 +1,104 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "gaitdds/core/io/recording.hpp"
+
+namespace gaitdds::core::sim {
+
+inline constexpr double kGravityMps2 = 9.81;
+
+// How one simulated person walks. Defaults: an adult at a comfortable pace.
+struct SubjectParameters {
+  double stride_s = 1.1;               // one stride = two steps
+  double level_stride_length_m = 1.4;  // ankle travel per stride on level ground
+  double stair_going_m = 0.29;         // horizontal depth of one stair step
+  double stance_fraction = 0.6;        // liftoff at this fraction of the stride (labelled 63 %)
+  double angle_scale = 1.0;            // scales the shank-angle excursions (subject variation)
+};
+
+// How the IMU sits on the shank and what it measures.
+struct SensorParameters {
+  double height_above_ankle_m = 0.15;        // along the shank long axis
+  double anterior_offset_m = 0.04;           // in front of the shank axis
+  std::array<double, 3> misalignment_deg{};  // sensor frame turned about shank x, y, z (applied z·y·x)
+  double acc_noise_mps2 = 0.05;              // white noise, standard deviation
+  double gyro_noise_radps = 0.005;
+  std::array<double, 3> acc_bias_mps2{};
+  std::array<double, 3> gyro_bias_radps{};
+  double acc_range_mps2 = 16.0 * kGravityMps2;  // readings saturate here
+  double gyro_range_radps = 34.9;               // 2000 °/s
+};
+
+struct Segment {
+  io::ModeLabel mode = io::ModeLabel::LevelWalking;  // LW, SA, SD or NW (standing)
+  double duration_s = 10.0;                          // rounded to whole strides
+  double slope_deg = 30.0;                           // stair slope for SA and SD, 15–45
+};
+
+struct Scenario {
+  std::vector<Segment> segments;
+  SubjectParameters subject;
+  SensorParameters sensor;
+  double sample_rate_hz = 200.0;
+  std::uint64_t seed = 1;  // noise
+  std::string subject_id = "sim";
+  std::string side = "right";
+
+  // Throws std::invalid_argument naming the bad field.
+  void validate() const;
+};
+
+// Exact ground truth at one instant. World frame: x forward, y up, z to the
+// right; the shank turns about z by angle_rad, positive = foot ahead of knee.
+struct KinematicState {
+  double angle_rad = 0.0;
+  double angular_rate_radps = 0.0;
+  double angular_acceleration_radps2 = 0.0;
+  std::array<double, 2> ankle_m{};
+  std::array<double, 2> ankle_velocity_mps{};
+  std::array<double, 2> ankle_acceleration_mps2{};
+  double phase_percent = 0.0;  // NaN while standing
+  io::ModeLabel mode = io::ModeLabel::LevelWalking;
+  double slope_deg = 0.0;  // +ascent, −descent, NaN while standing
+  bool in_stance = true;
+  double stride_fraction = 0.0;  // 0 at touchdown, 1 at the next
+};
+
+// A kinematic model of the shank: per mode a shank-angle curve over the stride
+// and an ankle trajectory (stance roll-over, swing with clearance and, on
+// stairs, the rise of two steps), blended smoothly over one stride at every
+// mode change. Everything the IMU measures follows from it by exact
+// differentiation, so the signals are physically consistent by construction.
+class GaitSimulator {
+ public:
+  explicit GaitSimulator(Scenario scenario);
+
+  [[nodiscard]] double duration_s() const;
+  [[nodiscard]] KinematicState state_at(double t_s) const;
+  // Sensor position in the world frame (for checks against the accelerometer).
+  [[nodiscard]] std::array<double, 2> sensor_position_m(double t_s) const;
+  // Noise-free specific force and angular rate in the sensor frame.
+  [[nodiscard]] std::pair<Vec3, Vec3> ideal_imu(double t_s) const;
+
+  // The whole scenario sampled at sample_rate_hz, with noise, bias and
+  // saturation, foot force sensors and exact labels.
+  [[nodiscard]] io::Recording simulate() const;
+
+ private:
+  struct Stride {
+    double start_s;
+    io::ModeLabel from, to;
+    double from_slope_deg, to_slope_deg;
+    std::array<double, 2> ankle_start_m;
+  };
+  [[nodiscard]] const Stride& stride_at(double t_s, double& u) const;
+
+  Scenario scenario_;
+  std::vector<Stride> strides_;
+  std::array<std::array<double, 3>, 3> misalignment_{};  // rows: sensor axes in shank coordinates
+};
+
+}  // namespace gaitdds::core::sim
