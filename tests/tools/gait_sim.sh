@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# gait-sim writes a recording that the recording reader and gait-train accept,
+# and rejects bad arguments with one line and exit code 2.
+# Usage: gait_sim.sh <tools-build-dir> <work-dir>
+set -euo pipefail
+tools=$1
+work=$2
+sim="$tools/gait-sim/gait-sim"
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$sim" --out a.csv --sequence "NW:2,LW:12,SA:8@25,LW:6,SD:8@40" --seed 3 > a.out
+grep -q "wrote a.csv" a.out || fail "no summary line"
+[ -s a.yaml ] || fail "no metadata file"
+head -1 a.csv | grep -q "heel_force,ball_force,toe_force,phase_percent,slope_deg,mode" || fail "columns missing"
+grep -q ",25,SA$" a.csv || fail "no stair ascent rows labelled +25°"
+grep -q ",-40,SD$" a.csv || fail "no stair descent rows labelled -40°"
+"$sim" --out b.csv --sequence "NW:2,LW:12,SA:8@25,LW:6,SD:8@40" --seed 3 > /dev/null
+cmp -s a.csv b.csv || fail "same seed gave a different recording"
+echo "PASS: simulated recording is labelled and deterministic"
+
+printf 'model: classifier\noutput: c.model\ntrain: [a.csv]\nvalidation: [b.csv]\nmax_epochs: 1\n' > c.yaml
+"$tools/gait-train/gait-train" c.yaml > /dev/null || fail "gait-train refused a simulated recording"
+echo "PASS: gait-train trains on it"
+
+for bad in "LW:ten" "XX:3" "SA:5@90" ""; do
+  set +e
+  "$sim" --out bad.csv --sequence "$bad" > /dev/null 2> err.txt
+  rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || fail "--sequence '$bad' exited $rc, expected 2"
+  [ "$(wc -l < err.txt)" -eq 1 ] || fail "--sequence '$bad' printed $(wc -l < err.txt) error lines"
+  echo "PASS: $(cat err.txt)"
+done
+echo "gait_sim: all checks passed"

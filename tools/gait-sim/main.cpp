@@ -1,0 +1,102 @@
+// gait-sim: writes a simulated labelled recording (docs/simulator.md).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "gaitdds/core/io/recording.hpp"
+#include "gaitdds/core/sim/gait_simulator.hpp"
+
+namespace {
+
+using namespace gaitdds::core;
+
+// "LW:20,SA:15@35,NW:3" → segments; throws std::invalid_argument quoting the bad item.
+std::vector<sim::Segment> parse_sequence(const std::string& text, double default_slope_deg) {
+  std::vector<sim::Segment> segments;
+  std::stringstream items(text);
+  std::string item;
+  while (std::getline(items, item, ',')) {
+    const auto colon = item.find(':');
+    const auto at = item.find('@');
+    const auto mode = colon == std::string::npos ? std::nullopt : io::parse_mode_label(item.substr(0, colon));
+    if (!mode || *mode == io::ModeLabel::Unlabelled) {
+      throw std::invalid_argument("--sequence: '" + item + "' must look like LW:20, SA:15@35 or NW:3 (LW, SA, SD, NW)");
+    }
+    try {
+      sim::Segment segment{
+          *mode, std::stod(item.substr(colon + 1, at == std::string::npos ? std::string::npos : at - colon - 1)),
+          at == std::string::npos ? default_slope_deg : std::stod(item.substr(at + 1))};
+      segments.push_back(segment);
+    } catch (const std::logic_error&) {
+      throw std::invalid_argument("--sequence: '" + item + "': duration and slope must be numbers");
+    }
+  }
+  return segments;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "gait-sim: simulates a shank IMU (and foot force sensors) with exact gait phase, slope and mode\n"
+      "labels from a kinematic model of the shank, and writes it in the labelled recording format."};
+  std::string out_path;
+  std::string sequence = "NW:3,LW:20,SA:15,LW:10,SD:15,LW:10,NW:3";
+  std::string misalignment = "0,0,0";
+  double slope_deg = 30.0;
+  double acc_range_g = 16.0;
+  double gyro_range_dps = 2000.0;
+  sim::Scenario scenario;
+  app.add_option("--out", out_path, "recording to write (CSV; its .yaml metadata goes beside it)")->required();
+  app.add_option("--sequence", sequence, "segments MODE:seconds[@slope_deg], MODE one of LW SA SD NW")
+      ->capture_default_str();
+  app.add_option("--slope-deg", slope_deg, "stair slope of SA/SD segments without their own")->capture_default_str();
+  app.add_option("--stride-s", scenario.subject.stride_s, "stride duration (0.6-2.0 s)")->capture_default_str();
+  app.add_option("--stance-fraction", scenario.subject.stance_fraction, "liftoff as a fraction of the stride")
+      ->capture_default_str();
+  app.add_option("--stride-length-m", scenario.subject.level_stride_length_m, "level-walking stride length")
+      ->capture_default_str();
+  app.add_option("--stair-going-m", scenario.subject.stair_going_m, "depth of one stair step")->capture_default_str();
+  app.add_option("--angle-scale", scenario.subject.angle_scale, "scales the shank-angle excursions")
+      ->capture_default_str();
+  app.add_option("--sensor-height-m", scenario.sensor.height_above_ankle_m, "sensor height above the ankle")
+      ->capture_default_str();
+  app.add_option("--misalignment-deg", misalignment, "sensor rotation about shank x,y,z")->capture_default_str();
+  app.add_option("--acc-noise-mps2", scenario.sensor.acc_noise_mps2, "accelerometer noise (std)")
+      ->capture_default_str();
+  app.add_option("--gyro-noise-radps", scenario.sensor.gyro_noise_radps, "gyroscope noise (std)")
+      ->capture_default_str();
+  app.add_option("--acc-range-g", acc_range_g, "accelerometer full scale")->capture_default_str();
+  app.add_option("--gyro-range-dps", gyro_range_dps, "gyroscope full scale")->capture_default_str();
+  app.add_option("--seed", scenario.seed, "noise seed")->capture_default_str();
+  app.add_option("--subject", scenario.subject_id, "subject id written to the metadata")->capture_default_str();
+  app.add_option("--side", scenario.side, "left or right")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    scenario.segments = parse_sequence(sequence, slope_deg);
+    std::stringstream angles(misalignment);
+    std::string angle;
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (!std::getline(angles, angle, ',')) {
+        throw std::invalid_argument("--misalignment-deg: needs three comma-separated angles, got '" + misalignment +
+                                    "'");
+      }
+      scenario.sensor.misalignment_deg[i] = std::stod(angle);
+    }
+    scenario.sensor.acc_range_mps2 = acc_range_g * sim::kGravityMps2;
+    scenario.sensor.gyro_range_radps = gyro_range_dps * std::numbers::pi / 180.0;
+    const sim::GaitSimulator simulator(scenario);
+    const io::Recording recording = simulator.simulate();
+    io::write_recording(recording, out_path);
+    std::printf("gait-sim: wrote %s: %zu samples (%.1f s) at %.0f Hz, %zu segments\n", out_path.c_str(),
+                recording.size(), simulator.duration_s(), scenario.sample_rate_hz, scenario.segments.size());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gait-sim: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
