@@ -23,6 +23,7 @@ add_library(gaitdds_core
   src/model/predictor.cpp
   src/sim/gait_simulator.cpp
   src/sim/smooth_curves.cpp
+  src/labels/force_labels.cpp
   src/util/memory.cpp
   src/training/dataset.cpp
   src/training/train_config.cpp

@@ -4,6 +4,7 @@ include(GoogleTest)
 # Core algorithms: no DDS participant anywhere in these.
 add_executable(gaitdds_core_tests
   unit/test_filters.cpp
+  unit/test_force_labels.cpp
   unit/test_feature_config.cpp
   unit/test_feature_window.cpp
   unit/test_gait_phase.cpp

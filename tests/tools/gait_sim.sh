@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# gait-sim writes a recording that the recording reader and gait-train accept,
-# and rejects bad arguments with one line and exit code 2.
+# gait-sim writes a recording that the recording reader, gait-label and
+# gait-train accept, and rejects bad arguments with one line and exit code 2.
 # Usage: gait_sim.sh <tools-build-dir> <work-dir>
 set -euo pipefail
 tools=$1
@@ -24,6 +24,16 @@ echo "PASS: simulated recording is labelled and deterministic"
 printf 'model: classifier\noutput: c.model\ntrain: [a.csv]\nvalidation: [b.csv]\nmax_epochs: 1\n' > c.yaml
 "$tools/gait-train/gait-train" c.yaml > /dev/null || fail "gait-train refused a simulated recording"
 echo "PASS: gait-train trains on it"
+
+"$tools/gait-label/gait-label" a.csv --out labelled.csv --stair-slope-deg 30 > label.out
+grep -q "strides kept" label.out || fail "gait-label printed no report"
+grep -q ",30,SA$" labelled.csv || fail "gait-label wrote no +30° slope labels"
+set +e
+"$tools/gait-label/gait-label" missing.csv --out x.csv > /dev/null 2> err.txt
+rc=$?
+set -e
+[ "$rc" -eq 2 ] && grep -q "missing.yaml" err.txt || fail "gait-label on a missing file: exit $rc, '$(cat err.txt)'"
+echo "PASS: gait-label labels a simulated recording and names a missing file"
 
 for bad in "LW:ten" "XX:3" "SA:5@90" ""; do
   set +e

@@ -353,17 +353,26 @@ io::Recording GaitSimulator::simulate() const {
     r.gyro_radps.push_back(gyro);
 
     // Foot force sensors: heel, then ball, then toe carry the load in stance.
+    // Loads rise within 3 % of stance at heel strike and fall within 5 % at
+    // toe-off, as force sensors under a shoe do; in between they hand over
+    // smoothly (all pieces are minimum-jerk steps, so F_sum stays smooth).
     const double u = truth.stride_fraction;
     const bool standing = truth.mode == ModeLabel::NotWalking;
-    const auto load = [&](double peak, double start, double span, double standing_load) {
+    const auto load = [&](double peak, double rise_start, double rise_span, double fall_start, double fall_span,
+                          double standing_load) {
       if (standing) {
         return standing_load;
       }
-      return truth.in_stance ? peak * smooth_bump((u - start * sf) / (span * sf)).value : 0.0;
+      if (!truth.in_stance) {
+        return 0.0;
+      }
+      const double on = minimum_jerk_step((u - rise_start * sf) / (rise_span * sf)).value;
+      const double off = minimum_jerk_step((u - fall_start * sf) / (fall_span * sf)).value;
+      return peak * on * (1.0 - off);
     };
-    const double heel = load(600.0, 0.0, 0.55, 350.0);
-    const double ball = load(700.0, 0.15, 0.8, 300.0);
-    const double toe = load(400.0, 0.45, 0.55, 100.0);
+    const double heel = load(600.0, 0.0, 0.03, 0.30, 0.30, 350.0);
+    const double ball = load(700.0, 0.10, 0.20, 0.90, 0.08, 300.0);
+    const double toe = load(400.0, 0.40, 0.20, 0.95, 0.05, 100.0);
     r.heel_force.push_back(std::max(0.0, heel + force_noise(rng)));
     r.ball_force.push_back(std::max(0.0, ball + force_noise(rng)));
     r.toe_force.push_back(std::max(0.0, toe + force_noise(rng)));
