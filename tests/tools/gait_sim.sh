@@ -14,9 +14,10 @@ fail() { echo "FAIL: $*"; exit 1; }
 "$sim" --out a.csv --sequence "NW:2,LW:12,SA:8@25,LW:6,SD:8@40" --seed 3 > a.out
 grep -q "wrote a.csv" a.out || fail "no summary line"
 [ -s a.yaml ] || fail "no metadata file"
-head -1 a.csv | grep -q "heel_force,ball_force,toe_force,phase_percent,slope_deg,mode" || fail "columns missing"
-grep -q ",25,SA$" a.csv || fail "no stair ascent rows labelled +25°"
-grep -q ",-40,SD$" a.csv || fail "no stair descent rows labelled -40°"
+head -1 a.csv | grep -q "heel_force,ball_force,toe_force,phase_percent,slope_deg,mode,button" || fail "columns missing"
+grep -qE ",25,SA,(SA)?$" a.csv || fail "no stair ascent rows labelled +25°"
+grep -qE ",-40,SD,(SD)?$" a.csv || fail "no stair descent rows labelled -40°"
+[ "$(grep -cE ',(LW|SA|SD)$' a.csv)" -eq 4 ] || fail "expected 4 button presses: walking starts, SA, LW, SD"
 "$sim" --out b.csv --sequence "NW:2,LW:12,SA:8@25,LW:6,SD:8@40" --seed 3 > /dev/null
 cmp -s a.csv b.csv || fail "same seed gave a different recording"
 echo "PASS: simulated recording is labelled and deterministic"
@@ -27,7 +28,8 @@ echo "PASS: gait-train trains on it"
 
 "$tools/gait-label/gait-label" a.csv --out labelled.csv --stair-slope-deg 30 > label.out
 grep -q "strides kept" label.out || fail "gait-label printed no report"
-grep -q ",30,SA$" labelled.csv || fail "gait-label wrote no +30° slope labels"
+grep -qE ",30,SA,(SA)?$" labelled.csv || fail "gait-label wrote no +30° slope labels"
+"$tools/gait-label/gait-label" a.csv --out from-button.csv --mode-from-button > /dev/null || fail "--mode-from-button failed"
 set +e
 "$tools/gait-label/gait-label" missing.csv --out x.csv > /dev/null 2> err.txt
 rc=$?

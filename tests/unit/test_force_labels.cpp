@@ -129,3 +129,22 @@ TEST(ForceLabels, NeedsForceSensorsAndGivesSlopeLabels) {
   EXPECT_EQ(slopes[2], -26.0);
   EXPECT_TRUE(std::isnan(slopes[3]));
 }
+
+TEST(ForceLabels, ModeLabelsFromTheButtonHoldUntilTheNextPress) {
+  using M = ModeLabel;
+  const std::vector<M> button{M::Unlabelled, M::LevelWalking, M::Unlabelled, M::StairAscent, M::Unlabelled};
+  const std::vector<M> expected{M::Unlabelled, M::LevelWalking, M::LevelWalking, M::StairAscent, M::StairAscent};
+  EXPECT_EQ(mode_labels_from_button(button), expected);
+
+  // On a simulated walk the button labels equal the truth more than a second away from every change.
+  sim::Scenario s;
+  s.segments = {{M::LevelWalking, 15.0, 30.0}, {M::StairAscent, 15.0, 30.0}, {M::LevelWalking, 15.0, 30.0}};
+  const io::Recording r = sim::GaitSimulator(s).simulate();
+  const std::vector<M> from_button = mode_labels_from_button(r.button);
+  std::size_t disagreements = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    disagreements += from_button[i] != r.mode[i] ? 1U : 0U;
+  }
+  EXPECT_GT(disagreements, 0U) << "a human presses early or late";
+  EXPECT_LT(disagreements, 3U * 200U) << "but within 0.8 s of each of the 3 presses";
+}

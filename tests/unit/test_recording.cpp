@@ -90,6 +90,17 @@ TEST_F(RecordingTest, RoundTripIsExactIncludingUnknownLabels) {
   }
 }
 
+TEST_F(RecordingTest, ButtonPressesRoundTrip) {
+  Recording original = sample_recording(true);
+  original.button.assign(original.size(), ModeLabel::Unlabelled);
+  original.button[3] = ModeLabel::StairAscent;
+  write_recording(original, dir_ / "b.csv");
+  const Recording back = read_recording(dir_ / "b.csv");
+  EXPECT_EQ(back.button, original.button);
+  const Recording without = read_recording(csv_with(kHeader + "0,0,9.8,0,0,0,1,0,0,LW\n"));
+  EXPECT_TRUE(without.button.empty());
+}
+
 TEST_F(RecordingTest, SagittalChannelsComeFromTheShankFrame) {
   const auto samples = sample_recording(false).sagittal();
   EXPECT_EQ(samples[1].acc_long_mps2, 10.81);

@@ -217,3 +217,34 @@ TEST(GaitSimulator, RejectsBadScenariosByField) {
   s.subject.stride_s = 3.0;
   EXPECT_THROW(GaitSimulator{s}, std::invalid_argument);
 }
+
+TEST(GaitSimulator, TheButtonIsPressedOncePerModeChangeWithAHumanDelay) {
+  Scenario s = walk_with_transitions();
+  s.seed = 11;
+  const GaitSimulator sim(s);
+  const io::Recording r = sim.simulate();
+  ASSERT_EQ(r.button.size(), r.size());
+  std::vector<std::pair<double, ModeLabel>> presses;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (r.button[i] != ModeLabel::Unlabelled) {
+      presses.emplace_back(r.time_s[i], r.button[i]);
+    }
+  }
+  // NW → LW → SA → LW → SD → NW: four presses (standing has no button).
+  ASSERT_EQ(presses.size(), 4U);
+  const std::vector<ModeLabel> expected{ModeLabel::LevelWalking, ModeLabel::StairAscent, ModeLabel::LevelWalking,
+                                        ModeLabel::StairDescent};
+  for (std::size_t k = 0; k < presses.size(); ++k) {
+    EXPECT_EQ(presses[k].second, expected[k]);
+    // The true change is the first sample labelled with the pressed mode near the press.
+    double nearest_change = 1e9;
+    for (std::size_t i = 1; i < r.size(); ++i) {
+      if (r.mode[i] == presses[k].second && r.mode[i - 1] != presses[k].second) {
+        nearest_change = std::min(nearest_change, std::abs(r.time_s[i] - presses[k].first));
+      }
+    }
+    EXPECT_LE(nearest_change, s.button.max_delay_s + 1e-9) << "press " << k;
+  }
+  s.button.enabled = false;
+  EXPECT_TRUE(GaitSimulator(s).simulate().button.empty());
+}

@@ -18,10 +18,12 @@ int main(int argc, char** argv) {
   std::optional<double> threshold;
   std::optional<double> stair_slope_deg;
   labels::ForceLabelOptions options;
+  bool mode_from_button = false;
   app.add_option("recording", in_path, "recording with heel_force, ball_force, toe_force columns")->required();
   app.add_option("--out", out_path, "labelled recording to write")->required();
   app.add_option("--threshold", threshold, "F_sum threshold (default: automatic, from the swing noise)");
   app.add_option("--stair-slope-deg", stair_slope_deg, "slope labels: 0 LW, +slope SA, -slope SD");
+  app.add_flag("--mode-from-button", mode_from_button, "mode labels from the button column (each press holds)");
   app.add_option("--min-stride-s", options.min_stride_s, "shorter strides are removed")->capture_default_str();
   app.add_option("--max-stride-s", options.max_stride_s, "longer strides are removed")->capture_default_str();
   app.add_option("--min-phase-s", options.min_phase_duration_s, "shorter contacts/swings are chatter")
@@ -33,6 +35,12 @@ int main(int argc, char** argv) {
     io::Recording recording = io::read_recording(in_path);
     const labels::PhaseLabelling result = labels::label_gait_phase(recording, options);
     recording.phase_percent = result.phase_percent;
+    if (mode_from_button) {
+      if (recording.button.empty()) {
+        throw std::invalid_argument(in_path + ": --mode-from-button: the recording has no button column");
+      }
+      recording.mode = labels::mode_labels_from_button(recording.button);
+    }
     if (stair_slope_deg) {
       recording.slope_deg = labels::slope_labels_from_modes(recording.mode, *stair_slope_deg);
     }

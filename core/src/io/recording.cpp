@@ -22,7 +22,7 @@ constexpr std::array<const char*, 7> kRequiredColumns = {
     "acc_right_mps2",  "gyro_anterior_radps", "gyro_proximal_radps",
     "gyro_right_radps"};
 constexpr std::array<const char*, 3> kContactColumns = {"heel_force", "ball_force", "toe_force"};
-constexpr std::array<const char*, 3> kLabelColumns = {"phase_percent", "slope_deg", "mode"};
+constexpr std::array<const char*, 4> kLabelColumns = {"phase_percent", "slope_deg", "mode", "button"};
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.back() == '\r' || s.back() == ' ')) {
@@ -195,7 +195,7 @@ void Recording::validate() const {
                               ? ball_force.empty() && toe_force.empty()
                               : heel_force.size() == n && ball_force.size() == n && toe_force.size() == n;
   if (acc_mps2.size() != n || gyro_radps.size() != n || phase_percent.size() != n || slope_deg.size() != n ||
-      mode.size() != n || !contact_ok) {
+      mode.size() != n || !contact_ok || (!button.empty() && button.size() != n)) {
     throw std::invalid_argument("recording: columns differ in length");
   }
 }
@@ -218,7 +218,7 @@ void write_recording(const Recording& r, const std::filesystem::path& csv_path) 
   if (r.has_contact()) {
     header += ",heel_force,ball_force,toe_force";
   }
-  out << header << ",phase_percent,slope_deg,mode\n";
+  out << header << ",phase_percent,slope_deg,mode" << (r.button.empty() ? "" : ",button") << "\n";
   std::string line;
   for (std::size_t i = 0; i < r.size(); ++i) {
     line.clear();
@@ -239,6 +239,10 @@ void write_recording(const Recording& r, const std::filesystem::path& csv_path) 
     append_number(line, r.slope_deg[i]);
     line += ',';
     line += to_string(r.mode[i]);
+    if (!r.button.empty()) {
+      line += ',';
+      line += to_string(r.button[i]);
+    }
     line += '\n';
     out << line;
   }
@@ -331,17 +335,22 @@ Recording read_recording(const std::filesystem::path& csv_path) {
     };
     r.phase_percent.push_back(optional_number("phase_percent"));
     r.slope_deg.push_back(optional_number("slope_deg"));
-    ModeLabel mode = ModeLabel::Unlabelled;
-    if (column.contains("mode")) {
-      const std::size_t c = column.at("mode");
+    const auto mode_field = [&](const char* name) {
+      if (!column.contains(name)) {
+        return ModeLabel::Unlabelled;
+      }
+      const std::size_t c = column.at(name);
       const std::optional<ModeLabel> parsed = parse_mode_label(fields[c]);
       if (!parsed) {
-        throw RecordingError(p + ":" + std::to_string(line_number) + ":" + std::to_string(c + 1) + " (mode): '" +
-                             std::string(fields[c]) + "' is not LW, SA, SD, NW or empty");
+        throw RecordingError(p + ":" + std::to_string(line_number) + ":" + std::to_string(c + 1) + " (" + name +
+                             "): '" + std::string(fields[c]) + "' is not LW, SA, SD, NW or empty");
       }
-      mode = *parsed;
+      return *parsed;
+    };
+    r.mode.push_back(mode_field("mode"));
+    if (column.contains("button")) {
+      r.button.push_back(mode_field("button"));
     }
-    r.mode.push_back(mode);
   }
   if (r.size() == 0) {
     throw RecordingError(p + ":2: no samples after the header");

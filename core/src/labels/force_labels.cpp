@@ -170,4 +170,16 @@ std::vector<double> slope_labels_from_modes(const std::vector<io::ModeLabel>& mo
   return slopes;
 }
 
+std::vector<io::ModeLabel> mode_labels_from_button(const std::vector<io::ModeLabel>& button) {
+  std::vector<io::ModeLabel> modes(button.size(), io::ModeLabel::Unlabelled);
+  io::ModeLabel held = io::ModeLabel::Unlabelled;
+  for (std::size_t i = 0; i < button.size(); ++i) {
+    if (button[i] != io::ModeLabel::Unlabelled) {
+      held = button[i];
+    }
+    modes[i] = held;
+  }
+  return modes;
+}
+
 }  // namespace gaitdds::core::labels

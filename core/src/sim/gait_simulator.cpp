@@ -215,6 +215,7 @@ void Scenario::validate() const {
   }
   require(sensor.acc_range_mps2 > 0.0 && sensor.gyro_range_radps > 0.0, "sensor ranges", "must be > 0");
   require(sample_rate_hz > 0.0, "sample_rate_hz", "must be > 0");
+  require(button.delay_std_s >= 0.0 && button.max_delay_s >= 0.0, "button delays", "must be >= 0");
   require(side == "left" || side == "right", "side", "must be left or right");
 }
 
@@ -381,7 +382,29 @@ io::Recording GaitSimulator::simulate() const {
     r.slope_deg.push_back(truth.slope_deg);
     r.mode.push_back(truth.mode);
   }
+  if (scenario_.button.enabled) {
+    r.button = button_presses(count);
+  }
   return r;
+}
+
+std::vector<io::ModeLabel> GaitSimulator::button_presses(std::size_t samples) const {
+  const ButtonParameters& b = scenario_.button;
+  std::mt19937_64 rng(scenario_.seed ^ 0x9e3779b97f4a7c15ULL);  // its own stream: IMU noise does not depend on it
+  std::normal_distribution<double> delay_s(b.mean_delay_s, b.delay_std_s);
+  std::vector<io::ModeLabel> presses(samples, ModeLabel::Unlabelled);
+  ModeLabel pressed = ModeLabel::Unlabelled;
+  for (const Stride& stride : strides_) {
+    if (!io::is_gait_mode(stride.to) || stride.to == pressed) {
+      continue;
+    }
+    const double t = stride.start_s + std::clamp(delay_s(rng), -b.max_delay_s, b.max_delay_s);
+    const auto index = static_cast<std::size_t>(
+        std::clamp(std::lround(t * scenario_.sample_rate_hz), 0L, static_cast<long>(samples) - 1));
+    presses[index] = stride.to;
+    pressed = stride.to;
+  }
+  return presses;
 }
 
 }  // namespace gaitdds::core::sim

@@ -47,6 +47,9 @@ struct Recording {
   std::vector<double> phase_percent;
   std::vector<double> slope_deg;
   std::vector<ModeLabel> mode;
+  // Presses of the hand-held mode button: the chosen mode at the sample of a
+  // press, Unlabelled elsewhere; empty if the recording has no button column.
+  std::vector<ModeLabel> button;
   // Columns the reader did not know and skipped, for the caller to report.
   std::vector<std::string> ignored_columns;
 

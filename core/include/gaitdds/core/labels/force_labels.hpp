@@ -64,4 +64,8 @@ struct PhaseLabelling {
 [[nodiscard]] std::vector<double> slope_labels_from_modes(const std::vector<io::ModeLabel>& modes,
                                                           double stair_slope_deg);
 
+// Mode labels from the hand-held button: each press holds until the next one;
+// unlabelled before the first press.
+[[nodiscard]] std::vector<io::ModeLabel> mode_labels_from_button(const std::vector<io::ModeLabel>& button);
+
 }  // namespace gaitdds::core::labels

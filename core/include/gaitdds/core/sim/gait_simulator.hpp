@@ -32,6 +32,16 @@ struct SensorParameters {
   double gyro_range_radps = 34.9;               // 2000 °/s
 };
 
+// The hand-held mode button: one press per change of gait mode (and one at
+// the start of walking), off from the touchdown that starts the new mode by a
+// human delay ~ N(mean, std), clipped to ±max.
+struct ButtonParameters {
+  bool enabled = true;
+  double mean_delay_s = -0.2;  // negative: pressed during the swing before the touchdown
+  double delay_std_s = 0.25;
+  double max_delay_s = 0.8;
+};
+
 struct Segment {
   io::ModeLabel mode = io::ModeLabel::LevelWalking;  // LW, SA, SD or NW (standing)
   double duration_s = 10.0;                          // rounded to whole strides
@@ -42,6 +52,7 @@ struct Scenario {
   std::vector<Segment> segments;
   SubjectParameters subject;
   SensorParameters sensor;
+  ButtonParameters button;
   double sample_rate_hz = 200.0;
   std::uint64_t seed = 1;  // noise
   std::string subject_id = "sim";
@@ -84,7 +95,7 @@ class GaitSimulator {
   [[nodiscard]] std::pair<Vec3, Vec3> ideal_imu(double t_s) const;
 
   // The whole scenario sampled at sample_rate_hz, with noise, bias and
-  // saturation, foot force sensors and exact labels.
+  // saturation, foot force sensors, button presses and exact labels.
   [[nodiscard]] io::Recording simulate() const;
 
  private:
@@ -95,6 +106,7 @@ class GaitSimulator {
     std::array<double, 2> ankle_start_m;
   };
   [[nodiscard]] const Stride& stride_at(double t_s, double& u) const;
+  [[nodiscard]] std::vector<io::ModeLabel> button_presses(std::size_t samples) const;
 
   Scenario scenario_;
   std::vector<Stride> strides_;
