@@ -49,10 +49,12 @@ YAML
 done
 
 "$evaluate" --estimator estimator.model --classifier classifier.model --baseline baseline.model \
-  --json scores.json synthetic-3.csv > eval.out
-grep -q "all (steady)" eval.out || fail "gait-eval printed no summary"
-python3 -c "import json,sys; d=json.load(open('scores.json')); sys.exit(0 if d['all_steady']['estimator']['phase_samples'] > 0 else 1)" ||
-  fail "scores.json is not valid or has no phase samples"
+  --train synthetic-1.csv synthetic-2.csv --validation synthetic-3.csv --json scores.json synthetic-3.csv > eval.out
+grep -q "Gait phase  300 ms  MAE in %" eval.out || fail "gait-eval printed no Table II"
+grep -qE "^ +Train +Val +Test" eval.out || fail "gait-eval columns are not Train, Val, Test"
+python3 -c "import json,sys; d=json.load(open('scores.json')); c=[x['name'] for x in d['columns']]; \
+sys.exit(0 if c[:3]==['Train','Val','Test'] and d['columns'][2]['steady']['estimator']['phase_samples'] > 0 else 1)" ||
+  fail "scores.json is not valid, or lacks the Train/Val/Test columns"
 echo "PASS: evaluated all three models"
 
 printf 'model: estimator\noutput: x.model\ntrain: [synthetic-1.csv]\nvalidation: [synthetic-3.csv]\nbatchsize: 12\n' > typo.yaml

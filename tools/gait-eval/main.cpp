@@ -1,5 +1,5 @@
 // gait-eval: scores trained models on labelled recordings with the paper's
-// protocol (docs/evaluation.md).
+// protocol and prints them in the layout of its Table II (docs/training.md).
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
@@ -17,38 +17,105 @@ namespace {
 
 using namespace gaitdds::core;
 
-struct NamedModel {
-  const char* role;
-  std::optional<model::Model> model;
-};
+enum Role { kEstimator, kClassifier, kBaseline, kRoles };
+constexpr const char* kRoleNames[kRoles] = {"estimator", "classifier", "baseline"};
 
-struct RowScores {
+// All scores of one table column: steady gait and the excluded transitions, per model.
+struct Column {
   std::string name;
-  eval::ScoreAccumulator estimator, classifier, baseline;
+  eval::ScoreAccumulator steady[kRoles];
+  eval::ScoreAccumulator transitions[kRoles];
+
+  void merge(const Column& other) {
+    for (int r = 0; r < kRoles; ++r) {
+      steady[r].merge(other.steady[r]);
+      transitions[r].merge(other.transitions[r]);
+    }
+  }
 };
 
-std::string percent(double fraction) {
-  char text[16];
-  std::snprintf(text, sizeof text, "%.2f", 100.0 * fraction);
-  return std::isnan(fraction) ? "-" : text;
+struct Settings {
+  std::size_t margin_samples;
+  double min_level_walking_s;
+};
+
+Column evaluate_recording(const std::string& path, const std::optional<model::Model> (&models)[kRoles],
+                          const Settings& settings) {
+  const io::Recording recording = io::read_recording(path);
+  Column column{path, {}, {}};
+  for (int r = 0; r < kRoles; ++r) {
+    if (!models[r]) {
+      continue;
+    }
+    const model::Model& m = *models[r];
+    const auto min_samples = static_cast<std::size_t>(settings.min_level_walking_s * m.features.sample_rate_hz);
+    NormalizationStats stats;
+    try {
+      stats = training::level_walking_normalization(recording, m.features, settings.margin_samples, min_samples);
+    } catch (const NormalizationError& e) {
+      throw std::runtime_error(path + ": " + e.what());
+    }
+    const eval::ModelScores scores = eval::evaluate_model(m, recording, stats, settings.margin_samples);
+    column.steady[r] = scores.steady;
+    column.transitions[r] = scores.transitions;
+  }
+  return column;
 }
 
-std::string number(double value) {
-  char text[16];
-  std::snprintf(text, sizeof text, "%.2f", value);
-  return std::isnan(value) ? "-" : text;
+std::string cell(double value, double scale = 1.0) {
+  if (std::isnan(value)) {
+    return "-";
+  }
+  char text[24];
+  std::snprintf(text, sizeof text, "%.2f", value * scale);
+  return text;
 }
 
-void print_row(const std::string& name, const eval::Scores& e, const eval::Scores& c, const eval::Scores& b) {
-  std::printf("%-40s %12s %12s %14s %18s %10zu\n", name.c_str(), number(e.phase_mae_percent).c_str(),
-              number(e.slope_mae_deg).c_str(), percent(c.accuracy).c_str(), percent(b.accuracy).c_str(),
-              std::max({e.phase_samples, c.mode_samples, b.mode_samples}));
+// One row of the table: a label and a value taken from each column's scores.
+template <typename Value>
+void print_row(const char* label, const std::vector<const Column*>& columns, Value value) {
+  std::printf("%-34s", label);
+  for (const Column* c : columns) {
+    std::printf(" %12s", value(*c).c_str());
+  }
+  std::printf("\n");
 }
 
-void write_scores_json(std::ofstream& out, const char* key, const eval::Scores& s) {
+void print_table(const char* title, const std::vector<const Column*>& columns, bool transitions) {
+  std::printf("\n%s\n%-34s", title, "");
+  for (const Column* c : columns) {
+    const std::string name = c->name.size() > 12 ? c->name.substr(c->name.size() - 12) : c->name;
+    std::printf(" %12s", name.c_str());
+  }
+  std::printf("\n");
+  const auto scores = [&](const Column& c, Role r) { return (transitions ? c.transitions[r] : c.steady[r]).scores(); };
+  print_row("Gait phase  300 ms  MAE in %", columns,
+            [&](const Column& c) { return cell(scores(c, kEstimator).phase_mae_percent); });
+  print_row("Stair slope 300 ms  MAE in deg", columns,
+            [&](const Column& c) { return cell(scores(c, kEstimator).slope_mae_deg); });
+  print_row("Loc. mode   300 ms  accuracy in %", columns,
+            [&](const Column& c) { return cell(scores(c, kClassifier).accuracy, 100.0); });
+  print_row("Loc. mode   -       accuracy in %", columns,
+            [&](const Column& c) { return cell(scores(c, kBaseline).accuracy, 100.0); });
+  print_row("Gait phase  300 ms  RMSE in %", columns,
+            [&](const Column& c) { return cell(scores(c, kEstimator).phase_rmse_percent); });
+  print_row("Stair slope 300 ms  RMSE in deg", columns,
+            [&](const Column& c) { return cell(scores(c, kEstimator).slope_rmse_deg); });
+  print_row("samples (estimator)", columns,
+            [&](const Column& c) { return std::to_string(scores(c, kEstimator).phase_samples); });
+}
+
+void print_confusion(const char* title, const eval::Scores& s) {
+  std::printf("\nconfusion, %s (rows truth, columns predicted):\n%8s %8s %8s %8s\n", title, "", "LW", "SA", "SD");
+  const char* names[] = {"LW", "SA", "SD"};
+  for (std::size_t t = 0; t < 3; ++t) {
+    std::printf("%8s %8zu %8zu %8zu\n", names[t], s.confusion[t][0], s.confusion[t][1], s.confusion[t][2]);
+  }
+}
+
+void write_scores_json(std::ofstream& out, const eval::Scores& s) {
   const auto value = [](double v) { return std::isnan(v) ? std::string("null") : std::to_string(v); };
-  out << "\"" << key << "\": {\"phase_samples\": " << s.phase_samples
-      << ", \"phase_mae_percent\": " << value(s.phase_mae_percent)
+  out << "{\"phase_samples\": " << s.phase_samples << ", \"phase_mae_percent\": " << value(s.phase_mae_percent)
       << ", \"phase_rmse_percent\": " << value(s.phase_rmse_percent) << ", \"slope_samples\": " << s.slope_samples
       << ", \"slope_mae_deg\": " << value(s.slope_mae_deg) << ", \"slope_rmse_deg\": " << value(s.slope_rmse_deg)
       << ", \"mode_samples\": " << s.mode_samples << ", \"accuracy\": " << value(s.accuracy) << ", \"confusion\": [";
@@ -58,119 +125,112 @@ void write_scores_json(std::ofstream& out, const char* key, const eval::Scores& 
   out << "]}";
 }
 
+void write_column_json(std::ofstream& out, const Column& c) {
+  out << "{\"name\": \"" << c.name << "\"";
+  for (const auto& [kind, accumulators] : {std::pair{"steady", c.steady}, std::pair{"transitions", c.transitions}}) {
+    out << ", \"" << kind << "\": {";
+    for (int r = 0; r < kRoles; ++r) {
+      out << (r ? ", " : "") << "\"" << kRoleNames[r] << "\": ";
+      write_scores_json(out, accumulators[r].scores());
+    }
+    out << "}";
+  }
+  out << "}";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "gait-eval: gait phase MAE (circular), slope MAE and mode accuracy of trained models on labelled\n"
-      "recordings, each normalised by its own level walking. Samples within --margin-samples of a labelled\n"
-      "mode change are scored separately (the paper excludes 258 samples = 1.29 s)."};
-  std::string estimator_path, classifier_path, baseline_path, json_path;
-  std::size_t margin = eval::kPaperTransitionMarginSamples;
-  double min_level_walking_s = 5.0;
-  std::vector<std::string> recordings;
-  app.add_option("--estimator", estimator_path, "gait phase / slope model file");
-  app.add_option("--classifier", classifier_path, "mode classifier model file (300 ms window)");
-  app.add_option("--baseline", baseline_path, "mode classifier without time history");
-  app.add_option("--margin-samples", margin, "samples excluded before and after each mode change");
-  app.add_option("--min-level-walking-s", min_level_walking_s, "level walking needed for normalisation");
-  app.add_option("--json", json_path, "also write the scores as JSON");
-  app.add_option("recordings", recordings, "labelled recordings (CSV)")->required();
+      "gait-eval: gait phase MAE (circular), slope MAE and mode accuracy of trained models in the layout\n"
+      "of the paper's Table II. Each recording is normalised by its own level walking; samples within\n"
+      "--margin-samples of a labelled mode change are scored separately (the paper excludes 258 = 1.29 s)."};
+  std::string model_paths[kRoles];
+  std::string json_path;
+  Settings settings{eval::kPaperTransitionMarginSamples, 5.0};
+  std::vector<std::string> train, validation, test;
+  app.add_option("--estimator", model_paths[kEstimator], "gait phase / slope model file");
+  app.add_option("--classifier", model_paths[kClassifier], "mode classifier model file (300 ms window)");
+  app.add_option("--baseline", model_paths[kBaseline], "mode classifier without time history");
+  app.add_option("--train", train, "recordings of the training subjects (a Train column)");
+  app.add_option("--validation", validation, "recordings of the validation subjects (a Val column)");
+  app.add_option("test", test, "test recordings: a Test column and one column each")->required();
+  app.add_option("--margin-samples", settings.margin_samples, "samples excluded before and after each mode change")
+      ->capture_default_str();
+  app.add_option("--min-level-walking-s", settings.min_level_walking_s, "level walking needed for normalisation")
+      ->capture_default_str();
+  app.add_option("--json", json_path, "also write every score as JSON");
   CLI11_PARSE(app, argc, argv);
-  gaitdds::core::util::keep_freed_memory_for_reuse();
+  util::keep_freed_memory_for_reuse();
 
-  std::vector<NamedModel> models{{"estimator", {}}, {"classifier", {}}, {"baseline", {}}};
+  std::optional<model::Model> models[kRoles];
   try {
-    const std::string* paths[] = {&estimator_path, &classifier_path, &baseline_path};
-    for (std::size_t i = 0; i < models.size(); ++i) {
-      if (!paths[i]->empty()) {
-        models[i].model = model::load_model(*paths[i]);
+    for (int r = 0; r < kRoles; ++r) {
+      if (!model_paths[r].empty()) {
+        models[r] = model::load_model(model_paths[r]);
       }
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gait-eval: %s\n", e.what());
     return 2;
   }
-  if (!models[0].model && !models[1].model && !models[2].model) {
+  if (!models[kEstimator] && !models[kClassifier] && !models[kBaseline]) {
     std::fprintf(stderr, "gait-eval: give at least one of --estimator, --classifier, --baseline\n");
     return 2;
   }
 
-  std::vector<RowScores> steady_rows;
-  RowScores all{"all (steady)", {}, {}, {}};
-  RowScores transitions{"transitions (excluded above)", {}, {}, {}};
+  std::vector<Column> sets;
+  std::vector<Column> test_columns;
   try {
-    for (const auto& path : recordings) {
-      const io::Recording recording = io::read_recording(path);
-      RowScores row{path, {}, {}, {}};
-      eval::ScoreAccumulator* steady_targets[] = {&row.estimator, &row.classifier, &row.baseline};
-      eval::ScoreAccumulator* transition_targets[] = {&transitions.estimator, &transitions.classifier,
-                                                      &transitions.baseline};
-      for (std::size_t i = 0; i < models.size(); ++i) {
-        if (!models[i].model) {
-          continue;
-        }
-        const model::Model& m = *models[i].model;
-        const auto min_samples = static_cast<std::size_t>(min_level_walking_s * m.features.sample_rate_hz);
-        NormalizationStats stats;
-        try {
-          stats = training::level_walking_normalization(recording, m.features, margin, min_samples);
-        } catch (const NormalizationError& e) {
-          throw std::runtime_error(path + ": " + e.what());
-        }
-        const eval::ModelScores scores = eval::evaluate_model(m, recording, stats, margin);
-        steady_targets[i]->merge(scores.steady);
-        transition_targets[i]->merge(scores.transitions);
+    for (const auto& [name, paths] :
+         {std::pair{"Train", &train}, std::pair{"Val", &validation}, std::pair{"Test", &test}}) {
+      if (paths->empty()) {
+        continue;
       }
-      all.estimator.merge(row.estimator);
-      all.classifier.merge(row.classifier);
-      all.baseline.merge(row.baseline);
-      steady_rows.push_back(std::move(row));
+      Column set{name, {}, {}};
+      for (const auto& path : *paths) {
+        Column column = evaluate_recording(path, models, settings);
+        set.merge(column);
+        if (paths == &test) {
+          test_columns.push_back(std::move(column));
+        }
+      }
+      sets.push_back(std::move(set));
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gait-eval: %s\n", e.what());
     return 1;
   }
 
-  std::printf("steady gait: samples more than %zu from a labelled mode change\n", margin);
-  std::printf("%-40s %12s %12s %14s %18s %10s\n", "recording", "phase MAE %", "slope MAE °", "acc 300 ms %",
-              "acc no history %", "samples");
-  for (auto& row : steady_rows) {
-    print_row(row.name, row.estimator.scores(), row.classifier.scores(), row.baseline.scores());
+  std::vector<const Column*> columns;
+  for (const auto& c : sets) {
+    columns.push_back(&c);
   }
-  print_row(all.name, all.estimator.scores(), all.classifier.scores(), all.baseline.scores());
-  print_row(transitions.name, transitions.estimator.scores(), transitions.classifier.scores(),
-            transitions.baseline.scores());
-  if (models[1].model) {
-    const auto& c = all.classifier.scores().confusion;
-    std::printf("\nconfusion, classifier, steady (rows truth, columns predicted):\n%8s %8s %8s %8s\n", "", "LW", "SA",
-                "SD");
-    const char* names[] = {"LW", "SA", "SD"};
-    for (std::size_t t = 0; t < 3; ++t) {
-      std::printf("%8s %8zu %8zu %8zu\n", names[t], c[t][0], c[t][1], c[t][2]);
-    }
+  for (const auto& c : test_columns) {
+    columns.push_back(&c);
+  }
+  char steady_title[160];
+  std::snprintf(steady_title, sizeof steady_title,
+                "Steady gait (samples more than %zu from a labelled mode change), as the paper's Table II:",
+                settings.margin_samples);
+  print_table(steady_title, columns, false);
+  print_table("Transitions (the samples excluded above):", columns, true);
+  const Column& test_set = sets.back();
+  if (models[kClassifier]) {
+    print_confusion("classifier, Test, steady", test_set.steady[kClassifier].scores());
+  }
+  if (models[kBaseline]) {
+    print_confusion("baseline, Test, steady", test_set.steady[kBaseline].scores());
   }
 
   if (!json_path.empty()) {
     std::ofstream out(json_path);
-    out << "{\"margin_samples\": " << margin << ", \"recordings\": [";
-    const auto write_row = [&](const RowScores& row, bool first) {
-      out << (first ? "" : ", ") << "{\"name\": \"" << row.name << "\", ";
-      write_scores_json(out, "estimator", row.estimator.scores());
-      out << ", ";
-      write_scores_json(out, "classifier", row.classifier.scores());
-      out << ", ";
-      write_scores_json(out, "baseline", row.baseline.scores());
-      out << "}";
-    };
-    for (std::size_t i = 0; i < steady_rows.size(); ++i) {
-      write_row(steady_rows[i], i == 0);
+    out << "{\"margin_samples\": " << settings.margin_samples << ", \"columns\": [";
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      out << (i ? ", " : "");
+      write_column_json(out, *columns[i]);
     }
-    out << "], \"all_steady\": ";
-    write_row(all, true);
-    out << ", \"transitions\": ";
-    write_row(transitions, true);
-    out << "}\n";
+    out << "]}\n";
     if (!out) {
       std::fprintf(stderr, "gait-eval: %s: cannot write\n", json_path.c_str());
       return 1;
