@@ -9,5 +9,5 @@ target_link_libraries(bench_inference PRIVATE gaitdds::core benchmark::benchmark
 gaitdds_set_warnings(bench_inference)
 
 add_executable(train_race train_race.cpp)
-target_link_libraries(train_race PRIVATE gaitdds::core gaitdds_tool_support)
+target_link_libraries(train_race PRIVATE gaitdds::core)
 gaitdds_set_warnings(train_race)

@@ -1,7 +1,7 @@
 // gaitdds side of the race against PyTorch (bench/pytorch_race/run.sh).
 //   train_race write DIR [samples]   writes the shared data set: inputs.f32
 //                                    (samples × 360, row-major), targets.f32
-//                                    (samples × 3) from a synthetic walk
+//                                    (samples × 3) from a simulated walk
 //   train_race run DIR EPOCHS THREADS trains the paper's estimator on it and
 //                                    prints one JSON line of timings
 #include <Eigen/Core>
@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "gaitdds/core/model/predictor.hpp"
+#include "gaitdds/core/sim/gait_simulator.hpp"
 #include "gaitdds/core/training/dataset.hpp"
 #include "gaitdds/core/util/memory.hpp"
-#include "synthetic_walk.hpp"
 
 namespace {
 
@@ -44,10 +44,11 @@ std::vector<float> read_floats(const fs::path& path) {
 int write_dataset(const fs::path& dir, std::size_t samples) {
   using io::ModeLabel;
   const double seconds_per_mode = static_cast<double>(samples + 200) / 200.0 / 3.0;
-  const io::Recording recording =
-      gaitdds::tools::SyntheticWalk{}.labelled_recording({{ModeLabel::LevelWalking, seconds_per_mode},
-                                                          {ModeLabel::StairAscent, seconds_per_mode},
-                                                          {ModeLabel::StairDescent, seconds_per_mode}});
+  sim::Scenario scenario;
+  scenario.segments = {{ModeLabel::LevelWalking, seconds_per_mode, 30.0},
+                       {ModeLabel::StairAscent, seconds_per_mode, 30.0},
+                       {ModeLabel::StairDescent, seconds_per_mode, 30.0}};
+  const io::Recording recording = sim::GaitSimulator(scenario).simulate();
   const FeatureConfig features;
   const NormalizationStats stats = training::level_walking_normalization(recording, features, 0, 400);
   const nn::Dataset d = training::make_dataset(model::ModelKind::Estimator,

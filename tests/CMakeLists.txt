@@ -38,11 +38,8 @@ if(NOT GAITDDS_SANITIZE)
 endif()
 
 # Command-line tools, end to end (training, evaluation, bad configurations, Ctrl-C).
-add_executable(make_synthetic_recordings tools/make_synthetic_recordings.cpp)
-target_link_libraries(make_synthetic_recordings PRIVATE gaitdds_tool_support)
-gaitdds_set_warnings(make_synthetic_recordings)
 add_test(NAME tools.train_and_evaluate
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/train_and_evaluate.sh $<TARGET_FILE_DIR:gait-train>/..
-          $<TARGET_FILE:make_synthetic_recordings> ${CMAKE_CURRENT_BINARY_DIR}/tools-work)
+          ${CMAKE_CURRENT_BINARY_DIR}/tools-work)
 add_test(NAME tools.gait_sim
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gait_sim.sh $<TARGET_FILE_DIR:gait-sim>/.. ${CMAKE_CURRENT_BINARY_DIR}/gait-sim-work)

@@ -1,6 +1,5 @@
 find_package(CLI11 REQUIRED)
 
-add_subdirectory(common)
 add_subdirectory(gait-demo)
 add_subdirectory(gait-train)
 add_subdirectory(gait-eval)

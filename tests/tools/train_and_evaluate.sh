@@ -1,20 +1,22 @@
 #!/usr/bin/env bash
-# End-to-end test of gait-train and gait-eval on synthetic labelled recordings:
+# End-to-end test of gait-train and gait-eval on simulated labelled recordings:
 # all three networks train and evaluate; bad configurations, a missing
 # recording and a corrupted model fail with a one-line message and the
 # documented exit code; Ctrl-C saves the best model so far.
-# Usage: train_and_evaluate.sh <tools-build-dir> <make_synthetic_recordings> <work-dir>
+# Usage: train_and_evaluate.sh <tools-build-dir> <work-dir>
 set -euo pipefail
 tools=$1
-make_recordings=$2
-work=$3
+work=$2
 train="$tools/gait-train/gait-train"
 evaluate="$tools/gait-eval/gait-eval"
 
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
-"$make_recordings" . 3 10
+for i in 1 2 3; do
+  "$tools/gait-sim/gait-sim" --out "synthetic-$i.csv" --seed "$i" --subject "s$i" --stride-s "1.0$i" \
+    --sequence "LW:10,SA:10,LW:10,SD:10,NW:3,LW:10" > /dev/null
+done
 
 fail() { echo "FAIL: $*"; exit 1; }
 

@@ -1,106 +1,147 @@
-// gait-demo: the README's main job. Runs the paper's preprocessing on a
-// built-in synthetic walk and prints what each stage produced.
+// gait-demo: the README's main job. Simulates a walk with stairs and stops,
+// runs the paper's method on it sample by sample with the default models, as
+// the estimator and classifier services will, and prints estimates against
+// the simulator's truth. (The DDS pipeline will take over this job when the
+// services exist; the command stays the same.)
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <span>
 #include <string>
+#include <vector>
 
+#include "gaitdds/core/eval/evaluate.hpp"
+#include "gaitdds/core/model/model_file.hpp"
+#include "gaitdds/core/model/predictor.hpp"
 #include "gaitdds/core/signal/gait_phase.hpp"
 #include "gaitdds/core/signal/preprocessor.hpp"
-#include "synthetic_walk.hpp"
+#include "gaitdds/core/sim/gait_simulator.hpp"
+#include "gaitdds/core/training/dataset.hpp"
 
 namespace {
 
 using namespace gaitdds::core;
+using Clock = std::chrono::steady_clock;
 
-void print_coefficients(const char* name, const FilterCoefficients& c) {
-  std::printf("  %-40s b = [%.8f, %.8f, %.8f]  a = [1, %.8f, %.8f]\n", name, c.b[0], c.b[1], c.b[2], c.a[1], c.a[2]);
-}
+const char* mode_name(std::size_t index) { return index == 0 ? "LW" : (index == 1 ? "SA" : "SD"); }
 
-NormalizationStats calibrate(const FeatureConfig& config, std::span<const SagittalSample> level_walking) {
-  NormalizationAccumulator accumulator;
-  for (const auto& features : extract_features(config, level_walking)) {
-    if (features) {
-      accumulator.add(*features);
-    }
+std::string label_text(double value, const char* format) {
+  if (std::isnan(value)) {
+    return "-";
   }
-  return accumulator.finish(static_cast<std::size_t>(config.sample_rate_hz));
+  char text[16];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "gait-demo: the paper's preprocessing (filters, pseudo-integration, normalisation, 300 ms window)\n"
-      "on a built-in synthetic walk. The DDS services will be driven from here once they exist."};
-  double duration_s = 30.0;
-  double calibration_s = 10.0;
-  std::uint64_t seed = 1;
-  app.add_option("--duration-s", duration_s, "length of the synthetic walk")->check(CLI::Range(5.0, 3600.0));
-  app.add_option("--calibration-s", calibration_s, "level walking used for normalisation")
-      ->check(CLI::Range(1.0, 3600.0));
-  app.add_option("--seed", seed, "noise seed");
+      "gait-demo: a simulated walk (level, stairs up and down, standing) through the paper's method with\n"
+      "gaitdds' default models, sample by sample every 5 ms, printed against the simulator's truth."};
+  std::string models_dir = GAITDDS_DEFAULT_MODEL_DIR;
+  std::uint64_t seed = 21;
+  double print_every_s = 0.5;
+  app.add_option("--models-dir", models_dir, "folder with estimator.model and classifier.model")->capture_default_str();
+  app.add_option("--seed", seed, "simulation seed")->capture_default_str();
+  app.add_option("--print-every-s", print_every_s, "seconds between printed lines")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  if (calibration_s > duration_s) {
-    std::fprintf(stderr, "gait-demo: --calibration-s %.1f is longer than --duration-s %.1f\n", calibration_s,
-                 duration_s);
+
+  model::Model estimator, classifier;
+  try {
+    estimator = model::load_model(models_dir + "/estimator.model");
+    classifier = model::load_model(models_dir + "/classifier.model");
+    model::check_feature_compatibility(classifier, estimator.features, models_dir + "/classifier.model");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gait-demo: %s\n", e.what());
     return 2;
   }
 
-  const FeatureConfig config;
-  auto samples = gaitdds::tools::SyntheticWalk{.seed = seed}.generate(duration_s);
-  const std::size_t nan_index = samples.size() / 2;
-  samples[nan_index].gyro_ml_radps = std::numeric_limits<double>::quiet_NaN();
+  // A subject none of the models was trained on (see models/README.md).
+  sim::Scenario scenario;
+  using io::ModeLabel;
+  scenario.segments = {{ModeLabel::NotWalking, 3.0, 30.0},    {ModeLabel::LevelWalking, 15.0, 30.0},
+                       {ModeLabel::StairAscent, 12.0, 30.0},  {ModeLabel::LevelWalking, 8.0, 30.0},
+                       {ModeLabel::StairDescent, 12.0, 30.0}, {ModeLabel::LevelWalking, 8.0, 30.0},
+                       {ModeLabel::NotWalking, 3.0, 30.0}};
+  scenario.subject.stride_s = 1.07;
+  scenario.subject.angle_scale = 1.04;
+  scenario.sensor.height_above_ankle_m = 0.16;
+  scenario.sensor.misalignment_deg = {4.0, -3.0, 5.0};
+  scenario.seed = seed;
+  io::Recording recording = sim::GaitSimulator(scenario).simulate();
+  const std::size_t nan_index = recording.size() / 2;
+  recording.gyro_radps[nan_index][2] = std::numeric_limits<double>::quiet_NaN();  // a corrupted sample
 
-  std::printf("gaitdds demo: offline preprocessing of a synthetic walk\n");
-  std::printf("input: %.1f s at %.0f Hz = %zu samples (stride 1.10 s), one NaN injected at t = %.3f s\n\n", duration_s,
-              config.sample_rate_hz, samples.size(), static_cast<double>(nan_index) / config.sample_rate_hz);
+  std::printf(
+      "gaitdds demo: %.0f s simulated walk at %.0f Hz (%zu samples): standing, level walking, 30° stairs up,\n"
+      "level, stairs down, level, standing; one corrupted (NaN) sample at t = %.3f s.\n",
+      recording.time_s.back(), recording.metadata.sample_rate_hz, recording.size(), recording.time_s[nan_index]);
+  std::printf("models: %s (%s), %s (%s)\n", estimator.model_id.c_str(), (models_dir + "/estimator.model").c_str(),
+              classifier.model_id.c_str(), (models_dir + "/classifier.model").c_str());
 
-  std::printf("filters (paper II.C, bilinear transform):\n");
-  print_coefficients("Butterworth low-pass 2nd order 12 Hz",
-                     design_butterworth_lowpass_2nd_order(config.lowpass_cutoff_hz, config.sample_rate_hz));
-  print_coefficients("pseudo-integrator T = 1 s (angle)",
-                     design_pseudo_integrator(config.angle_time_constant_s, config.sample_rate_hz));
-  print_coefficients("pseudo-integrator T = 1/3 s (velocity)",
-                     design_pseudo_integrator(config.velocity_time_constant_s, config.sample_rate_hz));
-
-  const auto calibration_samples = static_cast<std::size_t>(calibration_s * config.sample_rate_hz);
-  NormalizationStats stats;
-  try {
-    stats = calibrate(config, std::span(samples).first(calibration_samples));
-  } catch (const NormalizationError& e) {
-    std::fprintf(stderr, "gait-demo: %s\n", e.what());
-    return 1;
-  }
-  std::printf("\nnormalisation from the first %.1f s of level walking (%zu samples):\n", calibration_s,
+  const NormalizationStats stats =
+      training::level_walking_normalization(recording, estimator.features, eval::kPaperTransitionMarginSamples, 400);
+  std::printf("normalisation: this recording's own level walking (%zu samples), as the paper does\n\n",
               stats.samples_used);
-  std::printf("  %-16s %12s %12s\n", "feature", "mean", "std");
-  for (std::size_t f = 0; f < kFeatureCount; ++f) {
-    std::printf("  %-16s %12.5f %12.5f\n", std::string(kFeatureNames[f]).c_str(), stats.mean[f], stats.std[f]);
+
+  Preprocessor preprocessor(estimator.features, stats);
+  model::SingleSamplePredictor estimate(estimator);
+  model::SingleSamplePredictor classify(classifier);
+  std::vector<float> window(preprocessor.window().flattened_size());
+  const std::vector<bool> near_change = training::near_mode_change(recording.mode, eval::kPaperTransitionMarginSamples);
+  eval::ScoreAccumulator steady;
+  std::vector<double> compute_us;
+  const auto print_every = static_cast<std::size_t>(print_every_s * recording.metadata.sample_rate_hz);
+
+  std::printf("%7s | %-5s %7s %7s | %-5s %6s %7s %7s | %s\n", "t s", "truth", "phase%", "slope°", "est.", "p", "phase%",
+              "slope°", "status");
+  for (std::size_t i = 0; i < recording.size(); ++i) {
+    const auto start = Clock::now();
+    const SagittalSample sample{recording.acc_mps2[i][1], recording.acc_mps2[i][0], recording.gyro_radps[i][2]};
+    const PreprocessStatus status = preprocessor.step(sample);
+    std::span<const float> phase_slope, probabilities;
+    if (status == PreprocessStatus::WindowReady) {
+      preprocessor.window().copy_flattened(window);
+      phase_slope = estimate.predict(window);
+      probabilities = classify.predict(window);
+      compute_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+    }
+    const bool ready = !phase_slope.empty();
+    const double phase = ready ? vector_to_phase({phase_slope[0], phase_slope[1]}) : std::nan("");
+    const std::size_t mode =
+        ready ? static_cast<std::size_t>(std::max_element(probabilities.begin(), probabilities.end()) -
+                                         probabilities.begin())
+              : 0;
+    const bool walking = io::is_gait_mode(recording.mode[i]);
+    if (ready && walking && !near_change[i]) {
+      steady.add_phase(recording.phase_percent[i], phase);
+      steady.add_slope(recording.slope_deg[i], phase_slope[2]);
+      steady.add_mode(static_cast<std::size_t>(recording.mode[i]), mode);
+    }
+    if (i % print_every == 0 || status == PreprocessStatus::InvalidInput) {
+      const char* status_text = status == PreprocessStatus::InvalidInput ? "invalid input: rejected, window restarts"
+                                : !ready                                 ? "window filling"
+                                : walking                                ? "valid"
+                                                                         : "valid (truth: standing)";
+      std::printf("%7.2f | %-5s %7s %7s | %-5s %6s %7s %7s | %s\n", recording.time_s[i],
+                  io::to_string(recording.mode[i]), label_text(recording.phase_percent[i], "%.1f").c_str(),
+                  label_text(recording.slope_deg[i], "%+.1f").c_str(), ready ? mode_name(mode) : "-",
+                  ready ? label_text(probabilities[mode], "%.3f").c_str() : "-", label_text(phase, "%.1f").c_str(),
+                  ready ? label_text(phase_slope[2], "%+.1f").c_str() : "-", status_text);
+    }
   }
 
-  const WindowBatch batch = build_windows(config, stats, samples);
-  std::size_t invalid = 0;
-  for (const auto status : batch.status) {
-    invalid += status == PreprocessStatus::InvalidInput ? 1U : 0U;
-  }
-  std::printf("\nwindows: %zu samples -> %zu network inputs of %zu x %zu = %zu values\n", samples.size(), batch.rows(),
-              config.window_length_samples, kFeatureCount, batch.input_size);
-  std::printf("  %zu sample(s) rejected as invalid input; the window refilled for %zu samples after each restart\n",
-              invalid, config.window_length_samples - 1);
-
-  const auto last = batch.row(batch.rows() - 1);
-  std::printf("  newest sample of the last window (normalised):");
-  for (std::size_t f = 0; f < kFeatureCount; ++f) {
-    std::printf(" %+.3f", static_cast<double>(last[batch.input_size - kFeatureCount + f]));
-  }
-  std::printf("\n\ngait phase transform (paper II.C.4):\n");
-  for (const double phase : {0.0, 25.0, kLiftoffPhasePercent, 99.0}) {
-    const PhaseVector v = phase_to_vector(phase);
-    std::printf("  %5.1f %% -> (x, y) = (%+.4f, %+.4f) -> %5.1f %%\n", phase, v.x, v.y, vector_to_phase(v));
-  }
-  std::printf("  circular error between 99 %% and 1 %% = %.1f %%\n", circular_phase_error(99.0, 1.0));
+  const eval::Scores s = steady.scores();
+  std::sort(compute_us.begin(), compute_us.end());
+  std::printf("\nsteady gait (more than 1.29 s from a mode change), %zu samples:\n", s.phase_samples);
+  std::printf("  gait phase MAE %.2f %%   slope MAE %.2f°   mode accuracy %.2f %%\n", s.phase_mae_percent,
+              s.slope_mae_deg, 100.0 * s.accuracy);
+  std::printf("  compute per sample (features + both networks): median %.2f µs, max %.2f µs, budget 5000 µs\n",
+              compute_us[compute_us.size() / 2], compute_us.back());
+  std::printf("  rejected input samples: %llu\n", static_cast<unsigned long long>(preprocessor.invalid_samples()));
   return 0;
 }

@@ -85,7 +85,7 @@ class TrainingLog {
   std::ofstream out_;
 };
 
-int run(const training::TrainConfig& config) {
+int run(const training::TrainConfig& config, const std::filesystem::path& config_folder) {
   std::printf("gait-train: %s '%s', window %zu samples, %zu inputs\n", to_string(config.kind()).c_str(),
               config.model_id.c_str(), config.features.window_length_samples, config.features.network_input_size());
   const auto train_set = load_set(config, config.train, "train");
@@ -132,8 +132,9 @@ int run(const training::TrainConfig& config) {
   }
   const nn::EpochReport& best = result.history[result.best_epoch - 1];
   model::TrainingMetadata& meta = model.training;
+  // Relative to the configuration file, as its author wrote them: no build paths in a shipped model.
   for (const auto& p : config.train) {
-    meta.data.push_back(p.string());
+    meta.data.push_back(p.lexically_relative(config_folder).string());
   }
   meta.seed = o.seed;
   meta.epochs_run = result.history.size();
@@ -176,7 +177,7 @@ int main(int argc, char** argv) {
     if (max_epochs > 0) {
       config.options.max_epochs = max_epochs;
     }
-    return run(config);
+    return run(config, std::filesystem::path(config_path).parent_path());
   } catch (const training::TrainConfigError& e) {
     std::fprintf(stderr, "gait-train: %s\n", e.what());
     return 2;
