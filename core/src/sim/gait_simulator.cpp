@@ -306,8 +306,9 @@ std::array<double, 2> GaitSimulator::sensor_position_m(double t_s) const {
   return {s.ankle_m[0] + c * rx - sn * ry, s.ankle_m[1] + sn * rx + c * ry};
 }
 
-std::pair<Vec3, Vec3> GaitSimulator::ideal_imu(double t_s) const {
-  const KinematicState s = state_at(t_s);
+std::pair<Vec3, Vec3> GaitSimulator::ideal_imu(double t_s) const { return imu_of(state_at(t_s)); }
+
+std::pair<Vec3, Vec3> GaitSimulator::imu_of(const KinematicState& s) const {
   const double c = std::cos(s.angle_rad);
   const double sn = std::sin(s.angle_rad);
   const double rx = scenario_.sensor.anterior_offset_m;
@@ -342,7 +343,7 @@ io::Recording GaitSimulator::simulate() const {
   for (std::size_t n = 0; n < count; ++n) {
     const double t = static_cast<double>(n) / scenario_.sample_rate_hz;
     const KinematicState truth = state_at(t);
-    auto [acc, gyro] = ideal_imu(t);
+    auto [acc, gyro] = imu_of(truth);
     for (std::size_t i = 0; i < 3; ++i) {
       acc[i] =
           std::clamp(acc[i] + sensor.acc_bias_mps2[i] + acc_noise(rng), -sensor.acc_range_mps2, sensor.acc_range_mps2);

@@ -107,6 +107,7 @@ class GaitSimulator {
   };
   [[nodiscard]] const Stride& stride_at(double t_s, double& u) const;
   [[nodiscard]] std::vector<io::ModeLabel> button_presses(std::size_t samples) const;
+  [[nodiscard]] std::pair<Vec3, Vec3> imu_of(const KinematicState& s) const;
 
   Scenario scenario_;
   std::vector<Stride> strides_;
