@@ -125,8 +125,9 @@ int main(int argc, char** argv) {
     if (i % print_every == 0 || status == PreprocessStatus::InvalidInput) {
       const char* status_text = status == PreprocessStatus::InvalidInput ? "invalid input: rejected, window restarts"
                                 : !ready                                 ? "window filling"
-                                : walking                                ? "valid"
-                                                                         : "valid (truth: standing)";
+                                : walking
+                                    ? "valid"
+                                    : "standing: estimate meaningless (standstill detection comes with the services)";
       std::printf("%7.2f | %-5s %7s %7s | %-5s %6s %7s %7s | %s\n", recording.time_s[i],
                   io::to_string(recording.mode[i]), label_text(recording.phase_percent[i], "%.1f").c_str(),
                   label_text(recording.slope_deg[i], "%+.1f").c_str(), ready ? mode_name(mode) : "-",
