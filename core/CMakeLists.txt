@@ -18,11 +18,17 @@ add_library(gaitdds_core
   src/nn/trainer.cpp
   src/io/crc32.cpp
   src/io/recording.cpp
+  src/io/yaml_config.cpp
+  src/io/calibration_file.cpp
+  src/online/sequence_tracker.cpp
+  src/online/standstill_detector.cpp
+  src/online/device_pipeline.cpp
   src/model/model.cpp
   src/model/model_file.cpp
   src/model/predictor.cpp
   src/sim/gait_simulator.cpp
   src/sim/smooth_curves.cpp
+  src/sim/scenarios.cpp
   src/labels/force_labels.cpp
   src/util/memory.cpp
   src/training/dataset.cpp

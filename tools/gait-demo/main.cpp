@@ -18,6 +18,7 @@
 #include "gaitdds/core/signal/gait_phase.hpp"
 #include "gaitdds/core/signal/preprocessor.hpp"
 #include "gaitdds/core/sim/gait_simulator.hpp"
+#include "gaitdds/core/sim/scenarios.hpp"
 #include "gaitdds/core/training/dataset.hpp"
 
 namespace {
@@ -61,17 +62,7 @@ int main(int argc, char** argv) {
   }
 
   // A subject none of the models was trained on (see models/README.md).
-  sim::Scenario scenario;
-  using io::ModeLabel;
-  scenario.segments = {{ModeLabel::NotWalking, 3.0, 30.0},    {ModeLabel::LevelWalking, 15.0, 30.0},
-                       {ModeLabel::StairAscent, 12.0, 30.0},  {ModeLabel::LevelWalking, 8.0, 30.0},
-                       {ModeLabel::StairDescent, 12.0, 30.0}, {ModeLabel::LevelWalking, 8.0, 30.0},
-                       {ModeLabel::NotWalking, 3.0, 30.0}};
-  scenario.subject.stride_s = 1.07;
-  scenario.subject.angle_scale = 1.04;
-  scenario.sensor.height_above_ankle_m = 0.16;
-  scenario.sensor.misalignment_deg = {4.0, -3.0, 5.0};
-  scenario.seed = seed;
+  const sim::Scenario scenario = sim::named_scenario("demo", seed);
   io::Recording recording = sim::GaitSimulator(scenario).simulate();
   const std::size_t nan_index = recording.size() / 2;
   recording.gyro_radps[nan_index][2] = std::numeric_limits<double>::quiet_NaN();  // a corrupted sample

@@ -63,6 +63,14 @@ Vec3 MountingConfig::to_shank_frame(const Vec3& sensor_vector) const {
   return shank;
 }
 
+Vec3 MountingConfig::to_sensor_frame(const Vec3& shank_vector) const {
+  Vec3 sensor{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    sensor[axes_[i].axis] = axes_[i].sign * shank_vector[i];
+  }
+  return sensor;
+}
+
 SagittalSample MountingConfig::to_sagittal(const Vec3& sensor_acc_mps2, const Vec3& sensor_gyro_radps) const {
   const Vec3 acc = to_shank_frame(sensor_acc_mps2);
   const Vec3 gyro = to_shank_frame(sensor_gyro_radps);

@@ -1,8 +1,6 @@
 #include "gaitdds/core/training/train_config.hpp"
 
-#include <yaml-cpp/yaml.h>
-
-#include <set>
+#include "gaitdds/core/io/yaml_config.hpp"
 
 namespace gaitdds::core::training {
 
@@ -13,71 +11,7 @@ nn::Architecture TrainConfig::architecture() const {
 
 namespace {
 
-class ConfigReader {
- public:
-  ConfigReader(YAML::Node root, std::filesystem::path path) : root_(std::move(root)), path_(std::move(path)) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
-    throw TrainConfigError(path_.string() + ": " + field + ": " + problem);
-  }
-
-  template <typename T>
-  T required(const std::string& field) const {
-    if (!root_[field]) {
-      fail(field, "missing");
-    }
-    return as<T>(field);
-  }
-
-  template <typename T>
-  void optional(const std::string& field, T& value) const {
-    if (root_[field]) {
-      value = as<T>(field);
-    }
-  }
-
-  std::filesystem::path path_field(const std::string& field) const { return resolve(required<std::string>(field)); }
-
-  std::vector<std::filesystem::path> path_list(const std::string& field) const {
-    std::vector<std::filesystem::path> paths;
-    for (const auto& p : required<std::vector<std::string>>(field)) {
-      paths.push_back(resolve(p));
-    }
-    if (paths.empty()) {
-      fail(field, "needs at least one recording");
-    }
-    return paths;
-  }
-
-  std::filesystem::path resolve(const std::string& p) const {
-    const std::filesystem::path candidate(p);
-    return candidate.is_absolute() ? candidate : path_.parent_path() / candidate;
-  }
-
-  void reject_unknown(const std::set<std::string>& known) const {
-    for (const auto& entry : root_) {
-      const auto key = entry.first.as<std::string>();
-      if (!known.contains(key)) {
-        fail(key, "unknown field (typo?)");
-      }
-    }
-  }
-
- private:
-  template <typename T>
-  T as(const std::string& field) const {
-    try {
-      return root_[field].as<T>();
-    } catch (const YAML::Exception&) {
-      fail(field, "has the wrong type (value '" + YAML::Dump(root_[field]) + "')");
-    }
-  }
-
-  YAML::Node root_;
-  std::filesystem::path path_;
-};
-
-NetworkRole parse_role(const ConfigReader& reader, const std::string& text) {
+NetworkRole parse_role(const io::YamlConfigReader& reader, const std::string& text) {
   if (text == "estimator") {
     return NetworkRole::Estimator;
   }
@@ -93,18 +27,7 @@ NetworkRole parse_role(const ConfigReader& reader, const std::string& text) {
 }  // namespace
 
 TrainConfig load_train_config(const std::filesystem::path& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path.string());
-  } catch (const YAML::BadFile&) {
-    throw TrainConfigError(path.string() + ": cannot open training configuration");
-  } catch (const YAML::Exception& e) {
-    throw TrainConfigError(path.string() + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
-  if (!root.IsMap()) {
-    throw TrainConfigError(path.string() + ": must be a YAML mapping of field: value");
-  }
-  const ConfigReader reader(root, path);
+  const io::YamlConfigReader reader = io::YamlConfigReader::load_file(path);
   reader.reject_unknown({"model",
                          "model_id",
                          "output",
@@ -137,7 +60,7 @@ TrainConfig load_train_config(const std::filesystem::path& path) {
   config.output = reader.path_field("output");
   config.log = config.output;
   config.log += ".train.csv";
-  if (root["log"]) {
+  if (reader.has("log")) {
     config.log = reader.path_field("log");
   }
   config.model_id = config.output.stem().string();

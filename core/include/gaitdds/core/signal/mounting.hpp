@@ -38,6 +38,9 @@ class MountingConfig {
                                                 std::string_view right);
 
   [[nodiscard]] Vec3 to_shank_frame(const Vec3& sensor_vector) const;
+  // The inverse: what the sensor measures for a vector given in the shank
+  // frame (used by gait-mcu-sim to play a mounted sensor).
+  [[nodiscard]] Vec3 to_sensor_frame(const Vec3& shank_vector) const;
   [[nodiscard]] SagittalSample to_sagittal(const Vec3& sensor_acc_mps2, const Vec3& sensor_gyro_radps) const;
 
   [[nodiscard]] const SignedAxis& anterior() const { return axes_[0]; }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitdds/core/io/yaml_config.hpp"
 #include "gaitdds/core/model/model.hpp"
 #include "gaitdds/core/nn/trainer.hpp"
 #include "gaitdds/core/signal/feature_config.hpp"
@@ -35,10 +36,7 @@ struct TrainConfig {
 };
 
 // "<file>: <field>: <problem>", one line.
-class TrainConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using TrainConfigError = io::ConfigError;
 
 // Relative paths in the file are taken relative to the file's folder.
 [[nodiscard]] TrainConfig load_train_config(const std::filesystem::path& path);

@@ -1,0 +1,103 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "gaitdds/core/online/sequence_tracker.hpp"
+#include "gaitdds/core/online/standstill_detector.hpp"
+#include "gaitdds/core/signal/normalization.hpp"
+#include "gaitdds/core/signal/preprocessor.hpp"
+
+namespace gaitdds::core::online {
+
+// Why an estimate for a sample may or may not be used; mirrors the IDL's EstimateStatus.
+enum class Readiness {
+  Valid,        // the window is full and normalised, the device is walking
+  Calibrating,  // no normalisation for this device yet
+  NotWalking,   // standing still
+  InputGap,     // the window is refilling after a start, a long gap or invalid input
+  Fault,        // this sample was invalid, duplicated or out of order: it was not used
+};
+[[nodiscard]] const char* to_string(Readiness readiness);
+
+struct DevicePipelineConfig {
+  FeatureConfig features;
+  StandstillConfig standstill;
+  // Gaps up to this many missing samples are bridged by linear interpolation
+  // between the samples either side; longer ones restart the window.
+  std::uint32_t max_bridged_gap_samples = 4;
+  // Online calibration: this much walking (not standing, mode label level or
+  // unknown) is accumulated before the normalisation is computed.
+  double online_calibration_walking_s = 20.0;
+};
+
+struct DeviceInput {
+  std::uint32_t seq = 0;
+  SagittalSample sample;
+  bool flagged_invalid = false;  // the bridge marked it (SAMPLE_FLAG_VALUE_INVALID)
+};
+
+struct DeviceStepResult {
+  Readiness readiness = Readiness::InputGap;
+  bool window_ready = false;           // window() holds a full normalised window for this sample
+  std::uint32_t missing_before = 0;    // samples lost just before this one
+  bool gap_bridged = false;            // ... and bridged by interpolation
+  bool calibration_completed = false;  // online calibration finished with this sample
+};
+
+struct DeviceCounters {
+  std::uint64_t samples = 0;
+  std::uint64_t invalid_samples = 0;
+  std::uint64_t duplicates = 0;
+  std::uint64_t gaps = 0;
+  std::uint64_t missing_samples = 0;
+  std::uint64_t bridged_samples = 0;
+  std::uint64_t window_restarts = 0;  // long gaps, sequence restarts
+};
+
+// Everything the estimator and the classifier do per device before the
+// network: sequence tracking and gap handling, the paper's preprocessing,
+// standstill detection and online calibration. One instance per device_id.
+class DevicePipeline {
+ public:
+  explicit DevicePipeline(const DevicePipelineConfig& config);
+
+  DeviceStepResult step(const DeviceInput& input);
+
+  void set_calibration(const NormalizationStats& stats);
+  // Starts accumulating a new normalisation from the walking that follows;
+  // readiness is Calibrating until it completes.
+  void start_online_calibration();
+  // The subject's own mode label (hand-held button); online calibration uses
+  // only level walking. std::nullopt = unknown.
+  void set_mode_is_level(std::optional<bool> level) { mode_is_level_ = level; }
+
+  [[nodiscard]] const FeatureWindow& window() const { return preprocessor_.window(); }
+  [[nodiscard]] std::optional<NormalizationStats> calibration() const { return calibration_; }
+  [[nodiscard]] bool calibrating_online() const { return online_.has_value(); }
+  [[nodiscard]] double online_calibration_progress() const;
+  [[nodiscard]] const DeviceCounters& counters() const { return counters_; }
+  // Why the last online calibration attempt was thrown away ("" if none was).
+  [[nodiscard]] const std::string& calibration_error() const { return calibration_error_; }
+
+ private:
+  PreprocessStatus feed(const SagittalSample& sample);
+  void bridge_gap(const SagittalSample& next, std::uint32_t missing);
+  void accumulate_calibration(bool standing, DeviceStepResult& result);
+
+  DevicePipelineConfig config_;
+  Preprocessor preprocessor_;
+  SequenceTracker sequence_;
+  StandstillDetector standstill_;
+  std::optional<SagittalSample> last_sample_;
+  std::optional<NormalizationStats> calibration_;
+  std::optional<NormalizationAccumulator> online_;
+  std::size_t online_samples_needed_;
+  std::optional<bool> mode_is_level_;
+  DeviceCounters counters_;
+  std::string calibration_error_;
+};
+
+}  // namespace gaitdds::core::online

@@ -1,0 +1,138 @@
+#include "gaitdds/core/online/device_pipeline.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace gaitdds::core::online {
+
+const char* to_string(Readiness readiness) {
+  switch (readiness) {
+    case Readiness::Valid:
+      return "valid";
+    case Readiness::Calibrating:
+      return "calibrating";
+    case Readiness::NotWalking:
+      return "not walking";
+    case Readiness::InputGap:
+      return "input gap";
+    case Readiness::Fault:
+      return "fault";
+  }
+  return "?";
+}
+
+DevicePipeline::DevicePipeline(const DevicePipelineConfig& config)
+    : config_(config),
+      preprocessor_(config.features),
+      standstill_(config.standstill, config.features.sample_rate_hz),
+      online_samples_needed_(
+          static_cast<std::size_t>(std::lround(config.online_calibration_walking_s * config.features.sample_rate_hz))) {
+}
+
+void DevicePipeline::set_calibration(const NormalizationStats& stats) {
+  preprocessor_.set_normalization(stats);
+  calibration_ = stats;
+  online_.reset();
+}
+
+void DevicePipeline::start_online_calibration() { online_.emplace(); }
+
+double DevicePipeline::online_calibration_progress() const {
+  if (!online_) {
+    return calibration_ ? 1.0 : 0.0;
+  }
+  return static_cast<double>(online_->count()) / static_cast<double>(online_samples_needed_);
+}
+
+PreprocessStatus DevicePipeline::feed(const SagittalSample& sample) {
+  const PreprocessStatus status = preprocessor_.step(sample);
+  if (status != PreprocessStatus::InvalidInput) {
+    last_sample_ = sample;
+  }
+  return status;
+}
+
+void DevicePipeline::bridge_gap(const SagittalSample& next, std::uint32_t missing) {
+  const SagittalSample& before = *last_sample_;
+  for (std::uint32_t k = 1; k <= missing; ++k) {
+    const double t = static_cast<double>(k) / static_cast<double>(missing + 1);
+    feed({before.acc_long_mps2 + t * (next.acc_long_mps2 - before.acc_long_mps2),
+          before.acc_ap_mps2 + t * (next.acc_ap_mps2 - before.acc_ap_mps2),
+          before.gyro_ml_radps + t * (next.gyro_ml_radps - before.gyro_ml_radps)});
+    standstill_.step(before.gyro_ml_radps + t * (next.gyro_ml_radps - before.gyro_ml_radps));
+  }
+  counters_.bridged_samples += missing;
+}
+
+DeviceStepResult DevicePipeline::step(const DeviceInput& input) {
+  ++counters_.samples;
+  DeviceStepResult result;
+  const SequenceStep seq = sequence_.next(input.seq);
+  if (seq.kind == SequenceStep::Kind::Duplicate) {
+    ++counters_.duplicates;
+    result.readiness = Readiness::Fault;
+    return result;
+  }
+  SagittalSample sample = input.sample;
+  if (input.flagged_invalid) {
+    sample.gyro_ml_radps = std::numeric_limits<double>::quiet_NaN();
+  }
+  const bool usable = sample.is_finite();
+  if (seq.kind == SequenceStep::Kind::Gap) {
+    ++counters_.gaps;
+    counters_.missing_samples += seq.missing;
+    result.missing_before = seq.missing;
+    if (usable && last_sample_ && seq.missing <= config_.max_bridged_gap_samples) {
+      bridge_gap(sample, seq.missing);
+      result.gap_bridged = true;
+    } else {
+      preprocessor_.reset();
+      standstill_.reset();
+      last_sample_.reset();
+      ++counters_.window_restarts;
+    }
+  } else if (seq.kind == SequenceStep::Kind::Restart) {
+    preprocessor_.reset();
+    standstill_.reset();
+    last_sample_.reset();
+    ++counters_.window_restarts;
+  }
+
+  if (!usable) {
+    ++counters_.invalid_samples;
+    feed(sample);  // the preprocessor rejects it and restarts its window
+    result.readiness = Readiness::Fault;
+    return result;
+  }
+  const PreprocessStatus status = feed(sample);
+  const bool standing = standstill_.step(sample.gyro_ml_radps);
+  accumulate_calibration(standing, result);
+  if (status == PreprocessStatus::Uncalibrated || online_) {
+    result.readiness = Readiness::Calibrating;
+  } else if (status != PreprocessStatus::WindowReady) {
+    result.readiness = Readiness::InputGap;
+  } else {
+    result.window_ready = true;
+    result.readiness = standing ? Readiness::NotWalking : Readiness::Valid;
+  }
+  return result;
+}
+
+void DevicePipeline::accumulate_calibration(bool standing, DeviceStepResult& result) {
+  if (!online_ || standing || mode_is_level_ == false || !preprocessor_.last_features()) {
+    return;
+  }
+  online_->add(*preprocessor_.last_features());
+  if (online_->count() < online_samples_needed_) {
+    return;
+  }
+  try {
+    set_calibration(online_->finish(online_samples_needed_));
+    result.calibration_completed = true;
+  } catch (const NormalizationError& e) {
+    calibration_error_ = e.what();
+    online_.emplace();  // a dead channel or no movement: start over, stay Calibrating
+  }
+}
+
+}  // namespace gaitdds::core::online
