@@ -31,6 +31,9 @@ find_package(fastrtps REQUIRED)
 
 add_subdirectory(idl)
 add_subdirectory(core)
+add_subdirectory(mcu_link)
+find_package(CLI11 REQUIRED)
+add_subdirectory(services)
 add_subdirectory(tools)
 
 if(GAITDDS_BUILD_TESTS)
