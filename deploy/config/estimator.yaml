@@ -1,0 +1,23 @@
+# estimator: gait phase and stair slope (docs/services.md).
+dds:
+  profiles_file: ../qos/gaitdds_profiles.xml
+  domain_id: 0
+log_level: info
+status_period_ms: 1000
+
+model: ../../models/sim/estimator.model
+# devices: [right_shank]   # default: every device on gait/imu
+
+calibration:
+  # file: /var/lib/gaitdds/calibration.yaml   # or --calibration-file; online results are saved there
+  online: true             # no calibration for a device → compute it from its first level walking
+  online_walking_s: 20
+  publish: true            # the estimator owns calibration: it publishes on gait/calibration
+  follow_topic: true
+
+gaps:
+  max_bridged_samples: 4   # ≤ 20 ms missing: interpolate; longer: restart the window
+
+standstill:
+  gyro_threshold_radps: 0.6
+  quiet_duration_s: 0.6

@@ -1,0 +1,4 @@
+add_subdirectory(common)
+add_subdirectory(estimator)
+add_subdirectory(classifier)
+add_subdirectory(sensor_bridge)

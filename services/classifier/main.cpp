@@ -1,0 +1,10 @@
+// classifier: gait/imu → locomotion mode (level walking, stair ascent, stair descent) on gait/mode.
+#include "gaitdds/service/inference_main.hpp"
+#include "mode_output.hpp"
+
+int main(int argc, char** argv) {
+  return gaitdds::service::run_inference_service<gaitdds::classifier::ModeOutput>(
+      argc, argv,
+      "classifier: locomotion mode (level walking, stair ascent, stair descent) from each device's gait/imu, one "
+      "gait/mode estimate per sample");
+}

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <gaitdds/msg/gaitddsPubSubTypes.h>
+
+#include <span>
+
+#include "gaitdds/core/model/model.hpp"
+#include "gaitdds/service/topic_names.hpp"
+
+namespace gaitdds::classifier {
+
+// The classifier's network outputs (probabilities of LW, SA, SD) as a
+// gait/mode message: mode = argmax. Without outputs the probabilities are
+// NaN and the mode is level walking, and the status says not valid.
+struct ModeOutput {
+  using Message = msg::ModeEstimate;
+  using PubSubType = msg::ModeEstimatePubSubType;
+  static constexpr const char* kServiceName = "classifier";
+  static constexpr const char* kTopic = service::topics::kMode;
+  static constexpr core::model::ModelKind kModelKind = core::model::ModelKind::Classifier;
+
+  static void fill(Message& message, std::span<const float> outputs);
+};
+
+}  // namespace gaitdds::classifier

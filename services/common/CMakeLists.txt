@@ -1,0 +1,18 @@
+# gaitdds_service: the small DDS layer every service shares — participant and
+# QoS profiles, typed readers/writers that always carry a listener, the 1 Hz
+# status topic, signal handling and the common YAML configuration.
+find_package(spdlog REQUIRED)
+add_library(gaitdds_service
+  src/calibration_sync.cpp
+  src/dds_session.cpp
+  src/estimate_status.cpp
+  src/host_clock.cpp
+  src/inference_config.cpp
+  src/latency_window.cpp
+  src/service_config.cpp
+  src/shutdown_signal.cpp
+  src/status_reporter.cpp)
+add_library(gaitdds::service ALIAS gaitdds_service)
+target_include_directories(gaitdds_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(gaitdds_service PUBLIC gaitdds::core gaitdds::types fastrtps spdlog::spdlog)
+gaitdds_set_warnings(gaitdds_service)

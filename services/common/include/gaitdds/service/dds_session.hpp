@@ -1,0 +1,71 @@
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace gaitdds::service {
+
+namespace fdds = eprosima::fastdds::dds;
+
+// A service cannot start: bad configuration, a missing QoS profile, a model
+// that does not fit. One line naming the file and field.
+class StartupError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct DdsOptions {
+  std::string profiles_file;  // Fast DDS XML; empty = FASTRTPS_DEFAULT_PROFILES_FILE or built-in defaults
+  int domain_id = 0;
+  std::string participant_profile = "gaitdds_participant";
+  std::string participant_name;  // shown by discovery tools, e.g. "gaitdds estimator@host"
+};
+
+// Loads a profiles file into the process-wide Fast DDS factory; throws
+// StartupError naming the file when Fast DDS rejects it (Fast DDS itself
+// only logs the problem).
+void load_qos_profiles(const std::string& profiles_file);
+
+// One DomainParticipant with one publisher and one subscriber, and the
+// topics the service uses. Writers and readers are created from named XML
+// profiles: QoS live in deploy/qos, never in code.
+class DdsSession {
+ public:
+  explicit DdsSession(const DdsOptions& options);
+  ~DdsSession();
+  DdsSession(const DdsSession&) = delete;
+  DdsSession& operator=(const DdsSession&) = delete;
+
+  // Registers PubSubType once and creates (or returns) the topic.
+  template <typename PubSubType>
+  fdds::Topic* topic(const std::string& name) {
+    auto found = topics_.find(name);
+    if (found != topics_.end()) {
+      return found->second;
+    }
+    fdds::TypeSupport type(new PubSubType());
+    return create_topic(name, type);
+  }
+
+  [[nodiscard]] fdds::DomainParticipant& participant() { return *participant_; }
+  [[nodiscard]] fdds::Publisher& publisher() { return *publisher_; }
+  [[nodiscard]] fdds::Subscriber& subscriber() { return *subscriber_; }
+
+ private:
+  fdds::Topic* create_topic(const std::string& name, fdds::TypeSupport& type);
+
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, fdds::Topic*> topics_;
+};
+
+}  // namespace gaitdds::service

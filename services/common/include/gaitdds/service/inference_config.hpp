@@ -1,0 +1,37 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <string>
+
+#include "gaitdds/core/model/model.hpp"
+#include "gaitdds/core/online/device_pipeline.hpp"
+#include "gaitdds/service/service_config.hpp"
+
+namespace gaitdds::service {
+
+// The YAML configuration of the estimator and the classifier
+// (docs/services.md lists every field).
+struct InferenceServiceConfig {
+  CommonServiceConfig common;
+  std::filesystem::path model_path;
+  std::set<std::string> devices;  // empty: every device that publishes on gait/imu
+  core::online::DevicePipelineConfig pipeline;
+
+  std::optional<std::filesystem::path> calibration_file;  // loaded at start; online results saved here
+  bool online_calibration = true;                         // calibrate online when a device has no calibration
+  bool publish_calibration = true;                        // put our calibrations on gait/calibration
+  bool follow_calibration_topic = true;                   // use calibrations other services publish
+  bool recalibrate = false;  // ignore the file and calibrate online (command line --recalibrate)
+};
+
+// Throws core::io::ConfigError ("<file>: <field>: <problem>").
+[[nodiscard]] InferenceServiceConfig load_inference_config(const std::filesystem::path& path);
+
+// Loads the model and checks it against the configuration; throws
+// StartupError naming the model file and the first mismatch.
+[[nodiscard]] core::model::Model load_checked_model(const InferenceServiceConfig& config,
+                                                    core::model::ModelKind expected_kind);
+
+}  // namespace gaitdds::service

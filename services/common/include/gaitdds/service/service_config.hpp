@@ -1,0 +1,29 @@
+#pragma once
+
+#include <chrono>
+#include <set>
+#include <string>
+
+#include "gaitdds/core/io/yaml_config.hpp"
+#include "gaitdds/service/dds_session.hpp"
+
+namespace gaitdds::service {
+
+// The part of every service's YAML file that is the same for all of them:
+//   dds: {profiles_file: ..., domain_id: 0}
+//   log_level: info            # trace, debug, info, warn, error
+//   status_period_ms: 1000
+struct CommonServiceConfig {
+  DdsOptions dds;
+  std::string log_level = "info";
+  std::chrono::milliseconds status_period{1000};
+};
+
+// The top-level field names CommonServiceConfig reads, for reject_unknown().
+[[nodiscard]] std::set<std::string> common_config_fields();
+// Throws core::io::ConfigError naming the file and field.
+[[nodiscard]] CommonServiceConfig read_common_config(const core::io::YamlConfigReader& root);
+// Applies log_level to spdlog; throws ConfigError for an unknown level.
+void apply_log_level(const CommonServiceConfig& config, const core::io::YamlConfigReader& root);
+
+}  // namespace gaitdds::service

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <gaitdds/msg/gaitddsPubSubTypes.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "gaitdds/service/typed_writer.hpp"
+
+namespace gaitdds::service {
+
+// A service's view of itself at one moment; the reporter adds identity and time.
+struct StatusSnapshot {
+  msg::ServiceState state = msg::SERVICE_RUNNING;
+  std::uint64_t samples_in = 0;
+  std::uint64_t samples_out = 0;
+  std::uint64_t samples_rejected = 0;
+  std::uint64_t sequence_gaps = 0;
+  std::uint64_t deadline_misses = 0;
+  double latency_median_us = 0.0;
+  double latency_max_us = 0.0;
+  std::string message;
+};
+
+// Publishes gait/status (transient-local) once per period from a snapshot
+// the service provides, on its own thread, and logs it every log_every.
+class StatusReporter {
+ public:
+  using SnapshotFn = std::function<StatusSnapshot()>;
+
+  StatusReporter(DdsSession& session, std::string service_name, std::string model_id, SnapshotFn snapshot,
+                 std::chrono::milliseconds period = std::chrono::milliseconds(1000),
+                 std::chrono::milliseconds log_every = std::chrono::milliseconds(10000));
+  ~StatusReporter();
+  StatusReporter(const StatusReporter&) = delete;
+  StatusReporter& operator=(const StatusReporter&) = delete;
+
+  // Publishes a final STOPPING status and stops the thread.
+  void stop();
+
+ private:
+  void run();
+  void publish(const StatusSnapshot& snapshot);
+
+  TypedWriter<msg::ServiceStatus, msg::ServiceStatusPubSubType> writer_;
+  std::string service_name_;
+  std::string host_name_;
+  std::string model_id_;
+  SnapshotFn snapshot_;
+  std::chrono::milliseconds period_;
+  std::chrono::milliseconds log_every_;
+  std::chrono::steady_clock::time_point started_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stopping_ = false;
+  std::thread thread_;
+};
+
+}  // namespace gaitdds::service

@@ -1,0 +1,29 @@
+#pragma once
+
+// The topic names of docs/topics.md and the XML profile names of
+// deploy/qos/gaitdds_profiles.xml, in one place.
+namespace gaitdds::service {
+
+namespace topics {
+inline constexpr const char* kImu = "gait/imu";
+inline constexpr const char* kContact = "gait/contact";
+inline constexpr const char* kModeLabel = "gait/mode_label";
+inline constexpr const char* kPhase = "gait/phase";
+inline constexpr const char* kMode = "gait/mode";
+inline constexpr const char* kCalibration = "gait/calibration";
+inline constexpr const char* kStatus = "gait/status";
+}  // namespace topics
+
+namespace profiles {
+inline constexpr const char* kImuWriter = "imu_writer";
+inline constexpr const char* kImuReader = "imu_reader";
+inline constexpr const char* kEstimateWriter = "estimate_writer";
+inline constexpr const char* kEstimateReader = "estimate_reader";
+inline constexpr const char* kLabelWriter = "label_writer";
+inline constexpr const char* kLabelReader = "label_reader";
+inline constexpr const char* kLatchedWriter = "latched_writer";
+inline constexpr const char* kLatchedReader = "latched_reader";
+inline constexpr const char* kRecorderReader = "recorder_reader";
+}  // namespace profiles
+
+}  // namespace gaitdds::service

@@ -1,0 +1,92 @@
+#include "gaitdds/service/inference_config.hpp"
+
+#include "gaitdds/core/model/model_file.hpp"
+
+namespace gaitdds::service {
+
+InferenceServiceConfig load_inference_config(const std::filesystem::path& path) {
+  const auto root = core::io::YamlConfigReader::load_file(path);
+  std::set<std::string> known = common_config_fields();
+  known.insert({"model", "devices", "features", "calibration", "gaps", "standstill"});
+  root.reject_unknown(known);
+
+  InferenceServiceConfig config;
+  config.common = read_common_config(root);
+  config.model_path = root.path_field("model");
+  if (root.has("devices")) {
+    for (const auto& id : root.required<std::vector<std::string>>("devices")) {
+      if (id.empty() || id.size() > 32) {
+        root.fail("devices", "device ids must be 1..32 characters, got '" + id + "'");
+      }
+      config.devices.insert(id);
+    }
+  }
+  core::FeatureConfig& features = config.pipeline.features;
+  if (const auto section = root.optional_section("features")) {
+    section->reject_unknown({"sample_rate_hz", "lowpass_cutoff_hz", "angle_time_constant_s", "velocity_time_constant_s",
+                             "window_length_samples"});
+    section->optional("sample_rate_hz", features.sample_rate_hz);
+    section->optional("lowpass_cutoff_hz", features.lowpass_cutoff_hz);
+    section->optional("angle_time_constant_s", features.angle_time_constant_s);
+    section->optional("velocity_time_constant_s", features.velocity_time_constant_s);
+    section->optional("window_length_samples", features.window_length_samples);
+    try {
+      features.validate();
+    } catch (const std::invalid_argument& e) {
+      section->fail("", e.what());
+    }
+  }
+  if (const auto section = root.optional_section("calibration")) {
+    section->reject_unknown({"file", "online", "online_walking_s", "publish", "follow_topic"});
+    if (section->has("file")) {
+      config.calibration_file = section->path_field("file");
+    }
+    section->optional("online", config.online_calibration);
+    section->optional("online_walking_s", config.pipeline.online_calibration_walking_s);
+    if (!(config.pipeline.online_calibration_walking_s >= 2.0)) {
+      section->fail("online_walking_s", "must be at least 2 s of walking");
+    }
+    section->optional("publish", config.publish_calibration);
+    section->optional("follow_topic", config.follow_calibration_topic);
+  }
+  if (const auto section = root.optional_section("gaps")) {
+    section->reject_unknown({"max_bridged_samples"});
+    section->optional("max_bridged_samples", config.pipeline.max_bridged_gap_samples);
+    if (config.pipeline.max_bridged_gap_samples > 40) {
+      section->fail("max_bridged_samples", "must be <= 40 (200 ms); longer gaps cannot be interpolated honestly");
+    }
+  }
+  if (const auto section = root.optional_section("standstill")) {
+    section->reject_unknown({"gyro_threshold_radps", "quiet_duration_s"});
+    section->optional("gyro_threshold_radps", config.pipeline.standstill.gyro_threshold_radps);
+    section->optional("quiet_duration_s", config.pipeline.standstill.quiet_duration_s);
+    if (!(config.pipeline.standstill.gyro_threshold_radps > 0.0)) {
+      section->fail("gyro_threshold_radps", "must be > 0");
+    }
+    if (!(config.pipeline.standstill.quiet_duration_s > 0.0)) {
+      section->fail("quiet_duration_s", "must be > 0");
+    }
+  }
+  return config;
+}
+
+core::model::Model load_checked_model(const InferenceServiceConfig& config, core::model::ModelKind expected_kind) {
+  core::model::Model model;
+  try {
+    model = core::model::load_model(config.model_path);
+  } catch (const core::model::ModelFileError& e) {
+    throw StartupError(e.what());
+  }
+  if (model.kind != expected_kind) {
+    throw StartupError(config.model_path.string() + ": kind: the model is a " + core::model::to_string(model.kind) +
+                       ", this service needs a " + core::model::to_string(expected_kind));
+  }
+  try {
+    core::model::check_feature_compatibility(model, config.pipeline.features, config.model_path.string());
+  } catch (const std::invalid_argument& e) {
+    throw StartupError(e.what());
+  }
+  return model;
+}
+
+}  // namespace gaitdds::service

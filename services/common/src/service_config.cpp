@@ -1,0 +1,40 @@
+#include "gaitdds/service/service_config.hpp"
+
+#include <spdlog/spdlog.h>
+
+namespace gaitdds::service {
+
+std::set<std::string> common_config_fields() { return {"dds", "log_level", "status_period_ms"}; }
+
+CommonServiceConfig read_common_config(const core::io::YamlConfigReader& root) {
+  CommonServiceConfig config;
+  if (const auto dds = root.optional_section("dds")) {
+    dds->reject_unknown({"profiles_file", "domain_id", "participant_profile"});
+    if (dds->has("profiles_file")) {
+      config.dds.profiles_file = dds->path_field("profiles_file").string();
+    }
+    dds->optional("domain_id", config.dds.domain_id);
+    if (config.dds.domain_id < 0 || config.dds.domain_id > 232) {
+      dds->fail("domain_id", "must be 0..232");
+    }
+    dds->optional("participant_profile", config.dds.participant_profile);
+  }
+  root.optional("log_level", config.log_level);
+  int period_ms = static_cast<int>(config.status_period.count());
+  root.optional("status_period_ms", period_ms);
+  if (period_ms < 10) {
+    root.fail("status_period_ms", "must be >= 10");
+  }
+  config.status_period = std::chrono::milliseconds(period_ms);
+  return config;
+}
+
+void apply_log_level(const CommonServiceConfig& config, const core::io::YamlConfigReader& root) {
+  const spdlog::level::level_enum level = spdlog::level::from_str(config.log_level);
+  if (level == spdlog::level::off && config.log_level != "off") {
+    root.fail("log_level", "must be trace, debug, info, warn, error or off, got '" + config.log_level + "'");
+  }
+  spdlog::set_level(level);
+}
+
+}  // namespace gaitdds::service

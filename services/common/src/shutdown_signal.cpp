@@ -1,0 +1,65 @@
+#include "gaitdds/service/shutdown_signal.hpp"
+
+#include <pthread.h>
+#include <signal.h>
+
+namespace gaitdds::service {
+namespace {
+
+sigset_t stop_signals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  return set;
+}
+
+}  // namespace
+
+ShutdownSignal::ShutdownSignal() {
+  const sigset_t set = stop_signals();
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  waiter_ = std::thread([this, set] {
+    int received = 0;
+    sigwait(&set, &received);
+    waiter_done_ = true;
+    request(received);
+  });
+}
+
+ShutdownSignal::~ShutdownSignal() {
+  if (!waiter_done_) {
+    // Wake the waiter with a signal of the blocked set, sent to that thread only.
+    pthread_kill(waiter_.native_handle(), SIGTERM);
+  }
+  waiter_.join();
+}
+
+bool ShutdownSignal::wait_for(std::chrono::milliseconds timeout) {
+  std::unique_lock lock(mutex_);
+  return changed_.wait_for(lock, timeout, [this] { return requested_; });
+}
+
+bool ShutdownSignal::requested() {
+  std::lock_guard lock(mutex_);
+  return requested_;
+}
+
+int ShutdownSignal::signal_number() {
+  std::lock_guard lock(mutex_);
+  return signal_number_;
+}
+
+void ShutdownSignal::request(int signal_number) {
+  {
+    std::lock_guard lock(mutex_);
+    if (requested_) {
+      return;
+    }
+    requested_ = true;
+    signal_number_ = signal_number;
+  }
+  changed_.notify_all();
+}
+
+}  // namespace gaitdds::service

@@ -1,0 +1,10 @@
+// estimator: gait/imu → gait phase and stair slope (paper section II) on gait/phase.
+#include "gaitdds/service/inference_main.hpp"
+#include "phase_output.hpp"
+
+int main(int argc, char** argv) {
+  return gaitdds::service::run_inference_service<gaitdds::estimator::PhaseOutput>(
+      argc, argv,
+      "estimator: continuous gait phase and stair slope from each device's gait/imu, one gait/phase estimate per "
+      "sample");
+}

@@ -1,0 +1,24 @@
+#include "phase_output.hpp"
+
+#include <limits>
+
+#include "gaitdds/core/signal/gait_phase.hpp"
+
+namespace gaitdds::estimator {
+
+void PhaseOutput::fill(Message& message, std::span<const float> outputs) {
+  if (outputs.size() < 3) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    message.phase_x(nan);
+    message.phase_y(nan);
+    message.phase_percent(nan);
+    message.slope_deg(nan);
+    return;
+  }
+  message.phase_x(outputs[0]);
+  message.phase_y(outputs[1]);
+  message.phase_percent(core::vector_to_phase({outputs[0], outputs[1]}));
+  message.slope_deg(outputs[2]);
+}
+
+}  // namespace gaitdds::estimator

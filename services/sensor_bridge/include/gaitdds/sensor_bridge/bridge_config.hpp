@@ -1,0 +1,55 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gaitdds/core/signal/mounting.hpp"
+#include "gaitdds/mcu_link/raw_units.hpp"
+#include "gaitdds/service/service_config.hpp"
+
+namespace gaitdds::sensor_bridge {
+
+struct DeviceConfig {
+  std::uint8_t index = 0;  // device_index in the MCU's frames
+  std::string device_id;   // instance key on every topic, e.g. "left_shank"
+  core::MountingConfig mounting;
+  mcu_link::SensorRanges ranges;
+  double force_newton_per_count = 1.0;  // foot force sensors; 1 = publish raw counts
+};
+
+struct SerialLinkConfig {
+  std::string device;
+  unsigned baud_rate = 921600;
+};
+struct UdpLinkConfig {
+  std::string listen = "0.0.0.0:5600";
+  std::optional<std::string> mcu;  // empty: answer whoever sent the last datagram
+};
+
+// When the downlink must stop saying "valid" (docs/services.md).
+struct DownlinkTiming {
+  std::chrono::milliseconds deadline{10};        // no new estimate for this long → invalid
+  std::chrono::milliseconds max_age{30};         // source sample older than this when the estimate arrives → invalid
+  std::chrono::milliseconds invalid_repeat{5};   // while invalid, repeat the invalid frame this often
+  std::chrono::milliseconds watchdog_period{1};  // how often staleness is checked
+};
+
+struct BridgeConfig {
+  service::CommonServiceConfig common;
+  std::optional<SerialLinkConfig> serial;
+  std::optional<UdpLinkConfig> udp;
+  std::vector<DeviceConfig> devices;
+  DownlinkTiming downlink;
+
+  [[nodiscard]] const DeviceConfig* device_by_index(std::uint8_t index) const;
+  [[nodiscard]] const DeviceConfig* device_by_id(const std::string& id) const;
+};
+
+// Throws core::io::ConfigError ("<file>: <field>: <problem>").
+[[nodiscard]] BridgeConfig load_bridge_config(const std::filesystem::path& path);
+
+}  // namespace gaitdds::sensor_bridge

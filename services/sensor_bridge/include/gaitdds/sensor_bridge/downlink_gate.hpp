@@ -1,0 +1,77 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+
+#include "gaitdds/mcu_link/messages.hpp"
+#include "gaitdds/sensor_bridge/bridge_config.hpp"
+
+namespace gaitdds::sensor_bridge {
+
+// The estimator's answer for one sample, as far as the downlink needs it.
+struct PhasePart {
+  std::uint32_t source_seq = 0;
+  bool valid = false;  // status ESTIMATE_VALID
+  float phase_percent = 0.0F;
+  float slope_deg = 0.0F;
+};
+// The classifier's answer for one sample.
+struct ModePart {
+  std::uint32_t source_seq = 0;
+  bool valid = false;
+  std::uint8_t mode = 0;
+  std::array<float, 3> probabilities{};
+};
+
+// Decides, for one device, what goes down to the MCU and whether it may be
+// acted on. No DDS and no clock of its own: times are passed in (monotonic
+// ns), so every rule is testable. The rules (docs/services.md):
+//  * an estimate goes down when the phase and the mode for the same sample
+//    have both arrived — exactly one frame per sample;
+//  * it is valid only if both services said valid, its source sample is not
+//    older than max_age, both publishers are alive, and the bridge did not
+//    flag the source sample;
+//  * if no pair arrives for longer than the deadline, or a publisher lost
+//    liveliness, an invalid frame goes down every invalid_repeat.
+class DownlinkGate {
+ public:
+  DownlinkGate(std::uint8_t device_index, const DownlinkTiming& timing, std::int64_t start_ns);
+
+  // The uplink sample `seq` arrived at `now_ns`; `input_fault` if the bridge flagged it.
+  void sample_received(std::uint32_t seq, std::int64_t now_ns, bool input_fault);
+  std::optional<mcu_link::EstimateMessage> on_phase(const PhasePart& phase, std::int64_t now_ns);
+  std::optional<mcu_link::EstimateMessage> on_mode(const ModePart& mode, std::int64_t now_ns);
+  void set_publishers_alive(bool alive) { publishers_alive_ = alive; }
+  // The watchdog: an invalid frame when the estimates are late or gone.
+  std::optional<mcu_link::EstimateMessage> on_tick(std::int64_t now_ns);
+
+  [[nodiscard]] std::uint64_t valid_sent() const { return valid_sent_; }
+  [[nodiscard]] std::uint64_t invalid_sent() const { return invalid_sent_; }
+
+ private:
+  struct Received {
+    std::uint32_t seq = 0;
+    std::int64_t time_ns = -1;
+    bool input_fault = false;
+  };
+  std::optional<mcu_link::EstimateMessage> try_pair(std::int64_t now_ns);
+  [[nodiscard]] const Received* received(std::uint32_t seq) const;
+
+  static constexpr std::size_t kHistory = 1024;  // 5 s at 200 Hz
+
+  std::uint8_t device_index_;
+  std::int64_t deadline_ns_, max_age_ns_, invalid_repeat_ns_;
+  std::array<Received, kHistory> received_{};
+  std::optional<PhasePart> phase_;
+  std::optional<ModePart> mode_;
+  std::optional<std::uint32_t> last_paired_seq_;
+  std::int64_t last_pair_ns_;
+  std::int64_t last_invalid_ns_ = INT64_MIN / 2;
+  bool ever_paired_ = false;
+  bool publishers_alive_ = true;
+  std::uint64_t valid_sent_ = 0;
+  std::uint64_t invalid_sent_ = 0;
+};
+
+}  // namespace gaitdds::sensor_bridge

@@ -1,0 +1,109 @@
+#pragma once
+
+#include <gaitdds/msg/gaitddsPubSubTypes.h>
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "gaitdds/core/online/sequence_tracker.hpp"
+#include "gaitdds/mcu_link/byte_link.hpp"
+#include "gaitdds/mcu_link/frame_codec.hpp"
+#include "gaitdds/sensor_bridge/bridge_config.hpp"
+#include "gaitdds/sensor_bridge/downlink_gate.hpp"
+#include "gaitdds/service/latency_window.hpp"
+#include "gaitdds/service/rate_limited_log.hpp"
+#include "gaitdds/service/shutdown_signal.hpp"
+#include "gaitdds/service/status_reporter.hpp"
+#include "gaitdds/service/typed_reader.hpp"
+#include "gaitdds/service/typed_writer.hpp"
+
+namespace gaitdds::sensor_bridge {
+
+// Counters of everything the bridge could not pass on as it came.
+struct BridgeCounters {
+  std::atomic<std::uint64_t> imu_frames{0};
+  std::atomic<std::uint64_t> imu_published{0};
+  std::atomic<std::uint64_t> unknown_device_frames{0};
+  std::atomic<std::uint64_t> duplicate_samples{0};  // dropped: already passed on
+  std::atomic<std::uint64_t> sequence_gaps{0};
+  std::atomic<std::uint64_t> missing_samples{0};
+  std::atomic<std::uint64_t> time_backwards{0};
+  std::atomic<std::uint64_t> invalid_values{0};  // MCU said read error, or a bad button mode
+  std::atomic<std::uint64_t> saturated_samples{0};
+  std::atomic<std::uint64_t> downlink_valid{0};
+  std::atomic<std::uint64_t> downlink_invalid{0};
+  std::atomic<std::uint64_t> downlink_write_failures{0};
+};
+
+// The bridge between the prosthesis MCU and DDS: frames from the link →
+// gait/imu, gait/contact, gait/mode_label; gait/phase + gait/mode → one
+// downlink frame per sample, or "invalid" when they are late, stale, not
+// valid, or their publisher is gone.
+class SensorBridge {
+ public:
+  SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLink> link);
+  ~SensorBridge();
+  SensorBridge(const SensorBridge&) = delete;
+  SensorBridge& operator=(const SensorBridge&) = delete;
+
+  // Reads the link on the calling thread until `stop` is requested.
+  void run(service::ShutdownSignal& stop);
+  [[nodiscard]] service::StatusSnapshot snapshot();
+  [[nodiscard]] const BridgeCounters& counters() const { return counters_; }
+
+ private:
+  struct Device {
+    const DeviceConfig* config = nullptr;
+    core::online::SequenceTracker imu_sequence;
+    std::optional<std::uint64_t> last_mcu_time_us;
+    DownlinkGate gate;
+  };
+
+  void on_message(const mcu_link::Message& message);
+  void handle(const mcu_link::ImuSampleMessage& m);
+  void handle(const mcu_link::FootForceMessage& m);
+  void handle(const mcu_link::ModeButtonMessage& m);
+  void handle(const mcu_link::EstimateMessage& m);
+  void on_phase(const msg::GaitPhaseEstimate& estimate);
+  void on_mode(const msg::ModeEstimate& estimate);
+  void on_liveliness(bool phase_side, std::int32_t alive_count);
+  void watchdog_loop();
+  void send(const std::optional<mcu_link::EstimateMessage>& message);
+  void warn(service::RateLimitedLog& log, const std::string& text);
+  Device* device_by_index(std::uint8_t index);
+  Device* device_by_id(const std::string& id);
+  std::uint32_t uplink_flags(Device& device, const core::online::SequenceStep& step,
+                             const mcu_link::ImuSampleMessage& m);
+
+  BridgeConfig config_;
+  std::unique_ptr<mcu_link::ByteLink> link_;
+  mcu_link::FrameDecoder decoder_;
+  BridgeCounters counters_;
+  service::LatencyWindow round_trip_;
+
+  std::mutex mutex_;  // devices_ (gates), liveliness, last_warning_
+  std::map<std::uint8_t, Device> devices_;
+  bool phase_alive_ = false;
+  bool mode_alive_ = false;
+  std::string last_warning_;
+  service::RateLimitedLog decode_log_, sequence_log_, device_log_, value_log_, link_log_;
+
+  service::DdsSession session_;
+  service::TypedWriter<msg::ImuSample, msg::ImuSamplePubSubType> imu_writer_;
+  service::TypedWriter<msg::ContactSample, msg::ContactSamplePubSubType> contact_writer_;
+  service::TypedWriter<msg::ModeLabel, msg::ModeLabelPubSubType> label_writer_;
+  service::TypedReader<msg::GaitPhaseEstimate, msg::GaitPhaseEstimatePubSubType> phase_reader_;
+  service::TypedReader<msg::ModeEstimate, msg::ModeEstimatePubSubType> mode_reader_;
+  std::atomic<bool> stopping_{false};
+  std::thread watchdog_;
+  service::StatusReporter status_;
+};
+
+// The link the configuration asks for. Throws mcu_link::LinkError.
+[[nodiscard]] std::unique_ptr<mcu_link::ByteLink> open_link(const BridgeConfig& config);
+
+}  // namespace gaitdds::sensor_bridge

@@ -1,0 +1,131 @@
+#include "gaitdds/sensor_bridge/bridge_config.hpp"
+
+#include <set>
+
+namespace gaitdds::sensor_bridge {
+namespace {
+
+using core::io::YamlConfigReader;
+
+std::chrono::milliseconds positive_ms(const YamlConfigReader& section, const std::string& field,
+                                      std::chrono::milliseconds fallback) {
+  int value = static_cast<int>(fallback.count());
+  section.optional(field, value);
+  if (value <= 0) {
+    section.fail(field, "must be > 0 ms");
+  }
+  return std::chrono::milliseconds(value);
+}
+
+DeviceConfig read_device(const YamlConfigReader& d) {
+  d.reject_unknown({"index", "device_id", "mounting", "acc_range_g", "gyro_range_dps", "force_newton_per_count"});
+  DeviceConfig device;
+  const int index = d.required<int>("index");
+  if (index < 0 || index > 255) {
+    d.fail("index", "must be 0..255 (one byte in the MCU frames)");
+  }
+  device.index = static_cast<std::uint8_t>(index);
+  device.device_id = d.required<std::string>("device_id");
+  if (device.device_id.empty() || device.device_id.size() > 32) {
+    d.fail("device_id", "must be 1..32 characters");
+  }
+  if (const auto m = d.optional_section("mounting")) {
+    m->reject_unknown({"anterior", "proximal", "right"});
+    try {
+      device.mounting =
+          core::MountingConfig::from_text(m->required<std::string>("anterior"), m->required<std::string>("proximal"),
+                                          m->required<std::string>("right"));
+    } catch (const std::invalid_argument& e) {
+      m->fail("", e.what());
+    }
+  }
+  d.optional("acc_range_g", device.ranges.acc_range_g);
+  d.optional("gyro_range_dps", device.ranges.gyro_range_dps);
+  d.optional("force_newton_per_count", device.force_newton_per_count);
+  if (!(device.ranges.acc_range_g > 0.0 && device.ranges.acc_range_g <= 64.0)) {
+    d.fail("acc_range_g", "must be in (0, 64]");
+  }
+  if (!(device.ranges.gyro_range_dps > 0.0 && device.ranges.gyro_range_dps <= 8000.0)) {
+    d.fail("gyro_range_dps", "must be in (0, 8000]");
+  }
+  if (!(device.force_newton_per_count > 0.0)) {
+    d.fail("force_newton_per_count", "must be > 0");
+  }
+  return device;
+}
+
+}  // namespace
+
+const DeviceConfig* BridgeConfig::device_by_index(std::uint8_t index) const {
+  for (const auto& d : devices) {
+    if (d.index == index) {
+      return &d;
+    }
+  }
+  return nullptr;
+}
+
+const DeviceConfig* BridgeConfig::device_by_id(const std::string& id) const {
+  for (const auto& d : devices) {
+    if (d.device_id == id) {
+      return &d;
+    }
+  }
+  return nullptr;
+}
+
+BridgeConfig load_bridge_config(const std::filesystem::path& path) {
+  const auto root = YamlConfigReader::load_file(path);
+  std::set<std::string> known = service::common_config_fields();
+  known.insert({"link", "devices", "downlink"});
+  root.reject_unknown(known);
+
+  BridgeConfig config;
+  config.common = service::read_common_config(root);
+  const YamlConfigReader link = root.section("link");
+  link.reject_unknown({"serial", "udp"});
+  if (const auto serial = link.optional_section("serial")) {
+    serial->reject_unknown({"device", "baud_rate"});
+    config.serial = SerialLinkConfig{serial->required<std::string>("device"), 921600};
+    serial->optional("baud_rate", config.serial->baud_rate);
+  }
+  if (const auto udp = link.optional_section("udp")) {
+    udp->reject_unknown({"listen", "mcu"});
+    config.udp = UdpLinkConfig{};
+    udp->optional("listen", config.udp->listen);
+    if (udp->has("mcu")) {
+      config.udp->mcu = udp->required<std::string>("mcu");
+    }
+  }
+  if (config.serial.has_value() == config.udp.has_value()) {
+    link.fail("", "needs exactly one of serial: or udp:");
+  }
+
+  std::set<std::uint8_t> indices;
+  std::set<std::string> ids;
+  for (const YamlConfigReader& d : root.section_list("devices")) {
+    DeviceConfig device = read_device(d);
+    if (!indices.insert(device.index).second) {
+      d.fail("index", "used by two devices");
+    }
+    if (!ids.insert(device.device_id).second) {
+      d.fail("device_id", "'" + device.device_id + "' used by two devices");
+    }
+    config.devices.push_back(std::move(device));
+  }
+
+  if (const auto downlink = root.optional_section("downlink")) {
+    downlink->reject_unknown({"deadline_ms", "max_age_ms", "invalid_repeat_ms", "watchdog_period_ms"});
+    DownlinkTiming& t = config.downlink;
+    t.deadline = positive_ms(*downlink, "deadline_ms", t.deadline);
+    t.max_age = positive_ms(*downlink, "max_age_ms", t.max_age);
+    t.invalid_repeat = positive_ms(*downlink, "invalid_repeat_ms", t.invalid_repeat);
+    t.watchdog_period = positive_ms(*downlink, "watchdog_period_ms", t.watchdog_period);
+    if (t.watchdog_period > t.deadline) {
+      downlink->fail("watchdog_period_ms", "must not exceed deadline_ms");
+    }
+  }
+  return config;
+}
+
+}  // namespace gaitdds::sensor_bridge

@@ -1,0 +1,356 @@
+#include "gaitdds/sensor_bridge/sensor_bridge.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <array>
+
+#include "gaitdds/mcu_link/serial_link.hpp"
+#include "gaitdds/mcu_link/udp_link.hpp"
+#include "gaitdds/service/host_clock.hpp"
+#include "gaitdds/service/topic_names.hpp"
+
+namespace gaitdds::sensor_bridge {
+namespace {
+
+using service::monotonic_ns;
+using service::realtime_ns;
+namespace topics = service::topics;
+namespace profiles = service::profiles;
+
+service::DdsOptions participant_options(const BridgeConfig& config) {
+  service::DdsOptions options = config.common.dds;
+  options.participant_name = "gaitdds sensor_bridge@" + service::host_name();
+  return options;
+}
+
+}  // namespace
+
+std::unique_ptr<mcu_link::ByteLink> open_link(const BridgeConfig& config) {
+  if (config.serial) {
+    return std::make_unique<mcu_link::SerialLink>(config.serial->device, config.serial->baud_rate);
+  }
+  std::optional<mcu_link::UdpEndpoint> mcu;
+  if (config.udp->mcu) {
+    mcu = mcu_link::UdpEndpoint::parse(*config.udp->mcu);
+  }
+  return std::make_unique<mcu_link::UdpLink>(mcu_link::UdpEndpoint::parse(config.udp->listen), mcu);
+}
+
+SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLink> link)
+    : config_(std::move(config)),
+      link_(std::move(link)),
+      decoder_([this](const mcu_link::Message& m) { on_message(m); }),
+      session_(participant_options(config_)),
+      imu_writer_(session_, topics::kImu, profiles::kImuWriter),
+      contact_writer_(session_, topics::kContact, profiles::kLabelWriter),
+      label_writer_(session_, topics::kModeLabel, profiles::kLabelWriter),
+      phase_reader_(
+          session_, topics::kPhase, profiles::kEstimateReader,
+          {.on_sample = [this](const msg::GaitPhaseEstimate& e, const service::fdds::SampleInfo&) { on_phase(e); },
+           .on_deadline_missed = {},
+           .on_liveliness_changed = [this](std::int32_t alive) { on_liveliness(true, alive); }}),
+      mode_reader_(session_, topics::kMode, profiles::kEstimateReader,
+                   {.on_sample = [this](const msg::ModeEstimate& e, const service::fdds::SampleInfo&) { on_mode(e); },
+                    .on_deadline_missed = {},
+                    .on_liveliness_changed = [this](std::int32_t alive) { on_liveliness(false, alive); }}),
+      status_(
+          session_, "sensor_bridge", "", [this] { return snapshot(); }, config_.common.status_period) {
+  const std::int64_t now = monotonic_ns();
+  std::lock_guard lock(mutex_);
+  for (const DeviceConfig& d : config_.devices) {
+    devices_.emplace(d.index, Device{&d, core::online::SequenceTracker{}, std::nullopt,
+                                     DownlinkGate(d.index, config_.downlink, now)});
+    devices_.at(d.index).gate.set_publishers_alive(false);
+  }
+  watchdog_ = std::thread([this] { watchdog_loop(); });
+}
+
+SensorBridge::~SensorBridge() {
+  stopping_ = true;
+  watchdog_.join();
+  status_.stop();
+}
+
+void SensorBridge::run(service::ShutdownSignal& stop) {
+  spdlog::info("link: {}", link_->describe());
+  std::array<std::uint8_t, 4096> buffer{};
+  bool was_up = false;
+  std::uint64_t rejected_before = 0;
+  while (!stop.requested()) {
+    const mcu_link::ReadResult result = link_->read(buffer, std::chrono::milliseconds(100));
+    if (result.link_up != was_up) {
+      was_up = result.link_up;
+      if (was_up) {
+        spdlog::info("link up: {} (reconnects so far: {})", link_->describe(), link_->reconnects());
+      } else {
+        std::lock_guard lock(mutex_);
+        last_warning_ = "link down: " + link_->describe() + "; reconnecting";
+        spdlog::warn("{}", last_warning_);
+      }
+    }
+    decoder_.feed(std::span<const std::uint8_t>(buffer.data(), result.bytes));
+    if (decoder_.counters().rejected_frames() != rejected_before) {
+      rejected_before = decoder_.counters().rejected_frames();
+      std::lock_guard lock(mutex_);
+      warn(decode_log_, std::string("bad frame from the MCU: ") + decoder_.last_error() + " (" +
+                            std::to_string(rejected_before) + " rejected so far)");
+    }
+  }
+}
+
+void SensorBridge::on_message(const mcu_link::Message& message) {
+  std::visit([this](const auto& m) { handle(m); }, message);
+}
+
+SensorBridge::Device* SensorBridge::device_by_index(std::uint8_t index) {
+  const auto found = devices_.find(index);
+  if (found != devices_.end()) {
+    return &found->second;
+  }
+  ++counters_.unknown_device_frames;
+  warn(device_log_, "frame for device index " + std::to_string(index) + ", which is not configured: dropped");
+  return nullptr;
+}
+
+SensorBridge::Device* SensorBridge::device_by_id(const std::string& id) {
+  for (auto& [index, device] : devices_) {
+    if (device.config->device_id == id) {
+      return &device;
+    }
+  }
+  return nullptr;
+}
+
+std::uint32_t SensorBridge::uplink_flags(Device& device, const core::online::SequenceStep& step,
+                                         const mcu_link::ImuSampleMessage& m) {
+  std::uint32_t flags = 0;
+  if (step.kind == core::online::SequenceStep::Kind::Gap || step.kind == core::online::SequenceStep::Kind::Restart) {
+    flags |= msg::SAMPLE_FLAG_SEQUENCE_GAP;
+    ++counters_.sequence_gaps;
+    counters_.missing_samples += step.missing;
+    warn(sequence_log_, device.config->device_id + ": " +
+                            (step.kind == core::online::SequenceStep::Kind::Gap
+                                 ? std::to_string(step.missing) + " samples missing before seq " + std::to_string(m.seq)
+                                 : "sequence restarted at " + std::to_string(m.seq) + " (MCU reset?)"));
+  }
+  if (device.last_mcu_time_us && m.mcu_time_us < *device.last_mcu_time_us) {
+    flags |= msg::SAMPLE_FLAG_TIME_BACKWARDS;
+    ++counters_.time_backwards;
+    warn(sequence_log_, device.config->device_id + ": MCU time went backwards at seq " + std::to_string(m.seq));
+  }
+  device.last_mcu_time_us = m.mcu_time_us;
+  if ((m.status & mcu_link::kImuStatusReadError) != 0) {
+    flags |= msg::SAMPLE_FLAG_VALUE_INVALID;
+    ++counters_.invalid_values;
+    warn(value_log_, device.config->device_id + ": MCU reports an IMU read error at seq " + std::to_string(m.seq));
+  }
+  return flags;
+}
+
+void SensorBridge::handle(const mcu_link::ImuSampleMessage& m) {
+  ++counters_.imu_frames;
+  const std::int64_t now = monotonic_ns();
+  msg::ImuSample sample;
+  {
+    std::lock_guard lock(mutex_);
+    Device* device = device_by_index(m.device_index);
+    if (device == nullptr) {
+      return;
+    }
+    const auto previous = device->imu_sequence.last();
+    const core::online::SequenceStep step = device->imu_sequence.next(m.seq);
+    if (step.kind == core::online::SequenceStep::Kind::Duplicate) {
+      ++counters_.duplicate_samples;
+      warn(sequence_log_, device->config->device_id + ": duplicate or late sample seq " + std::to_string(m.seq) +
+                              " dropped (last was " + std::to_string(previous.value_or(0)) + ")");
+      return;
+    }
+    std::uint32_t flags = uplink_flags(*device, step, m);
+    const mcu_link::ConvertedImu imu =
+        mcu_link::convert_imu(m.acc_counts, m.gyro_counts, device->config->ranges, device->config->mounting);
+    if (imu.acc_saturated || imu.gyro_saturated) {
+      ++counters_.saturated_samples;
+      flags |= (imu.acc_saturated ? msg::SAMPLE_FLAG_ACC_SATURATED : 0U) |
+               (imu.gyro_saturated ? msg::SAMPLE_FLAG_GYRO_SATURATED : 0U);
+    }
+    device->gate.sample_received(m.seq, now, (flags & msg::SAMPLE_FLAG_VALUE_INVALID) != 0);
+    sample.device_id(device->config->device_id);
+    sample.seq(m.seq);
+    sample.mcu_time_us(m.mcu_time_us);
+    sample.acc_mps2(imu.acc_mps2);
+    sample.gyro_radps(imu.gyro_radps);
+    sample.flags(flags);
+  }
+  sample.host_time_ns(realtime_ns());
+  if (imu_writer_.write(sample)) {
+    ++counters_.imu_published;
+  }
+}
+
+void SensorBridge::handle(const mcu_link::FootForceMessage& m) {
+  msg::ContactSample sample;
+  {
+    std::lock_guard lock(mutex_);
+    const Device* device = device_by_index(m.device_index);
+    if (device == nullptr) {
+      return;
+    }
+    const double scale = device->config->force_newton_per_count;
+    sample.device_id(device->config->device_id);
+    sample.heel_force(m.force_counts[0] * scale);
+    sample.ball_force(m.force_counts[1] * scale);
+    sample.toe_force(m.force_counts[2] * scale);
+  }
+  sample.seq(m.seq);
+  sample.mcu_time_us(m.mcu_time_us);
+  sample.host_time_ns(realtime_ns());
+  sample.flags(m.status != 0 ? msg::SAMPLE_FLAG_VALUE_INVALID : 0U);
+  contact_writer_.write(sample);
+}
+
+void SensorBridge::handle(const mcu_link::ModeButtonMessage& m) {
+  msg::ModeLabel label;
+  {
+    std::lock_guard lock(mutex_);
+    const Device* device = device_by_index(m.device_index);
+    if (device == nullptr) {
+      return;
+    }
+    if (m.mode > 2) {
+      ++counters_.invalid_values;
+      warn(value_log_, device->config->device_id + ": mode button sent mode " + std::to_string(m.mode) +
+                           " (only 0 LW, 1 SA, 2 SD exist): dropped");
+      return;
+    }
+    label.device_id(device->config->device_id);
+  }
+  label.seq(m.press_seq);
+  label.mcu_time_us(m.mcu_time_us);
+  label.host_time_ns(realtime_ns());
+  label.mode(static_cast<msg::LocomotionMode>(m.mode));
+  label.slope_known(m.slope_known != 0);
+  label.slope_deg(m.slope_centideg / 100.0);
+  label_writer_.write(label);
+}
+
+void SensorBridge::handle(const mcu_link::EstimateMessage&) {
+  std::lock_guard lock(mutex_);
+  ++counters_.invalid_values;
+  warn(value_log_, "the MCU sent a downlink (estimate) message upstream: dropped");
+}
+
+void SensorBridge::on_phase(const msg::GaitPhaseEstimate& e) {
+  std::optional<mcu_link::EstimateMessage> out;
+  {
+    std::lock_guard lock(mutex_);
+    if (Device* device = device_by_id(e.device_id().to_string())) {
+      out = device->gate.on_phase({e.source_seq(), e.status() == msg::ESTIMATE_VALID,
+                                   static_cast<float>(e.phase_percent()), static_cast<float>(e.slope_deg())},
+                                  monotonic_ns());
+    }
+  }
+  send(out);
+}
+
+void SensorBridge::on_mode(const msg::ModeEstimate& e) {
+  std::optional<mcu_link::EstimateMessage> out;
+  {
+    std::lock_guard lock(mutex_);
+    if (Device* device = device_by_id(e.device_id().to_string())) {
+      const auto& p = e.probabilities();
+      out = device->gate.on_mode({e.source_seq(),
+                                  e.status() == msg::ESTIMATE_VALID,
+                                  static_cast<std::uint8_t>(e.mode()),
+                                  {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])}},
+                                 monotonic_ns());
+    }
+  }
+  send(out);
+}
+
+void SensorBridge::on_liveliness(bool phase_side, std::int32_t alive_count) {
+  std::lock_guard lock(mutex_);
+  (phase_side ? phase_alive_ : mode_alive_) = alive_count > 0;
+  if (alive_count == 0) {
+    last_warning_ = std::string("lost the ") + (phase_side ? topics::kPhase : topics::kMode) +
+                    " publisher: downlink invalid until it is back";
+    spdlog::warn("{}", last_warning_);
+  } else {
+    spdlog::info("{} publisher alive", phase_side ? topics::kPhase : topics::kMode);
+  }
+  for (auto& [index, device] : devices_) {
+    device.gate.set_publishers_alive(phase_alive_ && mode_alive_);
+  }
+}
+
+void SensorBridge::watchdog_loop() {
+  const auto period = config_.downlink.watchdog_period;
+  auto next = std::chrono::steady_clock::now();
+  while (!stopping_) {
+    next += period;
+    std::this_thread::sleep_until(next);
+    std::vector<mcu_link::EstimateMessage> due;
+    {
+      std::lock_guard lock(mutex_);
+      const std::int64_t now = monotonic_ns();
+      for (auto& [index, device] : devices_) {
+        if (auto m = device.gate.on_tick(now)) {
+          due.push_back(*m);
+        }
+      }
+    }
+    for (const auto& m : due) {
+      send(m);
+    }
+    if (std::chrono::steady_clock::now() > next + 10 * period) {
+      next = std::chrono::steady_clock::now();  // we were descheduled for long: do not burst to catch up
+    }
+  }
+}
+
+void SensorBridge::send(const std::optional<mcu_link::EstimateMessage>& message) {
+  if (!message) {
+    return;
+  }
+  if (message->valid != 0) {
+    ++counters_.downlink_valid;
+    round_trip_.add(static_cast<double>(message->age_us));
+  } else {
+    ++counters_.downlink_invalid;
+  }
+  if (!link_->write(mcu_link::encode_frame(*message))) {
+    ++counters_.downlink_write_failures;
+  }
+}
+
+void SensorBridge::warn(service::RateLimitedLog& log, const std::string& text) {
+  last_warning_ = text;
+  std::uint64_t suppressed = 0;
+  if (log.allow(suppressed)) {
+    spdlog::warn("{}{}", text, suppressed > 0 ? " (+" + std::to_string(suppressed) + " similar)" : "");
+  }
+}
+
+service::StatusSnapshot SensorBridge::snapshot() {
+  service::StatusSnapshot s;
+  const mcu_link::DecoderCounters decoded = decoder_.counters();
+  s.samples_in = counters_.imu_frames;
+  s.samples_out = counters_.imu_published;
+  s.samples_rejected = decoded.rejected_frames() + counters_.unknown_device_frames + counters_.duplicate_samples +
+                       counters_.invalid_values;
+  s.sequence_gaps = counters_.sequence_gaps;
+  s.deadline_misses = phase_reader_.counters().deadline_misses + mode_reader_.counters().deadline_misses;
+  const service::LatencySummary round_trip = round_trip_.take();
+  s.latency_median_us = round_trip.median_us;
+  s.latency_max_us = round_trip.max_us;
+  std::lock_guard lock(mutex_);
+  const bool healthy = last_warning_.empty() && phase_alive_ && mode_alive_ && round_trip.count > 0;
+  s.state = counters_.imu_frames == 0 ? msg::SERVICE_STARTING : healthy ? msg::SERVICE_RUNNING : msg::SERVICE_DEGRADED;
+  s.message = last_warning_.empty() ? "downlink valid " + std::to_string(counters_.downlink_valid.load()) +
+                                          ", invalid " + std::to_string(counters_.downlink_invalid.load())
+                                    : last_warning_;
+  last_warning_.clear();
+  return s;
+}
+
+}  // namespace gaitdds::sensor_bridge
