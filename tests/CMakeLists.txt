@@ -16,7 +16,9 @@ add_executable(gaitdds_core_tests
   unit/test_preprocessor.cpp
   unit/test_recording.cpp
   unit/test_simulator.cpp
-  unit/test_performance_helpers.cpp)
+  unit/test_performance_helpers.cpp
+  unit/test_online_pipeline.cpp
+  unit/test_calibration_file.cpp)
 target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::core GTest::gtest_main)
 target_compile_definitions(gaitdds_core_tests PRIVATE GAITDDS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gaitdds_set_warnings(gaitdds_core_tests)
@@ -43,3 +45,29 @@ add_test(NAME tools.train_and_evaluate
           ${CMAKE_CURRENT_BINARY_DIR}/tools-work)
 add_test(NAME tools.gait_sim
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gait_sim.sh $<TARGET_FILE_DIR:gait-sim>/.. ${CMAKE_CURRENT_BINARY_DIR}/gait-sim-work)
+
+# The MCU link: protocol, units, and real pseudo-terminals and loopback sockets.
+add_executable(gaitdds_mcu_link_tests unit/test_mcu_protocol.cpp unit/test_mcu_links.cpp)
+target_link_libraries(gaitdds_mcu_link_tests PRIVATE gaitdds::mcu_link GTest::gtest_main)
+gaitdds_set_warnings(gaitdds_mcu_link_tests)
+gtest_discover_tests(gaitdds_mcu_link_tests DISCOVERY_MODE PRE_TEST)
+
+# The services' logic that needs no running peer: downlink rules, configuration
+# files, QoS profiles (these do create a participant, on a private domain).
+add_executable(gaitdds_service_tests unit/test_downlink_gate.cpp unit/test_service_config.cpp
+                                     unit/test_qos_profiles.cpp)
+target_link_libraries(gaitdds_service_tests PRIVATE gaitdds::sensor_bridge GTest::gtest_main)
+target_compile_definitions(gaitdds_service_tests PRIVATE GAITDDS_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy"
+                                                         GAITDDS_MODELS_DIR="${PROJECT_SOURCE_DIR}/models/sim")
+gaitdds_set_warnings(gaitdds_service_tests)
+gtest_discover_tests(gaitdds_service_tests DISCOVERY_MODE PRE_TEST)
+
+# Separate processes over a pseudo-terminal and DDS (each test on its own domain).
+add_executable(check_downlink integration/check_downlink.cpp)
+target_link_libraries(check_downlink PRIVATE gaitdds::sensor_bridge CLI11::CLI11)
+gaitdds_set_warnings(check_downlink)
+foreach(test streaming_equals_batch estimator_restart bridge_faults)
+  add_test(NAME integration.${test}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/${test}.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${test})
+  set_tests_properties(integration.${test} PROPERTIES TIMEOUT 180 RESOURCE_LOCK realtime_pipeline)
+endforeach()

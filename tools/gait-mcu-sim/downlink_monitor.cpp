@@ -55,11 +55,14 @@ void DownlinkMonitor::on_message(const mcu_link::Message& message) {
   latest_ = e;
   if ((e.invalid_reasons & mcu_link::kInvalidWatchdog) != 0) {
     ++stats_.watchdog_frames;
-  } else if (e.valid != 0) {
-    ++stats_.answers_valid;
-    stats_.valid_age_us.push_back(e.age_us);
   } else {
-    ++stats_.answers_invalid;
+    stats_.answers.push_back(e);
+    if (e.valid != 0) {
+      ++stats_.answers_valid;
+      stats_.valid_age_us.push_back(e.age_us);
+    } else {
+      ++stats_.answers_invalid;
+    }
   }
   for (std::uint16_t bit = 1; bit != 0; bit = static_cast<std::uint16_t>(bit << 1)) {
     if ((e.invalid_reasons & bit) != 0) {

@@ -21,6 +21,7 @@ struct DownlinkStats {
   std::uint64_t watchdog_frames = 0;  // "do not act" repeats while the estimates are late or gone
   std::map<std::uint16_t, std::uint64_t> invalid_reason_bits;  // bit → frames carrying it
   std::vector<double> valid_age_us;
+  std::vector<mcu_link::EstimateMessage> answers;  // every non-watchdog frame, in arrival order
   mcu_link::DecoderCounters decoder;
 };
 

@@ -15,8 +15,11 @@
 #include <thread>
 
 #include "downlink_monitor.hpp"
+#include "gaitdds/core/eval/evaluate.hpp"
+#include "gaitdds/core/eval/scores.hpp"
 #include "gaitdds/core/io/recording.hpp"
 #include "gaitdds/core/sim/scenarios.hpp"
+#include "gaitdds/core/training/dataset.hpp"
 #include "gaitdds/mcu_link/pseudo_terminal.hpp"
 #include "gaitdds/mcu_link/raw_units.hpp"
 #include "gaitdds/mcu_link/udp_link.hpp"
@@ -51,13 +54,11 @@ struct Options {
 const char* mode_name(std::uint8_t mode) { return mode == 0 ? "LW" : mode == 1 ? "SA" : mode == 2 ? "SD" : "?"; }
 
 std::string reasons_text(std::uint16_t reasons) {
-  static const std::pair<std::uint16_t, const char*> kNames[] = {{mcu_link::kInvalidNoEstimateYet, "no estimate yet"},
-                                                                 {mcu_link::kInvalidEstimateLate, "late"},
-                                                                 {mcu_link::kInvalidEstimateTooOld, "too old"},
-                                                                 {mcu_link::kInvalidPublisherLost, "publisher lost"},
-                                                                 {mcu_link::kInvalidStatusNotValid, "status not valid"},
-                                                                 {mcu_link::kInvalidInputFault, "input fault"},
-                                                                 {mcu_link::kInvalidWatchdog, "watchdog"}};
+  static const std::pair<std::uint16_t, const char*> kNames[] = {
+      {mcu_link::kInvalidNoEstimateYet, "no estimate yet"},   {mcu_link::kInvalidEstimateLate, "late"},
+      {mcu_link::kInvalidEstimateTooOld, "too old"},          {mcu_link::kInvalidPublisherLost, "publisher lost"},
+      {mcu_link::kInvalidStatusNotValid, "status not valid"}, {mcu_link::kInvalidInputFault, "input fault"},
+      {mcu_link::kInvalidSuperseded, "superseded"},           {mcu_link::kInvalidWatchdog, "watchdog"}};
   std::string text;
   for (const auto& [bit, name] : kNames) {
     if ((reasons & bit) != 0) {
@@ -216,6 +217,56 @@ void print_summary(const mcu_sim::DownlinkStats& s, std::uint64_t sent, std::uin
   }
 }
 
+// How the valid answers compare with the walk's labels (simulator truth or
+// a labelled recording): what a person wants to know after a run.
+void print_accuracy(const mcu_sim::DownlinkStats& s, const core::io::Recording& walk, std::uint32_t first_seq) {
+  const std::vector<bool> near_change =
+      core::training::near_mode_change(walk.mode, core::eval::kPaperTransitionMarginSamples);
+  core::eval::ScoreAccumulator steady, all;
+  std::size_t walking_answered_valid = 0, standing_answered = 0, standing_answered_valid = 0;
+  for (const auto& a : s.answers) {
+    const std::size_t i = a.source_seq - first_seq;
+    if (i >= walk.size()) {
+      continue;
+    }
+    const bool walking = core::io::is_gait_mode(walk.mode[i]);
+    if (!walking) {
+      ++standing_answered;
+      standing_answered_valid += a.valid != 0 ? 1U : 0U;
+      continue;
+    }
+    if (a.valid == 0) {
+      continue;
+    }
+    ++walking_answered_valid;
+    for (auto* scores : {&all, near_change[i] ? nullptr : &steady}) {
+      if (scores != nullptr) {
+        scores->add_phase(walk.phase_percent[i], a.phase_percent);
+        scores->add_slope(walk.slope_deg[i], a.slope_deg);
+        scores->add_mode(static_cast<std::size_t>(walk.mode[i]), a.mode);
+      }
+    }
+  }
+  const std::size_t walking_samples = static_cast<std::size_t>(
+      std::count_if(walk.mode.begin(), walk.mode.end(), [](auto m) { return core::io::is_gait_mode(m); }));
+  if (walking_samples == 0 || walk.phase_percent.empty()) {
+    return;
+  }
+  std::printf("valid answers for %.1f %% of the %zu walking samples",
+              100.0 * static_cast<double>(walking_answered_valid) / static_cast<double>(walking_samples),
+              walking_samples);
+  if (standing_answered > 0) {
+    std::printf("; standing: %zu of %zu answers were valid", standing_answered_valid, standing_answered);
+  }
+  std::printf("\n");
+  const auto line = [](const char* what, const core::eval::Scores& sc) {
+    std::printf("  %-42s phase MAE %5.2f %%  slope MAE %5.2f°  mode accuracy %6.2f %%  (%zu samples)\n", what,
+                sc.phase_mae_percent, sc.slope_mae_deg, 100.0 * sc.accuracy, sc.phase_samples);
+  };
+  line("steady gait (> 1.29 s from a mode change):", steady.scores());
+  line("all walking, transitions included:", all.scores());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -302,7 +353,9 @@ int main(int argc, char** argv) {
     }
     std::this_thread::sleep_for(std::chrono::duration<double>(o.linger_s));
     monitor.stop();
-    print_summary(monitor.stats(), streamer.sent(), streamer.refused());
+    const mcu_sim::DownlinkStats stats = monitor.stats();
+    print_summary(stats, streamer.sent(), streamer.refused());
+    print_accuracy(stats, walk, o.first_seq);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gait-mcu-sim: %s\n", e.what());
     return 2;

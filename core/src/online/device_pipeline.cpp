@@ -37,6 +37,13 @@ void DevicePipeline::set_calibration(const NormalizationStats& stats) {
 
 void DevicePipeline::start_online_calibration() { online_.emplace(); }
 
+void DevicePipeline::set_mode_is_level(std::optional<bool> level) {
+  if (level != mode_is_level_) {
+    settled_samples_ = 0;
+  }
+  mode_is_level_ = level;
+}
+
 double DevicePipeline::online_calibration_progress() const {
   if (!online_) {
     return calibration_ ? 1.0 : 0.0;
@@ -119,7 +126,9 @@ DeviceStepResult DevicePipeline::step(const DeviceInput& input) {
 }
 
 void DevicePipeline::accumulate_calibration(bool standing, DeviceStepResult& result) {
-  if (!online_ || standing || mode_is_level_ == false || !preprocessor_.last_features()) {
+  settled_samples_ = standing ? 0 : settled_samples_ + 1;
+  if (!online_ || mode_is_level_ == false || !preprocessor_.last_features() ||
+      settled_samples_ <= config_.online_calibration_settle_samples) {
     return;
   }
   online_->add(*preprocessor_.last_features());

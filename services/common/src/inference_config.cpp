@@ -78,8 +78,8 @@ core::model::Model load_checked_model(const InferenceServiceConfig& config, core
     throw StartupError(e.what());
   }
   if (model.kind != expected_kind) {
-    throw StartupError(config.model_path.string() + ": kind: the model is a " + core::model::to_string(model.kind) +
-                       ", this service needs a " + core::model::to_string(expected_kind));
+    throw StartupError(config.model_path.string() + ": kind: the model is '" + core::model::to_string(model.kind) +
+                       "', this service needs '" + core::model::to_string(expected_kind) + "'");
   }
   try {
     core::model::check_feature_compatibility(model, config.pipeline.features, config.model_path.string());

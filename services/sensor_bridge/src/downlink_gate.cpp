@@ -26,37 +26,52 @@ const DownlinkGate::Received* DownlinkGate::received(std::uint32_t seq) const {
   return (r.time_ns >= 0 && r.seq == seq) ? &r : nullptr;
 }
 
+DownlinkGate::Pending& DownlinkGate::pending_for(std::uint32_t seq) {
+  PendingSlot& slot = pending_[seq % kPending];
+  if (slot.seq != seq) {
+    slot = PendingSlot{seq, Pending{}};  // whatever waited here is 32 samples old: past any max_age
+  }
+  return slot.pending;
+}
+
 std::optional<mcu_link::EstimateMessage> DownlinkGate::on_phase(const PhasePart& phase, std::int64_t now_ns) {
-  phase_ = phase;
-  return try_pair(now_ns);
+  pending_for(phase.source_seq).phase = phase;
+  return try_pair(phase.source_seq, now_ns);
 }
 
 std::optional<mcu_link::EstimateMessage> DownlinkGate::on_mode(const ModePart& mode, std::int64_t now_ns) {
-  mode_ = mode;
-  return try_pair(now_ns);
+  pending_for(mode.source_seq).mode = mode;
+  return try_pair(mode.source_seq, now_ns);
 }
 
-std::optional<mcu_link::EstimateMessage> DownlinkGate::try_pair(std::int64_t now_ns) {
-  if (!phase_ || !mode_ || phase_->source_seq != mode_->source_seq) {
-    return std::nullopt;
+std::optional<mcu_link::EstimateMessage> DownlinkGate::try_pair(std::uint32_t seq, std::int64_t now_ns) {
+  Pending& pending = pending_for(seq);
+  if (!pending.phase || !pending.mode || pending.answered) {
+    return std::nullopt;  // waiting for the other half, or a repeat of an answered sample
   }
-  const std::uint32_t seq = phase_->source_seq;
-  if (last_paired_seq_ == seq) {
-    return std::nullopt;  // a repeated estimate for a sample already answered
+  pending.answered = true;
+  // Older than the newest answered sample (modulo-2^32 compare): answered, but not valid.
+  const bool superseded = last_paired_seq_ && static_cast<std::int32_t>(seq - *last_paired_seq_) < 0;
+  if (!superseded) {
+    last_paired_seq_ = seq;
   }
-  last_paired_seq_ = seq;
   last_pair_ns_ = now_ns;
   ever_paired_ = true;
 
+  const PhasePart& phase = *pending.phase;
+  const ModePart& mode = *pending.mode;
   mcu_link::EstimateMessage out;
   out.device_index = device_index_;
   out.source_seq = seq;
-  out.phase_percent = phase_->phase_percent;
-  out.slope_deg = phase_->slope_deg;
-  out.mode = mode_->mode;
-  out.mode_probabilities = mode_->probabilities;
-  if (!phase_->valid || !mode_->valid) {
+  out.phase_percent = phase.phase_percent;
+  out.slope_deg = phase.slope_deg;
+  out.mode = mode.mode;
+  out.mode_probabilities = mode.probabilities;
+  if (!phase.valid || !mode.valid) {
     out.invalid_reasons |= mcu_link::kInvalidStatusNotValid;
+  }
+  if (superseded) {
+    out.invalid_reasons |= mcu_link::kInvalidSuperseded;
   }
   const Received* source = received(seq);
   if (source == nullptr || now_ns - source->time_ns > max_age_ns_) {

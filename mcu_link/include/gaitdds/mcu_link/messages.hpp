@@ -60,6 +60,7 @@ inline constexpr std::uint16_t kInvalidEstimateTooOld = 0x0004;  // its source s
 inline constexpr std::uint16_t kInvalidPublisherLost = 0x0008;   // an estimating service lost liveliness
 inline constexpr std::uint16_t kInvalidStatusNotValid = 0x0010;  // the services themselves say not valid
 inline constexpr std::uint16_t kInvalidInputFault = 0x0020;      // the source sample was flagged by the bridge
+inline constexpr std::uint16_t kInvalidSuperseded = 0x0040;      // a newer sample was already answered
 inline constexpr std::uint16_t kInvalidWatchdog = 0x8000;        // not an answer to a new sample: the watchdog's
                                                                  // repeat of "do not act" (source_seq = last answered)
 

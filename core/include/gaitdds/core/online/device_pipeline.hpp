@@ -29,8 +29,11 @@ struct DevicePipelineConfig {
   // between the samples either side; longer ones restart the window.
   std::uint32_t max_bridged_gap_samples = 4;
   // Online calibration: this much walking (not standing, mode label level or
-  // unknown) is accumulated before the normalisation is computed.
+  // unknown) is accumulated before the normalisation is computed...
   double online_calibration_walking_s = 20.0;
+  // ...leaving out the first samples after a start from standing or a mode
+  // label change, as the paper leaves out ±1.29 s around transitions.
+  std::size_t online_calibration_settle_samples = 258;
 };
 
 struct DeviceInput {
@@ -72,7 +75,7 @@ class DevicePipeline {
   void start_online_calibration();
   // The subject's own mode label (hand-held button); online calibration uses
   // only level walking. std::nullopt = unknown.
-  void set_mode_is_level(std::optional<bool> level) { mode_is_level_ = level; }
+  void set_mode_is_level(std::optional<bool> level);
 
   [[nodiscard]] const FeatureWindow& window() const { return preprocessor_.window(); }
   [[nodiscard]] std::optional<NormalizationStats> calibration() const { return calibration_; }
@@ -96,6 +99,7 @@ class DevicePipeline {
   std::optional<NormalizationAccumulator> online_;
   std::size_t online_samples_needed_;
   std::optional<bool> mode_is_level_;
+  std::size_t settled_samples_ = 0;  // walking samples since standing or a label change
   DeviceCounters counters_;
   std::string calibration_error_;
 };

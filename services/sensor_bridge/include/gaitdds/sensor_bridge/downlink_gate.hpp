@@ -28,7 +28,9 @@ struct ModePart {
 // acted on. No DDS and no clock of its own: times are passed in (monotonic
 // ns), so every rule is testable. The rules (docs/services.md):
 //  * an estimate goes down when the phase and the mode for the same sample
-//    have both arrived — exactly one frame per sample;
+//    have both arrived, in whichever order — exactly one frame per sample;
+//  * an answer completed after a newer sample's is never valid (superseded):
+//    the MCU must not step back to an older estimate;
 //  * it is valid only if both services said valid, its source sample is not
 //    older than max_age, both publishers are alive, and the bridge did not
 //    flag the source sample;
@@ -55,16 +57,27 @@ class DownlinkGate {
     std::int64_t time_ns = -1;
     bool input_fault = false;
   };
-  std::optional<mcu_link::EstimateMessage> try_pair(std::int64_t now_ns);
+  // Both halves of one sample's answer while they are being collected.
+  struct Pending {
+    std::optional<PhasePart> phase;
+    std::optional<ModePart> mode;
+    bool answered = false;
+  };
+  struct PendingSlot {
+    std::uint32_t seq = 0;
+    Pending pending;
+  };
+  std::optional<mcu_link::EstimateMessage> try_pair(std::uint32_t seq, std::int64_t now_ns);
+  Pending& pending_for(std::uint32_t seq);
   [[nodiscard]] const Received* received(std::uint32_t seq) const;
 
   static constexpr std::size_t kHistory = 1024;  // 5 s at 200 Hz
+  static constexpr std::size_t kPending = 32;    // how far the two services may drift apart (160 ms)
 
   std::uint8_t device_index_;
   std::int64_t deadline_ns_, max_age_ns_, invalid_repeat_ns_;
   std::array<Received, kHistory> received_{};
-  std::optional<PhasePart> phase_;
-  std::optional<ModePart> mode_;
+  std::array<PendingSlot, kPending> pending_{};
   std::optional<std::uint32_t> last_paired_seq_;
   std::int64_t last_pair_ns_;
   std::int64_t last_invalid_ns_ = INT64_MIN / 2;

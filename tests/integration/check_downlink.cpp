@@ -1,0 +1,174 @@
+// check_downlink: the offline half of the end-to-end test. Recomputes, from
+// the raw IMU frames gait-mcu-sim sent, what the paper's pipeline gives in
+// batch (same unit conversion as the bridge, same calibration file, batched
+// inference), and compares every answer the bridge sent down with it.
+// Exit 0 when every sent sample got exactly one answer and every valid
+// answer matches; 1 otherwise, with the reason on stderr.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gaitdds/core/io/calibration_file.hpp"
+#include "gaitdds/core/model/model_file.hpp"
+#include "gaitdds/core/signal/gait_phase.hpp"
+#include "gaitdds/core/signal/preprocessor.hpp"
+#include "gaitdds/mcu_link/messages.hpp"
+#include "gaitdds/mcu_link/raw_units.hpp"
+#include "gaitdds/sensor_bridge/bridge_config.hpp"
+
+namespace {
+
+using namespace gaitdds;
+
+std::vector<std::vector<double>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw std::runtime_error(path + ": cannot open");
+  }
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) {
+      row.push_back(std::stod(field));
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+struct Answer {
+  bool valid = false;
+  double phase = 0, slope = 0;
+  int mode = 0;
+  double p[3] = {0, 0, 0};
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"check_downlink: downlinked estimates = offline batch pipeline on the same samples"};
+  std::string uplink, downlink, bridge_config, calibration, estimator_path, classifier_path;
+  int device_index = 0;
+  std::size_t min_valid = 1;
+  app.add_option("--uplink-log", uplink)->required();
+  app.add_option("--downlink-log", downlink)->required();
+  app.add_option("--bridge-config", bridge_config)->required();
+  app.add_option("--calibration", calibration)->required();
+  app.add_option("--estimator", estimator_path)->required();
+  app.add_option("--classifier", classifier_path)->required();
+  app.add_option("--device-index", device_index);
+  app.add_option("--min-valid", min_valid, "fewest valid answers to accept");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const auto config = sensor_bridge::load_bridge_config(bridge_config);
+    const auto* device = config.device_by_index(static_cast<std::uint8_t>(device_index));
+    if (device == nullptr) {
+      throw std::runtime_error("device index not in the bridge config");
+    }
+    const auto estimator = core::model::load_model(estimator_path);
+    const auto classifier = core::model::load_model(classifier_path);
+    const auto stats = core::io::load_calibration_file(calibration).devices.at(device->device_id).stats;
+
+    std::vector<std::uint32_t> seqs;
+    std::vector<core::SagittalSample> samples;
+    for (const auto& r : read_csv(uplink)) {
+      if (r.at(8) != 1.0) {
+        throw std::runtime_error("the uplink log has unsent or corrupted samples; this check needs a clean stream");
+      }
+      const std::array<std::int16_t, 3> acc = {static_cast<std::int16_t>(r[2]), static_cast<std::int16_t>(r[3]),
+                                               static_cast<std::int16_t>(r[4])};
+      const std::array<std::int16_t, 3> gyro = {static_cast<std::int16_t>(r[5]), static_cast<std::int16_t>(r[6]),
+                                                static_cast<std::int16_t>(r[7])};
+      const auto imu = mcu_link::convert_imu(acc, gyro, device->ranges, device->mounting);
+      seqs.push_back(static_cast<std::uint32_t>(r[0]));
+      samples.push_back({imu.acc_mps2[1], imu.acc_mps2[0], imu.gyro_radps[2]});
+    }
+    const core::WindowBatch batch = core::build_windows(estimator.features, stats, samples);
+    Eigen::Map<const core::nn::MatrixX<float>> inputs(batch.inputs.data(), static_cast<Eigen::Index>(batch.input_size),
+                                                      static_cast<Eigen::Index>(batch.rows()));
+    const core::nn::MatrixX<float> phase_slope = core::model::predict_batch(estimator, inputs);
+    const core::nn::MatrixX<float> probabilities = core::model::predict_batch(classifier, inputs);
+    std::map<std::uint32_t, Eigen::Index> column_of_seq;
+    for (std::size_t c = 0; c < batch.rows(); ++c) {
+      column_of_seq[seqs[batch.sample_indices[c]]] = static_cast<Eigen::Index>(c);
+    }
+
+    std::map<std::uint32_t, std::vector<Answer>> answers;
+    for (const auto& r : read_csv(downlink)) {
+      if (static_cast<int>(r.at(1)) != device_index ||
+          (static_cast<std::uint16_t>(r[3]) & mcu_link::kInvalidWatchdog) != 0) {
+        continue;
+      }
+      answers[static_cast<std::uint32_t>(r[4])].push_back(
+          {r[2] == 1.0, r[5], r[6], static_cast<int>(r[7]), {r[8], r[9], r[10]}});
+    }
+
+    std::size_t missing = 0, duplicated = 0, valid = 0, valid_without_reference = 0, mode_mismatch = 0;
+    double max_phase_error = 0, max_slope_error = 0, max_probability_error = 0;
+    for (const std::uint32_t seq : seqs) {
+      const auto found = answers.find(seq);
+      if (found == answers.end()) {
+        ++missing;
+        continue;
+      }
+      duplicated += found->second.size() - 1;
+      const Answer& a = found->second.front();
+      if (!a.valid) {
+        continue;
+      }
+      ++valid;
+      const auto column = column_of_seq.find(seq);
+      if (column == column_of_seq.end()) {
+        ++valid_without_reference;
+        continue;
+      }
+      const Eigen::Index c = column->second;
+      const double phase = core::vector_to_phase({phase_slope(0, c), phase_slope(1, c)});
+      max_phase_error = std::max(max_phase_error, std::abs(core::circular_phase_error(a.phase, phase)));
+      max_slope_error = std::max(max_slope_error, std::abs(a.slope - phase_slope(2, c)));
+      Eigen::Index best = 0;
+      for (Eigen::Index k = 0; k < 3; ++k) {
+        max_probability_error = std::max(max_probability_error, std::abs(a.p[k] - probabilities(k, c)));
+        if (probabilities(k, c) > probabilities(best, c)) {
+          best = k;
+        }
+      }
+      mode_mismatch += a.mode == static_cast<int>(best) ? 0 : 1;
+    }
+    std::printf(
+        "check_downlink: %zu samples sent, %zu answered (%zu missing, %zu answered twice), %zu valid; valid vs batch: "
+        "max |phase error| %.2e %%, max |slope error| %.2e°, max |probability error| %.2e, %zu mode mismatches\n",
+        seqs.size(), seqs.size() - missing, missing, duplicated, valid, max_phase_error, max_slope_error,
+        max_probability_error, mode_mismatch);
+    bool ok = true;
+    const auto require = [&](bool condition, const char* what) {
+      if (!condition) {
+        std::fprintf(stderr, "check_downlink: FAILED: %s\n", what);
+        ok = false;
+      }
+    };
+    require(missing == 0, "a sent sample got no answer");
+    require(duplicated == 0, "a sample got more than one answer");
+    require(valid >= min_valid, "too few valid answers");
+    require(valid_without_reference == 0, "a valid answer for a sample whose batch window is not ready");
+    require(max_phase_error < 1e-3, "phase differs from batch by 1e-3 % or more");
+    require(max_slope_error < 1e-3, "slope differs from batch by 1e-3° or more");
+    require(max_probability_error < 1e-4, "probabilities differ from batch by 1e-4 or more");
+    require(mode_mismatch == 0, "mode differs from batch");
+    return ok ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "check_downlink: %s\n", e.what());
+    return 2;
+  }
+}

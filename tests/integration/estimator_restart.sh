@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Kills the estimator (SIGKILL) mid-stream: the bridge's downlink must turn
+# invalid within two deadline periods (2 × 10 ms) of the last valid answer,
+# and valid again after the estimator is restarted.
+source "$(dirname "$0")/lib.sh" "$1" "$2" 42
+
+make_walk LW:16
+start_services
+start mcu_sim "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1.5 --linger-s 0.5 \
+  --print-every-s 1 --downlink-log "$WORK/downlink.csv"
+sleep 6
+kill -KILL "$PID_estimator"
+wait "$PID_estimator" 2>/dev/null || true
+sleep 3
+start estimator "$ESTIMATOR" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml"
+wait "$PID_mcu_sim" || fail "gait-mcu-sim failed"
+cat "$WORK/mcu_sim.log"
+wait_for_log bridge "lost the gait/phase publisher" 1
+stop bridge
+stop estimator
+stop classifier
+
+# The outage: the longest stretch between two valid answers. Detection: from
+# its last valid answer to the first frame that says invalid.
+read -r last_valid first_invalid next_valid <<< "$(awk -F, '
+  NR > 1 {
+    t = $1 / 1e6
+    if ($3 == 1) {
+      if (prev > 0 && t - prev > best) { best = t - prev; start = prev; flagged = inv; resumed = t }
+      prev = t; inv = -1
+    } else if (inv < 0) { inv = t }
+  }
+  END { printf "%.3f %.3f %.3f\n", start, flagged, resumed }' "$WORK/downlink.csv")"
+detection_ms=$(awk -v a="$last_valid" -v b="$first_invalid" 'BEGIN { printf "%.1f", b - a }')
+outage_ms=$(awk -v a="$last_valid" -v b="$next_valid" 'BEGIN { printf "%.0f", b - a }')
+echo "estimator killed: last valid answer → first invalid frame ${detection_ms} ms (limit 20 ms); valid again after ${outage_ms} ms"
+awk -v d="$detection_ms" 'BEGIN { exit !(d > 0 && d <= 20.0) }' || fail "downlink did not turn invalid within 20 ms"
+awk -v o="$outage_ms" 'BEGIN { exit !(o > 2000 && o < 8000) }' || fail "no outage of the expected length, or no recovery"
+after=$(awk -F, -v t="$next_valid" 'NR > 1 && $1 / 1e6 >= t && $3 == 1 { n++ } END { print n + 0 }' "$WORK/downlink.csv")
+[[ $after -gt 200 ]] || fail "only $after valid answers after the restart"
+echo "PASSED"

@@ -1,0 +1,92 @@
+# Shared by the integration tests: a private copy of the shipped configuration
+# (own DDS domain, own pty, own calibration file) and process management.
+# Usage: source lib.sh BUILD_DIR WORK_DIR DOMAIN_ID
+set -euo pipefail
+
+BUILD_DIR=$(cd "$1" && pwd)
+WORK=$2
+DOMAIN_ID=$3
+SOURCE_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+rm -rf "$WORK"
+mkdir -p "$WORK"
+
+ESTIMATOR=$BUILD_DIR/services/estimator/estimator
+CLASSIFIER=$BUILD_DIR/services/classifier/classifier
+BRIDGE=$BUILD_DIR/services/sensor_bridge/sensor_bridge
+MCU_SIM=$BUILD_DIR/tools/gait-mcu-sim/gait-mcu-sim
+GAIT_SIM=$BUILD_DIR/tools/gait-sim/gait-sim
+GAIT_CALIBRATE=$BUILD_DIR/tools/gait-calibrate/gait-calibrate
+CHECK_DOWNLINK=$BUILD_DIR/tests/check_downlink
+MODELS=$SOURCE_DIR/models/sim
+
+# deploy/config with absolute paths and this test's domain.
+for service in sensor_bridge estimator classifier; do
+  sed -e "s|profiles_file: ../qos/|profiles_file: $SOURCE_DIR/deploy/qos/|" \
+      -e "s|model: ../../models/sim/|model: $MODELS/|" \
+      -e "s|domain_id: 0|domain_id: $DOMAIN_ID|" \
+      "$SOURCE_DIR/deploy/config/$service.yaml" > "$WORK/$service.yaml"
+done
+
+PIDS=()
+cleanup() {
+  for pid in "${PIDS[@]}"; do
+    kill -TERM "$pid" 2>/dev/null || true
+  done
+  wait 2>/dev/null || true
+}
+trap cleanup EXIT
+
+fail() {
+  echo "FAILED: $*" >&2
+  for log in "$WORK"/*.log; do
+    echo "---- $log (last 15 lines)" >&2
+    tail -n 15 "$log" >&2
+  done
+  exit 1
+}
+
+# start NAME COMMAND...: runs it in the background, logging to $WORK/NAME.log;
+# the pid lands in PID_<NAME>.
+start() {
+  local name=$1
+  shift
+  "$@" > "$WORK/$name.log" 2>&1 &
+  local pid=$!
+  PIDS+=("$pid")
+  printf -v "PID_$name" '%s' "$pid"
+}
+
+# wait_for_log NAME TEXT [SECONDS]
+wait_for_log() {
+  local deadline=$((SECONDS + ${3:-20}))
+  until grep -q -- "$2" "$WORK/$1.log" 2>/dev/null; do
+    [[ $SECONDS -lt $deadline ]] || fail "$1 did not log '$2'"
+    sleep 0.1
+  done
+}
+
+# stop NAME: SIGTERM, and the service must exit 0 (clean shutdown).
+stop() {
+  local pid_var="PID_$1"
+  local pid=${!pid_var}
+  kill -TERM "$pid"
+  local rc=0
+  wait "$pid" || rc=$?
+  [[ $rc -eq 0 ]] || fail "$1 exited with $rc after SIGTERM"
+}
+
+start_services() {  # [extra estimator args...]
+  start estimator "$ESTIMATOR" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml" "$@"
+  start classifier "$CLASSIFIER" -c "$WORK/classifier.yaml"
+  start bridge "$BRIDGE" -c "$WORK/sensor_bridge.yaml" --serial-device "$WORK/mcu"
+  wait_for_log estimator "running:"
+  wait_for_log classifier "running:"
+  wait_for_log bridge "link:"
+}
+
+# A simulated walk with every transition, and its offline calibration.
+make_walk() {  # SEQUENCE
+  "$GAIT_SIM" --out "$WORK/walk.csv" --sequence "$1" --seed 11 --stride-s 1.08 --angle-scale 1.03 > /dev/null
+  "$GAIT_CALIBRATE" "$WORK/walk.csv" --model "$MODELS/estimator.model" --device-id right_shank \
+    -o "$WORK/calibration.yaml" > /dev/null
+}

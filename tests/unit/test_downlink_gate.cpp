@@ -1,0 +1,143 @@
+#include <gtest/gtest.h>
+
+#include "gaitdds/sensor_bridge/downlink_gate.hpp"
+
+using namespace gaitdds::sensor_bridge;
+using namespace gaitdds::mcu_link;
+
+namespace {
+
+constexpr std::int64_t kMs = 1'000'000;
+
+class DownlinkGateTest : public ::testing::Test {
+ protected:
+  DownlinkTiming timing() const {
+    DownlinkTiming t;
+    t.deadline = std::chrono::milliseconds(10);
+    t.max_age = std::chrono::milliseconds(30);
+    t.invalid_repeat = std::chrono::milliseconds(5);
+    return t;
+  }
+  DownlinkGate gate_{3, timing(), 0};
+
+  static PhasePart phase(std::uint32_t seq, bool valid = true) { return {seq, valid, 42.5F, 1.5F}; }
+  static ModePart mode(std::uint32_t seq, bool valid = true) { return {seq, valid, 1, {0.1F, 0.8F, 0.1F}}; }
+};
+
+}  // namespace
+
+TEST_F(DownlinkGateTest, OneValidFrameOncePhaseAndModeOfTheSameSampleArrived) {
+  gate_.set_publishers_alive(true);
+  gate_.sample_received(7, 100 * kMs, false);
+  EXPECT_FALSE(gate_.on_phase(phase(7), 100 * kMs + 300'000).has_value());
+  const auto frame = gate_.on_mode(mode(7), 100 * kMs + 400'000);
+  ASSERT_TRUE(frame.has_value());
+  EXPECT_EQ(frame->valid, 1);
+  EXPECT_EQ(frame->invalid_reasons, 0);
+  EXPECT_EQ(frame->device_index, 3);
+  EXPECT_EQ(frame->source_seq, 7U);
+  EXPECT_FLOAT_EQ(frame->phase_percent, 42.5F);
+  EXPECT_EQ(frame->mode, 1);
+  EXPECT_EQ(frame->age_us, 400U);
+  // A repeated estimate for the same sample does not produce a second frame.
+  EXPECT_FALSE(gate_.on_phase(phase(7), 100 * kMs + 500'000).has_value());
+  EXPECT_FALSE(gate_.on_mode(mode(7), 100 * kMs + 500'000).has_value());
+  EXPECT_EQ(gate_.valid_sent(), 1U);
+}
+
+TEST_F(DownlinkGateTest, HalvesArrivingInAnyOrderAreMatchedBySample) {
+  gate_.set_publishers_alive(true);
+  gate_.sample_received(1, 0, false);
+  gate_.sample_received(2, 5 * kMs, false);
+  EXPECT_FALSE(gate_.on_phase(phase(1), kMs));
+  EXPECT_FALSE(gate_.on_phase(phase(2), 6 * kMs));  // the classifier is one sample behind
+  auto f = gate_.on_mode(mode(1), 6 * kMs);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->source_seq, 1U);
+  EXPECT_EQ(f->valid, 1);
+  f = gate_.on_mode(mode(2), 7 * kMs);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->source_seq, 2U);
+  EXPECT_EQ(f->valid, 1);
+}
+
+TEST_F(DownlinkGateTest, AnAnswerCompletedAfterANewerOneIsSuperseded) {
+  gate_.set_publishers_alive(true);
+  gate_.sample_received(1, 0, false);
+  gate_.sample_received(2, 5 * kMs, false);
+  gate_.on_phase(phase(1), 6 * kMs);
+  gate_.on_phase(phase(2), 6 * kMs);
+  ASSERT_EQ(gate_.on_mode(mode(2), 7 * kMs)->valid, 1);
+  const auto late = gate_.on_mode(mode(1), 7 * kMs);  // sample 1 is answered, but must not be acted on
+  ASSERT_TRUE(late.has_value());
+  EXPECT_EQ(late->source_seq, 1U);
+  EXPECT_EQ(late->valid, 0);
+  EXPECT_EQ(late->invalid_reasons, kInvalidSuperseded);
+}
+
+TEST_F(DownlinkGateTest, NotValidStatusStaleSampleLostPublisherAndFlaggedInputAreInvalid) {
+  gate_.set_publishers_alive(true);
+  gate_.sample_received(1, 0, false);
+  gate_.on_phase(phase(1, false), kMs);
+  auto f = gate_.on_mode(mode(1), kMs);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->valid, 0);
+  EXPECT_EQ(f->invalid_reasons, kInvalidStatusNotValid);
+
+  gate_.sample_received(2, 10 * kMs, false);
+  gate_.on_phase(phase(2), 41 * kMs);
+  f = gate_.on_mode(mode(2), 41 * kMs);  // 31 ms after its sample: older than max_age
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->invalid_reasons, kInvalidEstimateTooOld);
+
+  gate_.sample_received(3, 45 * kMs, true);
+  gate_.on_phase(phase(3), 46 * kMs);
+  f = gate_.on_mode(mode(3), 46 * kMs);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->invalid_reasons, kInvalidInputFault);
+
+  gate_.set_publishers_alive(false);
+  gate_.sample_received(4, 50 * kMs, false);
+  gate_.on_phase(phase(4), 51 * kMs);
+  f = gate_.on_mode(mode(4), 51 * kMs);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->invalid_reasons, kInvalidPublisherLost);
+
+  gate_.on_phase(phase(99), 52 * kMs);  // a sample the bridge never received
+  f = gate_.on_mode(mode(99), 52 * kMs);
+  ASSERT_TRUE(f);
+  EXPECT_NE(f->invalid_reasons & kInvalidEstimateTooOld, 0);
+}
+
+TEST_F(DownlinkGateTest, TheWatchdogSaysInvalidWhenEstimatesStopAndRepeatsIt) {
+  gate_.set_publishers_alive(true);
+  // Nothing ever arrived: after the deadline, "no estimate yet".
+  EXPECT_FALSE(gate_.on_tick(9 * kMs));
+  auto f = gate_.on_tick(11 * kMs);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->valid, 0);
+  EXPECT_EQ(f->invalid_reasons, kInvalidWatchdog | kInvalidNoEstimateYet);
+
+  gate_.sample_received(5, 20 * kMs, false);
+  gate_.on_phase(phase(5), 20 * kMs);
+  ASSERT_TRUE(gate_.on_mode(mode(5), 20 * kMs));
+  EXPECT_FALSE(gate_.on_tick(25 * kMs));
+  EXPECT_FALSE(gate_.on_tick(30 * kMs));  // exactly at the deadline: still in time
+  f = gate_.on_tick(30 * kMs + 1);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->invalid_reasons, kInvalidWatchdog | kInvalidEstimateLate);
+  EXPECT_EQ(f->source_seq, 5U);
+  EXPECT_FALSE(gate_.on_tick(33 * kMs));  // repeated every 5 ms, not every tick
+  EXPECT_TRUE(gate_.on_tick(35 * kMs + 1));
+}
+
+TEST_F(DownlinkGateTest, LostLivelinessIsReportedAtOnceEvenBeforeTheDeadline) {
+  gate_.set_publishers_alive(true);
+  gate_.sample_received(1, 0, false);
+  gate_.on_phase(phase(1), 0);
+  ASSERT_TRUE(gate_.on_mode(mode(1), 0));
+  gate_.set_publishers_alive(false);
+  const auto f = gate_.on_tick(kMs);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->invalid_reasons, kInvalidWatchdog | kInvalidPublisherLost);
+}

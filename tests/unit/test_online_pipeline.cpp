@@ -1,0 +1,228 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "gaitdds/core/online/device_pipeline.hpp"
+#include "gaitdds/core/sim/scenarios.hpp"
+
+using namespace gaitdds::core;
+using namespace gaitdds::core::online;
+
+namespace {
+
+NormalizationStats plausible_stats() {
+  NormalizationStats stats;
+  stats.mean = {9.81, 0.0, 0.0, 9.81, 0.0, 0.0};
+  stats.std = {3.0, 2.0, 2.5, 0.5, 0.4, 0.3};
+  stats.samples_used = 1000;
+  return stats;
+}
+
+const io::Recording& transitions_walk() {
+  static const io::Recording walk = sim::GaitSimulator(sim::named_scenario("transitions", 3)).simulate();
+  return walk;
+}
+
+SagittalSample sample_at(const io::Recording& r, std::size_t i) {
+  return {r.acc_mps2[i][1], r.acc_mps2[i][0], r.gyro_radps[i][2]};
+}
+
+std::vector<float> window_of(const DevicePipeline& p) {
+  std::vector<float> w(p.window().flattened_size());
+  p.window().copy_flattened(w);
+  return w;
+}
+
+}  // namespace
+
+TEST(SequenceTracker, FollowsWrapAroundGapsDuplicatesAndRestarts) {
+  SequenceTracker t(200);
+  EXPECT_EQ(t.next(0xFFFF'FFFEU).kind, SequenceStep::Kind::First);
+  EXPECT_EQ(t.next(0xFFFF'FFFFU).kind, SequenceStep::Kind::InOrder);
+  EXPECT_EQ(t.next(0U).kind, SequenceStep::Kind::InOrder);  // wrap-around is not a gap
+  const SequenceStep gap = t.next(4U);
+  EXPECT_EQ(gap.kind, SequenceStep::Kind::Gap);
+  EXPECT_EQ(gap.missing, 3U);
+  EXPECT_EQ(t.next(4U).kind, SequenceStep::Kind::Duplicate);
+  EXPECT_EQ(t.next(2U).kind, SequenceStep::Kind::Duplicate);  // late, already given up on
+  EXPECT_EQ(t.last(), 4U);
+  EXPECT_EQ(t.next(0xFFFF'0000U).kind, SequenceStep::Kind::Restart);  // far back: the MCU counts afresh
+  EXPECT_EQ(t.next(0xFFFF'0001U).kind, SequenceStep::Kind::InOrder);
+}
+
+TEST(StandstillDetector, StandingIsDetectedAndWalkingNever) {
+  const io::Recording& walk = transitions_walk();
+  StandstillDetector walking(StandstillConfig{}, 200.0);
+  std::size_t standing_samples = 0;
+  for (std::size_t i = 0; i < walk.size(); ++i) {
+    standing_samples += walking.step(walk.gyro_radps[i][2]) ? 1U : 0U;
+  }
+  EXPECT_EQ(standing_samples, 0U) << "level walking and stairs were taken for standing";
+
+  sim::Scenario stand = sim::named_scenario("demo", 3);
+  const io::Recording demo = sim::GaitSimulator(stand).simulate();
+  StandstillDetector detector(StandstillConfig{}, 200.0);
+  std::size_t detected_in_first_3_s = 0;
+  for (std::size_t i = 0; i < 600; ++i) {
+    detected_in_first_3_s += detector.step(demo.gyro_radps[i][2]) ? 1U : 0U;
+  }
+  // The demo starts with 3 s standing: detected after the 0.6 s quiet period.
+  EXPECT_GE(detected_in_first_3_s, 600U - 130U);
+}
+
+TEST(DevicePipeline, WithoutGapsItProducesTheSameWindowsAsBatchPreprocessing) {
+  const io::Recording& walk = transitions_walk();
+  const NormalizationStats stats = plausible_stats();
+  DevicePipelineConfig config;
+  DevicePipeline pipeline(config);
+  pipeline.set_calibration(stats);
+  const WindowBatch batch = build_windows(config.features, stats, walk.sagittal());
+  std::size_t row = 0;
+  for (std::size_t i = 0; i < walk.size(); ++i) {
+    const DeviceStepResult r = pipeline.step({static_cast<std::uint32_t>(i), sample_at(walk, i), false});
+    ASSERT_EQ(r.window_ready, row < batch.rows() && batch.sample_indices[row] == i) << i;
+    if (r.window_ready) {
+      const auto expected = batch.row(row++);
+      ASSERT_EQ(window_of(pipeline), std::vector<float>(expected.begin(), expected.end())) << i;
+      EXPECT_EQ(r.readiness, Readiness::Valid);
+    } else {
+      EXPECT_EQ(r.readiness, Readiness::InputGap);
+    }
+  }
+  EXPECT_EQ(row, batch.rows());
+}
+
+TEST(DevicePipeline, ShortGapsAreBridgedAndLongGapsRestartTheWindow) {
+  const io::Recording& walk = transitions_walk();
+  DevicePipelineConfig config;
+  config.max_bridged_gap_samples = 4;
+  DevicePipeline pipeline(config);
+  pipeline.set_calibration(plausible_stats());
+  for (std::uint32_t i = 0; i < 100; ++i) {
+    pipeline.step({i, sample_at(walk, i), false});
+  }
+  // Three samples lost: bridged, the window stays full.
+  DeviceStepResult r = pipeline.step({103, sample_at(walk, 103), false});
+  EXPECT_EQ(r.missing_before, 3U);
+  EXPECT_TRUE(r.gap_bridged);
+  EXPECT_EQ(r.readiness, Readiness::Valid);
+  // Rows before the gap are untouched; the interpolated rows and the new
+  // sample stay close to what the lost samples would have given.
+  DevicePipeline reference(config);
+  reference.set_calibration(plausible_stats());
+  for (std::uint32_t i = 0; i <= 103; ++i) {
+    reference.step({i, sample_at(walk, i), false});
+  }
+  const auto bridged = window_of(pipeline);
+  const auto truth = window_of(reference);
+  const std::size_t untouched = (60 - 4) * kFeatureCount;
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    if (k < untouched) {
+      ASSERT_EQ(bridged[k], truth[k]) << k;
+    } else {
+      EXPECT_NEAR(bridged[k], truth[k], 0.15F) << k;  // z-scores; the signal spans about ±3
+    }
+  }
+  // Ten lost: the window restarts and refills.
+  r = pipeline.step({114, sample_at(walk, 114), false});
+  EXPECT_EQ(r.missing_before, 10U);
+  EXPECT_FALSE(r.gap_bridged);
+  EXPECT_EQ(r.readiness, Readiness::InputGap);
+  for (std::uint32_t i = 115; i < 114 + 59; ++i) {
+    EXPECT_EQ(pipeline.step({i, sample_at(walk, i), false}).readiness, Readiness::InputGap) << i;
+  }
+  EXPECT_EQ(pipeline.step({173, sample_at(walk, 173), false}).readiness, Readiness::Valid);
+  EXPECT_EQ(pipeline.counters().gaps, 2U);
+  EXPECT_EQ(pipeline.counters().missing_samples, 13U);
+  EXPECT_EQ(pipeline.counters().bridged_samples, 3U);
+  EXPECT_EQ(pipeline.counters().window_restarts, 1U);
+}
+
+TEST(DevicePipeline, InvalidAndDuplicateSamplesAreFaultsThatDoNotTouchTheState) {
+  const io::Recording& walk = transitions_walk();
+  DevicePipeline pipeline(DevicePipelineConfig{});
+  pipeline.set_calibration(plausible_stats());
+  for (std::uint32_t i = 0; i < 100; ++i) {
+    pipeline.step({i, sample_at(walk, i), false});
+  }
+  const auto before = window_of(pipeline);
+  EXPECT_EQ(pipeline.step({99, sample_at(walk, 99), false}).readiness, Readiness::Fault);  // duplicate
+  EXPECT_EQ(window_of(pipeline), before);
+  SagittalSample nan_sample = sample_at(walk, 100);
+  nan_sample.acc_ap_mps2 = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(pipeline.step({100, nan_sample, false}).readiness, Readiness::Fault);
+  EXPECT_EQ(pipeline.step({101, sample_at(walk, 101), true}).readiness, Readiness::Fault);      // flagged by the bridge
+  EXPECT_EQ(pipeline.step({102, sample_at(walk, 102), false}).readiness, Readiness::InputGap);  // refilling
+  EXPECT_EQ(pipeline.counters().duplicates, 1U);
+  EXPECT_EQ(pipeline.counters().invalid_samples, 2U);
+}
+
+TEST(DevicePipeline, CalibratesOnlineFromLevelWalkingOnly) {
+  const io::Recording& walk = transitions_walk();
+  DevicePipelineConfig config;
+  config.online_calibration_walking_s = 4.0;  // 800 samples
+  config.online_calibration_settle_samples = 0;
+  DevicePipeline pipeline(config);
+  pipeline.start_online_calibration();
+  NormalizationAccumulator expected;
+  FeatureExtractor extractor(config.features);
+  std::size_t completed_at = 0;
+  for (std::size_t i = 0; i < walk.size() && completed_at == 0; ++i) {
+    const bool level = walk.mode[i] == io::ModeLabel::LevelWalking;
+    pipeline.set_mode_is_level(level);
+    const auto features = extractor.step(sample_at(walk, i));
+    if (level) {
+      expected.add(*features);
+    }
+    const DeviceStepResult r = pipeline.step({static_cast<std::uint32_t>(i), sample_at(walk, i), false});
+    if (r.calibration_completed) {
+      completed_at = i;
+    } else {
+      EXPECT_EQ(r.readiness, Readiness::Calibrating);
+    }
+  }
+  ASSERT_GT(completed_at, 0U);
+  const NormalizationStats stats = *pipeline.calibration();
+  const NormalizationStats reference = expected.finish(800);
+  EXPECT_EQ(stats.samples_used, 800U);
+  for (std::size_t f = 0; f < kFeatureCount; ++f) {
+    EXPECT_DOUBLE_EQ(stats.mean[f], reference.mean[f]);
+    EXPECT_DOUBLE_EQ(stats.std[f], reference.std[f]);
+  }
+  EXPECT_FALSE(pipeline.calibrating_online());
+}
+
+TEST(DevicePipeline, OnlineCalibrationLeavesOutTheFirstSamplesAfterALabelChange) {
+  const io::Recording& walk = transitions_walk();
+  const auto completion_sample = [&](std::size_t settle) {
+    DevicePipelineConfig config;
+    config.online_calibration_walking_s = 2.0;
+    config.online_calibration_settle_samples = settle;
+    DevicePipeline pipeline(config);
+    pipeline.start_online_calibration();
+    pipeline.set_mode_is_level(true);  // the walk starts with 6 s of level walking
+    for (std::size_t i = 0; i < walk.size(); ++i) {
+      if (pipeline.step({static_cast<std::uint32_t>(i), sample_at(walk, i), false}).calibration_completed) {
+        return i;
+      }
+    }
+    return walk.size();
+  };
+  EXPECT_EQ(completion_sample(258), completion_sample(0) + 258);
+}
+
+TEST(DevicePipeline, ReportsNotWalkingWhileStanding) {
+  const io::Recording demo = sim::GaitSimulator(sim::named_scenario("demo", 3)).simulate();
+  DevicePipeline pipeline(DevicePipelineConfig{});
+  pipeline.set_calibration(plausible_stats());
+  std::size_t not_walking = 0;
+  for (std::size_t i = 0; i < 600; ++i) {  // the first 3 s: standing
+    not_walking +=
+        pipeline.step({static_cast<std::uint32_t>(i), sample_at(demo, i), false}).readiness == Readiness::NotWalking
+            ? 1U
+            : 0U;
+  }
+  EXPECT_GE(not_walking, 600U - 130U);
+}

@@ -1,0 +1,100 @@
+#include <gtest/gtest.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+#include <fstream>
+
+#include "gaitdds/service/dds_session.hpp"
+#include "gaitdds/service/topic_names.hpp"
+#include "test_support.hpp"
+
+using namespace gaitdds::service;
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+const std::string kProfiles = std::string(GAITDDS_DEPLOY_DIR) + "/qos/gaitdds_profiles.xml";
+
+double seconds(const eprosima::fastrtps::Duration_t& d) { return d.seconds + d.nanosec * 1e-9; }
+
+fdds::DataWriterQos writer_qos(fdds::Publisher& publisher, const char* profile) {
+  fdds::DataWriterQos qos;
+  EXPECT_EQ(publisher.get_datawriter_qos_from_profile(profile, qos), ReturnCode_t::RETCODE_OK) << profile;
+  return qos;
+}
+fdds::DataReaderQos reader_qos(fdds::Subscriber& subscriber, const char* profile) {
+  fdds::DataReaderQos qos;
+  EXPECT_EQ(subscriber.get_datareader_qos_from_profile(profile, qos), ReturnCode_t::RETCODE_OK) << profile;
+  return qos;
+}
+
+class QosProfiles : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { session_ = new DdsSession(DdsOptions{kProfiles, 77, "gaitdds_participant", "test"}); }
+  static void TearDownTestSuite() {
+    delete session_;
+    session_ = nullptr;
+  }
+  static DdsSession* session_;
+};
+DdsSession* QosProfiles::session_ = nullptr;
+
+}  // namespace
+
+TEST_F(QosProfiles, TheShippedFileLoads) {
+  EXPECT_EQ(fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(kProfiles),
+            ReturnCode_t::RETCODE_OK);
+}
+
+TEST_F(QosProfiles, LatencyCriticalTopicsHaveTwoPeriodDeadlinesAndFastLiveliness) {
+  for (const char* profile : {profiles::kImuWriter, profiles::kEstimateWriter}) {
+    SCOPED_TRACE(profile);
+    const fdds::DataWriterQos qos = writer_qos(session_->publisher(), profile);
+    EXPECT_DOUBLE_EQ(seconds(qos.deadline().period), 0.010);
+    EXPECT_EQ(qos.liveliness().kind, fdds::AUTOMATIC_LIVELINESS_QOS);
+    EXPECT_LE(seconds(qos.liveliness().lease_duration), 0.100);
+    EXPECT_LT(seconds(qos.liveliness().announcement_period), seconds(qos.liveliness().lease_duration));
+    EXPECT_EQ(qos.publish_mode().kind, fdds::SYNCHRONOUS_PUBLISH_MODE);
+  }
+  for (const char* profile : {profiles::kImuReader, profiles::kEstimateReader}) {
+    SCOPED_TRACE(profile);
+    const fdds::DataReaderQos qos = reader_qos(session_->subscriber(), profile);
+    EXPECT_DOUBLE_EQ(seconds(qos.deadline().period), 0.010);
+    EXPECT_LE(seconds(qos.liveliness().lease_duration), 0.100);
+  }
+}
+
+TEST_F(QosProfiles, EstimatesHaveALifespanAndStateReachesLateJoiners) {
+  EXPECT_DOUBLE_EQ(seconds(writer_qos(session_->publisher(), profiles::kEstimateWriter).lifespan().duration), 0.050);
+  EXPECT_EQ(writer_qos(session_->publisher(), profiles::kLatchedWriter).durability().kind,
+            fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+  EXPECT_EQ(reader_qos(session_->subscriber(), profiles::kLatchedReader).durability().kind,
+            fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+  const fdds::DataReaderQos recorder = reader_qos(session_->subscriber(), profiles::kRecorderReader);
+  EXPECT_EQ(recorder.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_GE(recorder.history().depth, 1000);
+}
+
+TEST_F(QosProfiles, ParticipantsDropADeadHostWithinASecond) {
+  fdds::DomainParticipantQos qos;
+  ASSERT_EQ(
+      fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile("gaitdds_participant", qos),
+      ReturnCode_t::RETCODE_OK);
+  EXPECT_LE(seconds(qos.wire_protocol().builtin.discovery_config.leaseDuration), 1.0);
+}
+
+class BadProfiles : public gaitdds::test::TempDirTest {};
+
+TEST_F(BadProfiles, ABrokenOrMissingFileIsAStartupErrorNamingIt) {
+  const auto broken = dir_ / "broken.xml";
+  std::ofstream(broken) << "<dds><profiles><data_writer profile_name=\"x\"><qos><deadline>";
+  try {
+    load_qos_profiles(broken.string());
+    FAIL() << "no error";
+  } catch (const StartupError& e) {
+    gaitdds::test::expect_one_line_mentioning(e.what(), broken.string());
+  }
+  EXPECT_THROW(load_qos_profiles((dir_ / "absent.xml").string()), StartupError);
+}

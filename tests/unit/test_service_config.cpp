@@ -1,0 +1,116 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "gaitdds/sensor_bridge/bridge_config.hpp"
+#include "gaitdds/service/inference_config.hpp"
+#include "test_support.hpp"
+
+using gaitdds::test::expect_one_line_mentioning;
+using namespace gaitdds;
+
+namespace {
+
+class ServiceConfigTest : public gaitdds::test::TempDirTest {
+ protected:
+  std::filesystem::path write(const std::string& name, const std::string& text) {
+    const auto path = dir_ / name;
+    std::ofstream(path) << text;
+    return path;
+  }
+  template <typename Load>
+  std::string error_of(Load load, const std::string& text) {
+    try {
+      (void)load(write("config.yaml", text));
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  static std::string bridge_error(ServiceConfigTest& t, const std::string& text) {
+    return t.error_of([](const auto& p) { return sensor_bridge::load_bridge_config(p); }, text);
+  }
+  static std::string inference_error(ServiceConfigTest& t, const std::string& text) {
+    return t.error_of([](const auto& p) { return service::load_inference_config(p); }, text);
+  }
+};
+
+constexpr const char* kDevices = "devices:\n  - {index: 0, device_id: left_shank}\n";
+
+}  // namespace
+
+TEST_F(ServiceConfigTest, TheShippedConfigurationsLoad) {
+  const std::filesystem::path deploy = GAITDDS_DEPLOY_DIR;
+  const auto bridge = sensor_bridge::load_bridge_config(deploy / "config/sensor_bridge.yaml");
+  ASSERT_TRUE(bridge.serial.has_value());
+  EXPECT_EQ(bridge.devices.size(), 1U);
+  EXPECT_EQ(bridge.downlink.deadline, std::chrono::milliseconds(10));
+  EXPECT_TRUE(std::filesystem::exists(bridge.common.dds.profiles_file));
+  const auto estimator = service::load_inference_config(deploy / "config/estimator.yaml");
+  EXPECT_TRUE(std::filesystem::exists(estimator.model_path));
+  EXPECT_TRUE(estimator.online_calibration);
+  const auto classifier = service::load_inference_config(deploy / "config/classifier.yaml");
+  EXPECT_FALSE(classifier.online_calibration);
+  EXPECT_TRUE(classifier.follow_calibration_topic);
+}
+
+TEST_F(ServiceConfigTest, BridgeConfigurationErrorsNameFileAndField) {
+  const std::string serial = "link: {serial: {device: /dev/ttyACM0}}\n";
+  expect_one_line_mentioning(bridge_error(*this, kDevices), "link: missing");
+  expect_one_line_mentioning(bridge_error(*this, "link: {}\n" + std::string(kDevices)),
+                             "link: needs exactly one of serial: or udp:");
+  expect_one_line_mentioning(bridge_error(*this, serial), "devices: missing");
+  expect_one_line_mentioning(
+      bridge_error(*this, serial + "devices:\n  - {index: 0, device_id: a}\n  - {index: 0, device_id: b}\n"),
+      "devices[1].index: used by two devices");
+  expect_one_line_mentioning(bridge_error(*this, serial + "devices:\n  - {index: 300, device_id: a}\n"),
+                             "devices[0].index: must be 0..255");
+  expect_one_line_mentioning(
+      bridge_error(*this, serial + "devices:\n  - {index: 0, device_id: a, mounting: {anterior: +x, proximal: +y, "
+                                   "right: -z}}\n"),
+      "devices[0].mounting");
+  expect_one_line_mentioning(bridge_error(*this, serial + "devices:\n  - {index: 0, device_id: a, acc_range_g: 0}\n"),
+                             "devices[0].acc_range_g");
+  expect_one_line_mentioning(bridge_error(*this, serial + kDevices + "downlink: {deadline_ms: -1}\n"),
+                             "downlink.deadline_ms: must be > 0 ms");
+  expect_one_line_mentioning(bridge_error(*this, serial + kDevices + "downlnk: {}\n"), "downlnk: unknown field");
+  expect_one_line_mentioning(bridge_error(*this, serial + kDevices + "dds: {domain_id: 500}\n"),
+                             "dds.domain_id: must be 0..232");
+  expect_one_line_mentioning(
+      bridge_error(*this, serial + "devices:\n  - {index: 0, device_id: " + std::string(33, 'x') + "}\n"),
+      "devices[0].device_id: must be 1..32 characters");
+}
+
+TEST_F(ServiceConfigTest, InferenceConfigurationErrorsNameFileAndField) {
+  expect_one_line_mentioning(inference_error(*this, "log_level: info\n"), "model: missing");
+  expect_one_line_mentioning(inference_error(*this, "model: m.model\ncalibration: {online_walking_s: 1}\n"),
+                             "calibration.online_walking_s: must be at least 2 s");
+  expect_one_line_mentioning(inference_error(*this, "model: m.model\ngaps: {max_bridged_samples: 100}\n"),
+                             "gaps.max_bridged_samples");
+  expect_one_line_mentioning(inference_error(*this, "model: m.model\nstandstill: {quiet_duration_s: 0}\n"),
+                             "standstill.quiet_duration_s: must be > 0");
+  expect_one_line_mentioning(inference_error(*this, "model: m.model\nfeatures: {window_length_samples: 0}\n"),
+                             "features");
+  expect_one_line_mentioning(inference_error(*this, "model: m.model\nmodle: x\n"), "modle: unknown field");
+}
+
+TEST_F(ServiceConfigTest, AModelThatDoesNotFitTheServiceIsAStartupError) {
+  const std::filesystem::path models = GAITDDS_MODELS_DIR;
+  service::InferenceServiceConfig config;
+  config.model_path = models / "estimator.model";
+  try {
+    (void)service::load_checked_model(config, core::model::ModelKind::Classifier);
+    FAIL() << "no error";
+  } catch (const service::StartupError& e) {
+    expect_one_line_mentioning(e.what(), "kind: the model is 'estimator', this service needs 'classifier'");
+  }
+  config.pipeline.features.sample_rate_hz = 100.0;
+  try {
+    (void)service::load_checked_model(config, core::model::ModelKind::Estimator);
+    FAIL() << "no error";
+  } catch (const service::StartupError& e) {
+    expect_one_line_mentioning(e.what(), "sample_rate_hz");
+  }
+  config.model_path = dir_ / "absent.model";
+  EXPECT_THROW((void)service::load_checked_model(config, core::model::ModelKind::Estimator), service::StartupError);
+}
