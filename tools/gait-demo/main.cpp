@@ -1,8 +1,8 @@
-// gait-demo: the README's main job. Simulates a walk with stairs and stops,
-// runs the paper's method on it sample by sample with the default models, as
-// the estimator and classifier services will, and prints estimates against
-// the simulator's truth. (The DDS pipeline will take over this job when the
-// services exist; the command stays the same.)
+// gait-demo: the method without DDS. Simulates a walk with stairs and stops,
+// runs the paper's method on it sample by sample with the default models and
+// the paper's per-recording normalisation, and prints estimates against the
+// simulator's truth. The README's main job runs the same walk through the
+// services instead (deploy/run-demo.sh).
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -116,9 +116,8 @@ int main(int argc, char** argv) {
     if (i % print_every == 0 || status == PreprocessStatus::InvalidInput) {
       const char* status_text = status == PreprocessStatus::InvalidInput ? "invalid input: rejected, window restarts"
                                 : !ready                                 ? "window filling"
-                                : walking
-                                    ? "valid"
-                                    : "standing: estimate meaningless (standstill detection comes with the services)";
+                                : walking                                ? "valid"
+                                          : "standing: meaningless here; the services report NOT_WALKING";
       std::printf("%7.2f | %-5s %7s %7s | %-5s %6s %7s %7s | %s\n", recording.time_s[i],
                   io::to_string(recording.mode[i]), label_text(recording.phase_percent[i], "%.1f").c_str(),
                   label_text(recording.slope_deg[i], "%+.1f").c_str(), ready ? mode_name(mode) : "-",

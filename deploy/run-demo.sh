@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# The README's main job: a simulated walk through the whole DDS pipeline on
+# this host. gait-mcu-sim plays the prosthesis MCU on a pseudo-terminal →
+# sensor_bridge → estimator + classifier → downlink back to the "MCU", which
+# prints what it receives next to the simulator's truth.
+#
+#   deploy/run-demo.sh [BUILD_DIR]      (default: build/release)
+#
+# The estimator calibrates online from the subject's first 10 s of level
+# walking, as on a fitted prosthesis; everything before that is "invalid".
+set -euo pipefail
+SOURCE_DIR=$(cd "$(dirname "$0")/.." && pwd)
+BUILD_DIR=$(cd "${1:-$SOURCE_DIR/build/release}" && pwd)
+RUN=$(mktemp -d /tmp/gaitdds-demo.XXXXXX)
+DOMAIN_ID=${GAITDDS_DEMO_DOMAIN:-17}
+
+for service in sensor_bridge estimator classifier; do
+  sed -e "s|profiles_file: ../qos/|profiles_file: $SOURCE_DIR/deploy/qos/|" \
+      -e "s|model: ../../models/sim/|model: $SOURCE_DIR/models/sim/|" \
+      -e "s|domain_id: 0|domain_id: $DOMAIN_ID|" \
+      -e "s|online_walking_s: 20|online_walking_s: 10|" \
+      "$SOURCE_DIR/deploy/config/$service.yaml" > "$RUN/$service.yaml"
+done
+
+pids=()
+cleanup() {
+  kill -TERM "${pids[@]}" 2>/dev/null || true
+  wait 2>/dev/null || true
+}
+trap cleanup EXIT
+"$BUILD_DIR/services/estimator/estimator" -c "$RUN/estimator.yaml" --calibration-file "$RUN/calibration.yaml" \
+  > "$RUN/estimator.log" 2>&1 &
+pids+=($!)
+"$BUILD_DIR/services/classifier/classifier" -c "$RUN/classifier.yaml" > "$RUN/classifier.log" 2>&1 &
+pids+=($!)
+"$BUILD_DIR/services/sensor_bridge/sensor_bridge" -c "$RUN/sensor_bridge.yaml" --serial-device "$RUN/mcu" \
+  > "$RUN/sensor_bridge.log" 2>&1 &
+pids+=($!)
+
+echo "gaitdds demo: estimator, classifier and sensor_bridge running as separate processes on DDS domain $DOMAIN_ID"
+echo "(logs in $RUN); gait-mcu-sim plays the MCU on a pseudo-terminal at 200 Hz."
+echo
+"$BUILD_DIR/tools/gait-mcu-sim/gait-mcu-sim" --pty "$RUN/mcu" --scenario demo --start-delay-s 1.5 --print-every-s 2 \
+  --downlink-log "$RUN/downlink.csv"
+cleanup
+trap - EXIT
+echo
+echo "what the services said last (gait/status, also in the logs):"
+for service in sensor_bridge estimator classifier; do
+  grep "status:" "$RUN/$service.log" | tail -n 1 | sed "s|^[0-9-]* [0-9:.]* ||"
+done
+grep -h "calibration complete\|normalisation from" "$RUN"/*.log | sed "s|^[0-9-]* [0-9:.]* ||"
