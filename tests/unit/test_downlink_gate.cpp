@@ -141,3 +141,16 @@ TEST_F(DownlinkGateTest, LostLivelinessIsReportedAtOnceEvenBeforeTheDeadline) {
   ASSERT_TRUE(f);
   EXPECT_EQ(f->invalid_reasons, kInvalidWatchdog | kInvalidPublisherLost);
 }
+
+TEST_F(DownlinkGateTest, AfterAnMcuResetLowSequenceNumbersAreNewAgain) {
+  gate_.set_publishers_alive(true);
+  gate_.sample_received(5000, 0, false);
+  gate_.on_phase(phase(5000), kMs);
+  ASSERT_EQ(gate_.on_mode(mode(5000), kMs)->valid, 1);
+  gate_.restart_sequence();
+  gate_.sample_received(0, 2 * kMs, false);
+  gate_.on_phase(phase(0), 3 * kMs);
+  const auto f = gate_.on_mode(mode(0), 3 * kMs);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->valid, 1);
+}

@@ -17,6 +17,12 @@ DownlinkGate::DownlinkGate(std::uint8_t device_index, const DownlinkTiming& timi
       invalid_repeat_ns_(ns(timing.invalid_repeat)),
       last_pair_ns_(start_ns) {}
 
+void DownlinkGate::restart_sequence() {
+  last_paired_seq_.reset();
+  pending_ = {};
+  received_ = {};
+}
+
 void DownlinkGate::sample_received(std::uint32_t seq, std::int64_t now_ns, bool input_fault) {
   received_[seq % kHistory] = {seq, now_ns, input_fault};
 }

@@ -124,6 +124,9 @@ SensorBridge::Device* SensorBridge::device_by_id(const std::string& id) {
 std::uint32_t SensorBridge::uplink_flags(Device& device, const core::online::SequenceStep& step,
                                          const mcu_link::ImuSampleMessage& m) {
   std::uint32_t flags = 0;
+  if (step.kind == core::online::SequenceStep::Kind::Restart) {
+    device.gate.restart_sequence();
+  }
   if (step.kind == core::online::SequenceStep::Kind::Gap || step.kind == core::online::SequenceStep::Kind::Restart) {
     flags |= msg::SAMPLE_FLAG_SEQUENCE_GAP;
     ++counters_.sequence_gaps;

@@ -45,6 +45,9 @@ class DownlinkGate {
   std::optional<mcu_link::EstimateMessage> on_phase(const PhasePart& phase, std::int64_t now_ns);
   std::optional<mcu_link::EstimateMessage> on_mode(const ModePart& mode, std::int64_t now_ns);
   void set_publishers_alive(bool alive) { publishers_alive_ = alive; }
+  // The MCU started counting afresh (reset): older sequence numbers no
+  // longer supersede new ones.
+  void restart_sequence();
   // The watchdog: an invalid frame when the estimates are late or gone.
   std::optional<mcu_link::EstimateMessage> on_tick(std::int64_t now_ns);
 

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The same pipeline with the MCU on UDP (an Ethernet MCU) on loopback.
+source "$(dirname "$0")/lib.sh" "$1" "$2" 45
+
+bridge_port=$((20000 + RANDOM % 20000))
+mcu_port=$((bridge_port + 1))
+awk -v listen="127.0.0.1:$bridge_port" -v mcu="127.0.0.1:$mcu_port" '
+  /^link:/ { print "link:\n  udp:\n    listen: " listen "\n    mcu: " mcu; skip = 1; next }
+  skip && /^[a-z]/ { skip = 0 }
+  !skip { print }' "$WORK/sensor_bridge.yaml" > "$WORK/sensor_bridge_udp.yaml"
+
+make_walk LW:5,SA:4
+start estimator "$ESTIMATOR" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml"
+start classifier "$CLASSIFIER" -c "$WORK/classifier.yaml"
+start bridge "$BRIDGE" -c "$WORK/sensor_bridge_udp.yaml"
+wait_for_log estimator "running:"
+wait_for_log classifier "running:"
+wait_for_log bridge "link: udp 127.0.0.1:$bridge_port"
+"$MCU_SIM" --udp-bridge "127.0.0.1:$bridge_port" --udp-listen "127.0.0.1:$mcu_port" --recording "$WORK/walk.csv" \
+  --start-delay-s 1.5 --linger-s 0.3 --print-every-s 0 --uplink-log "$WORK/uplink.csv" \
+  --downlink-log "$WORK/downlink.csv" > "$WORK/mcu-sim.log" 2>&1 || fail "gait-mcu-sim failed"
+cat "$WORK/mcu-sim.log"
+stop bridge
+stop estimator
+stop classifier
+
+sent=$(($(wc -l < "$WORK/uplink.csv") - 1))
+"$CHECK_DOWNLINK" --uplink-log "$WORK/uplink.csv" --downlink-log "$WORK/downlink.csv" \
+  --bridge-config "$WORK/sensor_bridge_udp.yaml" --calibration "$WORK/calibration.yaml" \
+  --estimator "$MODELS/estimator.model" --classifier "$MODELS/classifier.model" \
+  --min-valid $((sent - 59 - sent / 200)) || fail "downlink over UDP differs from the offline pipeline"
+echo "PASSED"
