@@ -20,6 +20,10 @@ run_suite() {
 }
 
 run_suite release -DCMAKE_BUILD_TYPE=Release
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+# new_delete_type_mismatch=0: Fast DDS 2.9.1 itself allocates a
+# StatisticsReaderImpl (64 B) and deletes it as an RTPSReader (56 B) when a
+# participant is deleted — inside libfastrtps, which is not instrumented and
+# not ours to fix. Every other ASan check stays on.
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:new_delete_type_mismatch=0 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   run_suite asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITDDS_SANITIZE=ON -DGAITDDS_BUILD_BENCHMARKS=OFF

@@ -69,7 +69,7 @@ printf 'model: regressor\noutput: x.model\ntrain: [a.csv]\nvalidation: [b.csv]\n
 expect_failure 2 "role.yaml: model: must be estimator, classifier or baseline" "$train" role.yaml
 printf 'model: estimator\noutput: x.model\ntrain: [absent.csv]\nvalidation: [synthetic-3.csv]\n' > missing-recording.yaml
 expect_failure 1 "absent.yaml: cannot open recording metadata" "$train" missing-recording.yaml
-expect_failure 2 "missing.yaml: cannot open training configuration" "$train" missing.yaml
+expect_failure 2 "missing.yaml: cannot open configuration file" "$train" missing.yaml
 
 cp estimator.model corrupted.model
 printf '\x7f' | dd of=corrupted.model bs=1 seek=$(( $(stat -c %s corrupted.model) - 100 )) conv=notrunc status=none

@@ -40,6 +40,7 @@ SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLi
     : config_(std::move(config)),
       link_(std::move(link)),
       decoder_([this](const mcu_link::Message& m) { on_message(m); }),
+      devices_(make_devices(config_)),
       session_(participant_options(config_)),
       imu_writer_(session_, topics::kImu, profiles::kImuWriter),
       contact_writer_(session_, topics::kContact, profiles::kLabelWriter),
@@ -55,14 +56,20 @@ SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLi
                     .on_liveliness_changed = [this](std::int32_t alive) { on_liveliness(false, alive); }}),
       status_(
           session_, "sensor_bridge", "", [this] { return snapshot(); }, config_.common.status_period) {
-  const std::int64_t now = monotonic_ns();
-  std::lock_guard lock(mutex_);
-  for (const DeviceConfig& d : config_.devices) {
-    devices_.emplace(d.index, Device{&d, core::online::SequenceTracker{}, std::nullopt,
-                                     DownlinkGate(d.index, config_.downlink, now)});
-    devices_.at(d.index).gate.set_publishers_alive(false);
-  }
   watchdog_ = std::thread([this] { watchdog_loop(); });
+}
+
+// The gates exist before the estimate readers do: a liveliness event may
+// arrive while the constructor is still running.
+std::map<std::uint8_t, SensorBridge::Device> SensorBridge::make_devices(const BridgeConfig& config) {
+  const std::int64_t now = monotonic_ns();
+  std::map<std::uint8_t, Device> devices;
+  for (const DeviceConfig& d : config.devices) {
+    Device device{&d, core::online::SequenceTracker{}, std::nullopt, DownlinkGate(d.index, config.downlink, now)};
+    device.gate.set_publishers_alive(false);  // until DDS reports both estimate writers alive
+    devices.emplace(d.index, std::move(device));
+  }
+  return devices;
 }
 
 SensorBridge::~SensorBridge() {

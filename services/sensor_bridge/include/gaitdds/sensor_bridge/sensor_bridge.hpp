@@ -63,6 +63,7 @@ class SensorBridge {
     DownlinkGate gate;
   };
 
+  static std::map<std::uint8_t, Device> make_devices(const BridgeConfig& config);
   void on_message(const mcu_link::Message& message);
   void handle(const mcu_link::ImuSampleMessage& m);
   void handle(const mcu_link::FootForceMessage& m);
