@@ -20,6 +20,7 @@ add_library(gaitdds_core
   src/io/recording.cpp
   src/io/yaml_config.cpp
   src/io/calibration_file.cpp
+  src/io/atomic_file.cpp
   src/online/sequence_tracker.cpp
   src/online/standstill_detector.cpp
   src/online/device_pipeline.cpp

@@ -90,3 +90,14 @@ make_walk() {  # SEQUENCE
   "$GAIT_CALIBRATE" "$WORK/walk.csv" --model "$MODELS/estimator.model" --device-id right_shank \
     -o "$WORK/calibration.yaml" > /dev/null
 }
+
+# check_against_batch BRIDGE_CONFIG: every sample in uplink.csv answered once
+# in downlink.csv, all but the first 59 (window filling) valid — a few may be
+# superseded under VM jitter — and every valid answer = the offline pipeline.
+check_against_batch() {
+  local sent=$(($(wc -l < "$WORK/uplink.csv") - 1))
+  "$CHECK_DOWNLINK" --uplink-log "$WORK/uplink.csv" --downlink-log "$WORK/downlink.csv" \
+    --bridge-config "$1" --calibration "$WORK/calibration.yaml" \
+    --estimator "$MODELS/estimator.model" --classifier "$MODELS/classifier.model" \
+    --min-valid $((sent - 59 - sent / 200)) || fail "the downlink differs from the offline pipeline"
+}

@@ -16,10 +16,5 @@ stop bridge
 stop estimator
 stop classifier
 
-# All but the first 59 (window filling) must be valid; a few may be superseded under VM jitter.
-sent=$(($(wc -l < "$WORK/uplink.csv") - 1))
-"$CHECK_DOWNLINK" --uplink-log "$WORK/uplink.csv" --downlink-log "$WORK/downlink.csv" \
-  --bridge-config "$WORK/sensor_bridge.yaml" --calibration "$WORK/calibration.yaml" \
-  --estimator "$MODELS/estimator.model" --classifier "$MODELS/classifier.model" \
-  --min-valid $((sent - 59 - sent / 200)) || fail "downlink differs from the offline pipeline"
+check_against_batch "$WORK/sensor_bridge.yaml"
 echo "PASSED"

@@ -24,9 +24,5 @@ stop bridge
 stop estimator
 stop classifier
 
-sent=$(($(wc -l < "$WORK/uplink.csv") - 1))
-"$CHECK_DOWNLINK" --uplink-log "$WORK/uplink.csv" --downlink-log "$WORK/downlink.csv" \
-  --bridge-config "$WORK/sensor_bridge_udp.yaml" --calibration "$WORK/calibration.yaml" \
-  --estimator "$MODELS/estimator.model" --classifier "$MODELS/classifier.model" \
-  --min-valid $((sent - 59 - sent / 200)) || fail "downlink over UDP differs from the offline pipeline"
+check_against_batch "$WORK/sensor_bridge_udp.yaml"
 echo "PASSED"

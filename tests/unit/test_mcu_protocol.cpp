@@ -26,6 +26,18 @@ ImuSampleMessage example_imu() {
           .gyro_counts = {INT16_MIN, INT16_MAX, -1}};
 }
 
+EstimateMessage example_estimate() {
+  return {.device_index = 0,
+          .valid = 1,
+          .invalid_reasons = 0,
+          .source_seq = 41,
+          .phase_percent = 63.25F,
+          .slope_deg = -29.5F,
+          .mode = 2,
+          .mode_probabilities = {0.01F, 0.02F, 0.97F},
+          .age_us = 312};
+}
+
 std::vector<Message> decode_all(const Bytes& stream, DecoderCounters* counters = nullptr) {
   std::vector<Message> out;
   FrameDecoder decoder([&](const Message& m) { out.push_back(m); });
@@ -76,15 +88,7 @@ TEST(FrameCodec, EveryMessageTypeRoundTrips) {
       FootForceMessage{.device_index = 0, .status = 0, .seq = 7, .mcu_time_us = 35, .force_counts = {0, 1023, 65535}},
       ModeButtonMessage{
           .device_index = 2, .mode = 1, .press_seq = 3, .mcu_time_us = 99, .slope_known = 1, .slope_centideg = -3050},
-      EstimateMessage{.device_index = 0,
-                      .valid = 1,
-                      .invalid_reasons = 0,
-                      .source_seq = 41,
-                      .phase_percent = 63.25F,
-                      .slope_deg = -29.5F,
-                      .mode = 2,
-                      .mode_probabilities = {0.01F, 0.02F, 0.97F},
-                      .age_us = 312}};
+      example_estimate()};
   Bytes stream;
   for (const auto& m : messages) {
     const Bytes frame = encode_frame(m);
@@ -108,16 +112,7 @@ TEST(FrameCodec, TheDocumentedFramesByteForByte) {
   const Bytes estimate = {0x03, 0x81, 0x01, 0x02, 0x01, 0x01, 0x02, 0x29, 0x01, 0x01, 0x01, 0x01, 0x03, 0x7D,
                           0x42, 0x01, 0x12, 0xEC, 0xC1, 0x02, 0x0A, 0xD7, 0x23, 0x3C, 0x0A, 0xD7, 0xA3, 0x3C,
                           0xEC, 0x51, 0x78, 0x3F, 0x38, 0x01, 0x01, 0x05, 0xB1, 0x58, 0x9E, 0x39, 0x00};
-  EXPECT_EQ(encode_frame(EstimateMessage{.device_index = 0,
-                                         .valid = 1,
-                                         .invalid_reasons = 0,
-                                         .source_seq = 41,
-                                         .phase_percent = 63.25F,
-                                         .slope_deg = -29.5F,
-                                         .mode = 2,
-                                         .mode_probabilities = {0.01F, 0.02F, 0.97F},
-                                         .age_us = 312}),
-            estimate);
+  EXPECT_EQ(encode_frame(example_estimate()), estimate);
 }
 
 TEST(FrameCodec, ArrivesInAnyPieces) {

@@ -1,7 +1,8 @@
 #include "gaitdds/core/io/calibration_file.hpp"
 
-#include <fstream>
 #include <vector>
+
+#include "gaitdds/core/io/atomic_file.hpp"
 
 namespace gaitdds::core::io {
 namespace {
@@ -86,19 +87,11 @@ void save_calibration_file(const CalibrationSet& calibration, const std::filesys
   }
   out << YAML::EndSeq << YAML::EndMap;
 
-  const std::filesystem::path temporary = path.string() + ".partial";
-  {
-    std::ofstream file(temporary, std::ios::trunc);
+  const std::string error = write_file_atomically(path, [&](std::ostream& file) {
     file << "# gaitdds per-device feature normalisation (docs/calibration.md)\n" << out.c_str() << "\n";
-    file.flush();
-    if (!file) {
-      throw ConfigError(temporary.string() + ": cannot write calibration file");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    throw ConfigError(path.string() + ": cannot rename " + temporary.string() + ": " + error.message());
+  });
+  if (!error.empty()) {
+    throw ConfigError(error);
   }
 }
 

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gaitdds/core/io/atomic_file.hpp"
 #include "gaitdds/core/io/crc32.hpp"
 
 static_assert(std::endian::native == std::endian::little, "model files store little-endian floats");
@@ -187,22 +188,14 @@ void save_model(const Model& model, const std::filesystem::path& path) {
   }
   const std::vector<float> flat = flatten_weights(model.network);
   const std::string header = header_yaml(model, flat);
-  const std::filesystem::path temporary = path.string() + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+  const std::string error = io::write_file_atomically(path, [&](std::ostream& out) {
     out << kMagic << "\n"
         << "header_bytes: " << header.size() << "\n"
         << header;
     out.write(reinterpret_cast<const char*>(flat.data()), static_cast<std::streamsize>(flat.size() * sizeof(float)));
-    out.flush();
-    if (!out) {
-      throw ModelFileError(temporary.string() + ": cannot write model file");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    throw ModelFileError(path.string() + ": cannot rename " + temporary.string() + ": " + error.message());
+  });
+  if (!error.empty()) {
+    throw ModelFileError(error);
   }
 }
 
