@@ -4,7 +4,7 @@
 # and valid again after the estimator is restarted.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 42
 
-make_walk LW:16
+make_walk NW:2,LW:14
 start_services
 start mcu_sim "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1.5 --linger-s 0.5 \
   --print-every-s 1 --downlink-log "$WORK/downlink.csv"
@@ -20,22 +20,28 @@ stop bridge
 stop estimator
 stop classifier
 
-# The outage: the longest stretch between two valid answers. Detection: from
-# its last valid answer to the first frame that says invalid.
+# The outage: the first stretch of more than 100 ms between two valid
+# answers once walking (400 valid answers in; the standing start has gaps). Detection: from its last valid answer to the first frame that says
+# invalid. No valid answer after it at all: never recovered.
 read -r last_valid first_invalid next_valid <<< "$(awk -F, '
   NR > 1 {
     t = $1 / 1e6
     if ($3 == 1) {
-      if (prev > 0 && t - prev > best) { best = t - prev; start = prev; flagged = inv; resumed = t }
-      prev = t; inv = -1
+      if (!found && valid > 400 && t - prev > 100) { found = 1; start = prev; flagged = inv; resumed = t }
+      prev = t; inv = -1; valid++
     } else if (inv < 0) { inv = t }
   }
-  END { printf "%.3f %.3f %.3f\n", start, flagged, resumed }' "$WORK/downlink.csv")"
+  END {
+    if (!found) { start = prev; flagged = inv; resumed = -1 }
+    printf "%.3f %.3f %.3f\n", start, flagged, resumed
+  }' "$WORK/downlink.csv")"
 detection_ms=$(awk -v a="$last_valid" -v b="$first_invalid" 'BEGIN { printf "%.1f", b - a }')
+awk -v d="$detection_ms" 'BEGIN { exit !(d > 0 && d <= 20.0) }' ||
+  fail "downlink did not turn invalid within 20 ms of the last valid answer (${detection_ms} ms)"
+awk -v r="$next_valid" 'BEGIN { exit !(r > 0) }' || fail "no valid answer after the estimator was restarted"
 outage_ms=$(awk -v a="$last_valid" -v b="$next_valid" 'BEGIN { printf "%.0f", b - a }')
 echo "estimator killed: last valid answer → first invalid frame ${detection_ms} ms (limit 20 ms); valid again after ${outage_ms} ms"
-awk -v d="$detection_ms" 'BEGIN { exit !(d > 0 && d <= 20.0) }' || fail "downlink did not turn invalid within 20 ms"
-awk -v o="$outage_ms" 'BEGIN { exit !(o > 2000 && o < 8000) }' || fail "no outage of the expected length, or no recovery"
+awk -v o="$outage_ms" 'BEGIN { exit !(o > 2000 && o < 8000) }' || fail "the outage lasted ${outage_ms} ms, expected 3-5 s"
 after=$(awk -F, -v t="$next_valid" 'NR > 1 && $1 / 1e6 >= t && $3 == 1 { n++ } END { print n + 0 }' "$WORK/downlink.csv")
 [[ $after -gt 200 ]] || fail "only $after valid answers after the restart"
 echo "PASSED"

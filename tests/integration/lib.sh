@@ -84,20 +84,24 @@ start_services() {  # [extra estimator args...]
   wait_for_log bridge "link:"
 }
 
-# A simulated walk with every transition, and its offline calibration.
+# A simulated walk and its offline calibration. Start it standing (NW:2), as
+# a subject does: the default models, trained only on walks that start
+# standing, are far off on a recording that starts mid-stride (phase MAE 9 %
+# instead of 1.6 % on the same walk; see the closing note of issue 6).
 make_walk() {  # SEQUENCE
   "$GAIT_SIM" --out "$WORK/walk.csv" --sequence "$1" --seed 11 --stride-s 1.08 --angle-scale 1.03 > /dev/null
   "$GAIT_CALIBRATE" "$WORK/walk.csv" --model "$MODELS/estimator.model" --device-id right_shank \
     -o "$WORK/calibration.yaml" > /dev/null
 }
 
-# check_against_batch BRIDGE_CONFIG: every sample in uplink.csv answered once
-# in downlink.csv, all but the first 59 (window filling) valid — a few may be
-# superseded under VM jitter — and every valid answer = the offline pipeline.
+# check_against_batch BRIDGE_CONFIG LEADING_SAMPLES: every sample in
+# uplink.csv answered once in downlink.csv; all valid except the first
+# LEADING_SAMPLES (standing at the start, window filling) and a few
+# superseded under VM jitter; every valid answer = the offline pipeline.
 check_against_batch() {
   local sent=$(($(wc -l < "$WORK/uplink.csv") - 1))
   "$CHECK_DOWNLINK" --uplink-log "$WORK/uplink.csv" --downlink-log "$WORK/downlink.csv" \
     --bridge-config "$1" --calibration "$WORK/calibration.yaml" \
     --estimator "$MODELS/estimator.model" --classifier "$MODELS/classifier.model" \
-    --min-valid $((sent - 59 - sent / 200)) || fail "the downlink differs from the offline pipeline"
+    --min-valid $((sent - $2 - sent / 200)) || fail "the downlink differs from the offline pipeline"
 }

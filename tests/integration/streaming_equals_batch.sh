@@ -6,7 +6,7 @@
 # the same samples.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 41
 
-make_walk LW:6,SA:6,LW:4,SD:6,LW:4
+make_walk NW:2,LW:6,SA:6,LW:4,SD:6,LW:4
 start_services
 "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1.5 --linger-s 0.5 --print-every-s 5 \
   --uplink-log "$WORK/uplink.csv" --downlink-log "$WORK/downlink.csv" > "$WORK/mcu-sim.log" 2>&1 ||
@@ -16,5 +16,5 @@ stop bridge
 stop estimator
 stop classifier
 
-check_against_batch "$WORK/sensor_bridge.yaml"
+check_against_batch "$WORK/sensor_bridge.yaml" 480  # 2 s standing, the start of walking
 echo "PASSED"

@@ -9,7 +9,7 @@ awk -v listen="127.0.0.1:$bridge_port" -v mcu="127.0.0.1:$mcu_port" '
   skip && /^[a-z]/ { skip = 0 }
   !skip { print }' "$WORK/sensor_bridge.yaml" > "$WORK/sensor_bridge_udp.yaml"
 
-make_walk LW:5,SA:4
+make_walk NW:2,LW:5,SA:4
 start estimator "$ESTIMATOR" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml"
 start classifier "$CLASSIFIER" -c "$WORK/classifier.yaml"
 start bridge "$BRIDGE" -c "$WORK/sensor_bridge_udp.yaml"
@@ -24,5 +24,5 @@ stop bridge
 stop estimator
 stop classifier
 
-check_against_batch "$WORK/sensor_bridge_udp.yaml"
+check_against_batch "$WORK/sensor_bridge_udp.yaml" 480  # 2 s standing, the start of walking
 echo "PASSED"
