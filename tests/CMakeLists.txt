@@ -66,7 +66,8 @@ gtest_discover_tests(gaitdds_service_tests DISCOVERY_MODE PRE_TEST)
 add_executable(check_downlink integration/check_downlink.cpp)
 target_link_libraries(check_downlink PRIVATE gaitdds::sensor_bridge CLI11::CLI11)
 gaitdds_set_warnings(check_downlink)
-foreach(test streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link)
+foreach(test streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link
+             online_calibration)
   add_test(NAME integration.${test}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/${test}.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${test})
   set_tests_properties(integration.${test} PROPERTIES TIMEOUT 180 RESOURCE_LOCK realtime_pipeline)

@@ -114,11 +114,14 @@ class InferenceService {
     return options;
   }
 
+  // What the file holds is the current calibration for everyone, unless we
+  // were told to replace it (--recalibrate).
   void publish_file_calibrations() {
+    if (!config_.publish_calibration || config_.recalibrate) {
+      return;
+    }
     for (const auto& [id, calibration] : calibration_file_.contents().devices) {
-      if (config_.publish_calibration) {
-        calibration_writer_.write(to_message(id, calibration));
-      }
+      calibration_writer_.write(to_message(id, calibration));
     }
   }
 
