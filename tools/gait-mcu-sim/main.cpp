@@ -103,7 +103,7 @@ class UplinkStreamer {
     }
   }
 
-  // Frames for sample i; returns false when the link refused them.
+  // The frames for sample i, with any fault due for it.
   void send_sample(std::size_t i) {
     const std::uint32_t seq = o_.first_seq + static_cast<std::uint32_t>(i);
     mcu_link::ImuSampleMessage imu;
@@ -121,7 +121,7 @@ class UplinkStreamer {
         inject_garbage();
       }
       if (corrupt) {
-        frame[frame.size() / 2] ^= 0x5A;  // the CRC must catch this (0x5A never makes a byte 0 from non-0x5A)
+        frame[frame.size() / 2] ^= 0x5A;  // the bridge must reject it: CRC, or COBS if this made a 0x00
       }
       sent = link_.write(frame) ? (corrupt ? 2 : 1) : 0;
       sent_ += sent == 1 ? 1 : 0;
