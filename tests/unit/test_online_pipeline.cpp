@@ -226,3 +226,28 @@ TEST(DevicePipeline, ReportsNotWalkingWhileStanding) {
   }
   EXPECT_GE(not_walking, 600U - 130U);
 }
+
+TEST(DevicePipeline, ABridgedGapOfALinearSignalIsTheSignalItself) {
+  // Linear interpolation restores a straight line exactly, so a bridged
+  // pipeline must end where the unbroken one does.
+  const auto ramp = [](std::uint32_t i) {
+    const double x = 0.01 * i;
+    return SagittalSample{9.81 + 0.5 * x, -0.2 + 0.3 * x, 0.4 * x};
+  };
+  DevicePipelineConfig config;
+  DevicePipeline gapped(config), unbroken(config);
+  gapped.set_calibration(plausible_stats());
+  unbroken.set_calibration(plausible_stats());
+  for (std::uint32_t i = 0; i < 120; ++i) {
+    unbroken.step({i, ramp(i), false});
+    if (i < 100 || i > 103) {  // samples 100..103 never arrive
+      gapped.step({i, ramp(i), false});
+    }
+  }
+  const auto a = window_of(gapped);
+  const auto b = window_of(unbroken);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_NEAR(a[k], b[k], 1e-5F) << k;
+  }
+  EXPECT_EQ(gapped.counters().bridged_samples, 4U);
+}

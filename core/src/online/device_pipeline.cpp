@@ -60,13 +60,14 @@ PreprocessStatus DevicePipeline::feed(const SagittalSample& sample) {
 }
 
 void DevicePipeline::bridge_gap(const SagittalSample& next, std::uint32_t missing) {
-  const SagittalSample& before = *last_sample_;
+  const SagittalSample before = *last_sample_;  // a copy: feed() moves last_sample_ on
   for (std::uint32_t k = 1; k <= missing; ++k) {
     const double t = static_cast<double>(k) / static_cast<double>(missing + 1);
-    feed({before.acc_long_mps2 + t * (next.acc_long_mps2 - before.acc_long_mps2),
-          before.acc_ap_mps2 + t * (next.acc_ap_mps2 - before.acc_ap_mps2),
-          before.gyro_ml_radps + t * (next.gyro_ml_radps - before.gyro_ml_radps)});
-    standstill_.step(before.gyro_ml_radps + t * (next.gyro_ml_radps - before.gyro_ml_radps));
+    const SagittalSample between{before.acc_long_mps2 + t * (next.acc_long_mps2 - before.acc_long_mps2),
+                                 before.acc_ap_mps2 + t * (next.acc_ap_mps2 - before.acc_ap_mps2),
+                                 before.gyro_ml_radps + t * (next.gyro_ml_radps - before.gyro_ml_radps)};
+    feed(between);
+    standstill_.step(between.gyro_ml_radps);
   }
   counters_.bridged_samples += missing;
 }
