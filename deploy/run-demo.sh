@@ -14,13 +14,8 @@ BUILD_DIR=$(cd "${1:-$SOURCE_DIR/build/release}" && pwd)
 RUN=$(mktemp -d /tmp/gaitdds-demo.XXXXXX)
 DOMAIN_ID=${GAITDDS_DEMO_DOMAIN:-17}
 
-for service in sensor_bridge estimator classifier; do
-  sed -e "s|profiles_file: ../qos/|profiles_file: $SOURCE_DIR/deploy/qos/|" \
-      -e "s|model: ../../models/sim/|model: $SOURCE_DIR/models/sim/|" \
-      -e "s|domain_id: 0|domain_id: $DOMAIN_ID|" \
-      -e "s|online_walking_s: 20|online_walking_s: 10|" \
-      "$SOURCE_DIR/deploy/config/$service.yaml" > "$RUN/$service.yaml"
-done
+"$SOURCE_DIR/deploy/copy-configs.sh" "$RUN" "$DOMAIN_ID"
+sed -i "s|online_walking_s: 20|online_walking_s: 10|" "$RUN/estimator.yaml"
 
 pids=()
 cleanup() {

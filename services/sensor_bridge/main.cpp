@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   spdlog::set_pattern("%Y-%m-%d %H:%M:%S.%e sensor_bridge %^%l%$: %v");
   try {
     auto config = gaitdds::sensor_bridge::load_bridge_config(config_path);
-    gaitdds::service::apply_log_level(config.common, gaitdds::core::io::YamlConfigReader::load_file(config_path));
+    gaitdds::service::apply_log_level(config.common);
     if (!serial_device.empty()) {
       if (!config.serial) {
         throw std::invalid_argument(config_path + ": link: --serial-device given, but the link is udp");

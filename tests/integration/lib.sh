@@ -20,12 +20,7 @@ CHECK_DOWNLINK=$BUILD_DIR/tests/check_downlink
 MODELS=$SOURCE_DIR/models/sim
 
 # deploy/config with absolute paths and this test's domain.
-for service in sensor_bridge estimator classifier; do
-  sed -e "s|profiles_file: ../qos/|profiles_file: $SOURCE_DIR/deploy/qos/|" \
-      -e "s|model: ../../models/sim/|model: $MODELS/|" \
-      -e "s|domain_id: 0|domain_id: $DOMAIN_ID|" \
-      "$SOURCE_DIR/deploy/config/$service.yaml" > "$WORK/$service.yaml"
-done
+"$SOURCE_DIR/deploy/copy-configs.sh" "$WORK" "$DOMAIN_ID"
 
 PIDS=()
 cleanup() {

@@ -20,6 +20,9 @@ CommonServiceConfig read_common_config(const core::io::YamlConfigReader& root) {
     dds->optional("participant_profile", config.dds.participant_profile);
   }
   root.optional("log_level", config.log_level);
+  if (spdlog::level::from_str(config.log_level) == spdlog::level::off && config.log_level != "off") {
+    root.fail("log_level", "must be trace, debug, info, warn, error or off, got '" + config.log_level + "'");
+  }
   int period_ms = static_cast<int>(config.status_period.count());
   root.optional("status_period_ms", period_ms);
   if (period_ms < 10) {
@@ -29,12 +32,8 @@ CommonServiceConfig read_common_config(const core::io::YamlConfigReader& root) {
   return config;
 }
 
-void apply_log_level(const CommonServiceConfig& config, const core::io::YamlConfigReader& root) {
-  const spdlog::level::level_enum level = spdlog::level::from_str(config.log_level);
-  if (level == spdlog::level::off && config.log_level != "off") {
-    root.fail("log_level", "must be trace, debug, info, warn, error or off, got '" + config.log_level + "'");
-  }
-  spdlog::set_level(level);
+void apply_log_level(const CommonServiceConfig& config) {
+  spdlog::set_level(spdlog::level::from_str(config.log_level));
 }
 
 }  // namespace gaitdds::service

@@ -5,6 +5,7 @@
 #include <span>
 #include <string>
 
+#include "gaitdds/core/eval/evaluate.hpp"
 #include "gaitdds/core/online/sequence_tracker.hpp"
 #include "gaitdds/core/online/standstill_detector.hpp"
 #include "gaitdds/core/signal/normalization.hpp"
@@ -33,7 +34,7 @@ struct DevicePipelineConfig {
   double online_calibration_walking_s = 20.0;
   // ...leaving out the first samples after a start from standing or a mode
   // label change, as the paper leaves out ±1.29 s around transitions.
-  std::size_t online_calibration_settle_samples = 258;
+  std::size_t online_calibration_settle_samples = eval::kPaperTransitionMarginSamples;
 };
 
 struct DeviceInput {

@@ -34,7 +34,7 @@ int run_inference_service(int argc, char** argv, const std::string& description)
     if (!calibration_file.empty()) {
       config.calibration_file = calibration_file;
     }
-    apply_log_level(config.common, core::io::YamlConfigReader::load_file(config_path));
+    apply_log_level(config.common);
     core::model::Model model = load_checked_model(config, Output::kModelKind);
     spdlog::info("model {} ({}), {} inputs, config {}", model.model_id, config.model_path.string(),
                  model.features.network_input_size(), config_path);

@@ -21,9 +21,9 @@ struct CommonServiceConfig {
 
 // The top-level field names CommonServiceConfig reads, for reject_unknown().
 [[nodiscard]] std::set<std::string> common_config_fields();
-// Throws core::io::ConfigError naming the file and field.
+// Throws core::io::ConfigError naming the file and field (an unknown log_level too).
 [[nodiscard]] CommonServiceConfig read_common_config(const core::io::YamlConfigReader& root);
-// Applies log_level to spdlog; throws ConfigError for an unknown level.
-void apply_log_level(const CommonServiceConfig& config, const core::io::YamlConfigReader& root);
+// Applies the (already validated) log_level to spdlog.
+void apply_log_level(const CommonServiceConfig& config);
 
 }  // namespace gaitdds::service
