@@ -35,7 +35,10 @@ add_library(gaitdds_core
   src/training/dataset.cpp
   src/training/train_config.cpp
   src/eval/evaluate.cpp
-  src/eval/scores.cpp)
+  src/eval/scores.cpp
+  src/eval/stride_curves.cpp
+  src/io/hugadb.cpp
+  src/plot/svg_figure.cpp)
 add_library(gaitdds::core ALIAS gaitdds_core)
 set_target_properties(gaitdds_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 target_include_directories(gaitdds_core PUBLIC

@@ -1,0 +1,59 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "gaitdds/core/plot/svg_figure.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using namespace gaitdds::core::plot;
+
+std::size_t count(const std::string& text, const std::string& part) {
+  std::size_t n = 0;
+  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) {
+    ++n;
+  }
+  return n;
+}
+
+TEST(SvgFigure, TicksAreRoundAndCoverTheRange) {
+  EXPECT_EQ(nice_ticks(0.0, 100.0, 5), (std::vector<double>{0, 20, 40, 60, 80, 100}));
+  const auto ticks = nice_ticks(-2.7, 5.9, 5);
+  EXPECT_DOUBLE_EQ(ticks.front(), -2.0);
+  EXPECT_DOUBLE_EQ(ticks.back(), 4.0);
+  EXPECT_DOUBLE_EQ(ticks[1] - ticks[0], 2.0);
+}
+
+TEST(SvgFigure, NaNBreaksALineAndTextIsEscaped) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Figure figure;
+  figure.title = "phase <truth> & estimate";
+  figure.columns = 2;
+  figure.panels.push_back({"a", "t (s)", "%", {{"truth", {0, 1, 2, 3, 4}, {0, 10, nan, 30, 40}, "#000", false}}, {}});
+  figure.panels.push_back({"b", "", "", {{"", {0, 1}, {1, 1}, "#f00", true}}, std::pair{0.0, 2.0}});
+  const std::string svg = render_svg(figure);
+  EXPECT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0U);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_EQ(count(svg, "<polyline"), 3U);  // two pieces of "truth", one flat line
+  EXPECT_NE(svg.find("phase &lt;truth&gt; &amp; estimate"), std::string::npos);
+  EXPECT_EQ(count(svg, "stroke-dasharray"), 1U);  // the dashed line; its legend is empty
+}
+
+class SvgFile : public gaitdds::test::TempDirTest {};
+
+TEST_F(SvgFile, WritesTheFileOrNamesIt) {
+  Figure figure;
+  figure.panels.push_back({"a", "", "", {{"x", {0, 1}, {0, 1}, "#000", false}}, {}});
+  EXPECT_EQ(write_svg(figure, dir_ / "f.svg"), "");
+  std::ifstream in(dir_ / "f.svg");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), render_svg(figure));
+  gaitdds::test::expect_one_line_mentioning(write_svg(figure, dir_ / "missing" / "f.svg"), "f.svg");
+}
+
+}  // namespace
