@@ -18,7 +18,10 @@ add_executable(gaitdds_core_tests
   unit/test_simulator.cpp
   unit/test_performance_helpers.cpp
   unit/test_online_pipeline.cpp
-  unit/test_calibration_file.cpp)
+  unit/test_calibration_file.cpp
+  unit/test_stride_curves.cpp
+  unit/test_hugadb.cpp
+  unit/test_svg_figure.cpp)
 target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::core GTest::gtest_main)
 target_compile_definitions(gaitdds_core_tests PRIVATE GAITDDS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gaitdds_set_warnings(gaitdds_core_tests)
@@ -45,6 +48,12 @@ add_test(NAME tools.train_and_evaluate
           ${CMAKE_CURRENT_BINARY_DIR}/tools-work)
 add_test(NAME tools.gait_sim
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gait_sim.sh $<TARGET_FILE_DIR:gait-sim>/.. ${CMAKE_CURRENT_BINARY_DIR}/gait-sim-work)
+# Real data lives beside the repository (../shared/data), never in it.
+set(GAITDDS_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "real recordings for tests")
+add_test(NAME tools.gait_realism_hugadb
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gait_realism.sh $<TARGET_FILE_DIR:gait-realism>/..
+          ${CMAKE_CURRENT_BINARY_DIR}/gait-realism-work ${GAITDDS_SHARED_DATA_DIR}/hugadb)
+set_tests_properties(tools.gait_realism_hugadb PROPERTIES SKIP_RETURN_CODE 77)
 
 # The MCU link: protocol, units, and real pseudo-terminals and loopback sockets.
 add_executable(gaitdds_mcu_link_tests unit/test_mcu_protocol.cpp unit/test_mcu_links.cpp)
