@@ -3,11 +3,13 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "figure.hpp"
 #include "gaitdds/core/eval/evaluate.hpp"
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/training/dataset.hpp"
@@ -39,6 +41,17 @@ struct Settings {
   double min_level_walking_s;
 };
 
+// The recording's own level-walking normalisation for a model's features.
+NormalizationStats own_normalization(const io::Recording& recording, const std::string& path, const model::Model& m,
+                                     const Settings& settings) {
+  const auto min_samples = static_cast<std::size_t>(settings.min_level_walking_s * m.features.sample_rate_hz);
+  try {
+    return training::level_walking_normalization(recording, m.features, settings.margin_samples, min_samples);
+  } catch (const NormalizationError& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
 Column evaluate_recording(const std::string& path, const std::optional<model::Model> (&models)[kRoles],
                           const Settings& settings) {
   const io::Recording recording = io::read_recording(path);
@@ -48,13 +61,7 @@ Column evaluate_recording(const std::string& path, const std::optional<model::Mo
       continue;
     }
     const model::Model& m = *models[r];
-    const auto min_samples = static_cast<std::size_t>(settings.min_level_walking_s * m.features.sample_rate_hz);
-    NormalizationStats stats;
-    try {
-      stats = training::level_walking_normalization(recording, m.features, settings.margin_samples, min_samples);
-    } catch (const NormalizationError& e) {
-      throw std::runtime_error(path + ": " + e.what());
-    }
+    const NormalizationStats stats = own_normalization(recording, path, m, settings);
     const eval::ModelScores scores = eval::evaluate_model(m, recording, stats, settings.margin_samples);
     column.steady[r] = scores.steady;
     column.transitions[r] = scores.transitions;
@@ -138,6 +145,31 @@ void write_column_json(std::ofstream& out, const Column& c) {
   out << "}";
 }
 
+struct FigureRequest {
+  std::string svg_path;
+  std::string recording_path;  // default: the first test recording
+  double from_s = 0.0;
+  double to_s = 30.0;
+};
+
+std::string draw_figure(const FigureRequest& request, const std::optional<model::Model> (&models)[kRoles],
+                        const Settings& settings) {
+  const io::Recording recording = io::read_recording(request.recording_path);
+  gaitdds::tools::FigureModels figure_models;
+  std::optional<gaitdds::tools::NormalizedModel>* slots[kRoles] = {&figure_models.estimator, &figure_models.classifier,
+                                                                   &figure_models.baseline};
+  for (int r = 0; r < kRoles; ++r) {
+    if (models[r]) {
+      *slots[r] = gaitdds::tools::NormalizedModel{
+          &*models[r], own_normalization(recording, request.recording_path, *models[r], settings)};
+    }
+  }
+  const plot::Figure figure =
+      gaitdds::tools::prediction_figure(recording, std::filesystem::path(request.recording_path).filename().string(),
+                                        figure_models, request.from_s, request.to_s);
+  return plot::write_svg(figure, request.svg_path);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -160,7 +192,19 @@ int main(int argc, char** argv) {
   app.add_option("--min-level-walking-s", settings.min_level_walking_s, "level walking needed for normalisation")
       ->capture_default_str();
   app.add_option("--json", json_path, "also write every score as JSON");
+  FigureRequest figure;
+  app.add_option("--figure", figure.svg_path, "draw estimates against the truth over time (SVG, Figures 3/4)");
+  app.add_option("--figure-recording", figure.recording_path, "recording to draw (default: the first test one)");
+  app.add_option("--figure-from-s", figure.from_s, "start of the drawn stretch")->capture_default_str();
+  app.add_option("--figure-to-s", figure.to_s, "end of the drawn stretch")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  if (figure.recording_path.empty()) {
+    figure.recording_path = test.front();
+  }
+  if (!(figure.to_s > figure.from_s)) {
+    std::fprintf(stderr, "gait-eval: --figure-to-s must be after --figure-from-s\n");
+    return 2;
+  }
   util::keep_freed_memory_for_reuse();
 
   std::optional<model::Model> models[kRoles];
@@ -235,6 +279,20 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "gait-eval: %s: cannot write\n", json_path.c_str());
       return 1;
     }
+  }
+  if (!figure.svg_path.empty()) {
+    std::string error;
+    try {
+      error = draw_figure(figure, models, settings);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    if (!error.empty()) {
+      std::fprintf(stderr, "gait-eval: %s\n", error.c_str());
+      return 1;
+    }
+    std::printf("\nwrote %s (%s, %.1f-%.1f s)\n", figure.svg_path.c_str(), figure.recording_path.c_str(), figure.from_s,
+                figure.to_s);
   }
   return 0;
 }

@@ -3,18 +3,35 @@
 #include <cmath>
 
 #include "gaitdds/core/signal/gait_phase.hpp"
+#include "gaitdds/core/signal/preprocessor.hpp"
 #include "gaitdds/core/training/dataset.hpp"
 
 namespace gaitdds::core::eval {
+
+namespace {
+
+nn::MatrixX<float> predict_windows(const model::Model& model, const WindowBatch& windows) {
+  const Eigen::Map<const nn::MatrixX<float>> inputs(
+      windows.inputs.data(), static_cast<Eigen::Index>(windows.input_size), static_cast<Eigen::Index>(windows.rows()));
+  return model::predict_batch(model, inputs);
+}
+
+}  // namespace
+
+RecordingPredictions predict_recording(const model::Model& model, const io::Recording& recording,
+                                       const NormalizationStats& stats) {
+  WindowBatch windows = build_windows(model.features, stats, recording.sagittal());
+  RecordingPredictions result;
+  result.outputs = predict_windows(model, windows);
+  result.sample_indices = std::move(windows.sample_indices);
+  return result;
+}
 
 ModelScores evaluate_model(const model::Model& model, const io::Recording& recording, const NormalizationStats& stats,
                            std::size_t margin_samples) {
   const training::LabelledWindows labelled =
       training::window_recording(recording, model.features, stats, margin_samples);
-  const Eigen::Map<const nn::MatrixX<float>> inputs(labelled.windows.inputs.data(),
-                                                    static_cast<Eigen::Index>(labelled.windows.input_size),
-                                                    static_cast<Eigen::Index>(labelled.windows.rows()));
-  const nn::MatrixX<float> outputs = model::predict_batch(model, inputs);
+  const nn::MatrixX<float> outputs = predict_windows(model, labelled.windows);
 
   ModelScores result;
   for (std::size_t row = 0; row < labelled.windows.rows(); ++row) {

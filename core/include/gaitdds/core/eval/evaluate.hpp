@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "gaitdds/core/eval/scores.hpp"
 #include "gaitdds/core/io/recording.hpp"
 #include "gaitdds/core/model/model.hpp"
@@ -22,6 +24,16 @@ struct ModelScores {
 // normalisation `stats`, and scores every sample whose window is ready and
 // whose label is known: phase and slope for an estimator (in a gait mode),
 // mode for a classifier (labelled LW, SA or SD).
+// What a model answers for every sample of a recording whose window is
+// ready: one column of `outputs` per entry of `sample_indices`, in real units
+// (estimator: phase_x, phase_y, slope_deg; classifier: P(LW), P(SA), P(SD)).
+struct RecordingPredictions {
+  std::vector<std::size_t> sample_indices;
+  nn::MatrixX<float> outputs;
+};
+[[nodiscard]] RecordingPredictions predict_recording(const model::Model& model, const io::Recording& recording,
+                                                     const NormalizationStats& stats);
+
 [[nodiscard]] ModelScores evaluate_model(const model::Model& model, const io::Recording& recording,
                                          const NormalizationStats& stats, std::size_t margin_samples);
 
