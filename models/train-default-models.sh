@@ -30,10 +30,15 @@ subjects=(
 )
 for row in "${subjects[@]}"; do
   read -r id stride stance scale length going height misalign a b seed <<< "$row"
+  # Slower up the stairs, faster down, a 180° turn on a landing between two
+  # flights, and the usual pace on level ground.
+  up=$(awk -v s="$stride" 'BEGIN { printf "%.2f", s + 0.15 }')
+  down=$(awk -v s="$stride" 'BEGIN { printf "%.2f", s - 0.10 }')
   "$tools/gait-sim/gait-sim" --out "$work/$id.csv" --subject "$id" --seed "$seed" \
     --stride-s "$stride" --stance-fraction "$stance" --angle-scale "$scale" --stride-length-m "$length" \
     --stair-going-m "$going" --sensor-height-m "$height" --misalignment-deg "$misalign" \
-    --sequence "NW:3,LW:30,SA:20@$a,LW:15,SD:20@$a,LW:15,SA:20@$b,LW:10,SD:20@$b,LW:10,NW:3" > /dev/null
+    --sequence "NW:3,LW:30,SA:12@$a/$up,LW:3~180,SA:8@$a/$up,LW:15,SD:20@$a/$down,LW:15,SA:20@$b,LW:10,SD:20@$b,LW:10,NW:3" \
+    > /dev/null
 done
 
 train="[s01.csv, s02.csv, s03.csv, s04.csv, s05.csv, s06.csv, s07.csv, s08.csv]"
@@ -54,4 +59,5 @@ done
 cd "$work"
 "$tools/gait-eval/gait-eval" --estimator estimator.model --classifier classifier.model --baseline baseline.model \
   --train s01.csv s02.csv s03.csv s04.csv s05.csv s06.csv s07.csv s08.csv --validation v01.csv v02.csv \
-  --json "$root/models/sim/table2.json" t01.csv t02.csv | tee "$root/models/sim/table2.txt"
+  --json "$root/models/sim/table2.json" --figure "$root/models/sim/figure-t01.svg" --figure-from-s 25 \
+  --figure-to-s 75 t01.csv t02.csv | tee "$root/models/sim/table2.txt"

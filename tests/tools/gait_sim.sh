@@ -37,7 +37,18 @@ set -e
 [ "$rc" -eq 2 ] && grep -q "missing.yaml" err.txt || fail "gait-label on a missing file: exit $rc, '$(cat err.txt)'"
 echo "PASS: gait-label labels a simulated recording and names a missing file"
 
-for bad in "LW:ten" "XX:3" "SA:5@90" ""; do
+"$sim" --out pair.csv --side both --stance-asymmetry 0.04 --seed 5 \
+  --sequence "NW:2.2,LW:6.6,SA:4.4@30/1.3,LW:2.2~180,SD:4.4/0.9,NW:2.2" > pair.out
+[ "$(grep -c "wrote pair-" pair.out)" -eq 2 ] || fail "--side both should write two recordings"
+grep -q "side: left" pair-left.yaml && grep -q "side: right" pair-right.yaml || fail "sides not in the metadata"
+first_step() { awk -F, 'NR > 1 && $13 == "LW" { print $1; exit }' "$1"; }
+lag=$(awk -v l="$(first_step pair-left.csv)" -v r="$(first_step pair-right.csv)" 'BEGIN { printf "%.2f", l - r }')
+[ "$lag" = "0.55" ] || fail "the left leg should start walking half a stride (0.55 s) after the right, got $lag s"
+[ "$(grep -cE ',(LW|SA|SD)$' pair-left.csv)" -eq "$(grep -cE ',(LW|SA|SD)$' pair-right.csv)" ] ||
+  fail "both legs should carry the same button presses"
+echo "PASS: both legs, the left half a stride behind, one button"
+
+for bad in "LW:ten" "XX:3" "SA:5@90" "" "SA:5~90" "LW:5/3" "LW:5/x"; do
   set +e
   "$sim" --out bad.csv --sequence "$bad" > /dev/null 2> err.txt
   rc=$?

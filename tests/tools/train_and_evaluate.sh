@@ -59,6 +59,18 @@ sys.exit(0 if c[:3]==['Train','Val','Test'] and d['columns'][2]['steady']['estim
   fail "scores.json is not valid, or lacks the Train/Val/Test columns"
 echo "PASS: evaluated all three models"
 
+"$evaluate" --estimator estimator.model --classifier classifier.model --baseline baseline.model \
+  --figure fig.svg --figure-from-s 2 --figure-to-s 12 synthetic-3.csv > fig.out
+grep -q "wrote fig.svg" fig.out || fail "gait-eval --figure printed no summary"
+for title in "gait phase" "stair slope" "classifier probabilities" "locomotion mode" "no history"; do
+  grep -q "$title" fig.svg || fail "figure lacks '$title'"
+done
+tail -1 fig.svg | grep -q "</svg>" || fail "figure incomplete"
+expect_failure 2 "--figure-to-s must be after" "$evaluate" --estimator estimator.model --figure f.svg \
+  --figure-from-s 5 --figure-to-s 1 synthetic-3.csv
+expect_failure 1 "nowhere/f.svg" "$evaluate" --estimator estimator.model --figure nowhere/f.svg synthetic-3.csv
+echo "PASS: gait-eval draws Figures 3/4 and names a bad figure request"
+
 printf 'model: estimator\noutput: x.model\ntrain: [synthetic-1.csv]\nvalidation: [synthetic-3.csv]\nbatchsize: 12\n' > typo.yaml
 expect_failure 2 "typo.yaml: batchsize: unknown field" "$train" typo.yaml
 printf 'model: estimator\ntrain: [synthetic-1.csv]\nvalidation: [synthetic-3.csv]\n' > no-output.yaml

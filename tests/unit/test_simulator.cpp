@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 #include "gaitdds/core/sim/gait_simulator.hpp"
 
@@ -13,12 +14,27 @@ using io::ModeLabel;
 
 namespace {
 
+// Mode changes and changes of pace (slower up the stairs, faster after).
 Scenario walk_with_transitions() {
   Scenario s;
-  s.segments = {{ModeLabel::NotWalking, 3.0, 30.0},   {ModeLabel::LevelWalking, 8.0, 30.0},
-                {ModeLabel::StairAscent, 8.0, 35.0},  {ModeLabel::LevelWalking, 5.0, 30.0},
-                {ModeLabel::StairDescent, 8.0, 20.0}, {ModeLabel::NotWalking, 3.0, 30.0}};
+  s.segments = {{ModeLabel::NotWalking, 3.0, 30.0},       {ModeLabel::LevelWalking, 8.0, 30.0},
+                {ModeLabel::StairAscent, 8.0, 35.0, 1.3}, {ModeLabel::LevelWalking, 5.0, 30.0, 0.9},
+                {ModeLabel::StairDescent, 8.0, 20.0},     {ModeLabel::NotWalking, 3.0, 30.0}};
   return s;
+}
+
+// Touchdowns: where the stride fraction wraps from near 1 back to near 0.
+std::vector<double> touchdown_times(const GaitSimulator& sim, double dt) {
+  std::vector<double> times;
+  double previous = sim.state_at(0.0).stride_fraction;
+  for (double t = dt; t < sim.duration_s(); t += dt) {
+    const double u = sim.state_at(t).stride_fraction;
+    if (u < previous) {
+      times.push_back(t);
+    }
+    previous = u;
+  }
+  return times;
 }
 
 double norm(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
@@ -247,4 +263,49 @@ TEST(GaitSimulator, TheButtonIsPressedOncePerModeChangeWithAHumanDelay) {
   }
   s.button.enabled = false;
   EXPECT_TRUE(GaitSimulator(s).simulate().button.empty());
+}
+
+TEST(GaitSimulator, PaceChangesSmoothlyFromOneStrideDurationToTheNext) {
+  Scenario s;
+  s.segments = {{ModeLabel::LevelWalking, 11.0, 30.0, 1.1}, {ModeLabel::LevelWalking, 9.0, 30.0, 0.9}};
+  const GaitSimulator sim(s);
+  const std::vector<double> touchdowns = touchdown_times(sim, 1e-4);
+  ASSERT_EQ(touchdowns.size(), 19U);  // 10 + 10 strides; touchdowns[k] starts stride k + 1
+  EXPECT_NEAR(touchdowns[1] - touchdowns[0], 1.1, 1e-3);
+  EXPECT_NEAR(touchdowns[10] - touchdowns[9], 2.0 / (1.0 / 1.1 + 1.0 / 0.9), 1e-3)
+      << "the first stride of the new pace changes it smoothly";
+  EXPECT_NEAR(touchdowns[18] - touchdowns[17], 0.9, 1e-3);
+}
+
+TEST(GaitSimulator, ATurnAddsItsYawRateAndAStartDelayKeepsTheLegStanding) {
+  Scenario s;
+  s.segments = {{ModeLabel::NotWalking, 2.2, 30.0},
+                {ModeLabel::StairAscent, 4.4, 30.0},
+                {ModeLabel::LevelWalking, 2.2, 30.0, 0.0, 180.0},  // a landing between two flights
+                {ModeLabel::StairAscent, 4.4, 30.0}};
+  s.lead_in_s = 0.55;
+  const GaitSimulator sim(s);
+  const double dt = 1e-3;
+  double heading_deg = 0.0;
+  double largest_lateral = 0.0;
+  for (double t = 0.0; t < sim.duration_s(); t += dt) {
+    const auto [acc, gyro] = sim.ideal_imu(t);
+    const double angle = sim.state_at(t).angle_rad;
+    heading_deg += (gyro[0] * std::sin(angle) + gyro[1] * std::cos(angle)) * dt * 180.0 / std::numbers::pi;
+    const bool turning = sim.state_at(t).yaw_rate_radps != 0.0;
+    if (!turning) {
+      ASSERT_EQ(acc[2], 0.0) << "lateral force outside the turn at t = " << t;
+    }
+    largest_lateral = std::max(largest_lateral, std::abs(acc[2]));
+  }
+  EXPECT_NEAR(heading_deg, 180.0, 0.5);
+  EXPECT_GT(largest_lateral, 0.5) << "the turn's centripetal acceleration";
+  EXPECT_EQ(sim.state_at(0.5).mode, ModeLabel::NotWalking);
+  EXPECT_NEAR(sim.duration_s(), 0.55 + 12 * 1.1, 1e-9);
+
+  s.segments[1].turn_deg = 90.0;
+  EXPECT_THROW(GaitSimulator{s}, std::invalid_argument) << "turning on stairs";
+  s.segments[1].turn_deg = 0.0;
+  s.segments[1].stride_s = 2.5;
+  EXPECT_THROW(GaitSimulator{s}, std::invalid_argument);
 }

@@ -1,6 +1,7 @@
 // gait-sim: writes a simulated labelled recording (docs/simulator.md).
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -13,28 +14,73 @@ namespace {
 
 using namespace gaitdds::core;
 
-// "LW:20,SA:15@35,NW:3" → segments; throws std::invalid_argument quoting the bad item.
+// The number after `marker` in item, up to the next marker; nullopt if absent.
+std::optional<double> field_after(const std::string& item, char marker) {
+  const auto at = item.find(marker);
+  if (at == std::string::npos) {
+    return std::nullopt;
+  }
+  const auto end = item.find_first_of(":@/~", at + 1);
+  const std::string text = item.substr(at + 1, end == std::string::npos ? std::string::npos : end - at - 1);
+  std::size_t used = 0;
+  const double value = std::stod(text, &used);
+  if (used != text.size()) {
+    throw std::invalid_argument(text);
+  }
+  return value;
+}
+
+// "LW:20,SA:15@35/1.3,LW:3~180,NW:3" → segments; throws std::invalid_argument quoting the bad item.
 std::vector<sim::Segment> parse_sequence(const std::string& text, double default_slope_deg) {
   std::vector<sim::Segment> segments;
   std::stringstream items(text);
   std::string item;
   while (std::getline(items, item, ',')) {
     const auto colon = item.find(':');
-    const auto at = item.find('@');
     const auto mode = colon == std::string::npos ? std::nullopt : io::parse_mode_label(item.substr(0, colon));
     if (!mode || *mode == io::ModeLabel::Unlabelled) {
-      throw std::invalid_argument("--sequence: '" + item + "' must look like LW:20, SA:15@35 or NW:3 (LW, SA, SD, NW)");
+      throw std::invalid_argument("--sequence: '" + item +
+                                  "' must look like LW:20, SA:15@35, LW:20/0.9, LW:3~180 or NW:3 (LW, SA, SD, NW)");
     }
     try {
-      sim::Segment segment{
-          *mode, std::stod(item.substr(colon + 1, at == std::string::npos ? std::string::npos : at - colon - 1)),
-          at == std::string::npos ? default_slope_deg : std::stod(item.substr(at + 1))};
-      segments.push_back(segment);
+      segments.push_back({*mode, field_after(item, ':').value(), field_after(item, '@').value_or(default_slope_deg),
+                          field_after(item, '/').value_or(0.0), field_after(item, '~').value_or(0.0)});
     } catch (const std::logic_error&) {
-      throw std::invalid_argument("--sequence: '" + item + "': duration and slope must be numbers");
+      throw std::invalid_argument("--sequence: '" + item + "': duration, slope, stride and turn must be numbers");
     }
   }
   return segments;
+}
+
+// The same walk on both shanks: the left leg lags half a stride, and each
+// leg's stance is longer or shorter by half the asymmetry. One hand-held
+// button, so both files carry the right leg's presses.
+std::vector<std::pair<std::string, io::Recording>> simulate_legs(const sim::Scenario& scenario,
+                                                                 const std::string& out_path, bool both_legs,
+                                                                 double stance_asymmetry) {
+  if (!both_legs) {
+    return {{out_path, sim::GaitSimulator(scenario).simulate()}};
+  }
+  const std::filesystem::path out(out_path);
+  const auto leg_path = [&](const std::string& side) {
+    return (out.parent_path() / (out.stem().string() + "-" + side + out.extension().string())).string();
+  };
+  sim::Scenario right = scenario;
+  right.side = "right";
+  right.subject.stance_fraction -= 0.5 * stance_asymmetry;
+  sim::Scenario left = scenario;
+  left.side = "left";
+  left.subject.stance_fraction += 0.5 * stance_asymmetry;
+  left.lead_in_s = 0.5 * scenario.subject.stride_s;
+  left.seed = scenario.seed + 1;  // independent sensor noise
+  left.button.enabled = false;
+  io::Recording right_recording = sim::GaitSimulator(right).simulate();
+  io::Recording left_recording = sim::GaitSimulator(left).simulate();
+  left_recording.button.assign(left_recording.size(), io::ModeLabel::Unlabelled);
+  for (std::size_t i = 0; i < std::min(right_recording.button.size(), left_recording.size()); ++i) {
+    left_recording.button[i] = right_recording.button[i];
+  }
+  return {{leg_path("right"), std::move(right_recording)}, {leg_path("left"), std::move(left_recording)}};
 }
 
 }  // namespace
@@ -73,7 +119,12 @@ int main(int argc, char** argv) {
   app.add_option("--gyro-range-dps", gyro_range_dps, "gyroscope full scale")->capture_default_str();
   app.add_option("--seed", scenario.seed, "noise seed")->capture_default_str();
   app.add_option("--subject", scenario.subject_id, "subject id written to the metadata")->capture_default_str();
-  app.add_option("--side", scenario.side, "left or right")->capture_default_str();
+  app.add_option("--side", scenario.side, "left, right, or both (writes <out>-right.csv and <out>-left.csv)")
+      ->capture_default_str();
+  double stance_asymmetry = 0.0;
+  app.add_option("--stance-asymmetry", stance_asymmetry,
+                 "with --side both: left minus right stance fraction (e.g. 0.04 for a prosthesis user)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -89,11 +140,19 @@ int main(int argc, char** argv) {
     }
     scenario.sensor.acc_range_mps2 = acc_range_g * sim::kGravityMps2;
     scenario.sensor.gyro_range_radps = gyro_range_dps * std::numbers::pi / 180.0;
-    const sim::GaitSimulator simulator(scenario);
-    const io::Recording recording = simulator.simulate();
-    io::write_recording(recording, out_path);
-    std::printf("gait-sim: wrote %s: %zu samples (%.1f s) at %.0f Hz, %zu segments\n", out_path.c_str(),
-                recording.size(), simulator.duration_s(), scenario.sample_rate_hz, scenario.segments.size());
+    const bool both_legs = scenario.side == "both";
+    if (!both_legs && stance_asymmetry != 0.0) {
+      throw std::invalid_argument("--stance-asymmetry: needs --side both");
+    }
+    if (both_legs) {
+      scenario.side = "right";  // validated per leg below
+    }
+    for (const auto& [path, recording] : simulate_legs(scenario, out_path, both_legs, stance_asymmetry)) {
+      io::write_recording(recording, path);
+      std::printf("gait-sim: wrote %s: %zu samples (%.1f s) at %.0f Hz, %zu segments\n", path.c_str(), recording.size(),
+                  static_cast<double>(recording.size()) / scenario.sample_rate_hz, scenario.sample_rate_hz,
+                  scenario.segments.size());
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gait-sim: %s\n", e.what());
     return 2;

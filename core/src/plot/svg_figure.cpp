@@ -110,14 +110,58 @@ void draw_axes(std::ostringstream& svg, const Frame& f, const Panel& panel) {
       << ") rotate(-90)\" text-anchor=\"middle\">" << escape(panel.y_label) << "</text>\n";
 }
 
+// Points of one unbroken piece of a line, reduced to what shows: per
+// pixel column the first, lowest, highest and last point, in their order, so
+// spikes survive while a long recording stays a small file.
+class PolylineBuilder {
+ public:
+  void add(double x_px, double y_px) {
+    const auto column = static_cast<long>(std::floor(x_px));
+    if (!bucket_.empty() && column != column_) {
+      flush_bucket();
+    }
+    column_ = column;
+    bucket_.push_back({x_px, y_px});
+  }
+  [[nodiscard]] std::string take() {
+    flush_bucket();
+    std::string out;
+    out.swap(points_);
+    return out;
+  }
+
+ private:
+  struct Point {
+    double x, y;
+  };
+  void flush_bucket() {
+    if (bucket_.empty()) {
+      return;
+    }
+    const auto [low, high] =
+        std::minmax_element(bucket_.begin(), bucket_.end(), [](const Point& a, const Point& b) { return a.y < b.y; });
+    std::vector<std::size_t> keep{0, static_cast<std::size_t>(low - bucket_.begin()),
+                                  static_cast<std::size_t>(high - bucket_.begin()), bucket_.size() - 1};
+    std::sort(keep.begin(), keep.end());
+    keep.erase(std::unique(keep.begin(), keep.end()), keep.end());
+    for (const std::size_t i : keep) {
+      points_ += number(bucket_[i].x) + "," + number(bucket_[i].y) + " ";
+    }
+    bucket_.clear();
+  }
+  long column_ = 0;
+  std::vector<Point> bucket_;
+  std::string points_;
+};
+
 void draw_series(std::ostringstream& svg, const Frame& f, const Series& s) {
   const std::string style = "fill=\"none\" stroke=\"" + escape(s.colour) + "\" stroke-width=\"1.4\"" +
                             (s.dashed ? " stroke-dasharray=\"5,3\"" : "");
-  std::string points;
+  PolylineBuilder line;
   const auto flush = [&] {
+    const std::string points = line.take();
     if (!points.empty()) {
       svg << "<polyline " << style << " points=\"" << points << "\"/>\n";
-      points.clear();
     }
   };
   const std::size_t n = std::min(s.x.size(), s.y.size());
@@ -126,8 +170,7 @@ void draw_series(std::ostringstream& svg, const Frame& f, const Series& s) {
       flush();
       continue;
     }
-    const double y = std::clamp(s.y[i], f.y.low, f.y.high);
-    points += number(f.px(s.x[i])) + "," + number(f.py(y)) + " ";
+    line.add(f.px(s.x[i]), f.py(std::clamp(s.y[i], f.y.low, f.y.high)));
   }
   flush();
 }

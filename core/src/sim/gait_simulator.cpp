@@ -18,12 +18,16 @@ using io::ModeLabel;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kReferenceSlopeDeg = 30.0;  // the stair curves below are drawn for 30°
+constexpr double kHeelRiseStart = 0.7;       // heel-off, as a fraction of stance
+constexpr std::size_t kNoSegment = static_cast<std::size_t>(-1);
 
 // Sagittal shank angle over one stride in degrees, positive = foot ahead of
-// the knee; touchdown at u = 0, liftoff near u = 0.6. Drawn after published
-// mean shank kinematics: level walking swings from about −42° at toe-off to
-// +28° late in swing; on stairs the knee stays flexed and the excursions shrink
-// (ascent) or shift forward (descent).
+// the knee; touchdown at u = 0, liftoff near u = 0.6. Level walking is drawn
+// after published mean shank kinematics (from about −42° at toe-off to +28°
+// late in swing). The stair curves are HuGaDB's stride-normalised mean
+// sagittal angular rate integrated over the stride, placed so that its
+// mid-swing peak falls where the earlier hand-drawn curves had it (HuGaDB has
+// no touchdown events) and the mean angle is unchanged.
 const PeriodicCurve& level_walking_angle() {
   static const PeriodicCurve curve({{0.00, 20},
                                     {0.10, 12},
@@ -40,33 +44,21 @@ const PeriodicCurve& level_walking_angle() {
   return curve;
 }
 const PeriodicCurve& stair_ascent_angle_30deg() {
-  static const PeriodicCurve curve({{0.00, 5},
-                                    {0.10, 3},
-                                    {0.20, -2},
-                                    {0.30, -8},
-                                    {0.40, -15},
-                                    {0.50, -22},
-                                    {0.60, -28},
-                                    {0.70, -15},
-                                    {0.80, 10},
-                                    {0.90, 15},
-                                    {0.95, 10}},
-                                   5);
+  // Integrated from HuGaDB subjects 1, 2, 3, 5 (docs/simulator.md#realism).
+  static const PeriodicCurve curve(
+      {{0.00, -0.8},  {0.05, 0.6},  {0.10, 2.7},  {0.15, 4.9},   {0.20, 6.5},   {0.25, 6.8},   {0.30, 5.7},
+       {0.35, 3.1},   {0.40, -0.5}, {0.45, -5.2}, {0.50, -12.8}, {0.55, -21.5}, {0.60, -26.1}, {0.65, -24.8},
+       {0.70, -18.2}, {0.75, -6.7}, {0.80, 0.2},  {0.85, 1.7},   {0.90, -0.2},  {0.95, -1.2}},
+      5);
   return curve;
 }
 const PeriodicCurve& stair_descent_angle_30deg() {
-  static const PeriodicCurve curve({{0.00, 8},
-                                    {0.10, 4},
-                                    {0.20, -5},
-                                    {0.30, -15},
-                                    {0.40, -25},
-                                    {0.50, -35},
-                                    {0.60, -38},
-                                    {0.70, -25},
-                                    {0.80, -5},
-                                    {0.90, 12},
-                                    {0.95, 12}},
-                                   5);
+  // Integrated from HuGaDB subjects 1, 2, 3, 5 (docs/simulator.md#realism).
+  static const PeriodicCurve curve(
+      {{0.00, 14.1},  {0.05, 9.5},   {0.10, 4.2},   {0.15, -0.3},  {0.20, -3.3},  {0.25, -5.2},  {0.30, -7.1},
+       {0.35, -9.8},  {0.40, -13.7}, {0.45, -18.5}, {0.50, -24.2}, {0.55, -30.8}, {0.60, -37.0}, {0.65, -39.6},
+       {0.70, -35.3}, {0.75, -25.6}, {0.80, -11.3}, {0.85, 2.7},   {0.90, 11.7},  {0.95, 15.5}},
+      5);
   return curve;
 }
 
@@ -95,39 +87,35 @@ CurvePoint mode_angle(ModeLabel mode, double slope_deg, double u, double angle_s
 struct AnkleShape {
   double displacement_m = 0.0;  // forward travel per stride
   double rise_m = 0.0;          // height gained per stride
-  double clearance_m = 0.0;     // extra lift in mid-swing
+  double clearance_m = 0.0;     // ankle height above its stance height in mid-swing
   double rollover_m = 0.0;      // forward travel during stance (heel to toe)
+  double heel_rise_m = 0.0;     // the ankle rises with the heel in late stance
 };
 
 AnkleShape ankle_shape(ModeLabel mode, double slope_deg, const SubjectParameters& subject) {
   const double stair_rise = 2.0 * subject.stair_going_m * std::tan(slope_deg * kDegToRad);
   switch (mode) {
     case ModeLabel::StairAscent:
-      return {2.0 * subject.stair_going_m, stair_rise, 0.12, 0.03};
+      return {2.0 * subject.stair_going_m, stair_rise, 0.06, 0.03, 0.03};
     case ModeLabel::StairDescent:
-      return {2.0 * subject.stair_going_m, -stair_rise, 0.06, 0.03};
+      return {2.0 * subject.stair_going_m, -stair_rise, 0.02, 0.03, 0.03};
     case ModeLabel::NotWalking:
       return {};
     default:
-      return {subject.level_stride_length_m, 0.0, 0.08, 0.10};
+      return {subject.level_stride_length_m, 0.0, 0.02, 0.10, 0.06};
   }
 }
 
 AnkleShape average(const AnkleShape& a, const AnkleShape& b) {
   return {0.5 * (a.displacement_m + b.displacement_m), 0.5 * (a.rise_m + b.rise_m),
-          0.5 * (a.clearance_m + b.clearance_m), 0.5 * (a.rollover_m + b.rollover_m)};
+          0.5 * (a.clearance_m + b.clearance_m), 0.5 * (a.rollover_m + b.rollover_m),
+          0.5 * (a.heel_rise_m + b.heel_rise_m)};
 }
 
 // A minimum-jerk step over [start, end] of the stride fraction, derivatives per unit u.
 CurvePoint step_over(double u, double start, double end) {
   const double span = end - start;
   const CurvePoint s = minimum_jerk_step((u - start) / span);
-  return {s.value, s.first / span, s.second / (span * span)};
-}
-
-CurvePoint bump_over(double u, double start, double end) {
-  const double span = end - start;
-  const CurvePoint s = smooth_bump((u - start) / span);
   return {s.value, s.first / span, s.second / (span * span)};
 }
 
@@ -203,6 +191,11 @@ void Scenario::validate() const {
     require(s.duration_s > 0.0, name + ".duration_s", "must be > 0");
     require(s.mode != ModeLabel::Unlabelled, name + ".mode", "must be LW, SA, SD or NW");
     require(s.slope_deg > 0.0 && s.slope_deg <= 50.0, name + ".slope_deg", "must be in (0, 50]");
+    require(s.stride_s == 0.0 || (s.stride_s >= 0.6 && s.stride_s <= 2.0), name + ".stride_s",
+            "must be 0 (the subject's) or in [0.6, 2.0]");
+    require(std::abs(s.turn_deg) <= 360.0, name + ".turn_deg", "must be within ±360°");
+    require(s.turn_deg == 0.0 || s.mode == ModeLabel::LevelWalking || s.mode == ModeLabel::NotWalking,
+            name + ".turn_deg", "only level walking (a landing) or standing can turn");
   }
   require(subject.stride_s >= 0.6 && subject.stride_s <= 2.0, "subject.stride_s", "must be in [0.6, 2.0]");
   require(subject.stance_fraction > 0.4 && subject.stance_fraction < 0.8, "subject.stance_fraction",
@@ -215,6 +208,7 @@ void Scenario::validate() const {
   }
   require(sensor.acc_range_mps2 > 0.0 && sensor.gyro_range_radps > 0.0, "sensor ranges", "must be > 0");
   require(sample_rate_hz > 0.0, "sample_rate_hz", "must be > 0");
+  require(lead_in_s >= 0.0 && lead_in_s <= 10.0, "lead_in_s", "must be in [0, 10]");
   require(button.delay_std_s >= 0.0 && button.max_delay_s >= 0.0, "button delays", "must be >= 0");
   require(side == "left" || side == "right", "side", "must be left or right");
 }
@@ -223,72 +217,178 @@ GaitSimulator::GaitSimulator(Scenario scenario) : scenario_(std::move(scenario))
   scenario_.validate();
   misalignment_ = sensor_axes(scenario_.sensor.misalignment_deg);
   const SubjectParameters& subject = scenario_.subject;
+  const auto pace_of = [&](const Segment& s) { return 1.0 / (s.stride_s > 0.0 ? s.stride_s : subject.stride_s); };
   double start_s = 0.0;
   std::array<double, 2> ankle{0.0, 0.0};
   ModeLabel previous = scenario_.segments.front().mode;
   double previous_slope = scenario_.segments.front().slope_deg;
-  for (const Segment& segment : scenario_.segments) {
-    const auto count = std::max<long>(1, std::lround(segment.duration_s / subject.stride_s));
+  double rate = pace_of(scenario_.segments.front());
+  if (scenario_.lead_in_s > 0.0) {
+    previous = ModeLabel::NotWalking;
+    const double lead_in_rate = 1.0 / scenario_.lead_in_s;
+    strides_.push_back(
+        {0.0, previous, previous, previous_slope, previous_slope, ankle, lead_in_rate, lead_in_rate, kNoSegment});
+    start_s = scenario_.lead_in_s;
+  }
+  for (std::size_t index = 0; index < scenario_.segments.size(); ++index) {
+    const Segment& segment = scenario_.segments[index];
+    const double segment_rate = pace_of(segment);
+    const auto count = std::max<long>(1, std::lround(segment.duration_s * segment_rate));
+    SegmentSpan span{start_s, 0.0};
     for (long k = 0; k < count; ++k) {
-      strides_.push_back({start_s, previous, segment.mode, previous_slope, segment.slope_deg, ankle});
+      strides_.push_back(
+          {start_s, previous, segment.mode, previous_slope, segment.slope_deg, ankle, rate, segment_rate, index});
       const AnkleShape shape = average(ankle_shape(previous, previous_slope, subject),
                                        ankle_shape(segment.mode, segment.slope_deg, subject));
       ankle[0] += shape.displacement_m;
       ankle[1] += shape.rise_m;
-      start_s += subject.stride_s;
+      start_s += duration_of(strides_.back());
       previous = segment.mode;
       previous_slope = segment.slope_deg;
+      rate = segment_rate;
     }
+    span.duration_s = start_s - span.start_s;
+    segment_spans_.push_back(span);
   }
 }
 
-double GaitSimulator::duration_s() const { return static_cast<double>(strides_.size()) * scenario_.subject.stride_s; }
+double GaitSimulator::duration_s() const { return strides_.back().start_s + duration_of(strides_.back()); }
 
-const GaitSimulator::Stride& GaitSimulator::stride_at(double t_s, double& u) const {
-  const double stride_s = scenario_.subject.stride_s;
-  const auto index =
-      static_cast<std::size_t>(std::clamp(std::floor(t_s / stride_s), 0.0, static_cast<double>(strides_.size() - 1)));
-  u = (t_s - strides_[index].start_s) / stride_s;
-  return strides_[index];
+// With du/dt going from r0 to r1 as a minimum-jerk step over the stride, u
+// reaches 1 after 2 / (r0 + r1) seconds (the step's mean is one half).
+double GaitSimulator::duration_of(const Stride& stride) { return 2.0 / (stride.start_rate_hz + stride.end_rate_hz); }
+
+GaitSimulator::StrideClock GaitSimulator::clock_of(const Stride& stride, double t_s) {
+  const double r0 = stride.start_rate_hz;
+  const double r1 = stride.end_rate_hz;
+  const double duration = duration_of(stride);
+  const double tau = (t_s - stride.start_s) / duration;
+  if (r0 == r1) {
+    return {tau, r0, 0.0};
+  }
+  // ∫₀^τ (10x³ − 15x⁴ + 6x⁵) dx = 2.5τ⁴ − 3τ⁵ + τ⁶
+  const double integral = tau * tau * tau * tau * (2.5 - 3.0 * tau + tau * tau);
+  const CurvePoint step = minimum_jerk_step(tau);
+  return {duration * (r0 * tau + (r1 - r0) * integral), r0 + (r1 - r0) * step.value, (r1 - r0) * step.first / duration};
 }
+
+const GaitSimulator::Stride& GaitSimulator::stride_at(double t_s) const {
+  const auto after = std::upper_bound(strides_.begin(), strides_.end(), t_s,
+                                      [](double t, const Stride& stride) { return t < stride.start_s; });
+  return after == strides_.begin() ? strides_.front() : *std::prev(after);
+}
+
+double GaitSimulator::yaw_rate_at(const Stride& stride, double t_s) const {
+  if (stride.segment == kNoSegment) {
+    return 0.0;
+  }
+  const double turn_rad = scenario_.segments[stride.segment].turn_deg * kDegToRad;
+  const SegmentSpan& span = segment_spans_[stride.segment];
+  if (turn_rad == 0.0 || span.duration_s <= 0.0) {
+    return 0.0;
+  }
+  return turn_rad * minimum_jerk_step((t_s - span.start_s) / span.duration_s).first / span.duration_s;
+}
+
+CurvePoint GaitSimulator::shank_angle(const Stride& stride, double u) const {
+  const double angle_scale = scenario_.subject.angle_scale;
+  const CurvePoint from = mode_angle(stride.from, stride.from_slope_deg, u, angle_scale);
+  const CurvePoint to = mode_angle(stride.to, stride.to_slope_deg, u, angle_scale);
+  if (stride.from == stride.to && stride.from_slope_deg == stride.to_slope_deg) {
+    return to;
+  }
+  // The arriving mode's curve, blended in over the transition stride.
+  const CurvePoint w = minimum_jerk_step(u);
+  return {from.value + w.value * (to.value - from.value),
+          from.first + w.value * (to.first - from.first) + w.first * (to.value - from.value),
+          from.second + w.value * (to.second - from.second) + 2.0 * w.first * (to.first - from.first) +
+              w.second * (to.value - from.value)};
+}
+
+namespace {
+
+// Unit vector from the knee to the ankle, n(φ) = (sin φ, −cos φ), and its
+// first two derivatives along the stride: d/du and d²/du².
+std::array<CurvePoint, 2> knee_to_ankle(const CurvePoint& angle) {
+  const double c = std::cos(angle.value);
+  const double s = std::sin(angle.value);
+  const double w = angle.first;
+  const double a = angle.second;
+  return {{{s, c * w, -s * w * w + c * a}, {-c, s * w, c * w * w + s * a}}};
+}
+
+}  // namespace
 
 KinematicState GaitSimulator::state_at(double t_s) const {
   const SubjectParameters& subject = scenario_.subject;
-  double u = 0.0;
-  const Stride& stride = stride_at(t_s, u);
-  const double rate = 1.0 / subject.stride_s;  // du/dt
+  const Stride& stride = stride_at(t_s);
+  const StrideClock clock = clock_of(stride, t_s);
+  const double u = clock.u;
   const double sf = subject.stance_fraction;
+  const double shank_m = subject.shank_length_m;
+  const CurvePoint angle = shank_angle(stride, u);
 
-  // Shank angle: the arriving mode's curve, blended in over a transition stride.
-  const CurvePoint from = mode_angle(stride.from, stride.from_slope_deg, u, subject.angle_scale);
-  const CurvePoint to = mode_angle(stride.to, stride.to_slope_deg, u, subject.angle_scale);
-  CurvePoint angle = to;
-  if (stride.from != stride.to || stride.from_slope_deg != stride.to_slope_deg) {
-    const CurvePoint w = minimum_jerk_step(u);
-    angle = {from.value + w.value * (to.value - from.value),
-             from.first + w.value * (to.first - from.first) + w.first * (to.value - from.value),
-             from.second + w.value * (to.second - from.second) + 2.0 * w.first * (to.first - from.first) +
-                 w.second * (to.value - from.value)};
-  }
-
-  // Ankle: roll-over in stance, then swing with clearance (and rise on stairs).
+  // Stance: the foot rolls over (the ankle moves forward a little, then rests).
+  // Swing: the knee travels from where it was at liftoff to where the next
+  // stance puts it (a quintic matching position, velocity and acceleration at
+  // both ends, lifted for foot clearance) and the ankle hangs from it on the
+  // shank, so the sensor's acceleration follows from the shank's rotation.
   const AnkleShape shape = average(ankle_shape(stride.from, stride.from_slope_deg, subject),
                                    ankle_shape(stride.to, stride.to_slope_deg, subject));
-  const CurvePoint roll = step_over(u, 0.0, sf);
-  const CurvePoint swing = step_over(u, sf, 1.0);
-  const CurvePoint lift = bump_over(u, sf, 1.0);
-  const double forward = shape.displacement_m - shape.rollover_m;
+  std::array<CurvePoint, 2> ankle{};  // x, y with derivatives per unit of u
+  if (u < sf || (stride.to == ModeLabel::NotWalking && stride.from == ModeLabel::NotWalking)) {
+    const CurvePoint roll = step_over(u, 0.0, sf);
+    const CurvePoint heel = step_over(u, kHeelRiseStart * sf, sf);
+    ankle = {{{stride.ankle_start_m[0] + shape.rollover_m * roll.value, shape.rollover_m * roll.first,
+               shape.rollover_m * roll.second},
+              {stride.ankle_start_m[1] + shape.heel_rise_m * heel.value, shape.heel_rise_m * heel.first,
+               shape.heel_rise_m * heel.second}}};
+  } else {
+    const double span = 1.0 - sf;
+    const double tau = (u - sf) / span;
+    const std::array<double, 2> liftoff_ankle{stride.ankle_start_m[0] + shape.rollover_m,
+                                              stride.ankle_start_m[1] + shape.heel_rise_m};
+    const std::array<double, 2> touchdown_ankle{stride.ankle_start_m[0] + shape.displacement_m,
+                                                stride.ankle_start_m[1] + shape.rise_m};
+    const auto n_liftoff = knee_to_ankle(shank_angle(stride, sf));
+    const auto n_touchdown = knee_to_ankle(shank_angle(stride, 1.0));
+    const auto n_now = knee_to_ankle(angle);
+    const CurvePoint lift = smooth_bump(tau);
+    // Lifting the knee by L·(1 − cos φ) keeps the ankle at its stance height
+    // while the shank passes the vertical (the risen heel already gives half
+    // its rise); the clearance comes on top.
+    const double mean_cos_at_ends = -0.5 * (n_liftoff[1].value + n_touchdown[1].value);
+    const double knee_lift_m =
+        std::max(0.0, shape.clearance_m - 0.5 * shape.heel_rise_m + shank_m * (1.0 - mean_cos_at_ends));
+    for (std::size_t k = 0; k < 2; ++k) {
+      // The knee (= ankle − L·n) at both ends, derivatives per unit of τ.
+      const CurvePoint start{liftoff_ankle[k] - shank_m * n_liftoff[k].value, -shank_m * n_liftoff[k].first * span,
+                             -shank_m * n_liftoff[k].second * span * span};
+      const CurvePoint end{touchdown_ankle[k] - shank_m * n_touchdown[k].value, -shank_m * n_touchdown[k].first * span,
+                           -shank_m * n_touchdown[k].second * span * span};
+      CurvePoint knee = quintic_hermite(tau, start, end);
+      if (k == 1) {
+        knee = {knee.value + knee_lift_m * lift.value, knee.first + knee_lift_m * lift.first,
+                knee.second + knee_lift_m * lift.second};
+      }
+      ankle[k] = {knee.value + shank_m * n_now[k].value, knee.first / span + shank_m * n_now[k].first,
+                  knee.second / (span * span) + shank_m * n_now[k].second};
+    }
+  }
 
   KinematicState s;
+  // Chain rule from the stride fraction to time: ẋ = x'·u̇, ẍ = x''·u̇² + x'·ü.
+  const auto velocity = [&](const CurvePoint& p) { return p.first * clock.rate; };
+  const auto acceleration = [&](const CurvePoint& p) {
+    return p.second * clock.rate * clock.rate + p.first * clock.acceleration;
+  };
   s.angle_rad = angle.value;
-  s.angular_rate_radps = angle.first * rate;
-  s.angular_acceleration_radps2 = angle.second * rate * rate;
-  s.ankle_m = {stride.ankle_start_m[0] + shape.rollover_m * roll.value + forward * swing.value,
-               stride.ankle_start_m[1] + shape.rise_m * swing.value + shape.clearance_m * lift.value};
-  s.ankle_velocity_mps = {(shape.rollover_m * roll.first + forward * swing.first) * rate,
-                          (shape.rise_m * swing.first + shape.clearance_m * lift.first) * rate};
-  s.ankle_acceleration_mps2 = {(shape.rollover_m * roll.second + forward * swing.second) * rate * rate,
-                               (shape.rise_m * swing.second + shape.clearance_m * lift.second) * rate * rate};
+  s.angular_rate_radps = velocity(angle);
+  s.angular_acceleration_radps2 = acceleration(angle);
+  s.yaw_rate_radps = yaw_rate_at(stride, t_s);
+  s.ankle_m = {ankle[0].value, ankle[1].value};
+  s.ankle_velocity_mps = {velocity(ankle[0]), velocity(ankle[1])};
+  s.ankle_acceleration_mps2 = {acceleration(ankle[0]), acceleration(ankle[1])};
   s.mode = stride.to;
   s.slope_deg = slope_label(stride.to, stride.to_slope_deg);
   s.phase_percent = stride.to == ModeLabel::NotWalking ? kNaN : phase_label(u, sf);
@@ -318,9 +418,13 @@ std::pair<Vec3, Vec3> GaitSimulator::imu_of(const KinematicState& s) const {
   const double ay = s.ankle_acceleration_mps2[1] + kGravityMps2;
   const double rate = s.angular_rate_radps;
   const double accel = s.angular_acceleration_radps2;
+  // A turn is superposed on the planar model: its yaw rate seen in the shank
+  // frame, and the centripetal acceleration of the sensor's forward motion.
+  const double yaw = s.yaw_rate_radps;
+  const double forward_mps = s.ankle_velocity_mps[0] - rate * (c * ry + sn * rx);
   const Vec3 specific_force{c * ax + sn * ay - accel * ry - rate * rate * rx,
-                            -sn * ax + c * ay + accel * rx - rate * rate * ry, 0.0};
-  const Vec3 angular_rate{0.0, 0.0, rate};
+                            -sn * ax + c * ay + accel * rx - rate * rate * ry, -yaw * forward_mps};
+  const Vec3 angular_rate{yaw * sn, yaw * c, rate};
   return {apply(misalignment_, specific_force), apply(misalignment_, angular_rate)};
 }
 

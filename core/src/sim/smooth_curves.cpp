@@ -1,5 +1,8 @@
 #include "gaitdds/core/sim/smooth_curves.hpp"
 
+#include <algorithm>
+#include <array>
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <numbers>
@@ -72,6 +75,31 @@ CurvePoint smooth_bump(double tau) {
   const double g = tau * (1.0 - tau);
   const double dg = 1.0 - 2.0 * tau;
   return {64.0 * g * g * g, 192.0 * g * g * dg, 384.0 * g * dg * dg - 384.0 * g * g};
+}
+
+CurvePoint quintic_hermite(double tau, const CurvePoint& start, const CurvePoint& end) {
+  const double t = std::clamp(tau, 0.0, 1.0);
+  const double t2 = t * t;
+  const double t3 = t2 * t;
+  const double t4 = t3 * t;
+  const double t5 = t4 * t;
+  // Basis functions (value, d/dτ, d²/dτ²) for start value, slope, curvature, then the same at the end.
+  const std::array<CurvePoint, 6> basis{{
+      {1 - 10 * t3 + 15 * t4 - 6 * t5, -30 * t2 + 60 * t3 - 30 * t4, -60 * t + 180 * t2 - 120 * t3},
+      {t - 6 * t3 + 8 * t4 - 3 * t5, 1 - 18 * t2 + 32 * t3 - 15 * t4, -36 * t + 96 * t2 - 60 * t3},
+      {0.5 * t2 - 1.5 * t3 + 1.5 * t4 - 0.5 * t5, t - 4.5 * t2 + 6 * t3 - 2.5 * t4, 1 - 9 * t + 18 * t2 - 10 * t3},
+      {10 * t3 - 15 * t4 + 6 * t5, 30 * t2 - 60 * t3 + 30 * t4, 60 * t - 180 * t2 + 120 * t3},
+      {-4 * t3 + 7 * t4 - 3 * t5, -12 * t2 + 28 * t3 - 15 * t4, -24 * t + 84 * t2 - 60 * t3},
+      {0.5 * t3 - t4 + 0.5 * t5, 1.5 * t2 - 4 * t3 + 2.5 * t4, 3 * t - 12 * t2 + 10 * t3},
+  }};
+  const std::array<double, 6> weights{start.value, start.first, start.second, end.value, end.first, end.second};
+  CurvePoint p;
+  for (std::size_t i = 0; i < basis.size(); ++i) {
+    p.value += weights[i] * basis[i].value;
+    p.first += weights[i] * basis[i].first;
+    p.second += weights[i] * basis[i].second;
+  }
+  return p;
 }
 
 }  // namespace gaitdds::core::sim

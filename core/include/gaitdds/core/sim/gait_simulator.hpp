@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gaitdds/core/io/recording.hpp"
+#include "gaitdds/core/sim/smooth_curves.hpp"
 
 namespace gaitdds::core::sim {
 
@@ -17,6 +18,7 @@ struct SubjectParameters {
   double stair_going_m = 0.29;         // horizontal depth of one stair step
   double stance_fraction = 0.6;        // liftoff at this fraction of the stride (labelled 63 %)
   double angle_scale = 1.0;            // scales the shank-angle excursions (subject variation)
+  double shank_length_m = 0.42;        // knee to ankle; the ankle hangs from the knee in swing
 };
 
 // How the IMU sits on the shank and what it measures.
@@ -46,6 +48,8 @@ struct Segment {
   io::ModeLabel mode = io::ModeLabel::LevelWalking;  // LW, SA, SD or NW (standing)
   double duration_s = 10.0;                          // rounded to whole strides
   double slope_deg = 30.0;                           // stair slope for SA and SD, 15–45
+  double stride_s = 0.0;                             // 0: the subject's; else this pace (0.6–2.0 s)
+  double turn_deg = 0.0;                             // heading change over the segment (+ = to the left), LW or NW only
 };
 
 struct Scenario {
@@ -54,6 +58,7 @@ struct Scenario {
   SensorParameters sensor;
   ButtonParameters button;
   double sample_rate_hz = 200.0;
+  double lead_in_s = 0.0;  // standing before the first segment (the second leg of a pair lags half a stride)
   std::uint64_t seed = 1;  // noise
   std::string subject_id = "sim";
   std::string side = "right";
@@ -68,6 +73,7 @@ struct KinematicState {
   double angle_rad = 0.0;
   double angular_rate_radps = 0.0;
   double angular_acceleration_radps2 = 0.0;
+  double yaw_rate_radps = 0.0;  // turning about the vertical, + = to the left
   std::array<double, 2> ankle_m{};
   std::array<double, 2> ankle_velocity_mps{};
   std::array<double, 2> ankle_acceleration_mps2{};
@@ -104,13 +110,30 @@ class GaitSimulator {
     io::ModeLabel from, to;
     double from_slope_deg, to_slope_deg;
     std::array<double, 2> ankle_start_m;
+    // du/dt at touchdown and at the next; between them the pace changes smoothly.
+    double start_rate_hz, end_rate_hz;
+    std::size_t segment;  // index into segments_ (the lead-in has none: npos)
   };
-  [[nodiscard]] const Stride& stride_at(double t_s, double& u) const;
+  // Where a segment lies in time, for its turn.
+  struct SegmentSpan {
+    double start_s = 0.0;
+    double duration_s = 0.0;
+  };
+  // The stride fraction u at t and its first two time derivatives.
+  struct StrideClock {
+    double u, rate, acceleration;
+  };
+  [[nodiscard]] const Stride& stride_at(double t_s) const;
+  [[nodiscard]] static double duration_of(const Stride& stride);
+  [[nodiscard]] static StrideClock clock_of(const Stride& stride, double t_s);
+  [[nodiscard]] double yaw_rate_at(const Stride& stride, double t_s) const;
+  [[nodiscard]] CurvePoint shank_angle(const Stride& stride, double u) const;
   [[nodiscard]] std::vector<io::ModeLabel> button_presses(std::size_t samples) const;
   [[nodiscard]] std::pair<Vec3, Vec3> imu_of(const KinematicState& s) const;
 
   Scenario scenario_;
   std::vector<Stride> strides_;
+  std::vector<SegmentSpan> segment_spans_;
   std::array<std::array<double, 3>, 3> misalignment_{};  // rows: sensor axes in shank coordinates
 };
 

@@ -36,4 +36,8 @@ class PeriodicCurve {
 // [0, 1]; zero value, velocity and acceleration at both ends.
 [[nodiscard]] CurvePoint smooth_bump(double tau);
 
+// The quintic on τ in [0, 1] that starts with value, first and second
+// derivative `start` and ends with `end` (derivatives with respect to τ).
+[[nodiscard]] CurvePoint quintic_hermite(double tau, const CurvePoint& start, const CurvePoint& end);
+
 }  // namespace gaitdds::core::sim
