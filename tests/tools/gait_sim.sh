@@ -57,4 +57,15 @@ for bad in "LW:ten" "XX:3" "SA:5@90" "" "SA:5~90" "LW:5/3" "LW:5/x"; do
   [ "$(wc -l < err.txt)" -eq 1 ] || fail "--sequence '$bad' printed $(wc -l < err.txt) error lines"
   echo "PASS: $(cat err.txt)"
 done
+for bad in "--misalignment-deg 1,2" "--acc-bias-mps2 1,x,0" "--gyro-bias-radps 0,0,0,1" "--shank-length-m 2"; do
+  set +e
+  # shellcheck disable=SC2086  # the option and its value are two words
+  "$sim" --out bad.csv $bad > /dev/null 2> err.txt
+  rc=$?
+  set -e
+  [ "$rc" -eq 2 ] && [ "$(wc -l < err.txt)" -eq 1 ] || fail "'$bad' exited $rc: $(cat err.txt)"
+  echo "PASS: $(cat err.txt)"
+done
+"$sim" --out biased.csv --sequence "NW:2" --acc-bias-mps2 0.5,0,0 --acc-noise-mps2 0 > /dev/null
+awk -F, 'NR == 2 { exit !($2 == 0.5) }' biased.csv || fail "accelerometer bias not applied"
 echo "gait_sim: all checks passed"

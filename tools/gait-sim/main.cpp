@@ -1,5 +1,6 @@
 // gait-sim: writes a simulated labelled recording (docs/simulator.md).
 #include <CLI/CLI.hpp>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
@@ -50,6 +51,31 @@ std::vector<sim::Segment> parse_sequence(const std::string& text, double default
     }
   }
   return segments;
+}
+
+// "1,-2.5,0" → {1, -2.5, 0}; throws std::invalid_argument naming the option.
+std::array<double, 3> parse_triple(const std::string& option, const std::string& text) {
+  std::array<double, 3> values{};
+  std::stringstream items(text);
+  std::string item;
+  for (double& value : values) {
+    try {
+      if (!std::getline(items, item, ',')) {
+        throw std::invalid_argument(item);
+      }
+      std::size_t used = 0;
+      value = std::stod(item, &used);
+      if (used != item.size()) {
+        throw std::invalid_argument(item);
+      }
+    } catch (const std::logic_error&) {
+      throw std::invalid_argument(option + ": needs three comma-separated numbers (x,y,z), got '" + text + "'");
+    }
+  }
+  if (std::getline(items, item, ',')) {
+    throw std::invalid_argument(option + ": needs three comma-separated numbers (x,y,z), got '" + text + "'");
+  }
+  return values;
 }
 
 // The same walk on both shanks: the left leg lags half a stride, and each
@@ -111,6 +137,11 @@ int main(int argc, char** argv) {
   app.add_option("--sensor-height-m", scenario.sensor.height_above_ankle_m, "sensor height above the ankle")
       ->capture_default_str();
   app.add_option("--misalignment-deg", misalignment, "sensor rotation about shank x,y,z")->capture_default_str();
+  std::string acc_bias = "0,0,0";
+  std::string gyro_bias = "0,0,0";
+  app.add_option("--acc-bias-mps2", acc_bias, "constant accelerometer bias on sensor x,y,z")->capture_default_str();
+  app.add_option("--gyro-bias-radps", gyro_bias, "constant gyroscope bias on sensor x,y,z")->capture_default_str();
+  app.add_option("--shank-length-m", scenario.subject.shank_length_m, "knee to ankle")->capture_default_str();
   app.add_option("--acc-noise-mps2", scenario.sensor.acc_noise_mps2, "accelerometer noise (std)")
       ->capture_default_str();
   app.add_option("--gyro-noise-radps", scenario.sensor.gyro_noise_radps, "gyroscope noise (std)")
@@ -129,15 +160,9 @@ int main(int argc, char** argv) {
 
   try {
     scenario.segments = parse_sequence(sequence, slope_deg);
-    std::stringstream angles(misalignment);
-    std::string angle;
-    for (std::size_t i = 0; i < 3; ++i) {
-      if (!std::getline(angles, angle, ',')) {
-        throw std::invalid_argument("--misalignment-deg: needs three comma-separated angles, got '" + misalignment +
-                                    "'");
-      }
-      scenario.sensor.misalignment_deg[i] = std::stod(angle);
-    }
+    scenario.sensor.misalignment_deg = parse_triple("--misalignment-deg", misalignment);
+    scenario.sensor.acc_bias_mps2 = parse_triple("--acc-bias-mps2", acc_bias);
+    scenario.sensor.gyro_bias_radps = parse_triple("--gyro-bias-radps", gyro_bias);
     scenario.sensor.acc_range_mps2 = acc_range_g * sim::kGravityMps2;
     scenario.sensor.gyro_range_radps = gyro_range_dps * std::numbers::pi / 180.0;
     const bool both_legs = scenario.side == "both";

@@ -202,6 +202,8 @@ void Scenario::validate() const {
           "must be in (0.4, 0.8)");
   require(subject.level_stride_length_m > 0.0 && subject.stair_going_m > 0.0, "subject stride lengths", "must be > 0");
   require(subject.angle_scale > 0.0, "subject.angle_scale", "must be > 0");
+  require(subject.shank_length_m >= 0.25 && subject.shank_length_m <= 0.6, "subject.shank_length_m",
+          "must be in [0.25, 0.6]");
   require(sensor.height_above_ankle_m > 0.0, "sensor.height_above_ankle_m", "must be > 0");
   for (const double m : sensor.misalignment_deg) {
     require(std::abs(m) <= 45.0, "sensor.misalignment_deg", "must be within ±45°");
