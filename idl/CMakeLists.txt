@@ -31,5 +31,12 @@ target_include_directories(gaitdds_types SYSTEM PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(gaitdds_types PUBLIC fastcdr fastrtps)
 
+# The IDL text itself, for recorders that store it as the MCAP schema of every
+# channel (encoding omgidl), so Foxglove can decode the CDR messages.
+file(READ ${idl_file} GAITDDS_IDL_TEXT)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${idl_file})
+configure_file(gaitdds_idl.hpp.in ${generated_dir}/gaitdds_idl.hpp @ONLY)
+list(APPEND generated_headers ${generated_dir}/gaitdds_idl.hpp)
+
 install(FILES ${generated_headers} ${idl_file}
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitdds/msg)

@@ -24,6 +24,8 @@ inline constexpr const char* kLabelReader = "label_reader";
 inline constexpr const char* kLatchedWriter = "latched_writer";
 inline constexpr const char* kLatchedReader = "latched_reader";
 inline constexpr const char* kRecorderReader = "recorder_reader";
+inline constexpr const char* kRecorderLatchedReader = "recorder_latched_reader";
+inline constexpr const char* kReplayWriter = "replay_writer";
 }  // namespace profiles
 
 }  // namespace gaitdds::service

@@ -1,0 +1,123 @@
+#include "gaitdds/recorder/recorder.hpp"
+
+#include <gaitdds/msg/gaitddsPubSubTypes.h>
+#include <spdlog/spdlog.h>
+#include <gaitdds/msg/gaitdds_idl.hpp>
+
+#include <atomic>
+
+#include "gaitdds/service/cdr_codec.hpp"
+#include "gaitdds/service/host_clock.hpp"
+#include "gaitdds/service/status_reporter.hpp"
+#include "gaitdds/service/topic_names.hpp"
+#include "gaitdds/service/typed_reader.hpp"
+
+namespace gaitdds::recorder {
+
+namespace {
+
+using service::ReaderCallbacks;
+using service::TypedReader;
+
+// Index of each topic in recorded_topics(), which is also its MCAP channel id − 1.
+enum Channel : std::size_t { kImu, kContact, kModeLabel, kPhase, kMode, kCalibration, kStatus };
+
+// One topic into the files: each sample re-serialised to the CDR it travelled as.
+template <typename T, typename PubSubType>
+class TopicRecorder {
+ public:
+  TopicRecorder(service::DdsSession& session, RecordingFiles& files, std::size_t channel, const std::string& topic,
+                const char* profile, std::atomic<std::uint64_t>& received)
+      : reader_(
+            session, topic, profile,
+            ReaderCallbacks<T>{[&files, channel, &received](const T& sample, const service::fdds::SampleInfo& info) {
+                                 ++received;
+                                 files.write(channel, info.sample_identity.sequence_number().low,
+                                             static_cast<std::uint64_t>(service::realtime_ns()),
+                                             static_cast<std::uint64_t>(info.source_timestamp.to_ns()),
+                                             service::to_cdr<PubSubType>(sample));
+                               },
+                               {},
+                               {}}) {}
+
+  [[nodiscard]] std::uint64_t lost() const { return reader_.counters().samples_lost; }
+
+ private:
+  TypedReader<T, PubSubType> reader_;
+};
+
+}  // namespace
+
+std::vector<TopicChannel> recorded_topics() {
+  namespace t = service::topics;
+  return {{t::kImu, "gaitdds::msg::ImuSample"},       {t::kContact, "gaitdds::msg::ContactSample"},
+          {t::kModeLabel, "gaitdds::msg::ModeLabel"}, {t::kPhase, "gaitdds::msg::GaitPhaseEstimate"},
+          {t::kMode, "gaitdds::msg::ModeEstimate"},   {t::kCalibration, "gaitdds::msg::Calibration"},
+          {t::kStatus, "gaitdds::msg::ServiceStatus"}};
+}
+
+struct Recorder::Subscriptions {
+  Subscriptions(service::DdsSession& session, RecordingFiles& files)
+      : imu(session, files, kImu, service::topics::kImu, service::profiles::kRecorderReader, received),
+        contact(session, files, kContact, service::topics::kContact, service::profiles::kRecorderReader, received),
+        mode_label(session, files, kModeLabel, service::topics::kModeLabel, service::profiles::kRecorderReader,
+                   received),
+        phase(session, files, kPhase, service::topics::kPhase, service::profiles::kRecorderReader, received),
+        mode(session, files, kMode, service::topics::kMode, service::profiles::kRecorderReader, received),
+        calibration(session, files, kCalibration, service::topics::kCalibration,
+                    service::profiles::kRecorderLatchedReader, received),
+        status(session, files, kStatus, service::topics::kStatus, service::profiles::kRecorderLatchedReader, received) {
+  }
+
+  [[nodiscard]] std::uint64_t lost() const {
+    return imu.lost() + contact.lost() + mode_label.lost() + phase.lost() + mode.lost() + calibration.lost() +
+           status.lost();
+  }
+
+  std::atomic<std::uint64_t> received{0};
+  TopicRecorder<msg::ImuSample, msg::ImuSamplePubSubType> imu;
+  TopicRecorder<msg::ContactSample, msg::ContactSamplePubSubType> contact;
+  TopicRecorder<msg::ModeLabel, msg::ModeLabelPubSubType> mode_label;
+  TopicRecorder<msg::GaitPhaseEstimate, msg::GaitPhaseEstimatePubSubType> phase;
+  TopicRecorder<msg::ModeEstimate, msg::ModeEstimatePubSubType> mode;
+  TopicRecorder<msg::Calibration, msg::CalibrationPubSubType> calibration;
+  TopicRecorder<msg::ServiceStatus, msg::ServiceStatusPubSubType> status;
+};
+
+Recorder::Recorder(const RecorderConfig& config)
+    : config_(config), session_(config.common.dds), files_(config.files, recorded_topics(), msg::kIdlText) {
+  subscriptions_ = std::make_unique<Subscriptions>(session_, files_);
+}
+
+Recorder::~Recorder() {
+  subscriptions_.reset();  // no callback may write after the files close
+  files_.close();
+}
+
+void Recorder::run(service::ShutdownSignal& shutdown) {
+  service::StatusReporter status(
+      session_, "recorder", "",
+      [this] {
+        const RecordingStats s = files_.stats();
+        service::StatusSnapshot snapshot;
+        snapshot.state = s.writing ? msg::SERVICE_RUNNING : msg::SERVICE_FAULT;
+        snapshot.samples_in = subscriptions_->received;
+        snapshot.samples_out = s.messages_written;
+        snapshot.samples_rejected = s.messages_dropped;
+        snapshot.sequence_gaps = subscriptions_->lost();
+        snapshot.message = s.writing ? s.current_file : s.last_error;
+        return snapshot;
+      },
+      config_.common.status_period);
+  while (!shutdown.wait_for(config_.files.flush_period)) {
+    files_.tick();
+  }
+  status.stop();
+  subscriptions_.reset();
+  files_.close();
+  const RecordingStats s = files_.stats();
+  spdlog::info("stopped: {} messages written, {} dropped, {} files closed", s.messages_written, s.messages_dropped,
+               s.files_closed);
+}
+
+}  // namespace gaitdds::recorder

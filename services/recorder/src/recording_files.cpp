@@ -1,0 +1,131 @@
+#include "gaitdds/recorder/recording_files.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <ctime>
+#include <system_error>
+
+namespace gaitdds::recorder {
+
+namespace mcap = core::io::mcap;
+
+RecordingFiles::RecordingFiles(FileOptions options, std::vector<TopicChannel> channels, std::string idl_text)
+    : options_(std::move(options)), channels_(std::move(channels)), idl_text_(std::move(idl_text)) {
+  std::lock_guard lock(mutex_);
+  open_next_locked();
+}
+
+RecordingFiles::~RecordingFiles() { close(); }
+
+std::filesystem::path RecordingFiles::next_path_locked() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", &utc);
+  char index[16];
+  std::snprintf(index, sizeof index, "%03u", file_index_++);
+  return options_.output_dir / (options_.file_prefix + "-" + stamp + "-" + index + ".mcap");
+}
+
+void RecordingFiles::record_error_locked(const std::string& error) {
+  if (error != stats_.last_error) {
+    spdlog::error("{}", error);
+  }
+  stats_.last_error = error;
+  stats_.writing = false;
+  stats_.current_file.clear();
+}
+
+void RecordingFiles::open_next_locked() {
+  last_attempt_ = std::chrono::steady_clock::now();
+  std::error_code ec;
+  std::filesystem::create_directories(options_.output_dir, ec);
+  if (ec) {
+    record_error_locked(options_.output_dir.string() + ": cannot create the output folder: " + ec.message());
+    return;
+  }
+  const std::filesystem::path path = next_path_locked();
+  std::string error = writer_.open(path, "gaitdds recorder");
+  // One schema per type; schema ids follow the channel ids (1-based).
+  for (std::size_t i = 0; i < channels_.size() && error.empty(); ++i) {
+    const auto id = static_cast<std::uint16_t>(i + 1);
+    error = writer_.add_schema({id, channels_[i].type_name, "omgidl", idl_text_});
+    if (error.empty()) {
+      error = writer_.add_channel({id, id, channels_[i].topic, "cdr", {}});
+    }
+  }
+  if (error.empty()) {
+    error = writer_.flush();
+  }
+  if (!error.empty()) {
+    record_error_locked(error);
+    return;
+  }
+  opened_at_ = std::chrono::steady_clock::now();
+  stats_.writing = true;
+  stats_.current_file = path.string();
+  spdlog::info("recording to {}", path.string());
+}
+
+void RecordingFiles::close_locked() {
+  if (!writer_.is_open()) {
+    return;
+  }
+  if (const std::string error = writer_.close(); !error.empty()) {
+    record_error_locked(error);
+    return;
+  }
+  ++stats_.files_closed;
+  spdlog::info("closed {} ({} messages)", stats_.current_file, writer_.messages_written());
+  stats_.writing = false;
+  stats_.current_file.clear();
+}
+
+void RecordingFiles::write(std::size_t channel_index, std::uint32_t sequence, std::uint64_t log_time_ns,
+                           std::uint64_t publish_time_ns, std::vector<std::uint8_t> cdr) {
+  std::lock_guard lock(mutex_);
+  if (!writer_.is_open()) {
+    ++stats_.messages_dropped;
+    return;
+  }
+  const std::string error = writer_.write(
+      {static_cast<std::uint16_t>(channel_index + 1), sequence, log_time_ns, publish_time_ns, std::move(cdr)});
+  if (!error.empty()) {
+    ++stats_.messages_dropped;
+    record_error_locked(error);
+    return;
+  }
+  ++stats_.messages_written;
+}
+
+void RecordingFiles::tick() {
+  std::lock_guard lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  if (!writer_.is_open()) {
+    if (now - last_attempt_ >= options_.retry_period) {
+      open_next_locked();
+    }
+    return;
+  }
+  if (const std::string error = writer_.flush(); !error.empty()) {
+    record_error_locked(error);
+    return;
+  }
+  if (writer_.bytes_written() >= options_.rotate_bytes || now - opened_at_ >= options_.rotate_after) {
+    close_locked();
+    open_next_locked();
+  }
+}
+
+void RecordingFiles::close() {
+  std::lock_guard lock(mutex_);
+  close_locked();
+}
+
+RecordingStats RecordingFiles::stats() const {
+  std::lock_guard lock(mutex_);
+  return stats_;
+}
+
+}  // namespace gaitdds::recorder
