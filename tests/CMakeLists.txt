@@ -21,7 +21,8 @@ add_executable(gaitdds_core_tests
   unit/test_calibration_file.cpp
   unit/test_stride_curves.cpp
   unit/test_hugadb.cpp
-  unit/test_svg_figure.cpp)
+  unit/test_svg_figure.cpp
+  unit/test_mcap.cpp)
 target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::core GTest::gtest_main)
 target_compile_definitions(gaitdds_core_tests PRIVATE GAITDDS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gaitdds_set_warnings(gaitdds_core_tests)
@@ -64,8 +65,8 @@ gtest_discover_tests(gaitdds_mcu_link_tests DISCOVERY_MODE PRE_TEST)
 # The services' logic that needs no running peer: downlink rules, configuration
 # files, QoS profiles (these do create a participant, on a private domain).
 add_executable(gaitdds_service_tests unit/test_downlink_gate.cpp unit/test_service_config.cpp
-                                     unit/test_qos_profiles.cpp)
-target_link_libraries(gaitdds_service_tests PRIVATE gaitdds::sensor_bridge GTest::gtest_main)
+                                     unit/test_qos_profiles.cpp unit/test_recorder.cpp)
+target_link_libraries(gaitdds_service_tests PRIVATE gaitdds::sensor_bridge gaitdds::recorder GTest::gtest_main)
 target_compile_definitions(gaitdds_service_tests PRIVATE GAITDDS_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy"
                                                          GAITDDS_MODELS_DIR="${PROJECT_SOURCE_DIR}/models/sim")
 gaitdds_set_warnings(gaitdds_service_tests)
@@ -75,9 +76,18 @@ gtest_discover_tests(gaitdds_service_tests DISCOVERY_MODE PRE_TEST)
 add_executable(check_downlink integration/check_downlink.cpp)
 target_link_libraries(check_downlink PRIVATE gaitdds::sensor_bridge CLI11::CLI11)
 gaitdds_set_warnings(check_downlink)
+add_executable(check_recording integration/check_recording.cpp)
+target_link_libraries(check_recording PRIVATE gaitdds::service CLI11::CLI11)
+gaitdds_set_warnings(check_recording)
 foreach(test streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link
-             online_calibration)
+             online_calibration replay_record)
   add_test(NAME integration.${test}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/${test}.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${test})
   set_tests_properties(integration.${test} PROPERTIES TIMEOUT 180 RESOURCE_LOCK realtime_pipeline)
 endforeach()
+# Foxglove's own readers on what replay_record recorded (needs its files).
+set_tests_properties(integration.replay_record PROPERTIES FIXTURES_SETUP gaitdds_recording)
+add_test(NAME integration.mcap_foxglove_decoders
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mcap_decode/run.sh ${CMAKE_CURRENT_BINARY_DIR}/replay_record)
+set_tests_properties(integration.mcap_foxglove_decoders PROPERTIES FIXTURES_REQUIRED gaitdds_recording
+                                                                   SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "batch_comparison.hpp"
 #include "gaitdds/core/io/calibration_file.hpp"
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/signal/gait_phase.hpp"
@@ -114,8 +115,8 @@ int main(int argc, char** argv) {
           {r[2] == 1.0, r[5], r[6], static_cast<int>(r[7]), {r[8], r[9], r[10]}});
     }
 
-    std::size_t missing = 0, duplicated = 0, valid = 0, valid_without_reference = 0, mode_mismatch = 0;
-    double max_phase_error = 0, max_slope_error = 0, max_probability_error = 0;
+    std::size_t missing = 0, duplicated = 0, valid = 0, valid_without_reference = 0;
+    test::BatchComparison comparison;
     for (const std::uint32_t seq : seqs) {
       const auto found = answers.find(seq);
       if (found == answers.end()) {
@@ -133,24 +134,12 @@ int main(int argc, char** argv) {
         ++valid_without_reference;
         continue;
       }
-      const Eigen::Index c = column->second;
-      const double phase = core::vector_to_phase({phase_slope(0, c), phase_slope(1, c)});
-      max_phase_error = std::max(max_phase_error, std::abs(core::circular_phase_error(a.phase, phase)));
-      max_slope_error = std::max(max_slope_error, std::abs(a.slope - phase_slope(2, c)));
-      Eigen::Index best = 0;
-      for (Eigen::Index k = 0; k < 3; ++k) {
-        max_probability_error = std::max(max_probability_error, std::abs(a.p[k] - probabilities(k, c)));
-        if (probabilities(k, c) > probabilities(best, c)) {
-          best = k;
-        }
-      }
-      mode_mismatch += a.mode == static_cast<int>(best) ? 0 : 1;
+      comparison.add(a.phase, a.slope, a.mode, {a.p[0], a.p[1], a.p[2]}, phase_slope, probabilities, column->second);
     }
     std::printf(
         "check_downlink: %zu samples sent, %zu answered (%zu missing, %zu answered twice), %zu valid; valid vs batch: "
-        "max |phase error| %.2e %%, max |slope error| %.2e°, max |probability error| %.2e, %zu mode mismatches\n",
-        seqs.size(), seqs.size() - missing, missing, duplicated, valid, max_phase_error, max_slope_error,
-        max_probability_error, mode_mismatch);
+        "%s\n",
+        seqs.size(), seqs.size() - missing, missing, duplicated, valid, comparison.describe().c_str());
     bool ok = true;
     const auto require = [&](bool condition, const char* what) {
       if (!condition) {
@@ -162,10 +151,7 @@ int main(int argc, char** argv) {
     require(duplicated == 0, "a sample got more than one answer");
     require(valid >= min_valid, "too few valid answers");
     require(valid_without_reference == 0, "a valid answer for a sample whose batch window is not ready");
-    require(max_phase_error < 1e-3, "phase differs from batch by 1e-3 % or more");
-    require(max_slope_error < 1e-3, "slope differs from batch by 1e-3° or more");
-    require(max_probability_error < 1e-4, "probabilities differ from batch by 1e-4 or more");
-    require(mode_mismatch == 0, "mode differs from batch");
+    require(comparison.equal(), "the downlink differs from batch (1e-3 % / 1e-3° / 1e-4 or a mode)");
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "check_downlink: %s\n", e.what());

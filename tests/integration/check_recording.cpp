@@ -1,0 +1,211 @@
+// check_recording: the offline half of the replay → services → recorder test.
+// Decodes the recorder's MCAP files, and checks that every replayed IMU sample
+// is in them with exactly one gait/phase and one gait/mode estimate, that
+// every valid estimate equals the offline batch pipeline on the same
+// recording (same calibration), and that the paper's metrics computed from
+// the recorded estimates equal gait-eval's (eval::evaluate_model) on the same
+// recording. Optionally writes what it decoded as CSV for the Foxglove
+// decoder test. Exit 0 pass, 1 fail (reason on stderr), 2 bad input.
+#include <gaitdds/msg/gaitddsPubSubTypes.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "batch_comparison.hpp"
+#include "gaitdds/core/eval/evaluate.hpp"
+#include "gaitdds/core/io/calibration_file.hpp"
+#include "gaitdds/core/io/mcap.hpp"
+#include "gaitdds/core/model/model_file.hpp"
+#include "gaitdds/core/signal/gait_phase.hpp"
+#include "gaitdds/core/training/dataset.hpp"
+#include "gaitdds/service/cdr_codec.hpp"
+#include "gaitdds/service/topic_names.hpp"
+
+namespace {
+
+using namespace gaitdds;
+namespace mcap = core::io::mcap;
+
+struct Decoded {
+  std::map<std::uint32_t, int> imu_count;  // by seq
+  std::map<std::uint32_t, std::vector<msg::GaitPhaseEstimate>> phase;
+  std::map<std::uint32_t, std::vector<msg::ModeEstimate>> mode;
+  std::size_t files = 0, complete_files = 0, undecodable = 0;
+};
+
+template <typename PubSubType, typename T>
+bool decode(const mcap::Message& m, T& sample, Decoded& d) {
+  if (service::from_cdr<PubSubType>(m.data, sample)) {
+    return true;
+  }
+  ++d.undecodable;
+  return false;
+}
+
+Decoded read_recordings(const std::filesystem::path& dir, std::ofstream& dump) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() == ".mcap") {
+      files.push_back(e.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  Decoded d;
+  for (const auto& path : files) {
+    const mcap::Contents c = mcap::read_file(path);
+    ++d.files;
+    d.complete_files += c.complete ? 1 : 0;
+    for (const mcap::Message& m : c.messages) {
+      const std::string& topic = c.channels.at(m.channel_id).topic;
+      if (topic == service::topics::kImu) {
+        msg::ImuSample s;
+        if (decode<msg::ImuSamplePubSubType>(m, s, d)) {
+          ++d.imu_count[s.seq()];
+        }
+      } else if (topic == service::topics::kPhase) {
+        msg::GaitPhaseEstimate s;
+        if (decode<msg::GaitPhaseEstimatePubSubType>(m, s, d)) {
+          d.phase[s.source_seq()].push_back(s);
+          if (dump.is_open()) {
+            dump << "phase," << s.source_seq() << ',' << s.phase_percent() << ',' << s.slope_deg() << ",,,,,"
+                 << static_cast<int>(s.status()) << '\n';
+          }
+        }
+      } else if (topic == service::topics::kMode) {
+        msg::ModeEstimate s;
+        if (decode<msg::ModeEstimatePubSubType>(m, s, d)) {
+          d.mode[s.source_seq()].push_back(s);
+          if (dump.is_open()) {
+            dump << "mode," << s.source_seq() << ",,," << static_cast<int>(s.mode()) << ',' << s.probabilities()[0]
+                 << ',' << s.probabilities()[1] << ',' << s.probabilities()[2] << ',' << static_cast<int>(s.status())
+                 << '\n';
+          }
+        }
+      }
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"check_recording: recorded estimates = offline batch pipeline; recorded metrics = gait-eval's"};
+  std::string recordings_dir, walk_path, calibration_path, estimator_path, classifier_path, dump_path;
+  std::size_t min_valid = 1;
+  app.add_option("--recordings", recordings_dir, "folder with the recorder's .mcap files")->required();
+  app.add_option("--walk", walk_path, "the replayed labelled recording (CSV)")->required();
+  app.add_option("--calibration", calibration_path)->required();
+  app.add_option("--estimator", estimator_path)->required();
+  app.add_option("--classifier", classifier_path)->required();
+  app.add_option("--min-valid", min_valid, "fewest valid phase estimates to accept");
+  app.add_option("--dump-csv", dump_path, "write the decoded estimates as CSV");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const core::io::Recording walk = core::io::read_recording(walk_path);
+    const auto estimator = core::model::load_model(estimator_path);
+    const auto classifier = core::model::load_model(classifier_path);
+    const auto stats = core::io::load_calibration_file(calibration_path).devices.at(walk.metadata.device_id).stats;
+    std::ofstream dump;
+    if (!dump_path.empty()) {
+      dump.open(dump_path);
+      dump << "topic,source_seq,phase_percent,slope_deg,mode,p_lw,p_sa,p_sd,status\n";
+      dump.precision(17);
+    }
+    const Decoded d = read_recordings(recordings_dir, dump);
+
+    const core::eval::RecordingPredictions batch_phase = core::eval::predict_recording(estimator, walk, stats);
+    const core::eval::RecordingPredictions batch_mode = core::eval::predict_recording(classifier, walk, stats);
+    std::map<std::uint32_t, Eigen::Index> column_of_seq;
+    for (std::size_t c = 0; c < batch_phase.sample_indices.size(); ++c) {
+      column_of_seq[static_cast<std::uint32_t>(batch_phase.sample_indices[c])] = static_cast<Eigen::Index>(c);
+    }
+
+    // Streaming = batch, sample by sample; and the paper's scores over the
+    // samples the services called valid, from the recording and from batch.
+    const std::vector<bool> near =
+        core::training::near_mode_change(walk.mode, core::eval::kPaperTransitionMarginSamples);
+    core::eval::ScoreAccumulator recorded_steady, batch_steady;
+    std::size_t missing_imu = 0, missing_estimates = 0, duplicated = 0, valid = 0, valid_without_reference = 0;
+    test::BatchComparison comparison;
+    for (std::uint32_t seq = 0; seq < walk.size(); ++seq) {
+      missing_imu += d.imu_count.contains(seq) ? 0U : 1U;
+      const auto phase = d.phase.find(seq);
+      const auto mode = d.mode.find(seq);
+      if (phase == d.phase.end() || mode == d.mode.end()) {
+        ++missing_estimates;
+        continue;
+      }
+      duplicated += phase->second.size() - 1 + mode->second.size() - 1;
+      const msg::GaitPhaseEstimate& p = phase->second.front();
+      const msg::ModeEstimate& m = mode->second.front();
+      if (p.status() != msg::ESTIMATE_VALID || m.status() != msg::ESTIMATE_VALID) {
+        continue;
+      }
+      ++valid;
+      const auto column = column_of_seq.find(seq);
+      if (column == column_of_seq.end()) {
+        ++valid_without_reference;
+        continue;
+      }
+      comparison.add(p.phase_percent(), p.slope_deg(), static_cast<int>(m.mode()), m.probabilities(),
+                     batch_phase.outputs, batch_mode.outputs, column->second);
+      if (near[seq] || !core::io::is_gait_mode(walk.mode[seq])) {
+        continue;
+      }
+      recorded_steady.add_phase(walk.phase_percent[seq], p.phase_percent());
+      recorded_steady.add_slope(walk.slope_deg[seq], p.slope_deg());
+      recorded_steady.add_mode(static_cast<std::size_t>(walk.mode[seq]), static_cast<std::size_t>(m.mode()));
+    }
+    const core::eval::Scores recorded = recorded_steady.scores();
+    const core::eval::Scores phase_eval =
+        core::eval::evaluate_model(estimator, walk, stats, core::eval::kPaperTransitionMarginSamples).steady.scores();
+    const core::eval::Scores mode_eval =
+        core::eval::evaluate_model(classifier, walk, stats, core::eval::kPaperTransitionMarginSamples).steady.scores();
+
+    std::printf(
+        "check_recording: %zu files (%zu closed properly), %zu undecodable; %zu samples replayed, %zu missing from "
+        "gait/imu, %zu without both estimates, %zu duplicated; %zu valid; valid vs batch: %s\n",
+        d.files, d.complete_files, d.undecodable, walk.size(), missing_imu, missing_estimates, duplicated, valid,
+        comparison.describe().c_str());
+    std::printf(
+        "  steady gait, from the recording: phase MAE %.4f %% (%zu), slope MAE %.4f° (%zu), accuracy %.4f %% (%zu)\n"
+        "  steady gait, gait-eval offline:  phase MAE %.4f %% (%zu), slope MAE %.4f° (%zu), accuracy %.4f %% (%zu)\n",
+        recorded.phase_mae_percent, recorded.phase_samples, recorded.slope_mae_deg, recorded.slope_samples,
+        100 * recorded.accuracy, recorded.mode_samples, phase_eval.phase_mae_percent, phase_eval.phase_samples,
+        phase_eval.slope_mae_deg, phase_eval.slope_samples, 100 * mode_eval.accuracy, mode_eval.mode_samples);
+    bool ok = true;
+    const auto require = [&](bool condition, const char* what) {
+      if (!condition) {
+        std::fprintf(stderr, "check_recording: FAILED: %s\n", what);
+        ok = false;
+      }
+    };
+    require(d.files >= 1 && d.files == d.complete_files, "every file closed properly after SIGTERM");
+    require(d.undecodable == 0, "a message did not decode");
+    require(missing_imu == 0, "a replayed sample is not in the recording");
+    require(missing_estimates == 0, "a sample without both estimates in the recording");
+    require(duplicated == 0, "an estimate recorded twice");
+    require(valid >= min_valid, "too few valid estimates");
+    require(valid_without_reference == 0, "a valid estimate for a sample whose batch window is not ready");
+    require(comparison.equal(), "recorded estimates differ from the offline batch pipeline");
+    require(recorded.phase_samples == phase_eval.phase_samples && recorded.mode_samples == mode_eval.mode_samples,
+            "the services left steady-gait samples without a valid estimate that gait-eval scores");
+    require(std::abs(recorded.phase_mae_percent - phase_eval.phase_mae_percent) < 1e-4 &&
+                std::abs(recorded.slope_mae_deg - phase_eval.slope_mae_deg) < 1e-4 &&
+                std::abs(recorded.accuracy - mode_eval.accuracy) < 1e-9,
+            "metrics from the recording differ from gait-eval's");
+    return ok ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "check_recording: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,228 @@
+// gait-export: the recorder's MCAP files → the labelled-recording CSV format
+// (docs/recorder.md#gait-export), so that live recordings can be labelled
+// (gait-label) and trained on; --summary says what a file holds and whether
+// it was closed properly or cut by a crash.
+#include <gaitdds/msg/gaitddsPubSubTypes.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "gaitdds/core/io/mcap.hpp"
+#include "gaitdds/core/io/recording.hpp"
+#include "gaitdds/service/cdr_codec.hpp"
+#include "gaitdds/service/mode_conversion.hpp"
+#include "gaitdds/service/topic_names.hpp"
+
+namespace {
+
+using namespace gaitdds;
+namespace mcap = core::io::mcap;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::uint32_t kMaxFilledGap = 200;  // longer gaps (1 s at 200 Hz) are a new stretch, not missing rows
+
+struct Inputs {
+  std::vector<msg::ImuSample> imu;                                              // in recorded order
+  std::map<std::pair<std::string, std::uint32_t>, msg::ContactSample> contact;  // by (device, seq)
+  std::vector<msg::ModeLabel> presses;
+  std::size_t undecodable = 0;
+};
+
+template <typename PubSubType, typename T>
+bool decode(const mcap::Message& m, T& sample, Inputs& in) {
+  const bool ok = service::from_cdr<PubSubType>(m.data, sample);
+  in.undecodable += ok ? 0U : 1U;
+  return ok;
+}
+
+Inputs read_inputs(const std::vector<std::string>& paths) {
+  Inputs in;
+  for (const std::string& path : paths) {
+    const mcap::Contents c = mcap::read_file(path);
+    if (!c.complete) {
+      std::fprintf(stderr, "gait-export: %s: %s; using the %zu messages before it\n", path.c_str(),
+                   c.truncation.c_str(), c.messages.size());
+    }
+    for (const mcap::Message& m : c.messages) {
+      const std::string& topic = c.channels.at(m.channel_id).topic;
+      if (topic == service::topics::kImu) {
+        msg::ImuSample s;
+        if (decode<msg::ImuSamplePubSubType>(m, s, in)) {
+          in.imu.push_back(s);
+        }
+      } else if (topic == service::topics::kContact) {
+        msg::ContactSample s;
+        if (decode<msg::ContactSamplePubSubType>(m, s, in)) {
+          in.contact[{s.device_id().to_string(), s.seq()}] = s;
+        }
+      } else if (topic == service::topics::kModeLabel) {
+        msg::ModeLabel s;
+        if (decode<msg::ModeLabelPubSubType>(m, s, in)) {
+          in.presses.push_back(s);
+        }
+      }
+    }
+  }
+  return in;
+}
+
+void print_summary(const std::string& path) {
+  const mcap::Contents c = mcap::read_file(path);
+  std::map<std::uint16_t, std::size_t> counts;
+  std::uint64_t first = std::numeric_limits<std::uint64_t>::max();
+  std::uint64_t last = 0;
+  for (const mcap::Message& m : c.messages) {
+    ++counts[m.channel_id];
+    first = std::min(first, m.log_time_ns);
+    last = std::max(last, m.log_time_ns);
+  }
+  std::printf("%s: %s, %zu messages", path.c_str(), c.complete ? "complete" : ("cut: " + c.truncation).c_str(),
+              c.messages.size());
+  if (!c.messages.empty()) {
+    std::printf(", log time %llu .. %llu ns (%.3f s)", static_cast<unsigned long long>(first),
+                static_cast<unsigned long long>(last), static_cast<double>(last - first) * 1e-9);
+  }
+  std::printf("\n");
+  for (const auto& [id, channel] : c.channels) {
+    const std::string schema = c.schemas.contains(channel.schema_id) ? c.schemas.at(channel.schema_id).name : "";
+    std::printf("  %-18s %-32s %8zu\n", channel.topic.c_str(), schema.c_str(), counts[id]);
+  }
+}
+
+std::string choose_device(const Inputs& in, const std::string& requested) {
+  std::set<std::string> devices;
+  for (const msg::ImuSample& s : in.imu) {
+    devices.insert(s.device_id().to_string());
+  }
+  if (!requested.empty()) {
+    if (!devices.contains(requested)) {
+      throw std::runtime_error("--device-id: no gait/imu samples of '" + requested + "' in the recording");
+    }
+    return requested;
+  }
+  if (devices.size() != 1) {
+    std::string list;
+    for (const auto& d : devices) {
+      list += (list.empty() ? "" : ", ") + d;
+    }
+    throw std::runtime_error(devices.empty() ? "the recording has no gait/imu samples"
+                                             : "several devices (" + list + "): choose one with --device-id");
+  }
+  return *devices.begin();
+}
+
+// One row per sample of the device in recorded order; missing sequence
+// numbers (up to kMaxFilledGap) become NaN rows, as the format asks. Time is
+// the MCU's clock; after an MCU restart it continues from the host clock.
+core::io::Recording to_recording(const Inputs& in, const std::string& device, double sample_rate_hz) {
+  core::io::Recording r;
+  const double period_s = 1.0 / sample_rate_hz;
+  const msg::ImuSample* previous = nullptr;
+  double time_offset_s = 0.0;
+  std::map<std::uint32_t, std::size_t> row_of_seq;
+  const auto add_row = [&](double t, const core::Vec3& acc, const core::Vec3& gyro, const msg::ContactSample* c) {
+    r.time_s.push_back(t);
+    r.acc_mps2.push_back(acc);
+    r.gyro_radps.push_back(gyro);
+    r.heel_force.push_back(c != nullptr ? c->heel_force() : kNaN);
+    r.ball_force.push_back(c != nullptr ? c->ball_force() : kNaN);
+    r.toe_force.push_back(c != nullptr ? c->toe_force() : kNaN);
+  };
+  for (const msg::ImuSample& s : in.imu) {
+    if (s.device_id().to_string() != device) {
+      continue;
+    }
+    double t = static_cast<double>(s.mcu_time_us()) * 1e-6 + time_offset_s;
+    if (previous != nullptr) {
+      const std::uint32_t step = s.seq() - previous->seq();
+      if (s.seq() <= previous->seq() || t <= r.time_s.back()) {  // MCU restart or clock step
+        time_offset_s = r.time_s.back() + static_cast<double>(s.host_time_ns() - previous->host_time_ns()) * 1e-9 -
+                        static_cast<double>(s.mcu_time_us()) * 1e-6;
+        t = static_cast<double>(s.mcu_time_us()) * 1e-6 + time_offset_s;
+        row_of_seq.clear();
+      } else if (step > 1 && step <= kMaxFilledGap) {
+        for (std::uint32_t k = 1; k < step; ++k) {
+          add_row(r.time_s.back() + period_s, {kNaN, kNaN, kNaN}, {kNaN, kNaN, kNaN}, nullptr);
+        }
+      }
+    }
+    const auto contact = in.contact.find({device, s.seq()});
+    row_of_seq[s.seq()] = r.time_s.size();
+    add_row(t, s.acc_mps2(), s.gyro_radps(), contact == in.contact.end() ? nullptr : &contact->second);
+    previous = &s;
+  }
+  r.phase_percent.assign(r.size(), kNaN);
+  r.slope_deg.assign(r.size(), kNaN);
+  r.mode.assign(r.size(), core::io::ModeLabel::Unlabelled);
+  if (in.contact.empty()) {
+    r.heel_force.clear();
+    r.ball_force.clear();
+    r.toe_force.clear();
+  }
+  if (!in.presses.empty()) {
+    r.button.assign(r.size(), core::io::ModeLabel::Unlabelled);
+    for (const msg::ModeLabel& p : in.presses) {
+      const auto row = row_of_seq.find(p.seq());
+      if (p.device_id().to_string() == device && row != row_of_seq.end()) {
+        r.button[row->second] = service::to_mode_label(p.mode());
+      }
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "gait-export: the recorder's MCAP files → a labelled-recording CSV (+ YAML) of one device: IMU, foot force\n"
+      "sensors and mode-button presses, labels empty (gait-label adds them). --summary describes the files."};
+  std::vector<std::string> inputs;
+  std::string out_path, device_id, side, subject = "unknown";
+  double sample_rate_hz = 200.0;
+  bool summary = false;
+  app.add_option("recordings", inputs, "MCAP files of one session, in order (rotated files: all of them)")->required();
+  app.add_option("--out", out_path, "CSV to write (its .yaml goes beside it)");
+  app.add_option("--device-id", device_id, "device to export (needed when the recording has several)");
+  app.add_option("--side", side, "left or right (default: from a device id starting with left/right)");
+  app.add_option("--subject", subject, "subject id for the metadata")->capture_default_str();
+  app.add_option("--sample-rate-hz", sample_rate_hz, "the MCU's sample rate")->capture_default_str();
+  app.add_flag("--summary", summary, "print what each file holds instead of exporting");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (summary) {
+      for (const std::string& path : inputs) {
+        print_summary(path);
+      }
+      return 0;
+    }
+    if (out_path.empty()) {
+      throw std::runtime_error("--out: required unless --summary");
+    }
+    const Inputs in = read_inputs(inputs);
+    const std::string device = choose_device(in, device_id);
+    if (side.empty()) {  // from the device id, e.g. "left_shank"
+      side = device.starts_with("left") ? "left" : device.starts_with("right") ? "right" : "";
+    }
+    if (side.empty()) {
+      throw std::runtime_error("--side: give left or right (cannot tell from device id '" + device + "')");
+    }
+    if (side != "left" && side != "right") {
+      throw std::runtime_error("--side: must be left or right, got '" + side + "'");
+    }
+    core::io::Recording r = to_recording(in, device, sample_rate_hz);
+    r.metadata = {device, side, subject, sample_rate_hz, "gait-export of " + inputs.front(), core::MountingConfig{}};
+    core::io::write_recording(r, out_path);
+    std::printf("gait-export: wrote %s: %zu rows of %s (%zu undecodable messages skipped)\n", out_path.c_str(),
+                r.size(), device.c_str(), in.undecodable);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gait-export: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,146 @@
+// gait-replay: publishes a recording on the gaitdds input topics with its
+// original timing (docs/recorder.md#gait-replay), e.g. to drive the services
+// in integration tests.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <thread>
+#include <type_traits>
+
+#include <gaitdds/msg/gaitddsPubSubTypes.h>
+
+#include "gaitdds/service/dds_session.hpp"
+#include "gaitdds/service/host_clock.hpp"
+#include "gaitdds/service/shutdown_signal.hpp"
+#include "gaitdds/service/topic_names.hpp"
+#include "gaitdds/service/typed_writer.hpp"
+#include "replay_source.hpp"
+
+namespace {
+
+using namespace gaitdds;
+using Clock = std::chrono::steady_clock;
+
+// The three input topics, written as the sensor bridge writes them.
+struct InputWriters {
+  explicit InputWriters(service::DdsSession& session)
+      : imu(session, service::topics::kImu, service::profiles::kReplayWriter),
+        contact(session, service::topics::kContact, service::profiles::kReplayWriter),
+        mode_label(session, service::topics::kModeLabel, service::profiles::kReplayWriter) {}
+
+  // Stamps the host time now, as the bridge does when a frame arrives.
+  bool publish(tools::ReplayEvent& event) {
+    return std::visit(
+        [&](auto& sample) {
+          sample.host_time_ns(service::realtime_ns());
+          using T = std::decay_t<decltype(sample)>;
+          if constexpr (std::is_same_v<T, msg::ImuSample>) {
+            return imu.write(sample);
+          } else if constexpr (std::is_same_v<T, msg::ContactSample>) {
+            return contact.write(sample);
+          } else {
+            return mode_label.write(sample);
+          }
+        },
+        event.sample);
+  }
+  // Blocks until every matched reader has acknowledged what was written.
+  void wait_for_readers(std::chrono::milliseconds timeout) {
+    const eprosima::fastrtps::Duration_t limit(static_cast<double>(timeout.count()) / 1000.0);
+    imu.writer().wait_for_acknowledgments(limit);
+    contact.writer().wait_for_acknowledgments(limit);
+    mode_label.writer().wait_for_acknowledgments(limit);
+  }
+
+  service::TypedWriter<msg::ImuSample, msg::ImuSamplePubSubType> imu;
+  service::TypedWriter<msg::ContactSample, msg::ContactSamplePubSubType> contact;
+  service::TypedWriter<msg::ModeLabel, msg::ModeLabelPubSubType> mode_label;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  service::ShutdownSignal shutdown;
+  CLI::App app{
+      "gait-replay: publishes a recording (labelled CSV or the recorder's MCAP) on gait/imu, gait/contact and\n"
+      "gait/mode_label with its original inter-sample timing, in real time, N times faster, or as fast as the\n"
+      "readers acknowledge."};
+  std::string recording_path;
+  std::string profiles_file;
+  int domain_id = 0;
+  double speed = 1.0;
+  std::string device_id;
+  int wait_readers = 0;
+  double wait_readers_s = 30.0;
+  double linger_s = 0.5;
+  app.add_option("recording", recording_path, "recording.csv (with its .yaml) or recording.mcap")->required();
+  app.add_option("--qos-file", profiles_file, "Fast DDS profiles (deploy/qos/gaitdds_profiles.xml)")->required();
+  app.add_option("--domain", domain_id, "DDS domain")->capture_default_str();
+  app.add_option("--speed", speed, "1 = real time, 4 = four times faster, 0 = as fast as the readers acknowledge")
+      ->capture_default_str();
+  app.add_option("--device-id", device_id, "CSV only: publish as this device (default: the recording's)");
+  app.add_option("--wait-readers", wait_readers, "wait until this many gait/imu readers have matched")
+      ->capture_default_str();
+  app.add_option("--wait-readers-s", wait_readers_s, "give up waiting for readers after this long (exit 1)")
+      ->capture_default_str();
+  app.add_option("--linger-s", linger_s, "stay after the last sample so readers receive it")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  if (!(speed >= 0.0)) {
+    std::fprintf(stderr, "gait-replay: --speed must be >= 0\n");
+    return 2;
+  }
+
+  tools::ReplaySource source;
+  try {
+    const bool mcap = std::filesystem::path(recording_path).extension() == ".mcap";
+    source = mcap ? tools::read_mcap_source(recording_path) : tools::read_csv_source(recording_path, device_id);
+    service::load_qos_profiles(profiles_file);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gait-replay: %s\n", e.what());
+    return 2;
+  }
+  if (source.events.empty()) {
+    std::fprintf(stderr, "gait-replay: %s: nothing to publish\n", recording_path.c_str());
+    return 2;
+  }
+
+  try {
+    service::DdsSession session({profiles_file, domain_id, "gaitdds_participant", "gaitdds gait-replay"});
+    InputWriters writers(session);
+    const auto wait_until = Clock::now() + std::chrono::duration<double>(wait_readers_s);
+    while (writers.imu.counters().matched_readers < wait_readers) {
+      if (Clock::now() > wait_until || shutdown.wait_for(std::chrono::milliseconds(20))) {
+        std::fprintf(stderr, "gait-replay: %d of %d gait/imu readers matched after %.0f s\n",
+                     writers.imu.counters().matched_readers.load(), wait_readers, wait_readers_s);
+        return 1;
+      }
+    }
+    std::printf("gait-replay: publishing %zu samples of %s at %s\n", source.events.size(), source.description.c_str(),
+                speed == 0.0 ? "full speed" : (std::to_string(speed) + "x").c_str());
+    std::fflush(stdout);
+    const auto start = Clock::now();
+    std::size_t published = 0;
+    std::size_t failed = 0;
+    for (tools::ReplayEvent& event : source.events) {
+      if (speed > 0.0) {
+        std::this_thread::sleep_until(
+            start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(event.time_s / speed)));
+      } else if (published % 8 == 0) {
+        writers.wait_for_readers(std::chrono::milliseconds(1000));
+      }
+      if (shutdown.requested()) {
+        break;
+      }
+      (writers.publish(event) ? published : failed) += 1;
+    }
+    writers.wait_for_readers(std::chrono::milliseconds(2000));
+    shutdown.wait_for(std::chrono::milliseconds(static_cast<long>(linger_s * 1000)));
+    const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+    std::printf("gait-replay: published %zu samples in %.2f s (%zu failed, %zu skipped in the recording)\n", published,
+                elapsed_s, failed, source.skipped);
+    return failed == 0 ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gait-replay: %s\n", e.what());
+    return 2;
+  }
+}
