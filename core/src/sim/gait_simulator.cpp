@@ -319,6 +319,60 @@ std::array<CurvePoint, 2> knee_to_ankle(const CurvePoint& angle) {
   return {{{s, c * w, -s * w * w + c * a}, {-c, s * w, c * w * w + s * a}}};
 }
 
+// Stance: the foot rolls over (the ankle moves forward a little) and the heel
+// rises late in stance; x and y with derivatives per unit of u.
+std::array<CurvePoint, 2> stance_ankle(const std::array<double, 2>& start_m, const AnkleShape& shape, double u,
+                                       double stance_fraction) {
+  const CurvePoint roll = step_over(u, 0.0, stance_fraction);
+  const CurvePoint heel = step_over(u, kHeelRiseStart * stance_fraction, stance_fraction);
+  return {
+      {{start_m[0] + shape.rollover_m * roll.value, shape.rollover_m * roll.first, shape.rollover_m * roll.second},
+       {start_m[1] + shape.heel_rise_m * heel.value, shape.heel_rise_m * heel.first, shape.heel_rise_m * heel.second}}};
+}
+
+// Swing: the knee travels from where it was at liftoff to where the next
+// stance puts it (a quintic matching position, velocity and acceleration at
+// both ends, lifted for foot clearance) and the ankle hangs from it on the
+// shank, so the sensor's acceleration follows from the shank's rotation.
+// The shank angle at the three instants the swing depends on.
+struct SwingAngles {
+  CurvePoint now, liftoff, touchdown;
+};
+
+std::array<CurvePoint, 2> swing_ankle(const std::array<double, 2>& start_m, const AnkleShape& shape, double u,
+                                      double sf, double shank_m, const SwingAngles& angles) {
+  const double span = 1.0 - sf;
+  const double tau = (u - sf) / span;
+  const std::array<double, 2> liftoff_ankle{start_m[0] + shape.rollover_m, start_m[1] + shape.heel_rise_m};
+  const std::array<double, 2> touchdown_ankle{start_m[0] + shape.displacement_m, start_m[1] + shape.rise_m};
+  const auto n_liftoff = knee_to_ankle(angles.liftoff);
+  const auto n_touchdown = knee_to_ankle(angles.touchdown);
+  const auto n_now = knee_to_ankle(angles.now);
+  const CurvePoint lift = smooth_bump(tau);
+  // Lifting the knee by L·(1 − cos φ) keeps the ankle at its stance height
+  // while the shank passes the vertical (the risen heel already gives half
+  // its rise); the clearance comes on top.
+  const double mean_cos_at_ends = -0.5 * (n_liftoff[1].value + n_touchdown[1].value);
+  const double knee_lift_m =
+      std::max(0.0, shape.clearance_m - 0.5 * shape.heel_rise_m + shank_m * (1.0 - mean_cos_at_ends));
+  std::array<CurvePoint, 2> ankle{};
+  for (std::size_t k = 0; k < 2; ++k) {
+    // The knee (= ankle − L·n) at both ends, derivatives per unit of τ.
+    const CurvePoint start{liftoff_ankle[k] - shank_m * n_liftoff[k].value, -shank_m * n_liftoff[k].first * span,
+                           -shank_m * n_liftoff[k].second * span * span};
+    const CurvePoint end{touchdown_ankle[k] - shank_m * n_touchdown[k].value, -shank_m * n_touchdown[k].first * span,
+                         -shank_m * n_touchdown[k].second * span * span};
+    CurvePoint knee = quintic_hermite(tau, start, end);
+    if (k == 1) {
+      knee = {knee.value + knee_lift_m * lift.value, knee.first + knee_lift_m * lift.first,
+              knee.second + knee_lift_m * lift.second};
+    }
+    ankle[k] = {knee.value + shank_m * n_now[k].value, knee.first / span + shank_m * n_now[k].first,
+                knee.second / (span * span) + shank_m * n_now[k].second};
+  }
+  return ankle;
+}
+
 }  // namespace
 
 KinematicState GaitSimulator::state_at(double t_s) const {
@@ -327,56 +381,15 @@ KinematicState GaitSimulator::state_at(double t_s) const {
   const StrideClock clock = clock_of(stride, t_s);
   const double u = clock.u;
   const double sf = subject.stance_fraction;
-  const double shank_m = subject.shank_length_m;
   const CurvePoint angle = shank_angle(stride, u);
 
-  // Stance: the foot rolls over (the ankle moves forward a little, then rests).
-  // Swing: the knee travels from where it was at liftoff to where the next
-  // stance puts it (a quintic matching position, velocity and acceleration at
-  // both ends, lifted for foot clearance) and the ankle hangs from it on the
-  // shank, so the sensor's acceleration follows from the shank's rotation.
   const AnkleShape shape = average(ankle_shape(stride.from, stride.from_slope_deg, subject),
                                    ankle_shape(stride.to, stride.to_slope_deg, subject));
-  std::array<CurvePoint, 2> ankle{};  // x, y with derivatives per unit of u
-  if (u < sf || (stride.to == ModeLabel::NotWalking && stride.from == ModeLabel::NotWalking)) {
-    const CurvePoint roll = step_over(u, 0.0, sf);
-    const CurvePoint heel = step_over(u, kHeelRiseStart * sf, sf);
-    ankle = {{{stride.ankle_start_m[0] + shape.rollover_m * roll.value, shape.rollover_m * roll.first,
-               shape.rollover_m * roll.second},
-              {stride.ankle_start_m[1] + shape.heel_rise_m * heel.value, shape.heel_rise_m * heel.first,
-               shape.heel_rise_m * heel.second}}};
-  } else {
-    const double span = 1.0 - sf;
-    const double tau = (u - sf) / span;
-    const std::array<double, 2> liftoff_ankle{stride.ankle_start_m[0] + shape.rollover_m,
-                                              stride.ankle_start_m[1] + shape.heel_rise_m};
-    const std::array<double, 2> touchdown_ankle{stride.ankle_start_m[0] + shape.displacement_m,
-                                                stride.ankle_start_m[1] + shape.rise_m};
-    const auto n_liftoff = knee_to_ankle(shank_angle(stride, sf));
-    const auto n_touchdown = knee_to_ankle(shank_angle(stride, 1.0));
-    const auto n_now = knee_to_ankle(angle);
-    const CurvePoint lift = smooth_bump(tau);
-    // Lifting the knee by L·(1 − cos φ) keeps the ankle at its stance height
-    // while the shank passes the vertical (the risen heel already gives half
-    // its rise); the clearance comes on top.
-    const double mean_cos_at_ends = -0.5 * (n_liftoff[1].value + n_touchdown[1].value);
-    const double knee_lift_m =
-        std::max(0.0, shape.clearance_m - 0.5 * shape.heel_rise_m + shank_m * (1.0 - mean_cos_at_ends));
-    for (std::size_t k = 0; k < 2; ++k) {
-      // The knee (= ankle − L·n) at both ends, derivatives per unit of τ.
-      const CurvePoint start{liftoff_ankle[k] - shank_m * n_liftoff[k].value, -shank_m * n_liftoff[k].first * span,
-                             -shank_m * n_liftoff[k].second * span * span};
-      const CurvePoint end{touchdown_ankle[k] - shank_m * n_touchdown[k].value, -shank_m * n_touchdown[k].first * span,
-                           -shank_m * n_touchdown[k].second * span * span};
-      CurvePoint knee = quintic_hermite(tau, start, end);
-      if (k == 1) {
-        knee = {knee.value + knee_lift_m * lift.value, knee.first + knee_lift_m * lift.first,
-                knee.second + knee_lift_m * lift.second};
-      }
-      ankle[k] = {knee.value + shank_m * n_now[k].value, knee.first / span + shank_m * n_now[k].first,
-                  knee.second / (span * span) + shank_m * n_now[k].second};
-    }
-  }
+  const bool standing = stride.to == ModeLabel::NotWalking && stride.from == ModeLabel::NotWalking;
+  const std::array<CurvePoint, 2> ankle = u < sf || standing
+                                              ? stance_ankle(stride.ankle_start_m, shape, u, sf)
+                                              : swing_ankle(stride.ankle_start_m, shape, u, sf, subject.shank_length_m,
+                                                            {angle, shank_angle(stride, sf), shank_angle(stride, 1.0)});
 
   KinematicState s;
   // Chain rule from the stride fraction to time: ẋ = x'·u̇, ẍ = x''·u̇² + x'·ü.
