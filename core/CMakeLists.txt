@@ -31,6 +31,7 @@ add_library(gaitdds_core
   src/sim/smooth_curves.cpp
   src/sim/scenarios.cpp
   src/labels/force_labels.cpp
+  src/labels/foot_imu_events.cpp
   src/util/memory.cpp
   src/training/dataset.cpp
   src/training/train_config.cpp
@@ -39,6 +40,7 @@ add_library(gaitdds_core
   src/eval/stride_curves.cpp
   src/io/hugadb.cpp
   src/io/mcap.cpp
+  src/io/ipol.cpp
   src/plot/svg_figure.cpp)
 add_library(gaitdds::core ALIAS gaitdds_core)
 set_target_properties(gaitdds_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)

@@ -22,7 +22,8 @@ add_executable(gaitdds_core_tests
   unit/test_stride_curves.cpp
   unit/test_hugadb.cpp
   unit/test_svg_figure.cpp
-  unit/test_mcap.cpp)
+  unit/test_mcap.cpp
+  unit/test_foot_imu_events.cpp)
 target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::core GTest::gtest_main)
 target_compile_definitions(gaitdds_core_tests PRIVATE GAITDDS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gaitdds_set_warnings(gaitdds_core_tests)
@@ -55,6 +56,10 @@ add_test(NAME tools.gait_realism_hugadb
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gait_realism.sh $<TARGET_FILE_DIR:gait-realism>/..
           ${CMAKE_CURRENT_BINARY_DIR}/gait-realism-work ${GAITDDS_SHARED_DATA_DIR}/hugadb)
 set_tests_properties(tools.gait_realism_hugadb PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME tools.gait_foot_events_ipol
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gait_foot_events.sh $<TARGET_FILE_DIR:gait-foot-events>/..
+          ${CMAKE_CURRENT_BINARY_DIR}/gait-foot-events-work ${GAITDDS_SHARED_DATA_DIR}/ipol-foot-events)
+set_tests_properties(tools.gait_foot_events_ipol PROPERTIES SKIP_RETURN_CODE 77)
 
 # The MCU link: protocol, units, and real pseudo-terminals and loopback sockets.
 add_executable(gaitdds_mcu_link_tests unit/test_mcu_protocol.cpp unit/test_mcu_links.cpp)

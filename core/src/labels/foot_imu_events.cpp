@@ -1,0 +1,104 @@
+#include "gaitdds/core/labels/foot_imu_events.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace gaitdds::core::labels {
+
+namespace {
+
+struct Swing {
+  std::size_t begin, end;  // samples with rate above the swing level: [begin, end)
+};
+
+std::vector<Swing> find_swings(std::span<const double> rate, double sample_rate_hz, const FootEventOptions& o) {
+  std::vector<Swing> swings;
+  const auto merge_gap = static_cast<std::size_t>(o.merge_gap_s * sample_rate_hz);
+  for (std::size_t i = 0; i < rate.size();) {
+    if (!(rate[i] > o.swing_rate_radps)) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j < rate.size() && rate[j] > o.swing_rate_radps) {
+      ++j;
+    }
+    if (!swings.empty() && i - swings.back().end < merge_gap) {
+      swings.back().end = j;
+    } else {
+      swings.push_back({i, j});
+    }
+    i = j;
+  }
+  const auto min_samples = static_cast<std::size_t>(o.min_swing_s * sample_rate_hz);
+  std::erase_if(swings, [&](const Swing& s) { return s.end - s.begin < min_samples; });
+  return swings;
+}
+
+// Fractional sample where the rate crosses `level` between k and k + 1.
+double crossing(std::span<const double> rate, std::size_t k, double level) {
+  const double step = rate[k + 1] - rate[k];
+  return static_cast<double>(k) + (step != 0.0 ? (level - rate[k]) / step : 0.0);
+}
+
+}  // namespace
+
+FootEvents detect_foot_events(std::span<const double> rate, double sample_rate_hz, const FootEventOptions& o) {
+  if (std::any_of(rate.begin(), rate.end(), [](double v) { return !std::isfinite(v); })) {
+    throw std::invalid_argument("detect_foot_events: NaN or Inf in the angular rate (interpolate lost samples first)");
+  }
+  FootEvents events;
+  const auto search = static_cast<std::size_t>(o.toe_off_search_s * sample_rate_hz);
+  for (const Swing& swing : find_swings(rate, sample_rate_hz, o)) {
+    const std::size_t lo = swing.begin > search ? swing.begin - search : 0;
+    const auto minimum = static_cast<std::size_t>(
+        std::min_element(rate.begin() + static_cast<long>(lo), rate.begin() + static_cast<long>(swing.begin) + 1) -
+        rate.begin());
+    const double half = rate[minimum] / 2.0;
+    std::size_t k = minimum;
+    while (k + 1 <= swing.begin && !(rate[k] < half && rate[k + 1] >= half)) {
+      ++k;
+    }
+    const double liftoff = k + 1 <= swing.begin ? crossing(rate, k, half) : static_cast<double>(swing.begin);
+
+    const auto peak = static_cast<std::size_t>(
+        std::max_element(rate.begin() + static_cast<long>(swing.begin), rate.begin() + static_cast<long>(swing.end)) -
+        rate.begin());
+    std::size_t q = peak;
+    while (q + 1 < rate.size() && !(rate[q] >= o.heel_strike_level_radps && rate[q + 1] < o.heel_strike_level_radps)) {
+      ++q;
+    }
+    if (q + 1 >= rate.size()) {
+      break;  // the recording ends in this swing: no touchdown, so no event pair
+    }
+    const double touchdown = crossing(rate, q, o.heel_strike_level_radps);
+    events.liftoff_s.push_back(liftoff / sample_rate_hz + o.liftoff_offset_s);
+    events.touchdown_s.push_back(touchdown / sample_rate_hz + o.touchdown_offset_s);
+  }
+  return events;
+}
+
+EventMatch match_events(std::span<const double> reference_s, std::span<const double> detected_s, double tolerance_s) {
+  EventMatch m;
+  std::vector<bool> used(detected_s.size(), false);
+  for (const double t : reference_s) {
+    std::size_t best = detected_s.size();
+    for (std::size_t k = 0; k < detected_s.size(); ++k) {
+      if (!used[k] && std::abs(detected_s[k] - t) <= tolerance_s &&
+          (best == detected_s.size() || std::abs(detected_s[k] - t) < std::abs(detected_s[best] - t))) {
+        best = k;
+      }
+    }
+    if (best == detected_s.size()) {
+      ++m.missed;
+      continue;
+    }
+    used[best] = true;
+    m.errors_s.push_back(detected_s[best] - t);
+  }
+  m.extra = static_cast<std::size_t>(std::count(used.begin(), used.end(), false));
+  return m;
+}
+
+}  // namespace gaitdds::core::labels

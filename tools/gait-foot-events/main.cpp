@@ -1,0 +1,202 @@
+// gait-foot-events: the foot-IMU gait event detector (docs/labelling.md#foot-imu)
+// held against IPOL's hand-checked footsteps: median and 95th-percentile
+// timing error of liftoff (toe-off) and touchdown (heel strike), and the
+// share of missed and extra events, on all subjects, on the subjects the
+// detector's offsets were fitted on (1–6) and on the others (7–12).
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "gaitdds/core/io/ipol.hpp"
+#include "gaitdds/core/labels/foot_imu_events.hpp"
+
+namespace {
+
+using namespace gaitdds::core;
+namespace ipol = io::ipol;
+
+constexpr double kMatchToleranceS = 0.15;
+constexpr std::size_t kSagittalAxis = 1;  // Gyr_Y: positive = toes swinging up/forward (checked on the data)
+
+struct Tally {
+  std::vector<double> liftoff_errors_s, touchdown_errors_s;
+  std::size_t reference = 0, missed = 0, extra = 0;
+
+  void add(const labels::EventMatch& liftoff, const labels::EventMatch& touchdown, std::size_t steps) {
+    liftoff_errors_s.insert(liftoff_errors_s.end(), liftoff.errors_s.begin(), liftoff.errors_s.end());
+    touchdown_errors_s.insert(touchdown_errors_s.end(), touchdown.errors_s.begin(), touchdown.errors_s.end());
+    reference += 2 * steps;
+    missed += liftoff.missed + touchdown.missed;
+    extra += liftoff.extra + touchdown.extra;
+  }
+  [[nodiscard]] double missed_extra_percent() const {
+    return reference == 0 ? 0.0 : 100.0 * static_cast<double>(missed + extra) / static_cast<double>(reference);
+  }
+};
+
+double percentile_abs_ms(std::vector<double> errors_s, double p) {
+  if (errors_s.empty()) {
+    return NAN;
+  }
+  for (double& e : errors_s) {
+    e = std::abs(e) * 1000.0;
+  }
+  std::sort(errors_s.begin(), errors_s.end());
+  const double position = p / 100.0 * static_cast<double>(errors_s.size() - 1);
+  const auto i = static_cast<std::size_t>(position);
+  const double w = position - static_cast<double>(i);
+  return i + 1 < errors_s.size() ? (1 - w) * errors_s[i] + w * errors_s[i + 1] : errors_s[i];
+}
+
+// Reference steps of one foot that lie in the walking part and in the file
+// (some published trials list a step after the recording ends).
+std::vector<std::pair<long, long>> usable_steps(const std::vector<std::pair<long, long>>& steps,
+                                                const ipol::Trial& trial, std::size_t samples, bool with_u_turn,
+                                                std::size_t& outside) {
+  std::vector<std::pair<long, long>> kept;
+  for (const auto& s : steps) {
+    const bool in_walk =
+        s.first >= trial.walking.first && s.second <= trial.walking.second && s.second < static_cast<long>(samples);
+    const bool in_turn = s.second >= trial.u_turn.first && s.first <= trial.u_turn.second;
+    if (!in_walk) {
+      ++outside;
+    } else if (with_u_turn || !in_turn) {
+      kept.push_back(s);
+    }
+  }
+  return kept;
+}
+
+std::vector<double> in_window(const std::vector<double>& times_s, double from_s, double to_s) {
+  std::vector<double> out;
+  std::copy_if(times_s.begin(), times_s.end(), std::back_inserter(out),
+               [&](double t) { return t >= from_s && t <= to_s; });
+  return out;
+}
+
+// Detections inside the U-turn are neither matched nor extra when the turn is left out.
+std::vector<double> outside_turn(const std::vector<double>& times_s, double turn_from_s, double turn_to_s) {
+  std::vector<double> out;
+  std::copy_if(times_s.begin(), times_s.end(), std::back_inserter(out),
+               [&](double t) { return t < turn_from_s || t > turn_to_s; });
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "gait-foot-events: detects touchdown and liftoff from foot IMUs and compares them with IPOL's hand-checked\n"
+      "footsteps (timing error, missed and extra events)."};
+  std::string ipol_dir;
+  bool with_u_turn = true;
+  double require_median_ms = 0.0;
+  std::string json_path;
+  app.add_option("--ipol", ipol_dir, "IPOL folder (with GaitData/)")->required();
+  app.add_option("--with-u-turn", with_u_turn, "score the steps of the U-turn too")->capture_default_str();
+  app.add_option("--require-median-ms", require_median_ms, "exit 1 if a median timing error is larger");
+  app.add_option("--json", json_path, "write the figures as JSON");
+  CLI11_PARSE(app, argc, argv);
+
+  std::map<std::string, Tally> groups;  // "all", "fit (1-6)", "held out (7-12)"
+  std::size_t trials = 0, lost_packets = 0, duplicate_packets = 0, outside = 0;
+  try {
+    const std::filesystem::path data = std::filesystem::path(ipol_dir) / "GaitData";
+    if (!std::filesystem::is_directory(data)) {
+      throw std::runtime_error(data.string() + ": not a directory (expected IPOL's GaitData/ folder)");
+    }
+    std::vector<std::filesystem::path> trial_files;
+    for (const auto& e : std::filesystem::directory_iterator(data)) {
+      if (e.path().extension() == ".json") {
+        trial_files.push_back(e.path());
+      }
+    }
+    std::sort(trial_files.begin(), trial_files.end());
+    for (const auto& json : trial_files) {
+      const ipol::Trial trial = ipol::read_trial(json);
+      ++trials;
+      for (const auto& [suffix, steps] :
+           {std::pair{"_lf.txt", &trial.left_steps}, std::pair{"_rf.txt", &trial.right_steps}}) {
+        const ipol::FootRecording foot = ipol::read_foot_file(data / (json.stem().string() + suffix));
+        lost_packets += foot.lost_packets;
+        duplicate_packets += foot.duplicate_packets;
+        std::vector<double> rate;
+        for (const auto& g : foot.gyro_radps) {
+          rate.push_back(g[kSagittalAxis]);
+        }
+        const double fs = foot.sample_rate_hz;
+        const auto reference = usable_steps(*steps, trial, rate.size(), with_u_turn, outside);
+        std::vector<double> liftoff_ref, touchdown_ref;
+        for (const auto& [toe_off, heel_strike] : reference) {
+          liftoff_ref.push_back(static_cast<double>(toe_off) / fs);
+          touchdown_ref.push_back(static_cast<double>(heel_strike) / fs);
+        }
+        const labels::FootEvents detected = labels::detect_foot_events(rate, fs);
+        const double from_s = static_cast<double>(trial.walking.first) / fs - kMatchToleranceS;
+        const double to_s = static_cast<double>(trial.walking.second) / fs + kMatchToleranceS;
+        auto liftoffs = in_window(detected.liftoff_s, from_s, to_s);
+        auto touchdowns = in_window(detected.touchdown_s, from_s, to_s);
+        if (!with_u_turn) {
+          const double turn_from = static_cast<double>(trial.u_turn.first) / fs - kMatchToleranceS;
+          const double turn_to = static_cast<double>(trial.u_turn.second) / fs + kMatchToleranceS;
+          liftoffs = outside_turn(liftoffs, turn_from, turn_to);
+          touchdowns = outside_turn(touchdowns, turn_from, turn_to);
+        }
+        const auto liftoff = labels::match_events(liftoff_ref, liftoffs, kMatchToleranceS);
+        const auto touchdown = labels::match_events(touchdown_ref, touchdowns, kMatchToleranceS);
+        groups["all subjects"].add(liftoff, touchdown, reference.size());
+        groups[trial.subject <= 6 ? "fitted on (1-6)" : "held out (7-12)"].add(liftoff, touchdown, reference.size());
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gait-foot-events: %s\n", e.what());
+    return 2;
+  }
+
+  std::printf(
+      "IPOL: %zu trials, %zu lost packets interpolated, %zu logged twice, %zu listed steps outside the walk or the "
+      "file; %s\n",
+      trials, lost_packets, duplicate_packets, outside, with_u_turn ? "U-turn included" : "U-turn left out");
+  std::printf("%-18s %8s | %9s %9s | %9s %9s | %7s %7s %8s\n", "subjects", "events", "TO med", "TO p95", "TD med",
+              "TD p95", "missed", "extra", "m+e %");
+  bool meets = true;
+  std::ofstream json;
+  if (!json_path.empty()) {
+    json.open(json_path);
+    json << "{";
+  }
+  bool first = true;
+  for (const auto& [name, t] : groups) {
+    const double to_median = percentile_abs_ms(t.liftoff_errors_s, 50);
+    const double td_median = percentile_abs_ms(t.touchdown_errors_s, 50);
+    std::printf("%-18s %8zu | %6.1f ms %6.1f ms | %6.1f ms %6.1f ms | %7zu %7zu %7.2f%%\n", name.c_str(), t.reference,
+                to_median, percentile_abs_ms(t.liftoff_errors_s, 95), td_median,
+                percentile_abs_ms(t.touchdown_errors_s, 95), t.missed, t.extra, t.missed_extra_percent());
+    if (require_median_ms > 0.0 && (to_median > require_median_ms || td_median > require_median_ms)) {
+      meets = false;
+    }
+    if (json.is_open()) {
+      json << (first ? "" : ", ") << "\"" << name << "\": {\"events\": " << t.reference
+           << ", \"liftoff_median_ms\": " << to_median
+           << ", \"liftoff_p95_ms\": " << percentile_abs_ms(t.liftoff_errors_s, 95)
+           << ", \"touchdown_median_ms\": " << td_median
+           << ", \"touchdown_p95_ms\": " << percentile_abs_ms(t.touchdown_errors_s, 95) << ", \"missed\": " << t.missed
+           << ", \"extra\": " << t.extra << "}";
+      first = false;
+    }
+  }
+  if (json.is_open()) {
+    json << "}\n";
+  }
+  if (!meets) {
+    std::printf("gait-foot-events: a median timing error is above %.0f ms\n", require_median_ms);
+    return 1;
+  }
+  return 0;
+}
