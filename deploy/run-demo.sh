@@ -2,7 +2,8 @@
 # The README's main job: a simulated walk through the whole DDS pipeline on
 # this host. gait-mcu-sim plays the prosthesis MCU on a pseudo-terminal →
 # sensor_bridge → estimator + classifier → downlink back to the "MCU", which
-# prints what it receives next to the simulator's truth.
+# prints what it receives next to the simulator's truth; the recorder writes
+# every topic to an MCAP file that opens in Foxglove.
 #
 #   deploy/run-demo.sh [BUILD_DIR]      (default: build/release)
 #
@@ -31,9 +32,11 @@ pids+=($!)
 "$BUILD_DIR/services/sensor_bridge/sensor_bridge" -c "$RUN/sensor_bridge.yaml" --serial-device "$RUN/mcu" \
   > "$RUN/sensor_bridge.log" 2>&1 &
 pids+=($!)
+"$BUILD_DIR/services/recorder/recorder" -c "$RUN/recorder.yaml" > "$RUN/recorder.log" 2>&1 &
+pids+=($!)
 
-echo "gaitdds demo: estimator, classifier and sensor_bridge running as separate processes on DDS domain $DOMAIN_ID"
-echo "(logs in $RUN); gait-mcu-sim plays the MCU on a pseudo-terminal at 200 Hz."
+echo "gaitdds demo: estimator, classifier, sensor_bridge and recorder running as separate processes on DDS domain"
+echo "$DOMAIN_ID (logs in $RUN); gait-mcu-sim plays the MCU on a pseudo-terminal at 200 Hz."
 echo
 "$BUILD_DIR/tools/gait-mcu-sim/gait-mcu-sim" --pty "$RUN/mcu" --scenario demo --start-delay-s 1.5 --print-every-s 2 \
   --downlink-log "$RUN/downlink.csv"
@@ -41,7 +44,10 @@ cleanup
 trap - EXIT
 echo
 echo "what the services said last (gait/status, also in the logs):"
-for service in sensor_bridge estimator classifier; do
+for service in sensor_bridge estimator classifier recorder; do
   grep "status:" "$RUN/$service.log" | tail -n 1 | sed "s|^[0-9-]* [0-9:.]* ||"
 done
 grep -h "calibration complete\|normalisation from" "$RUN"/*.log | sed "s|^[0-9-]* [0-9:.]* ||"
+echo
+echo "the recording (open it in Foxglove; docs/recorder.md):"
+"$BUILD_DIR/tools/gait-export/gait-export" --summary "$RUN"/recordings/*.mcap

@@ -2,7 +2,9 @@
 # The README's second command, and what CI runs: the whole test suite, twice.
 #   1. Release build (warnings as errors): unit tests, the installed-package
 #      consumer test and the clang-format check.
-#   2. AddressSanitizer + UndefinedBehaviorSanitizer build: the same unit tests.
+#   2. AddressSanitizer + UndefinedBehaviorSanitizer build: the same unit tests,
+#      at -O1 with line tables only (-g1): what ASan recommends, and it keeps
+#      the suite's compile time in bounds on 2 cores.
 # Tests that need ../shared/data skip with a message when it is absent.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,4 +28,5 @@ run_suite release -DCMAKE_BUILD_TYPE=Release
 # not ours to fix. Every other ASan check stays on.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:new_delete_type_mismatch=0 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  run_suite asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITDDS_SANITIZE=ON -DGAITDDS_BUILD_BENCHMARKS=OFF
+  run_suite asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+  -DGAITDDS_SANITIZE=ON -DGAITDDS_BUILD_BENCHMARKS=OFF
