@@ -9,6 +9,7 @@ add_library(gaitdds_core
   src/signal/mounting.cpp
   src/signal/normalization.cpp
   src/signal/preprocessor.cpp
+  src/signal/resample.cpp
   src/nn/adam.cpp
   src/nn/architecture.cpp
   src/nn/backprop.cpp
