@@ -73,18 +73,10 @@ std::vector<std::pair<long, long>> usable_steps(const std::vector<std::pair<long
   return kept;
 }
 
-std::vector<double> in_window(const std::vector<double>& times_s, double from_s, double to_s) {
+template <typename Keep>
+std::vector<double> times_where(const std::vector<double>& times_s, Keep keep) {
   std::vector<double> out;
-  std::copy_if(times_s.begin(), times_s.end(), std::back_inserter(out),
-               [&](double t) { return t >= from_s && t <= to_s; });
-  return out;
-}
-
-// Detections inside the U-turn are neither matched nor extra when the turn is left out.
-std::vector<double> outside_turn(const std::vector<double>& times_s, double turn_from_s, double turn_to_s) {
-  std::vector<double> out;
-  std::copy_if(times_s.begin(), times_s.end(), std::back_inserter(out),
-               [&](double t) { return t < turn_from_s || t > turn_to_s; });
+  std::copy_if(times_s.begin(), times_s.end(), std::back_inserter(out), keep);
   return out;
 }
 
@@ -140,14 +132,15 @@ int main(int argc, char** argv) {
         const labels::FootEvents detected = labels::detect_foot_events(rate, fs);
         const double from_s = static_cast<double>(trial.walking.first) / fs - kMatchToleranceS;
         const double to_s = static_cast<double>(trial.walking.second) / fs + kMatchToleranceS;
-        auto liftoffs = in_window(detected.liftoff_s, from_s, to_s);
-        auto touchdowns = in_window(detected.touchdown_s, from_s, to_s);
-        if (!with_u_turn) {
-          const double turn_from = static_cast<double>(trial.u_turn.first) / fs - kMatchToleranceS;
-          const double turn_to = static_cast<double>(trial.u_turn.second) / fs + kMatchToleranceS;
-          liftoffs = outside_turn(liftoffs, turn_from, turn_to);
-          touchdowns = outside_turn(touchdowns, turn_from, turn_to);
-        }
+        // Detections are scored inside the walk and, when the U-turn is left
+        // out, outside it: there they are neither matched nor extra.
+        const double turn_from = static_cast<double>(trial.u_turn.first) / fs - kMatchToleranceS;
+        const double turn_to = static_cast<double>(trial.u_turn.second) / fs + kMatchToleranceS;
+        const auto scored = [&](double t) {
+          return t >= from_s && t <= to_s && (with_u_turn || t < turn_from || t > turn_to);
+        };
+        const auto liftoffs = times_where(detected.liftoff_s, scored);
+        const auto touchdowns = times_where(detected.touchdown_s, scored);
         const auto liftoff = labels::match_events(liftoff_ref, liftoffs, kMatchToleranceS);
         const auto touchdown = labels::match_events(touchdown_ref, touchdowns, kMatchToleranceS);
         groups["all subjects"].add(liftoff, touchdown, reference.size());

@@ -4,8 +4,6 @@
 #include <spdlog/spdlog.h>
 #include <gaitdds/msg/gaitdds_idl.hpp>
 
-#include <atomic>
-
 #include "gaitdds/service/cdr_codec.hpp"
 #include "gaitdds/service/host_clock.hpp"
 #include "gaitdds/service/status_reporter.hpp"
@@ -27,19 +25,18 @@ template <typename T, typename PubSubType>
 class TopicRecorder {
  public:
   TopicRecorder(service::DdsSession& session, RecordingFiles& files, std::size_t channel, const std::string& topic,
-                const char* profile, std::atomic<std::uint64_t>& received)
-      : reader_(
-            session, topic, profile,
-            ReaderCallbacks<T>{[&files, channel, &received](const T& sample, const service::fdds::SampleInfo& info) {
-                                 ++received;
-                                 files.write(channel, info.sample_identity.sequence_number().low,
-                                             static_cast<std::uint64_t>(service::realtime_ns()),
-                                             static_cast<std::uint64_t>(info.source_timestamp.to_ns()),
-                                             service::to_cdr<PubSubType>(sample));
-                               },
-                               {},
-                               {}}) {}
+                const char* profile)
+      : reader_(session, topic, profile,
+                ReaderCallbacks<T>{[&files, channel](const T& sample, const service::fdds::SampleInfo& info) {
+                                     files.write(channel, info.sample_identity.sequence_number().low,
+                                                 static_cast<std::uint64_t>(service::realtime_ns()),
+                                                 static_cast<std::uint64_t>(info.source_timestamp.to_ns()),
+                                                 service::to_cdr<PubSubType>(sample));
+                                   },
+                                   {},
+                                   {}}) {}
 
+  [[nodiscard]] std::uint64_t received() const { return reader_.counters().received; }
   [[nodiscard]] std::uint64_t lost() const { return reader_.counters().samples_lost; }
 
  private:
@@ -58,23 +55,28 @@ std::vector<TopicChannel> recorded_topics() {
 
 struct Recorder::Subscriptions {
   Subscriptions(service::DdsSession& session, RecordingFiles& files)
-      : imu(session, files, kImu, service::topics::kImu, service::profiles::kRecorderReader, received),
-        contact(session, files, kContact, service::topics::kContact, service::profiles::kRecorderReader, received),
-        mode_label(session, files, kModeLabel, service::topics::kModeLabel, service::profiles::kRecorderReader,
-                   received),
-        phase(session, files, kPhase, service::topics::kPhase, service::profiles::kRecorderReader, received),
-        mode(session, files, kMode, service::topics::kMode, service::profiles::kRecorderReader, received),
+      : imu(session, files, kImu, service::topics::kImu, service::profiles::kRecorderReader),
+        contact(session, files, kContact, service::topics::kContact, service::profiles::kRecorderReader),
+        mode_label(session, files, kModeLabel, service::topics::kModeLabel, service::profiles::kRecorderReader),
+        phase(session, files, kPhase, service::topics::kPhase, service::profiles::kRecorderReader),
+        mode(session, files, kMode, service::topics::kMode, service::profiles::kRecorderReader),
         calibration(session, files, kCalibration, service::topics::kCalibration,
-                    service::profiles::kRecorderLatchedReader, received),
-        status(session, files, kStatus, service::topics::kStatus, service::profiles::kRecorderLatchedReader, received) {
-  }
+                    service::profiles::kRecorderLatchedReader),
+        status(session, files, kStatus, service::topics::kStatus, service::profiles::kRecorderLatchedReader) {}
 
+  // Sum of one counter over all seven readers.
+  template <typename Counter>
+  [[nodiscard]] std::uint64_t total(Counter counter) const {
+    return counter(imu) + counter(contact) + counter(mode_label) + counter(phase) + counter(mode) +
+           counter(calibration) + counter(status);
+  }
+  [[nodiscard]] std::uint64_t received() const {
+    return total([](const auto& r) { return r.received(); });
+  }
   [[nodiscard]] std::uint64_t lost() const {
-    return imu.lost() + contact.lost() + mode_label.lost() + phase.lost() + mode.lost() + calibration.lost() +
-           status.lost();
+    return total([](const auto& r) { return r.lost(); });
   }
 
-  std::atomic<std::uint64_t> received{0};
   TopicRecorder<msg::ImuSample, msg::ImuSamplePubSubType> imu;
   TopicRecorder<msg::ContactSample, msg::ContactSamplePubSubType> contact;
   TopicRecorder<msg::ModeLabel, msg::ModeLabelPubSubType> mode_label;
@@ -101,7 +103,7 @@ void Recorder::run(service::ShutdownSignal& shutdown) {
         const RecordingStats s = files_.stats();
         service::StatusSnapshot snapshot;
         snapshot.state = s.writing ? msg::SERVICE_RUNNING : msg::SERVICE_FAULT;
-        snapshot.samples_in = subscriptions_->received;
+        snapshot.samples_in = subscriptions_->received();
         snapshot.samples_out = s.messages_written;
         snapshot.samples_rejected = s.messages_dropped;
         snapshot.sequence_gaps = subscriptions_->lost();
