@@ -1,5 +1,6 @@
 #include "gaitdds/core/labels/foot_imu_events.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -99,6 +100,31 @@ EventMatch match_events(std::span<const double> reference_s, std::span<const dou
   }
   m.extra = static_cast<std::size_t>(std::count(used.begin(), used.end(), false));
   return m;
+}
+
+std::vector<double> principal_axis_rate(std::span<const Vec3> gyro_radps, std::span<const double> reference_radps) {
+  if (gyro_radps.size() != reference_radps.size() || gyro_radps.empty()) {
+    throw std::invalid_argument("principal_axis_rate: need as many reference samples as gyroscope samples, and some");
+  }
+  Eigen::Matrix3d second_moment = Eigen::Matrix3d::Zero();
+  for (const Vec3& g : gyro_radps) {
+    const Eigen::Vector3d v(g[0], g[1], g[2]);
+    second_moment += v * v.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(second_moment);
+  const Eigen::Vector3d axis = solver.eigenvectors().col(2);  // eigenvalues ascend
+  std::vector<double> rate(gyro_radps.size());
+  double agreement = 0.0;
+  for (std::size_t i = 0; i < rate.size(); ++i) {
+    rate[i] = axis[0] * gyro_radps[i][0] + axis[1] * gyro_radps[i][1] + axis[2] * gyro_radps[i][2];
+    agreement += rate[i] * reference_radps[i];
+  }
+  if (agreement < 0.0) {
+    for (double& r : rate) {
+      r = -r;
+    }
+  }
+  return rate;
 }
 
 }  // namespace gaitdds::core::labels

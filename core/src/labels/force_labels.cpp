@@ -91,18 +91,24 @@ PhaseLabelling label_gait_phase(const io::Recording& recording, const ForceLabel
   for (std::size_t i = 0; i < n; ++i) {
     force_sum[i] = recording.heel_force[i] + recording.ball_force[i] + recording.toe_force[i];
   }
+  return label_strides(recording, detect_contact_events(force_sum, recording.metadata.sample_rate_hz, options),
+                       options);
+}
+
+PhaseLabelling label_strides(const io::Recording& recording, const ContactEvents& events,
+                             const StrideCleaning& cleaning) {
   PhaseLabelling result;
-  result.phase_percent.assign(n, kNaN);
-  result.events = detect_contact_events(force_sum, recording.metadata.sample_rate_hz, options);
+  result.phase_percent.assign(recording.size(), kNaN);
+  result.events = events;
   const auto& touchdowns = result.events.touchdowns;
   const auto& liftoffs = result.events.liftoffs;
-  const double rate_threshold_radps = options.min_peak_angular_rate_degps * std::numbers::pi / 180.0;
-  const double lo_phase = options.liftoff_phase_percent;
+  const double rate_threshold_radps = cleaning.min_peak_angular_rate_degps * std::numbers::pi / 180.0;
+  const double lo_phase = cleaning.liftoff_phase_percent;
 
   std::size_t next_liftoff = 0;
   for (std::size_t s = 0; s + 1 < touchdowns.size(); ++s) {
     const std::size_t start = touchdowns[s];
-    const std::size_t end = touchdowns[s + 1];
+    const std::size_t end = std::min(touchdowns[s + 1], recording.size());
     while (next_liftoff < liftoffs.size() && liftoffs[next_liftoff] <= start) {
       ++next_liftoff;
     }
@@ -111,11 +117,11 @@ PhaseLabelling label_gait_phase(const io::Recording& recording, const ForceLabel
     }
     const std::size_t liftoff = liftoffs[next_liftoff];
     const double duration_s = static_cast<double>(end - start) / recording.metadata.sample_rate_hz;
-    if (duration_s < options.min_stride_s) {
+    if (duration_s < cleaning.min_stride_s) {
       ++result.removed_too_short;
       continue;
     }
-    if (duration_s > options.max_stride_s) {
+    if (duration_s > cleaning.max_stride_s) {
       ++result.removed_too_long;
       continue;
     }
@@ -134,8 +140,13 @@ PhaseLabelling label_gait_phase(const io::Recording& recording, const ForceLabel
       ++result.removed_no_rotation;
       continue;
     }
-    if (!(peak_acc >= options.min_peak_vertical_acceleration_mps2)) {
+    if (!(peak_acc >= cleaning.min_peak_vertical_acceleration_mps2)) {
       ++result.removed_no_acceleration;
+      continue;
+    }
+    const double stance_percent = 100.0 * static_cast<double>(liftoff - start) / static_cast<double>(end - start);
+    if (stance_percent < cleaning.min_stance_percent || stance_percent > cleaning.max_stance_percent) {
+      ++result.removed_implausible_stance;
       continue;
     }
     for (std::size_t i = start; i < liftoff; ++i) {

@@ -3,6 +3,8 @@
 #include <span>
 #include <vector>
 
+#include "gaitdds/core/signal/mounting.hpp"
+
 namespace gaitdds::core::labels {
 
 // Liftoff (toe-off) and touchdown (heel strike) from the sagittal angular
@@ -37,6 +39,16 @@ struct FootEvents {
 // (interpolate lost packets first). Times are interpolated between samples.
 [[nodiscard]] FootEvents detect_foot_events(std::span<const double> sagittal_rate_radps, double sample_rate_hz,
                                             const FootEventOptions& options = {});
+
+// The foot's sagittal angular rate from a sensor whose axes sit at an unknown
+// angle on the foot (HuGaDB): walking turns the foot mostly about its
+// medio-lateral axis, so that is the principal axis of the angular velocity
+// (largest eigenvector of its second-moment matrix). Its sign is chosen so the
+// rate rises with `reference_radps` — the same leg's shank sagittal rate, which
+// is positive when the leg swings forward, as is the foot's in swing.
+// Throws std::invalid_argument if the lengths differ or there are no samples.
+[[nodiscard]] std::vector<double> principal_axis_rate(std::span<const Vec3> gyro_radps,
+                                                      std::span<const double> reference_radps);
 
 // Matching detected events to reference events: each reference event takes
 // the nearest unused detection within tolerance_s.
