@@ -81,9 +81,9 @@ TEST_F(Hugadb, ReadsTheCorruptedGyroscopeList) {
   const auto path = dir_ / "corrupted_gyro.tsv";
   std::ofstream(path) << "file\tright_shank\tleft_shank\nHuGaDB_v1_various_03_00.txt\tcorrupted\tok\n";
   const hugadb::CorruptionList list = hugadb::read_corruption_list(path);
-  EXPECT_TRUE(hugadb::is_listed_corrupt(list, "/x/HuGaDB_v1_various_03_00.txt", "right"));
-  EXPECT_FALSE(hugadb::is_listed_corrupt(list, "/x/HuGaDB_v1_various_03_00.txt", "left"));
-  EXPECT_FALSE(hugadb::is_listed_corrupt(list, "/x/HuGaDB_v1_various_01_00.txt", "right"));
+  EXPECT_TRUE(hugadb::is_listed_corrupt(list, "/x/HuGaDB_v1_various_03_00.txt", "right_shank"));
+  EXPECT_FALSE(hugadb::is_listed_corrupt(list, "/x/HuGaDB_v1_various_03_00.txt", "left_shank"));
+  EXPECT_FALSE(hugadb::is_listed_corrupt(list, "/x/HuGaDB_v1_various_01_00.txt", "right_shank"));
 
   std::ofstream(path) << "file\tright_shank\nHuGaDB_v1_various_03_00.txt\tbroken\n";
   try {

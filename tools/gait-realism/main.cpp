@@ -80,25 +80,13 @@ void add_hugadb_shank(const hugadb::File& file, const std::string& side, RealDat
 }
 
 RealData read_hugadb(const std::filesystem::path& root, const std::set<int>& subjects) {
-  const std::filesystem::path data_dir = root / "Data";
-  if (!std::filesystem::is_directory(data_dir)) {
-    throw io::RecordingError(data_dir.string() + ": not a directory (expected HuGaDB's Data/ folder)");
-  }
+  const std::vector<std::filesystem::path> files = hugadb::data_files(root, subjects);
   const hugadb::CorruptionList corrupt = hugadb::read_corruption_list(root / "corrupted_gyro.tsv");
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(data_dir)) {
-    const auto& p = entry.path();
-    if (p.extension() == ".txt" && p.filename().string().starts_with("HuGaDB_v1_") &&
-        (subjects.empty() || subjects.contains(hugadb::subject_of(p)))) {
-      files.push_back(p);
-    }
-  }
-  std::sort(files.begin(), files.end());
   RealData real;
   for (const auto& path : files) {
     const hugadb::File file = hugadb::read_file(path);
     for (const std::string side : {"left", "right"}) {
-      if (hugadb::is_listed_corrupt(corrupt, path, side)) {
+      if (hugadb::is_listed_corrupt(corrupt, path, side + "_shank")) {
         real.skipped.push_back(path.filename().string() + " " + side + ": listed in corrupted_gyro.tsv");
       } else {
         add_hugadb_shank(file, side, real);

@@ -103,12 +103,15 @@ File read_file(const std::filesystem::path& path) {
   return file;
 }
 
-ShankData shank_data(const File& file, const std::string& side) {
-  if (side != "left" && side != "right") {
-    throw RecordingError(file.path.string() + ": side must be left or right, got '" + side + "'");
+double SensorData::gyro_clipped_fraction() const {
+  if (gyro_at_full_scale.empty()) {
+    return 0.0;
   }
-  const std::string sensor = side == "left" ? "ls" : "rs";
-  const MountingConfig mounting = shank_mounting();
+  const auto clipped = std::count(gyro_at_full_scale.begin(), gyro_at_full_scale.end(), true);
+  return static_cast<double>(clipped) / static_cast<double>(gyro_at_full_scale.size());
+}
+
+SensorData sensor_data(const File& file, const std::string& sensor) {
   std::array<const std::vector<int>*, 3> acc{};
   std::array<const std::vector<int>*, 3> gyro{};
   for (std::size_t a = 0; a < 3; ++a) {
@@ -116,28 +119,45 @@ ShankData shank_data(const File& file, const std::string& side) {
     acc[a] = &file.column("acc_" + sensor + "_" + axis);
     gyro[a] = &file.column("gyro_" + sensor + "_" + axis);
   }
-  const std::vector<int>& act = file.column("act");
-  ShankData data;
-  std::size_t clipped = 0;
+  SensorData data;
   for (std::size_t i = 0; i < file.size(); ++i) {
     Vec3 a{};
     Vec3 g{};
-    bool at_full_scale = false;
+    bool acc_full = false;
+    bool gyro_full = false;
     for (std::size_t k = 0; k < 3; ++k) {
       a[k] = (*acc[k])[i] / kAccCountsPerG * 9.81;
       g[k] = (*gyro[k])[i] * kGyroDegPerSecondPerCount * std::numbers::pi / 180.0;
-      at_full_scale = at_full_scale || std::abs((*gyro[k])[i]) >= kFullScaleCounts;
+      acc_full = acc_full || std::abs((*acc[k])[i]) >= kFullScaleCounts;
+      gyro_full = gyro_full || std::abs((*gyro[k])[i]) >= kFullScaleCounts;
     }
-    clipped += at_full_scale ? 1 : 0;
-    data.acc_mps2.push_back(mounting.to_shank_frame(a));
-    data.gyro_radps.push_back(mounting.to_shank_frame(g));
+    data.acc_mps2.push_back(a);
+    data.gyro_radps.push_back(g);
+    data.acc_at_full_scale.push_back(acc_full);
+    data.gyro_at_full_scale.push_back(gyro_full);
+  }
+  return data;
+}
+
+ShankData shank_data(const File& file, const std::string& side) {
+  if (side != "left" && side != "right") {
+    throw RecordingError(file.path.string() + ": side must be left or right, got '" + side + "'");
+  }
+  SensorData sensor = sensor_data(file, side == "left" ? "ls" : "rs");
+  const MountingConfig mounting = shank_mounting();
+  const std::vector<int>& act = file.column("act");
+  ShankData data;
+  data.gyro_clipped_fraction = sensor.gyro_clipped_fraction();
+  data.acc_at_full_scale = std::move(sensor.acc_at_full_scale);
+  for (std::size_t i = 0; i < file.size(); ++i) {
+    data.acc_mps2.push_back(mounting.to_shank_frame(sensor.acc_mps2[i]));
+    data.gyro_radps.push_back(mounting.to_shank_frame(sensor.gyro_radps[i]));
     if (act[i] < 1 || act[i] > 12) {
       throw RecordingError(file.path.string() + ": act: " + std::to_string(act[i]) + " at sample " + std::to_string(i) +
                            " is not an activity id 1-12");
     }
     data.activity.push_back(static_cast<Activity>(act[i]));
   }
-  data.gyro_clipped_fraction = file.size() == 0 ? 0.0 : static_cast<double>(clipped) / static_cast<double>(file.size());
   return data;
 }
 
@@ -176,13 +196,29 @@ CorruptionList read_corruption_list(const std::filesystem::path& path) {
   return list;
 }
 
-bool is_listed_corrupt(const CorruptionList& list, const std::filesystem::path& file, const std::string& side) {
+bool is_listed_corrupt(const CorruptionList& list, const std::filesystem::path& file, const std::string& sensor) {
   const auto it = list.find(file.filename().string());
   if (it == list.end()) {
     return false;
   }
-  const std::string sensor = side + "_shank";
   return std::find(it->second.begin(), it->second.end(), sensor) != it->second.end();
+}
+
+std::vector<std::filesystem::path> data_files(const std::filesystem::path& root, const std::set<int>& subjects) {
+  const std::filesystem::path data_dir = root / "Data";
+  if (!std::filesystem::is_directory(data_dir)) {
+    throw RecordingError(data_dir.string() + ": not a directory (expected HuGaDB's Data/ folder)");
+  }
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(data_dir)) {
+    const auto& p = entry.path();
+    if (p.extension() == ".txt" && p.filename().string().starts_with("HuGaDB_v1_") &&
+        (subjects.empty() || subjects.contains(subject_of(p)))) {
+      files.push_back(p);
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 int subject_of(const std::filesystem::path& file) {

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -53,11 +54,24 @@ struct File {
 // Throws RecordingError naming file, line and column on the first problem.
 [[nodiscard]] File read_file(const std::filesystem::path& path);
 
+// One IMU in its own sensor frame, SI units. A sample is at full scale when
+// any axis reads the int16 limit (±2 g, ±2000 °/s): clipped.
+struct SensorData {
+  std::vector<Vec3> acc_mps2;
+  std::vector<Vec3> gyro_radps;
+  std::vector<bool> acc_at_full_scale;
+  std::vector<bool> gyro_at_full_scale;
+  [[nodiscard]] double gyro_clipped_fraction() const;
+};
+// sensor: "rf", "lf", "rs", "ls", "rt" or "lt" (the column names' infix).
+[[nodiscard]] SensorData sensor_data(const File& file, const std::string& sensor);
+
 // One shank ("left" or "right") in the shank frame of docs/conventions.md, SI units.
 struct ShankData {
   std::vector<Vec3> acc_mps2;
   std::vector<Vec3> gyro_radps;
   std::vector<Activity> activity;
+  std::vector<bool> acc_at_full_scale;
   double gyro_clipped_fraction = 0.0;  // samples with any gyro axis at full scale
 };
 [[nodiscard]] ShankData shank_data(const File& file, const std::string& side);
@@ -66,8 +80,14 @@ struct ShankData {
 // is known to be amplified. Throws RecordingError naming file and line.
 using CorruptionList = std::map<std::string, std::vector<std::string>>;
 [[nodiscard]] CorruptionList read_corruption_list(const std::filesystem::path& path);
+// sensor as in the list's header: "right_shank", "left_foot", ...
 [[nodiscard]] bool is_listed_corrupt(const CorruptionList& list, const std::filesystem::path& file,
-                                     const std::string& side);
+                                     const std::string& sensor);
+
+// The HuGaDB_v1_*.txt files in <root>/Data of the given subjects (all if
+// empty), sorted. Throws RecordingError if <root>/Data is not a folder.
+[[nodiscard]] std::vector<std::filesystem::path> data_files(const std::filesystem::path& root,
+                                                            const std::set<int>& subjects);
 
 // "HuGaDB_v1_various_06_12.txt" → 6; -1 if the name does not follow the pattern.
 [[nodiscard]] int subject_of(const std::filesystem::path& file);
