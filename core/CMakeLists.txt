@@ -42,6 +42,7 @@ add_library(gaitdds_core
   src/io/hugadb.cpp
   src/io/mcap.cpp
   src/io/ipol.cpp
+  src/import/hugadb_import.cpp
   src/plot/svg_figure.cpp)
 add_library(gaitdds::core ALIAS gaitdds_core)
 set_target_properties(gaitdds_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,146 @@
+// gait-import: HuGaDB v1 → labelled 200 Hz recordings of each shank, with a
+// report of everything it excluded and why (docs/real-data.md).
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gaitdds/core/import/hugadb_import.hpp"
+#include "gaitdds/core/io/atomic_file.hpp"
+
+namespace {
+
+using namespace gaitdds::core;
+namespace hugadb = io::hugadb;
+
+struct Totals {
+  std::size_t recordings = 0;
+  std::size_t with_phase = 0;
+  std::size_t strides = 0;
+  double walking_s = 0.0;
+  std::map<std::string, std::size_t> exclusions;  // reason (without its figures) → count
+};
+
+// "shank accelerometer saturated (2 g): 12.3 % of ..." → "shank accelerometer saturated (2 g)".
+std::string reason_kind(const std::string& reason) { return reason.substr(0, reason.find(':')); }
+
+std::string format(const char* pattern, double value) {
+  if (std::isnan(value)) {
+    return "";
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, pattern, value);
+  return text;
+}
+
+void add_report_row(std::ostringstream& report, const std::filesystem::path& file, const std::string& side,
+                    const import::HugadbImport& result) {
+  const auto& s = result.strides;
+  report << file.filename().string() << '\t' << side << '\t' << (result.recording ? "imported" : "excluded") << '\t'
+         << result.excluded_because << '\t' << result.phase_note << '\t' << format("%.1f", result.walking_s) << '\t'
+         << format("%.1f", result.level_walking_for_normalization_s) << '\t'
+         << format("%.2f", 100.0 * result.shank_gyro_clipped_fraction) << '\t'
+         << format("%.2f", 100.0 * result.shank_acc_saturated_fraction) << '\t'
+         << format("%.2f", 100.0 * result.foot_gyro_clipped_fraction) << '\t' << result.swings_detected << '\t'
+         << s.strides_kept << '\t' << s.removed_too_short << '\t' << s.removed_too_long << '\t'
+         << s.removed_implausible_stance << '\t' << format("%.1f", result.median_stance_percent[0]) << '\t'
+         << format("%.1f", result.median_stance_percent[1]) << '\t' << format("%.1f", result.median_stance_percent[2])
+         << '\n';
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "gait-import: HuGaDB v1 → one labelled 200 Hz recording per file and leg (CSV + YAML, "
+      "docs/recording-format.md):\n"
+      "shank channels in the project's frame (Lanczos-8 resampling from 56.35 Hz), mode labels from 'act'\n"
+      "(walking LW, going_up SA, going_down SD, the rest NW), gait phase from the same-side foot IMU's events,\n"
+      "slope labels 0 / +nominal / -nominal. Corrupted, clipped or saturated channels are excluded and reported."};
+  std::string hugadb_dir, out_dir;
+  std::vector<int> subjects;
+  std::string side = "both";
+  import::HugadbImportOptions options;
+  app.add_option("--hugadb", hugadb_dir, "HuGaDB folder (with Data/ and corrupted_gyro.tsv)")->required();
+  app.add_option("--out", out_dir, "folder for the recordings and import-report.tsv")->required();
+  app.add_option("--subjects", subjects, "subject numbers, comma separated (default: all)")->delimiter(',');
+  app.add_option("--side", side, "left, right or both")
+      ->check(CLI::IsMember({"left", "right", "both"}))
+      ->capture_default_str();
+  app.add_option("--stair-slope-deg", options.stair_slope_deg, "nominal slope label of SA (+) and SD (-)")
+      ->capture_default_str();
+  app.add_option("--max-acc-saturated", options.max_acc_saturated_fraction,
+                 "exclude a shank whose accelerometer saturates on more of its walking samples than this")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--min-level-walking-s", options.min_level_walking_s,
+                 "exclude a recording with less level walking for its normalisation")
+      ->capture_default_str();
+  app.add_option("--normalization-margin-samples", options.normalization_margin_samples,
+                 "level walking this far from a mode change counts for the normalisation")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  std::ostringstream report;
+  report << "file\tside\tstatus\texcluded_because\tphase_note\twalking_s\tlevel_walking_for_normalization_s"
+            "\tshank_gyro_clipped_percent\tshank_acc_saturated_percent\tfoot_gyro_clipped_percent\tswings"
+            "\tstrides_kept\tstrides_too_short\tstrides_too_long\tstrides_implausible_stance"
+            "\tmedian_stance_percent_LW\tmedian_stance_percent_SA\tmedian_stance_percent_SD\n";
+  Totals totals;
+  std::size_t files_read = 0;
+  try {
+    const std::filesystem::path root(hugadb_dir);
+    const std::vector<std::filesystem::path> files =
+        hugadb::data_files(root, std::set<int>(subjects.begin(), subjects.end()));
+    const hugadb::CorruptionList corrupt = hugadb::read_corruption_list(root / "corrupted_gyro.tsv");
+    if (files.empty()) {
+      throw io::RecordingError(root.string() + "/Data: no HuGaDB_v1_*.txt files of the requested subjects");
+    }
+    std::filesystem::create_directories(out_dir);
+    for (const auto& path : files) {
+      const hugadb::File file = hugadb::read_file(path);
+      ++files_read;
+      for (const std::string leg : {"left", "right"}) {
+        if (side != "both" && side != leg) {
+          continue;
+        }
+        const import::HugadbImport result = import::import_hugadb(file, leg, corrupt, options);
+        add_report_row(report, path, leg, result);
+        if (!result.recording) {
+          ++totals.exclusions[reason_kind(result.excluded_because)];
+          continue;
+        }
+        const auto csv = std::filesystem::path(out_dir) / (path.stem().string() + "_" + leg + ".csv");
+        io::write_recording(*result.recording, csv);
+        ++totals.recordings;
+        totals.walking_s += result.walking_s;
+        totals.strides += result.strides.strides_kept;
+        totals.with_phase += result.phase_note.empty() ? 1U : 0U;
+        if (!result.phase_note.empty()) {
+          ++totals.exclusions["phase labels (kept for the classifier): " + reason_kind(result.phase_note)];
+        }
+      }
+    }
+    const auto report_path = std::filesystem::path(out_dir) / "import-report.tsv";
+    const std::string error = io::write_file_atomically(report_path, [&](std::ostream& out) { out << report.str(); });
+    if (!error.empty()) {
+      throw io::RecordingError(error);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gait-import: %s\n", e.what());
+    return 2;
+  }
+  std::printf("gait-import: %zu files read, %zu recordings written to %s (%.1f min of walking and stairs)\n",
+              files_read, totals.recordings, out_dir.c_str(), totals.walking_s / 60.0);
+  std::printf("  with phase labels: %zu recordings, %zu strides\n", totals.with_phase, totals.strides);
+  for (const auto& [reason, count] : totals.exclusions) {
+    std::printf("  excluded %4zu: %s\n", count, reason.c_str());
+  }
+  std::printf("  per file and leg: %s/import-report.tsv\n", out_dir.c_str());
+  return 0;
+}
