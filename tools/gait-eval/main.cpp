@@ -38,7 +38,9 @@ struct Column {
 
 struct Settings {
   std::size_t margin_samples;
+  std::size_t normalization_margin_samples;
   double min_level_walking_s;
+  bool columns_by_subject = false;
 };
 
 // The recording's own level-walking normalisation for a model's features.
@@ -46,7 +48,8 @@ NormalizationStats own_normalization(const io::Recording& recording, const std::
                                      const Settings& settings) {
   const auto min_samples = static_cast<std::size_t>(settings.min_level_walking_s * m.features.sample_rate_hz);
   try {
-    return training::level_walking_normalization(recording, m.features, settings.margin_samples, min_samples);
+    return training::level_walking_normalization(recording, m.features, settings.normalization_margin_samples,
+                                                 min_samples);
   } catch (const NormalizationError& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
@@ -55,7 +58,7 @@ NormalizationStats own_normalization(const io::Recording& recording, const std::
 Column evaluate_recording(const std::string& path, const std::optional<model::Model> (&models)[kRoles],
                           const Settings& settings) {
   const io::Recording recording = io::read_recording(path);
-  Column column{path, {}, {}};
+  Column column{settings.columns_by_subject ? recording.metadata.subject : path, {}, {}};
   for (int r = 0; r < kRoles; ++r) {
     if (!models[r]) {
       continue;
@@ -67,6 +70,18 @@ Column evaluate_recording(const std::string& path, const std::optional<model::Mo
     column.transitions[r] = scores.transitions;
   }
   return column;
+}
+
+// A recording's column joins the column of the same name (its subject's, with
+// --columns-by-subject) or starts a new one.
+void add_test_column(std::vector<Column>& columns, Column column) {
+  for (Column& existing : columns) {
+    if (existing.name == column.name) {
+      existing.merge(column);
+      return;
+    }
+  }
+  columns.push_back(std::move(column));
 }
 
 std::string cell(double value, double scale = 1.0) {
@@ -104,6 +119,8 @@ void print_table(const char* title, const std::vector<const Column*>& columns, b
             [&](const Column& c) { return cell(scores(c, kClassifier).accuracy, 100.0); });
   print_row("Loc. mode   -       accuracy in %", columns,
             [&](const Column& c) { return cell(scores(c, kBaseline).accuracy, 100.0); });
+  print_row("Slope sign on stairs  correct in %", columns,
+            [&](const Column& c) { return cell(scores(c, kEstimator).slope_sign_accuracy, 100.0); });
   print_row("Gait phase  300 ms  RMSE in %", columns,
             [&](const Column& c) { return cell(scores(c, kEstimator).phase_rmse_percent); });
   print_row("Stair slope 300 ms  RMSE in deg", columns,
@@ -125,7 +142,9 @@ void write_scores_json(std::ofstream& out, const eval::Scores& s) {
   out << "{\"phase_samples\": " << s.phase_samples << ", \"phase_mae_percent\": " << value(s.phase_mae_percent)
       << ", \"phase_rmse_percent\": " << value(s.phase_rmse_percent) << ", \"slope_samples\": " << s.slope_samples
       << ", \"slope_mae_deg\": " << value(s.slope_mae_deg) << ", \"slope_rmse_deg\": " << value(s.slope_rmse_deg)
-      << ", \"mode_samples\": " << s.mode_samples << ", \"accuracy\": " << value(s.accuracy) << ", \"confusion\": [";
+      << ", \"slope_sign_samples\": " << s.slope_sign_samples
+      << ", \"slope_sign_accuracy\": " << value(s.slope_sign_accuracy) << ", \"mode_samples\": " << s.mode_samples
+      << ", \"accuracy\": " << value(s.accuracy) << ", \"confusion\": [";
   for (std::size_t t = 0; t < 3; ++t) {
     out << (t ? ", " : "") << "[" << s.confusion[t][0] << ", " << s.confusion[t][1] << ", " << s.confusion[t][2] << "]";
   }
@@ -179,7 +198,8 @@ int main(int argc, char** argv) {
       "--margin-samples of a labelled mode change are scored separately (the paper excludes 258 = 1.29 s)."};
   std::string model_paths[kRoles];
   std::string json_path;
-  Settings settings{eval::kPaperTransitionMarginSamples, 5.0};
+  Settings settings{eval::kPaperTransitionMarginSamples, eval::kPaperTransitionMarginSamples, 5.0};
+  std::optional<std::size_t> normalization_margin;
   std::vector<std::string> train, validation, test;
   app.add_option("--estimator", model_paths[kEstimator], "gait phase / slope model file");
   app.add_option("--classifier", model_paths[kClassifier], "mode classifier model file (300 ms window)");
@@ -191,6 +211,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--min-level-walking-s", settings.min_level_walking_s, "level walking needed for normalisation")
       ->capture_default_str();
+  app.add_option(
+      "--normalization-margin-samples", normalization_margin,
+      "level walking this close to a mode change stays out of the normalisation (default: --margin-samples)");
+  app.add_flag("--columns-by-subject", settings.columns_by_subject,
+               "one test column per subject (metadata 'subject') instead of one per recording");
   app.add_option("--json", json_path, "also write every score as JSON");
   FigureRequest figure;
   app.add_option("--figure", figure.svg_path, "draw estimates against the truth over time (SVG, Figures 3/4)");
@@ -198,6 +223,7 @@ int main(int argc, char** argv) {
   app.add_option("--figure-from-s", figure.from_s, "start of the drawn stretch")->capture_default_str();
   app.add_option("--figure-to-s", figure.to_s, "end of the drawn stretch")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  settings.normalization_margin_samples = normalization_margin.value_or(settings.margin_samples);
   if (figure.recording_path.empty()) {
     figure.recording_path = test.front();
   }
@@ -236,7 +262,7 @@ int main(int argc, char** argv) {
         Column column = evaluate_recording(path, models, settings);
         set.merge(column);
         if (paths == &test) {
-          test_columns.push_back(std::move(column));
+          add_test_column(test_columns, std::move(column));
         }
       }
       sets.push_back(std::move(set));

@@ -19,6 +19,10 @@ void ScoreAccumulator::add_slope(double truth_deg, double estimate_deg) {
   ++slope_n_;
   slope_abs_ += std::abs(error);
   slope_sq_ += error * error;
+  if (truth_deg != 0.0) {
+    ++slope_sign_n_;
+    slope_sign_correct_ += (estimate_deg > 0.0) == (truth_deg > 0.0) ? 1U : 0U;
+  }
 }
 
 void ScoreAccumulator::add_mode(std::size_t truth, std::size_t predicted) {
@@ -35,6 +39,8 @@ void ScoreAccumulator::merge(const ScoreAccumulator& other) {
   slope_n_ += other.slope_n_;
   slope_abs_ += other.slope_abs_;
   slope_sq_ += other.slope_sq_;
+  slope_sign_n_ += other.slope_sign_n_;
+  slope_sign_correct_ += other.slope_sign_correct_;
   for (std::size_t t = 0; t < 3; ++t) {
     for (std::size_t p = 0; p < 3; ++p) {
       confusion_[t][p] += other.confusion_[t][p];
@@ -51,6 +57,8 @@ Scores ScoreAccumulator::scores() const {
   s.slope_samples = slope_n_;
   s.slope_mae_deg = mean(slope_abs_, slope_n_);
   s.slope_rmse_deg = std::sqrt(mean(slope_sq_, slope_n_));
+  s.slope_sign_samples = slope_sign_n_;
+  s.slope_sign_accuracy = mean(static_cast<double>(slope_sign_correct_), slope_sign_n_);
   s.confusion = confusion_;
   std::size_t correct = 0;
   for (std::size_t k = 0; k < 3; ++k) {

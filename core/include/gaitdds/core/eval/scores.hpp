@@ -13,6 +13,9 @@ struct Scores {
   std::size_t slope_samples = 0;
   double slope_mae_deg = 0.0;
   double slope_rmse_deg = 0.0;
+  // Stair samples (slope label ≠ 0) whose estimate has the label's sign.
+  std::size_t slope_sign_samples = 0;
+  double slope_sign_accuracy = 0.0;  // fraction in [0, 1]
   std::size_t mode_samples = 0;
   double accuracy = 0.0;  // fraction in [0, 1]
   // confusion[truth][predicted], indexed LW, SA, SD.
@@ -32,6 +35,7 @@ class ScoreAccumulator {
   double phase_abs_ = 0.0, phase_sq_ = 0.0;
   std::size_t slope_n_ = 0;
   double slope_abs_ = 0.0, slope_sq_ = 0.0;
+  std::size_t slope_sign_n_ = 0, slope_sign_correct_ = 0;
   std::array<std::array<std::size_t, 3>, 3> confusion_{};
 };
 
