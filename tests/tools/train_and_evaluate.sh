@@ -50,6 +50,16 @@ YAML
   echo "PASS: trained $role"
 done
 
+# Fine-tuning starts from a model of the same role and features, and only from one.
+printf 'model: estimator\noutput: tuned.model\ninitial_model: estimator.model\ntrain: [synthetic-2.csv]\nvalidation: [synthetic-3.csv]\nmax_epochs: 1\n' > tune.yaml
+"$train" tune.yaml > tune.out
+grep -q "fine-tuning .*estimator.model" tune.out && [ -s tuned.model ] || fail "fine-tuning wrote no model"
+sed 's/^model: estimator/model: classifier/' tune.yaml > tune-role.yaml
+expect_failure 2 "estimator.model: initial_model: is of kind estimator, the configuration trains kind classifier" "$train" tune-role.yaml
+printf 'model: classifier\noutput: t.model\ninitial_model: baseline.model\ntrain: [synthetic-2.csv]\nvalidation: [synthetic-3.csv]\n' > tune-window.yaml
+expect_failure 2 "baseline.model: initial_model: its features (window 1 samples" "$train" tune-window.yaml
+echo "PASS: fine-tuning from a model, and refused from the wrong one"
+
 "$evaluate" --estimator estimator.model --classifier classifier.model --baseline baseline.model \
   --train synthetic-1.csv synthetic-2.csv --validation synthetic-3.csv --json scores.json synthetic-3.csv > eval.out
 grep -q "Gait phase  300 ms  MAE in %" eval.out || fail "gait-eval printed no Table II"

@@ -85,6 +85,36 @@ class TrainingLog {
   std::ofstream out_;
 };
 
+model::Model new_model(const training::TrainConfig& config, const nn::Dataset& train) {
+  model::Model model;
+  model.kind = config.kind();
+  model.features = config.features;
+  model.output_names = training::output_names(config.kind());
+  model.scaling = config.kind() == model::ModelKind::Estimator ? model::OutputScaling::fit(train.targets, train.mask)
+                                                               : model::OutputScaling::identity(3);
+  model.network = nn::Mlp<float>(config.architecture());
+  model.network.initialize_glorot_uniform(config.options.seed);
+  return model;
+}
+
+// Fine-tuning keeps the model's output scaling, so its weights mean what they
+// meant; its features must be the ones the configuration asks for.
+model::Model initial_model(const training::TrainConfig& config) {
+  model::Model model = model::load_model(config.initial_model);
+  const std::string where = config.initial_model.string() + ": initial_model: ";
+  if (model.kind != config.kind()) {
+    throw training::TrainConfigError(where + "is of kind " + to_string(model.kind) +
+                                     ", the configuration trains kind " + to_string(config.kind()));
+  }
+  if (!(model.features == config.features)) {
+    throw training::TrainConfigError(where + "its features (window " +
+                                     std::to_string(model.features.window_length_samples) +
+                                     " samples, filters, rate) differ from the configuration's");
+  }
+  std::printf("fine-tuning %s (%s)\n", config.initial_model.string().c_str(), model.model_id.c_str());
+  return model;
+}
+
 int run(const training::TrainConfig& config, const std::filesystem::path& config_folder) {
   std::printf("gait-train: %s '%s', window %zu samples, %zu inputs\n", to_string(config.kind()).c_str(),
               config.model_id.c_str(), config.features.window_length_samples, config.features.network_input_size());
@@ -94,17 +124,10 @@ int run(const training::TrainConfig& config, const std::filesystem::path& config
   nn::Dataset validation = training::make_dataset(config.kind(), validation_set, config.skip_near_mode_change);
   std::printf("training samples: %zu, validation samples: %zu\n", train.samples(), validation.samples());
 
-  model::Model model;
+  model::Model model = config.initial_model.empty() ? new_model(config, train) : initial_model(config);
   model.model_id = config.model_id;
-  model.kind = config.kind();
-  model.features = config.features;
-  model.output_names = training::output_names(config.kind());
-  model.scaling = config.kind() == model::ModelKind::Estimator ? model::OutputScaling::fit(train.targets, train.mask)
-                                                               : model::OutputScaling::identity(3);
   model.scaling.normalize_in_place(train.targets);
   model.scaling.normalize_in_place(validation.targets);
-  model.network = nn::Mlp<float>(config.architecture());
-  model.network.initialize_glorot_uniform(config.options.seed);
 
   TrainingLog log(config.log);
   const nn::TrainingOptions& o = config.options;

@@ -48,7 +48,8 @@ TrainConfig load_train_config(const std::filesystem::path& path) {
                          "threads",
                          "normalization_margin_samples",
                          "min_level_walking_s",
-                         "skip_near_mode_change"});
+                         "skip_near_mode_change",
+                         "initial_model"});
 
   TrainConfig config;
   config.role = parse_role(reader, reader.required<std::string>("model"));
@@ -84,6 +85,9 @@ TrainConfig load_train_config(const std::filesystem::path& path) {
   reader.optional("normalization_margin_samples", config.normalization_margin_samples);
   reader.optional("min_level_walking_s", config.min_level_walking_s);
   reader.optional("skip_near_mode_change", config.skip_near_mode_change);
+  if (reader.has("initial_model")) {
+    config.initial_model = reader.path_field("initial_model");
+  }
   try {
     config.features.validate();
     o.validate();

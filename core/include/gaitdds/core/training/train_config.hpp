@@ -28,6 +28,9 @@ struct TrainConfig {
   std::size_t normalization_margin_samples = 258;  // level walking this far from a mode change normalises
   double min_level_walking_s = 5.0;
   bool skip_near_mode_change = false;  // leave transition windows out of training
+  // Fine-tuning: start from this model's weights, output scaling and features
+  // instead of random weights (empty: train from scratch).
+  std::filesystem::path initial_model;
 
   [[nodiscard]] model::ModelKind kind() const {
     return role == NetworkRole::Estimator ? model::ModelKind::Estimator : model::ModelKind::Classifier;
