@@ -3,7 +3,7 @@
 # (../shared/data/ipol-foot-events): median timing errors within the 20 ms
 # target for liftoff and touchdown, on all subjects and on the held-out
 # subjects 7-12. Missed + extra events are reported and must not grow past
-# what was measured (7.0 % all, 7.9 % held out; the target of issue 5 is 2 %,
+# what was measured (4.05 % all, 5.12 % held out; the target of issue 5 is 2 %,
 # not met yet).
 # Skips (77) when the data is absent.
 # Usage: gait_foot_events.sh <tools-build-dir> <work-dir> <ipol-dir>
@@ -21,11 +21,14 @@ mkdir -p "$work"
 cd "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 
-"$tool" --ipol "$ipol" --require-median-ms 20 --json events.json > events.out || { cat events.out; fail "median above 20 ms"; }
+"$tool" --ipol "$ipol" --require-median-ms 20 --json events.json --misses misses.tsv > events.out || { cat events.out; fail "median above 20 ms"; }
 cat events.out
-awk '/^all subjects|^held out/ { gsub("%", "", $NF); if ($NF + 0 > 8.5) { print "missed + extra " $NF " %"; bad = 1 } }
-     END { exit bad }' events.out || fail "missed + extra events grew beyond the measured 7.0-7.9 %"
+awk '/^all subjects|^held out/ { gsub("%", "", $NF); if ($NF + 0 > 5.6) { print "missed + extra " $NF " %"; bad = 1 } }
+     END { exit bad }' events.out || fail "missed + extra events grew beyond the measured 4.05-5.12 %"
 grep -q '"held out (7-12)": {"events": ' events.json || fail "JSON lacks the held-out subjects"
+listed=$(($(wc -l < misses.tsv) - 1))
+counted=$(awk '/^all subjects/ { print $(NF - 2) + $(NF - 1) }' events.out)
+[ "$listed" -eq "$counted" ] || fail "misses.tsv lists $listed events, the table counts $counted missed + extra"
 echo "PASS: foot-IMU events within 20 ms (median) of IPOL's hand-checked ones"
 
 set +e

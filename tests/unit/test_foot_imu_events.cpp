@@ -55,6 +55,27 @@ TEST(FootImuEvents, MatchingCountsMissedAndExtra) {
   EXPECT_EQ(m.missed, 1U);  // 2.0: the nearest detection is 0.3 s away
   EXPECT_EQ(m.extra, 2U);   // 2.3 and 5.0
   EXPECT_NEAR(m.errors_s[0], 0.01, 1e-12);
+  EXPECT_EQ(m.missed_references, std::vector<std::size_t>{1});
+  EXPECT_EQ(m.extra_detections, (std::vector<std::size_t>{1, 4}));
+}
+
+TEST(FootImuEvents, AFootThatLandsFlatTouchesDownWhereItsRateReachesZero) {
+  // The last step of a walk: a push-off dip, a swing arch, and the foot comes
+  // to rest with no heel-strike rebound below zero.
+  std::vector<double> rate(300, 0.0);
+  for (int i = 0; i < 10; ++i) {
+    rate[static_cast<std::size_t>(90 + i)] = -2.0 * std::sin(std::numbers::pi * i / 10.0);  // 0.9–1.0 s
+  }
+  for (int i = 0; i <= 40; ++i) {  // 1.0–1.4 s: up to +3 rad/s, down to −0.2 at 1.4 s
+    rate[static_cast<std::size_t>(100 + i)] = 3.0 * std::sin(std::numbers::pi * i / 40.0) - 0.2 * i / 40.0;
+  }
+  labels::FootEventOptions o;
+  o.liftoff_offset_s = 0.0;
+  o.flat_landing_offset_s = 0.0;
+  const labels::FootEvents e = labels::detect_foot_events(rate, kRateHz, o);
+  ASSERT_EQ(e.touchdown_s.size(), 1U);
+  EXPECT_GT(e.touchdown_s[0], 1.38);
+  EXPECT_LT(e.touchdown_s[0], 1.41);
 }
 
 class Ipol : public gaitdds::test::TempDirTest {};

@@ -10,9 +10,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "gaitdds/core/io/atomic_file.hpp"
 #include "gaitdds/core/io/ipol.hpp"
 #include "gaitdds/core/labels/foot_imu_events.hpp"
 
@@ -80,6 +82,20 @@ std::vector<double> times_where(const std::vector<double>& times_s, Keep keep) {
   return out;
 }
 
+// One row per missed reference event (with its step number in the trial,
+// counting from 1, and of how many) and per extra detection.
+void list_misses(std::ostream& out, const std::string& trial, const std::string& foot, const char* event,
+                 const std::vector<double>& reference_s, const std::vector<double>& detected_s,
+                 const labels::EventMatch& match) {
+  for (const std::size_t i : match.missed_references) {
+    out << trial << '\t' << foot << '\t' << event << "\tmissed\t" << reference_s[i] << '\t' << i + 1 << '/'
+        << reference_s.size() << '\n';
+  }
+  for (const std::size_t k : match.extra_detections) {
+    out << trial << '\t' << foot << '\t' << event << "\textra\t" << detected_s[k] << "\t\n";
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -90,13 +106,25 @@ int main(int argc, char** argv) {
   bool with_u_turn = true;
   double require_median_ms = 0.0;
   std::string json_path;
+  std::string misses_path;
   app.add_option("--ipol", ipol_dir, "IPOL folder (with GaitData/)")->required();
   app.add_option("--with-u-turn", with_u_turn, "score the steps of the U-turn too")->capture_default_str();
   app.add_option("--require-median-ms", require_median_ms, "exit 1 if a median timing error is larger");
   app.add_option("--json", json_path, "write the figures as JSON");
+  labels::FootEventOptions detector;
+  app.add_option("--swing-rate", detector.swing_rate_radps, "swing: rate above this (rad/s)")->capture_default_str();
+  app.add_option("--min-swing-s", detector.min_swing_s, "swing: at least this long")->capture_default_str();
+  app.add_option("--heel-strike-level", detector.heel_strike_level_radps, "touchdown: rate falls through this")
+      ->capture_default_str();
+  app.add_option("--heel-strike-search-s", detector.heel_strike_search_s,
+                 "touchdown: that far after the rate falls through zero, else a flat landing")
+      ->capture_default_str();
+  app.add_option("--misses", misses_path, "list every missed and extra event (TSV: trial, foot, event, kind, time)");
   CLI11_PARSE(app, argc, argv);
 
   std::map<std::string, Tally> groups;  // "all", "fit (1-6)", "held out (7-12)"
+  std::ostringstream misses;
+  misses << "trial\tfoot\tevent\tkind\ttime_s\tstep_of_trial\n";
   std::size_t trials = 0, lost_packets = 0, duplicate_packets = 0, outside = 0;
   try {
     const std::filesystem::path data = std::filesystem::path(ipol_dir) / "GaitData";
@@ -129,7 +157,7 @@ int main(int argc, char** argv) {
           liftoff_ref.push_back(static_cast<double>(toe_off) / fs);
           touchdown_ref.push_back(static_cast<double>(heel_strike) / fs);
         }
-        const labels::FootEvents detected = labels::detect_foot_events(rate, fs);
+        const labels::FootEvents detected = labels::detect_foot_events(rate, fs, detector);
         const double from_s = static_cast<double>(trial.walking.first) / fs - kMatchToleranceS;
         const double to_s = static_cast<double>(trial.walking.second) / fs + kMatchToleranceS;
         // Detections are scored inside the walk and, when the U-turn is left
@@ -143,6 +171,9 @@ int main(int argc, char** argv) {
         const auto touchdowns = times_where(detected.touchdown_s, scored);
         const auto liftoff = labels::match_events(liftoff_ref, liftoffs, kMatchToleranceS);
         const auto touchdown = labels::match_events(touchdown_ref, touchdowns, kMatchToleranceS);
+        const std::string foot_name = std::string(suffix).substr(1, 2);
+        list_misses(misses, json.stem().string(), foot_name, "liftoff", liftoff_ref, liftoffs, liftoff);
+        list_misses(misses, json.stem().string(), foot_name, "touchdown", touchdown_ref, touchdowns, touchdown);
         groups["all subjects"].add(liftoff, touchdown, reference.size());
         groups[trial.subject <= 6 ? "fitted on (1-6)" : "held out (7-12)"].add(liftoff, touchdown, reference.size());
       }
@@ -186,6 +217,13 @@ int main(int argc, char** argv) {
   }
   if (json.is_open()) {
     json << "}\n";
+  }
+  if (!misses_path.empty()) {
+    const std::string error = io::write_file_atomically(misses_path, [&](std::ostream& out) { out << misses.str(); });
+    if (!error.empty()) {
+      std::fprintf(stderr, "gait-foot-events: %s\n", error.c_str());
+      return 2;
+    }
   }
   if (!meets) {
     std::printf("gait-foot-events: a median timing error is above %.0f ms\n", require_median_ms);

@@ -66,16 +66,24 @@ FootEvents detect_foot_events(std::span<const double> rate, double sample_rate_h
     const auto peak = static_cast<std::size_t>(
         std::max_element(rate.begin() + static_cast<long>(swing.begin), rate.begin() + static_cast<long>(swing.end)) -
         rate.begin());
-    std::size_t q = peak;
-    while (q + 1 < rate.size() && !(rate[q] >= o.heel_strike_level_radps && rate[q + 1] < o.heel_strike_level_radps)) {
-      ++q;
+    std::size_t z = peak;  // where the swing's rate falls through zero
+    while (z + 1 < rate.size() && !(rate[z] >= 0.0 && rate[z + 1] < 0.0)) {
+      ++z;
     }
-    if (q + 1 >= rate.size()) {
+    if (z + 1 >= rate.size()) {
       break;  // the recording ends in this swing: no touchdown, so no event pair
     }
-    const double touchdown = crossing(rate, q, o.heel_strike_level_radps);
+    const std::size_t search_end =
+        std::min(rate.size() - 1, z + static_cast<std::size_t>(o.heel_strike_search_s * sample_rate_hz));
+    std::size_t q = z;
+    while (q < search_end && !(rate[q] >= o.heel_strike_level_radps && rate[q + 1] < o.heel_strike_level_radps)) {
+      ++q;
+    }
+    const double touchdown_s =
+        q < search_end ? crossing(rate, q, o.heel_strike_level_radps) / sample_rate_hz + o.touchdown_offset_s
+                       : crossing(rate, z, 0.0) / sample_rate_hz + o.flat_landing_offset_s;
     events.liftoff_s.push_back(liftoff / sample_rate_hz + o.liftoff_offset_s);
-    events.touchdown_s.push_back(touchdown / sample_rate_hz + o.touchdown_offset_s);
+    events.touchdown_s.push_back(touchdown_s);
   }
   return events;
 }
@@ -83,7 +91,8 @@ FootEvents detect_foot_events(std::span<const double> rate, double sample_rate_h
 EventMatch match_events(std::span<const double> reference_s, std::span<const double> detected_s, double tolerance_s) {
   EventMatch m;
   std::vector<bool> used(detected_s.size(), false);
-  for (const double t : reference_s) {
+  for (std::size_t r = 0; r < reference_s.size(); ++r) {
+    const double t = reference_s[r];
     std::size_t best = detected_s.size();
     for (std::size_t k = 0; k < detected_s.size(); ++k) {
       if (!used[k] && std::abs(detected_s[k] - t) <= tolerance_s &&
@@ -93,12 +102,18 @@ EventMatch match_events(std::span<const double> reference_s, std::span<const dou
     }
     if (best == detected_s.size()) {
       ++m.missed;
+      m.missed_references.push_back(r);
       continue;
     }
     used[best] = true;
     m.errors_s.push_back(detected_s[best] - t);
   }
-  m.extra = static_cast<std::size_t>(std::count(used.begin(), used.end(), false));
+  for (std::size_t k = 0; k < used.size(); ++k) {
+    if (!used[k]) {
+      m.extra_detections.push_back(k);
+    }
+  }
+  m.extra = m.extra_detections.size();
   return m;
 }
 

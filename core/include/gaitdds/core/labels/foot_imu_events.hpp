@@ -21,13 +21,15 @@ namespace gaitdds::core::labels {
 // Both then move by a constant offset fitted on IPOL subjects 1–6 (median
 // signed error against their hand-checked events) and validated on 7–12.
 struct FootEventOptions {
-  double swing_rate_radps = 1.0;
+  double swing_rate_radps = 0.6;
   double min_swing_s = 0.15;
   double merge_gap_s = 0.08;
   double toe_off_search_s = 0.3;
   double heel_strike_level_radps = -1.0;
+  double heel_strike_search_s = 0.2;
   double liftoff_offset_s = -0.010;
   double touchdown_offset_s = 0.015;
+  double flat_landing_offset_s = 0.0;
 };
 
 struct FootEvents {
@@ -53,9 +55,11 @@ struct FootEvents {
 // Matching detected events to reference events: each reference event takes
 // the nearest unused detection within tolerance_s.
 struct EventMatch {
-  std::vector<double> errors_s;  // detected − reference, per matched reference event
-  std::size_t missed = 0;        // reference events with no detection
-  std::size_t extra = 0;         // detections matched to nothing
+  std::vector<double> errors_s;                // detected − reference, per matched reference event
+  std::size_t missed = 0;                      // reference events with no detection
+  std::size_t extra = 0;                       // detections matched to nothing
+  std::vector<std::size_t> missed_references;  // their indices into reference_s
+  std::vector<std::size_t> extra_detections;   // their indices into detected_s
 };
 [[nodiscard]] EventMatch match_events(std::span<const double> reference_s, std::span<const double> detected_s,
                                       double tolerance_s);
