@@ -26,7 +26,8 @@ add_executable(gaitdds_core_tests
   unit/test_foot_imu_events.cpp
   unit/test_resample.cpp
   unit/test_hugadb_import.cpp
-  unit/test_scores.cpp)
+  unit/test_scores.cpp
+  unit/test_dataset.cpp)
 target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::core GTest::gtest_main)
 target_compile_definitions(gaitdds_core_tests PRIVATE GAITDDS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gaitdds_set_warnings(gaitdds_core_tests)

@@ -68,6 +68,9 @@ python3 -c "import json,sys; d=json.load(open('scores.json')); c=[x['name'] for 
 sys.exit(0 if c[:3]==['Train','Val','Test'] and d['columns'][2]['steady']['estimator']['phase_samples'] > 0 else 1)" ||
   fail "scores.json is not valid, or lacks the Train/Val/Test columns"
 echo "PASS: evaluated all three models"
+"$evaluate" --estimator estimator.model --normalization device --columns-by-subject synthetic-2.csv synthetic-3.csv \
+  > device.out
+grep -q "Gait phase  300 ms  MAE in %" device.out || fail "gait-eval --normalization device printed no Table II"
 
 "$evaluate" --estimator estimator.model --classifier classifier.model --baseline baseline.model \
   --figure fig.svg --figure-from-s 2 --figure-to-s 12 synthetic-3.csv > fig.out
@@ -87,6 +90,8 @@ printf 'model: estimator\ntrain: [synthetic-1.csv]\nvalidation: [synthetic-3.csv
 expect_failure 2 "no-output.yaml: output: missing" "$train" no-output.yaml
 printf 'model: estimator\noutput: x.model\ntrain: [synthetic-1.csv]\nvalidation: [synthetic-3.csv]\nbatch_size: many\n' > type.yaml
 expect_failure 2 "type.yaml: batch_size: has the wrong type" "$train" type.yaml
+printf 'model: estimator\noutput: x.model\ntrain: [a.csv]\nvalidation: [b.csv]\nnormalization: subject\n' > scope.yaml
+expect_failure 2 "scope.yaml: normalization: must be recording or device, got 'subject'" "$train" scope.yaml
 printf 'model: regressor\noutput: x.model\ntrain: [a.csv]\nvalidation: [b.csv]\n' > role.yaml
 expect_failure 2 "role.yaml: model: must be estimator, classifier or baseline" "$train" role.yaml
 printf 'model: estimator\noutput: x.model\ntrain: [absent.csv]\nvalidation: [synthetic-3.csv]\n' > missing-recording.yaml

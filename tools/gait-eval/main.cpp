@@ -41,35 +41,44 @@ struct Settings {
   std::size_t normalization_margin_samples;
   double min_level_walking_s;
   bool columns_by_subject = false;
+  training::NormalizationScope scope = training::NormalizationScope::Recording;
 };
 
-// The recording's own level-walking normalisation for a model's features.
-NormalizationStats own_normalization(const io::Recording& recording, const std::string& path, const model::Model& m,
-                                     const Settings& settings) {
+// The normalisation of each recording of a set for a model's features.
+std::vector<NormalizationStats> normalizations(const std::vector<io::Recording>& recordings,
+                                               const std::vector<std::string>& paths, const model::Model& m,
+                                               const Settings& settings, training::NormalizationScope scope) {
   const auto min_samples = static_cast<std::size_t>(settings.min_level_walking_s * m.features.sample_rate_hz);
   try {
-    return training::level_walking_normalization(recording, m.features, settings.normalization_margin_samples,
-                                                 min_samples);
-  } catch (const NormalizationError& e) {
-    throw std::runtime_error(path + ": " + e.what());
+    return training::set_normalization(recordings, m.features, settings.normalization_margin_samples, min_samples,
+                                       scope);
+  } catch (const training::SetNormalizationError& e) {
+    throw std::runtime_error(paths[e.recording_index] + ": " + e.what());
   }
 }
 
-Column evaluate_recording(const std::string& path, const std::optional<model::Model> (&models)[kRoles],
-                          const Settings& settings) {
-  const io::Recording recording = io::read_recording(path);
-  Column column{settings.columns_by_subject ? recording.metadata.subject : path, {}, {}};
+// One column per recording of the set, every model scored.
+std::vector<Column> evaluate_set(const std::vector<std::string>& paths,
+                                 const std::optional<model::Model> (&models)[kRoles], const Settings& settings) {
+  std::vector<io::Recording> recordings;
+  std::vector<Column> columns;
+  for (const auto& path : paths) {
+    recordings.push_back(io::read_recording(path));
+    columns.push_back(Column{settings.columns_by_subject ? recordings.back().metadata.subject : path, {}, {}});
+  }
   for (int r = 0; r < kRoles; ++r) {
     if (!models[r]) {
       continue;
     }
     const model::Model& m = *models[r];
-    const NormalizationStats stats = own_normalization(recording, path, m, settings);
-    const eval::ModelScores scores = eval::evaluate_model(m, recording, stats, settings.margin_samples);
-    column.steady[r] = scores.steady;
-    column.transitions[r] = scores.transitions;
+    const std::vector<NormalizationStats> stats = normalizations(recordings, paths, m, settings, settings.scope);
+    for (std::size_t i = 0; i < recordings.size(); ++i) {
+      const eval::ModelScores scores = eval::evaluate_model(m, recordings[i], stats[i], settings.margin_samples);
+      columns[i].steady[r] = scores.steady;
+      columns[i].transitions[r] = scores.transitions;
+    }
   }
-  return column;
+  return columns;
 }
 
 // A recording's column joins the column of the same name (its subject's, with
@@ -173,19 +182,21 @@ struct FigureRequest {
 
 std::string draw_figure(const FigureRequest& request, const std::optional<model::Model> (&models)[kRoles],
                         const Settings& settings) {
-  const io::Recording recording = io::read_recording(request.recording_path);
+  const std::vector<io::Recording> recording{io::read_recording(request.recording_path)};
   gaitdds::tools::FigureModels figure_models;
   std::optional<gaitdds::tools::NormalizedModel>* slots[kRoles] = {&figure_models.estimator, &figure_models.classifier,
                                                                    &figure_models.baseline};
   for (int r = 0; r < kRoles; ++r) {
     if (models[r]) {
-      *slots[r] = gaitdds::tools::NormalizedModel{
-          &*models[r], own_normalization(recording, request.recording_path, *models[r], settings)};
+      *slots[r] =
+          gaitdds::tools::NormalizedModel{&*models[r], normalizations(recording, {request.recording_path}, *models[r],
+                                                                      settings, training::NormalizationScope::Recording)
+                                                           .front()};
     }
   }
-  const plot::Figure figure =
-      gaitdds::tools::prediction_figure(recording, std::filesystem::path(request.recording_path).filename().string(),
-                                        figure_models, request.from_s, request.to_s);
+  const plot::Figure figure = gaitdds::tools::prediction_figure(
+      recording.front(), std::filesystem::path(request.recording_path).filename().string(), figure_models,
+      request.from_s, request.to_s);
   return plot::write_svg(figure, request.svg_path);
 }
 
@@ -200,6 +211,7 @@ int main(int argc, char** argv) {
   std::string json_path;
   Settings settings{eval::kPaperTransitionMarginSamples, eval::kPaperTransitionMarginSamples, 5.0};
   std::optional<std::size_t> normalization_margin;
+  std::string normalization = "recording";
   std::vector<std::string> train, validation, test;
   app.add_option("--estimator", model_paths[kEstimator], "gait phase / slope model file");
   app.add_option("--classifier", model_paths[kClassifier], "mode classifier model file (300 ms window)");
@@ -214,6 +226,11 @@ int main(int argc, char** argv) {
   app.add_option(
       "--normalization-margin-samples", normalization_margin,
       "level walking this close to a mode change stays out of the normalisation (default: --margin-samples)");
+  app.add_option("--normalization", normalization,
+                 "recording: each by its own level walking (the paper); device: by all level walking of its subject "
+                 "and device in the set (the figure always uses its own)")
+      ->check(CLI::IsMember({"recording", "device"}))
+      ->capture_default_str();
   app.add_flag("--columns-by-subject", settings.columns_by_subject,
                "one test column per subject (metadata 'subject') instead of one per recording");
   app.add_option("--json", json_path, "also write every score as JSON");
@@ -224,6 +241,7 @@ int main(int argc, char** argv) {
   app.add_option("--figure-to-s", figure.to_s, "end of the drawn stretch")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   settings.normalization_margin_samples = normalization_margin.value_or(settings.margin_samples);
+  settings.scope = *training::parse_normalization_scope(normalization);
   if (figure.recording_path.empty()) {
     figure.recording_path = test.front();
   }
@@ -258,8 +276,7 @@ int main(int argc, char** argv) {
         continue;
       }
       Column set{name, {}, {}};
-      for (const auto& path : *paths) {
-        Column column = evaluate_recording(path, models, settings);
+      for (Column& column : evaluate_set(*paths, models, settings)) {
         set.merge(column);
         if (paths == &test) {
           add_test_column(test_columns, std::move(column));

@@ -39,13 +39,14 @@ std::string duration_text(double seconds) {
   return text;
 }
 
-// Reads one set of recordings, normalising each by its own level walking.
+// Reads one set of recordings and normalises each by the level walking of its
+// scope (its own, or its subject's and device's).
 std::vector<training::LabelledWindows> load_set(const training::TrainConfig& config,
                                                 const std::vector<std::filesystem::path>& paths, const char* name) {
-  std::vector<training::LabelledWindows> set;
-  const auto min_samples = static_cast<std::size_t>(config.min_level_walking_s * config.features.sample_rate_hz);
+  std::vector<io::Recording> recordings;
   for (const auto& path : paths) {
-    const io::Recording recording = io::read_recording(path);
+    recordings.push_back(io::read_recording(path));
+    const io::Recording& recording = recordings.back();
     for (const auto& column : recording.ignored_columns) {
       std::printf("  note: %s: column %s is not used\n", path.string().c_str(), column.c_str());
     }
@@ -53,15 +54,20 @@ std::vector<training::LabelledWindows> load_set(const training::TrainConfig& con
       throw std::runtime_error(path.string() + ": sample_rate_hz " + std::to_string(recording.metadata.sample_rate_hz) +
                                " differs from the configuration's " + std::to_string(config.features.sample_rate_hz));
     }
-    NormalizationStats stats;
-    try {
-      stats = training::level_walking_normalization(recording, config.features, config.normalization_margin_samples,
-                                                    min_samples);
-    } catch (const NormalizationError& e) {
-      throw std::runtime_error(path.string() + ": " + e.what());
-    }
-    set.push_back(training::window_recording(recording, config.features, stats, config.normalization_margin_samples));
-    std::printf("  %-10s %s: %zu samples, %zu windows\n", name, path.string().c_str(), recording.size(),
+  }
+  const auto min_samples = static_cast<std::size_t>(config.min_level_walking_s * config.features.sample_rate_hz);
+  std::vector<NormalizationStats> stats;
+  try {
+    stats = training::set_normalization(recordings, config.features, config.normalization_margin_samples, min_samples,
+                                        config.normalization);
+  } catch (const training::SetNormalizationError& e) {
+    throw std::runtime_error(paths[e.recording_index].string() + ": " + e.what());
+  }
+  std::vector<training::LabelledWindows> set;
+  for (std::size_t i = 0; i < recordings.size(); ++i) {
+    set.push_back(
+        training::window_recording(recordings[i], config.features, stats[i], config.normalization_margin_samples));
+    std::printf("  %-10s %s: %zu samples, %zu windows\n", name, paths[i].string().c_str(), recordings[i].size(),
                 set.back().windows.rows());
   }
   return set;
@@ -120,7 +126,8 @@ int run(const training::TrainConfig& config, const std::filesystem::path& config
               config.model_id.c_str(), config.features.window_length_samples, config.features.network_input_size());
   const auto train_set = load_set(config, config.train, "train");
   const auto validation_set = load_set(config, config.validation, "validation");
-  nn::Dataset train = training::make_dataset(config.kind(), train_set, config.skip_near_mode_change);
+  nn::Dataset train =
+      training::make_dataset(config.kind(), train_set, config.skip_near_mode_change, config.balance_modes);
   nn::Dataset validation = training::make_dataset(config.kind(), validation_set, config.skip_near_mode_change);
   std::printf("training samples: %zu, validation samples: %zu\n", train.samples(), validation.samples());
 

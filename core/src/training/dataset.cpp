@@ -1,7 +1,12 @@
 #include "gaitdds/core/training/dataset.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <string>
+#include <utility>
 
 #include "gaitdds/core/signal/gait_phase.hpp"
 
@@ -22,22 +27,68 @@ std::vector<bool> near_mode_change(const std::vector<io::ModeLabel>& mode, std::
   return near;
 }
 
-NormalizationStats level_walking_normalization(const io::Recording& recording, const FeatureConfig& features,
-                                               std::size_t margin_samples, std::size_t min_samples) {
+namespace {
+
+void add_level_walking(NormalizationAccumulator& accumulator, const io::Recording& recording,
+                       const FeatureConfig& features, std::size_t margin_samples) {
   const auto raw = extract_features(features, recording.sagittal());
   const std::vector<bool> near = near_mode_change(recording.mode, margin_samples);
-  NormalizationAccumulator accumulator;
   for (std::size_t i = 0; i < raw.size(); ++i) {
     if (raw[i] && recording.mode[i] == io::ModeLabel::LevelWalking && !near[i]) {
       accumulator.add(*raw[i]);
     }
   }
+}
+
+NormalizationStats finish_for(const NormalizationAccumulator& accumulator, const io::Recording& recording,
+                              std::size_t min_samples) {
   try {
     return accumulator.finish(min_samples);
   } catch (const NormalizationError& e) {
     throw NormalizationError("subject " + recording.metadata.subject + ", device " + recording.metadata.device_id +
                              ": " + e.what());
   }
+}
+
+}  // namespace
+
+NormalizationStats level_walking_normalization(const io::Recording& recording, const FeatureConfig& features,
+                                               std::size_t margin_samples, std::size_t min_samples) {
+  NormalizationAccumulator accumulator;
+  add_level_walking(accumulator, recording, features, margin_samples);
+  return finish_for(accumulator, recording, min_samples);
+}
+
+std::optional<NormalizationScope> parse_normalization_scope(std::string_view text) {
+  if (text == "recording") {
+    return NormalizationScope::Recording;
+  }
+  if (text == "device") {
+    return NormalizationScope::Device;
+  }
+  return std::nullopt;
+}
+
+std::vector<NormalizationStats> set_normalization(const std::vector<io::Recording>& recordings,
+                                                  const FeatureConfig& features, std::size_t margin_samples,
+                                                  std::size_t min_samples, NormalizationScope scope) {
+  const auto session_of = [&](const io::Recording& r) {
+    return scope == NormalizationScope::Device ? std::pair{r.metadata.subject, r.metadata.device_id}
+                                               : std::pair{std::to_string(&r - recordings.data()), std::string()};
+  };
+  std::map<std::pair<std::string, std::string>, NormalizationAccumulator> sessions;
+  for (const io::Recording& r : recordings) {
+    add_level_walking(sessions[session_of(r)], r, features, margin_samples);
+  }
+  std::vector<NormalizationStats> stats;
+  for (std::size_t i = 0; i < recordings.size(); ++i) {
+    try {
+      stats.push_back(finish_for(sessions.at(session_of(recordings[i])), recordings[i], min_samples));
+    } catch (const NormalizationError& e) {
+      throw SetNormalizationError(i, e.what());
+    }
+  }
+  return stats;
 }
 
 LabelledWindows window_recording(const io::Recording& recording, const FeatureConfig& features,
@@ -66,53 +117,83 @@ bool classifier_row(const LabelledWindows& r, std::size_t row) { return io::is_g
 
 }  // namespace
 
-nn::Dataset make_dataset(model::ModelKind kind, const std::vector<LabelledWindows>& recordings,
-                         bool skip_near_mode_change) {
-  const bool estimator = kind == model::ModelKind::Estimator;
-  const auto take = [&](const LabelledWindows& r, std::size_t row) {
-    if (skip_near_mode_change && r.near_mode_change[row]) {
-      return false;
+namespace {
+
+using SelectedRow = std::pair<const LabelledWindows*, std::size_t>;
+
+// Thins each mode's rows evenly (every k-th) to about the count of the rarest mode.
+std::vector<SelectedRow> balance_modes(const std::vector<SelectedRow>& rows) {
+  std::array<std::size_t, 3> count{};
+  for (const auto& [r, row] : rows) {
+    ++count[static_cast<std::size_t>(r->mode[row])];
+  }
+  std::size_t rarest = rows.size();
+  for (const std::size_t c : count) {
+    rarest = c > 0 ? std::min(rarest, c) : rarest;
+  }
+  std::array<double, 3> keep_every{};
+  for (std::size_t m = 0; m < 3; ++m) {
+    keep_every[m] = count[m] > 0 ? static_cast<double>(count[m]) / static_cast<double>(rarest) : 1.0;
+  }
+  std::array<double, 3> next{};
+  std::array<std::size_t, 3> seen{};
+  std::vector<SelectedRow> kept;
+  for (const auto& selected : rows) {
+    const auto m = static_cast<std::size_t>(selected.first->mode[selected.second]);
+    if (static_cast<double>(seen[m]++) >= next[m]) {
+      kept.push_back(selected);
+      next[m] += keep_every[m];
     }
-    return estimator ? estimator_row(r, row) : classifier_row(r, row);
-  };
-  std::size_t rows = 0;
+  }
+  return kept;
+}
+
+}  // namespace
+
+nn::Dataset make_dataset(model::ModelKind kind, const std::vector<LabelledWindows>& recordings,
+                         bool skip_near_mode_change, bool balance) {
+  const bool estimator = kind == model::ModelKind::Estimator;
+  std::vector<SelectedRow> rows;
   std::size_t input_size = 0;
   for (const auto& r : recordings) {
     input_size = r.windows.input_size;
     for (std::size_t row = 0; row < r.windows.rows(); ++row) {
-      rows += take(r, row) ? 1U : 0U;
-    }
-  }
-  nn::Dataset d;
-  d.inputs.resize(static_cast<Eigen::Index>(input_size), static_cast<Eigen::Index>(rows));
-  d.targets = nn::MatrixX<float>::Zero(3, static_cast<Eigen::Index>(rows));
-  if (estimator) {
-    d.mask = nn::MatrixX<float>::Ones(3, static_cast<Eigen::Index>(rows));
-  }
-  Eigen::Index column = 0;
-  for (const auto& r : recordings) {
-    for (std::size_t row = 0; row < r.windows.rows(); ++row) {
-      if (!take(r, row)) {
+      if (skip_near_mode_change && r.near_mode_change[row]) {
         continue;
       }
-      std::memcpy(d.inputs.col(column).data(), r.windows.row(row).data(), input_size * sizeof(float));
-      if (estimator) {
-        if (std::isnan(r.phase_percent[row])) {
-          d.mask(0, column) = d.mask(1, column) = 0.0F;
-        } else {
-          const PhaseVector v = phase_to_vector(r.phase_percent[row]);
-          d.targets(0, column) = static_cast<float>(v.x);
-          d.targets(1, column) = static_cast<float>(v.y);
-        }
-        if (std::isnan(r.slope_deg[row])) {
-          d.mask(2, column) = 0.0F;
-        } else {
-          d.targets(2, column) = static_cast<float>(r.slope_deg[row]);
-        }
-      } else {
-        d.targets(static_cast<Eigen::Index>(r.mode[row]), column) = 1.0F;
+      if (estimator ? estimator_row(r, row) : classifier_row(r, row)) {
+        rows.emplace_back(&r, row);
       }
-      ++column;
+    }
+  }
+  if (balance && !estimator) {
+    rows = balance_modes(rows);
+  }
+  nn::Dataset d;
+  const auto columns = static_cast<Eigen::Index>(rows.size());
+  d.inputs.resize(static_cast<Eigen::Index>(input_size), columns);
+  d.targets = nn::MatrixX<float>::Zero(3, columns);
+  if (estimator) {
+    d.mask = nn::MatrixX<float>::Ones(3, columns);
+  }
+  for (Eigen::Index column = 0; column < columns; ++column) {
+    const auto& [r, row] = rows[static_cast<std::size_t>(column)];
+    std::memcpy(d.inputs.col(column).data(), r->windows.row(row).data(), input_size * sizeof(float));
+    if (estimator) {
+      if (std::isnan(r->phase_percent[row])) {
+        d.mask(0, column) = d.mask(1, column) = 0.0F;
+      } else {
+        const PhaseVector v = phase_to_vector(r->phase_percent[row]);
+        d.targets(0, column) = static_cast<float>(v.x);
+        d.targets(1, column) = static_cast<float>(v.y);
+      }
+      if (std::isnan(r->slope_deg[row])) {
+        d.mask(2, column) = 0.0F;
+      } else {
+        d.targets(2, column) = static_cast<float>(r->slope_deg[row]);
+      }
+    } else {
+      d.targets(static_cast<Eigen::Index>(r->mode[row]), column) = 1.0F;
     }
   }
   return d;

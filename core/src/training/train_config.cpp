@@ -46,9 +46,11 @@ TrainConfig load_train_config(const std::filesystem::path& path) {
                          "epsilon",
                          "seed",
                          "threads",
+                         "normalization",
                          "normalization_margin_samples",
                          "min_level_walking_s",
                          "skip_near_mode_change",
+                         "balance_modes",
                          "initial_model"});
 
   TrainConfig config;
@@ -82,9 +84,18 @@ TrainConfig load_train_config(const std::filesystem::path& path) {
   reader.optional("epsilon", o.adam.epsilon);
   reader.optional("seed", o.seed);
   reader.optional("threads", o.threads);
+  if (reader.has("normalization")) {
+    const auto text = reader.required<std::string>("normalization");
+    const auto scope = parse_normalization_scope(text);
+    if (!scope) {
+      reader.fail("normalization", "must be recording or device, got '" + text + "'");
+    }
+    config.normalization = *scope;
+  }
   reader.optional("normalization_margin_samples", config.normalization_margin_samples);
   reader.optional("min_level_walking_s", config.min_level_walking_s);
   reader.optional("skip_near_mode_change", config.skip_near_mode_change);
+  reader.optional("balance_modes", config.balance_modes);
   if (reader.has("initial_model")) {
     config.initial_model = reader.path_field("initial_model");
   }

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gaitdds/core/io/recording.hpp"
@@ -25,6 +27,30 @@ namespace gaitdds::core::training {
                                                              const FeatureConfig& features, std::size_t margin_samples,
                                                              std::size_t min_samples);
 
+// Whose level walking normalises a recording: its own (the paper), or that of
+// every recording of the same subject and device in the set — one session with
+// the sensor in one place, as the services' calibration walk normalises it
+// (docs/training.md#normalisation).
+enum class NormalizationScope { Recording, Device };
+[[nodiscard]] std::optional<NormalizationScope> parse_normalization_scope(
+    std::string_view text);  // "recording", "device"
+
+// Too little level walking for recording `recording_index` of a set (its
+// subject and device are in the message).
+class SetNormalizationError : public NormalizationError {
+ public:
+  SetNormalizationError(std::size_t index, const std::string& message)
+      : NormalizationError(message), recording_index(index) {}
+  std::size_t recording_index;
+};
+
+// One normalisation per recording of `recordings`, by `scope`. Throws
+// SetNormalizationError.
+[[nodiscard]] std::vector<NormalizationStats> set_normalization(const std::vector<io::Recording>& recordings,
+                                                                const FeatureConfig& features,
+                                                                std::size_t margin_samples, std::size_t min_samples,
+                                                                NormalizationScope scope);
+
 // Network inputs of one recording with the labels of the sample that
 // completed each window.
 struct LabelledWindows {
@@ -43,8 +69,10 @@ struct LabelledWindows {
 //             slope; targets (cos, sin of the phase, slope), unknowns masked.
 //  classifier: rows labelled LW, SA or SD; one-hot targets.
 // Rows near a mode change are left out when skip_near_mode_change is set.
+// balance_modes (classifier only): each mode's rows are thinned evenly to
+// about the count of the rarest mode, so level walking does not outweigh stairs.
 [[nodiscard]] nn::Dataset make_dataset(model::ModelKind kind, const std::vector<LabelledWindows>& recordings,
-                                       bool skip_near_mode_change);
+                                       bool skip_near_mode_change, bool balance_modes = false);
 
 [[nodiscard]] std::vector<std::string> output_names(model::ModelKind kind);
 

@@ -9,6 +9,7 @@
 #include "gaitdds/core/model/model.hpp"
 #include "gaitdds/core/nn/trainer.hpp"
 #include "gaitdds/core/signal/feature_config.hpp"
+#include "gaitdds/core/training/dataset.hpp"
 
 namespace gaitdds::core::training {
 
@@ -25,9 +26,11 @@ struct TrainConfig {
   std::vector<std::filesystem::path> validation;
   FeatureConfig features;
   nn::TrainingOptions options;
+  NormalizationScope normalization = NormalizationScope::Recording;
   std::size_t normalization_margin_samples = 258;  // level walking this far from a mode change normalises
   double min_level_walking_s = 5.0;
   bool skip_near_mode_change = false;  // leave transition windows out of training
+  bool balance_modes = false;          // classifier: thin LW/SA/SD rows to the rarest mode's count
   // Fine-tuning: start from this model's weights, output scaling and features
   // instead of random weights (empty: train from scratch).
   std::filesystem::path initial_model;

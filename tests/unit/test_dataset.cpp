@@ -1,0 +1,86 @@
+#include <gtest/gtest.h>
+
+#include "gaitdds/core/sim/gait_simulator.hpp"
+#include "gaitdds/core/training/dataset.hpp"
+
+namespace {
+
+using namespace gaitdds::core;
+
+io::Recording walk(io::ModeLabel mode, const std::string& device_id) {
+  sim::Scenario scenario;
+  scenario.segments = {{io::ModeLabel::NotWalking, 2.0, 30.0}, {mode, 20.0, 30.0}};
+  io::Recording r = sim::GaitSimulator(scenario).simulate();
+  r.metadata.subject = "p1";
+  r.metadata.device_id = device_id;
+  return r;
+}
+
+TEST(SetNormalization, DeviceScopePoolsTheLevelWalkingOfOneSubjectsDevice) {
+  const FeatureConfig features;
+  const std::vector<io::Recording> set{walk(io::ModeLabel::LevelWalking, "shank"),
+                                       walk(io::ModeLabel::StairAscent, "shank")};
+  const NormalizationStats own = training::level_walking_normalization(set[0], features, 50, 1000);
+
+  const auto pooled = training::set_normalization(set, features, 50, 1000, training::NormalizationScope::Device);
+  ASSERT_EQ(pooled.size(), 2U);
+  for (const NormalizationStats& s : pooled) {  // the stairs-only walk is normalised by the level walk
+    EXPECT_EQ(s.samples_used, own.samples_used);
+    for (std::size_t f = 0; f < own.mean.size(); ++f) {
+      EXPECT_DOUBLE_EQ(s.mean[f], own.mean[f]);
+      EXPECT_DOUBLE_EQ(s.std[f], own.std[f]);
+    }
+  }
+
+  try {
+    (void)training::set_normalization(set, features, 50, 1000, training::NormalizationScope::Recording);
+    FAIL() << "the stairs-only walk has no level walking of its own";
+  } catch (const training::SetNormalizationError& e) {
+    EXPECT_EQ(e.recording_index, 1U);
+    EXPECT_NE(std::string(e.what()).find("subject p1, device shank"), std::string::npos) << e.what();
+  }
+
+  const std::vector<io::Recording> two_devices{set[0], walk(io::ModeLabel::StairAscent, "other-shank")};
+  try {
+    (void)training::set_normalization(two_devices, features, 50, 1000, training::NormalizationScope::Device);
+    FAIL() << "another device's level walking must not normalise this one";
+  } catch (const training::SetNormalizationError& e) {
+    EXPECT_EQ(e.recording_index, 1U);
+  }
+  EXPECT_EQ(training::parse_normalization_scope("device"), training::NormalizationScope::Device);
+  EXPECT_FALSE(training::parse_normalization_scope("subject"));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(MakeDataset, BalancedModesThinLevelWalkingToTheRarestMode) {
+  const FeatureConfig features;
+  std::vector<training::LabelledWindows> set;
+  for (const auto& [mode, seconds] :
+       {std::pair{io::ModeLabel::LevelWalking, 40.0}, std::pair{io::ModeLabel::StairAscent, 10.0},
+        std::pair{io::ModeLabel::StairDescent, 10.0}}) {
+    sim::Scenario scenario;
+    scenario.segments = {{mode, seconds, 30.0}};
+    const io::Recording r = sim::GaitSimulator(scenario).simulate();
+    const auto stats =
+        training::level_walking_normalization(walk(io::ModeLabel::LevelWalking, "shank"), features, 50, 1000);
+    set.push_back(training::window_recording(r, features, stats, 50));
+  }
+  const auto count = [](const gaitdds::core::nn::Dataset& d, Eigen::Index mode) {
+    return static_cast<std::size_t>(d.targets.row(mode).sum());
+  };
+  const auto all = training::make_dataset(model::ModelKind::Classifier, set, false);
+  const auto balanced = training::make_dataset(model::ModelKind::Classifier, set, false, true);
+  EXPECT_GT(count(all, 0), 3 * count(all, 1));
+  const std::size_t rarest = std::min(count(all, 1), count(all, 2));
+  for (Eigen::Index m = 0; m < 3; ++m) {
+    EXPECT_NEAR(static_cast<double>(count(balanced, m)), static_cast<double>(rarest), 2.0) << m;
+  }
+  const auto estimator_rows = training::make_dataset(model::ModelKind::Estimator, set, false, true).samples();
+  EXPECT_EQ(estimator_rows, training::make_dataset(model::ModelKind::Estimator, set, false).samples())
+      << "balancing is for the classifier only";
+}
+
+}  // namespace
