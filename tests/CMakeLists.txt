@@ -64,6 +64,11 @@ add_test(NAME tools.gait_foot_events_ipol
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gait_foot_events.sh $<TARGET_FILE_DIR:gait-foot-events>/..
           ${CMAKE_CURRENT_BINARY_DIR}/gait-foot-events-work ${GAITDDS_SHARED_DATA_DIR}/ipol-foot-events)
 set_tests_properties(tools.gait_foot_events_ipol PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME tools.gait_import_hugadb
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gait_import.sh $<TARGET_FILE_DIR:gait-import>/..
+          ${CMAKE_CURRENT_BINARY_DIR}/gait-import-work ${GAITDDS_SHARED_DATA_DIR}/hugadb
+          ${PROJECT_SOURCE_DIR}/models/hugadb)
+set_tests_properties(tools.gait_import_hugadb PROPERTIES SKIP_RETURN_CODE 77)
 
 # The MCU link: protocol, units, and real pseudo-terminals and loopback sockets.
 add_executable(gaitdds_mcu_link_tests unit/test_mcu_protocol.cpp unit/test_mcu_links.cpp)

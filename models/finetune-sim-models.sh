@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# The paper's proposed personalisation, measured: fine-tunes the
+# simulator-trained estimator and classifier (models/sim/) on a few minutes of
+# one held-out HuGaDB subject's right leg — subject 8: a stair-ascent and a
+# stair-descent recording with the level walking between the flights — and
+# scores the simulator models, the fine-tuned ones and the HuGaDB-trained ones
+# (models/hugadb/) on that subject's other recordings. Writes
+# models/hugadb/finetune.txt. Run models/train-hugadb-models.sh first (it
+# imports HuGaDB into the work folder).
+# Usage: models/finetune-sim-models.sh [build-dir=build/release] [work-dir=build/hugadb-models]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+build=${1:-build/release}
+work=${2:-build/hugadb-models}
+tools=$(cd "$build/tools" && pwd)
+work=$(cd "$work" && pwd)
+rec=$work/recordings
+if [[ ! -f "$rec/import-report.tsv" ]]; then
+  echo "finetune-sim-models: $rec has no import; run models/train-hugadb-models.sh first" >&2
+  exit 2
+fi
+personal=("$rec/HuGaDB_v1_various_08_05_right.csv" "$rec/HuGaDB_v1_various_08_13_right.csv")
+others=()
+for f in "$rec"/HuGaDB_v1_various_08_*.csv; do
+  [[ " ${personal[*]} " == *" $f "* ]] || others+=("$f")
+done
+comma_list() { local IFS=,; echo "$*"; }
+validation=$(comma_list "$rec"/HuGaDB_v1_various_07_*.csv)  # the validation subject of the HuGaDB models
+train=$(comma_list "${personal[@]}")
+
+mkdir -p "$work/finetune"
+for role in estimator classifier; do
+  cat > "$work/finetune/$role.yaml" <<YAML
+model: $role
+model_id: $role-sim-finetuned-hugadb-08
+initial_model: $root/models/sim/$role.model
+output: $role.model
+train: [$train]
+validation: [$validation]
+normalization: device
+$([[ $role == estimator ]] || echo "balance_modes: true")
+normalization_margin_samples: 50
+seed: 1
+threads: 1
+YAML
+  "$tools/gait-train/gait-train" "$work/finetune/$role.yaml" | tail -2
+done
+
+{
+  echo "Fine-tuning on ${#personal[@]} recordings of subject 8's right leg:"
+  awk -F'\t' '$1 ~ /various_08_(05|13)/ && $2 == "right" { s += $6 } END { printf "  %.1f min of walking and stairs\n", s / 60 }' \
+    "$rec/import-report.tsv"
+  for set in "simulator models:$root/models/sim" "simulator models fine-tuned on subject 8:$work/finetune" \
+    "HuGaDB models:$root/models/hugadb"; do
+    echo
+    echo "== ${set%%:*} on subject 8's other ${#others[@]} recordings =="
+    models=${set#*:}
+    "$tools/gait-eval/gait-eval" --estimator "$models/estimator.model" --classifier "$models/classifier.model" \
+      --normalization device --normalization-margin-samples 50 --columns-by-subject "${others[@]}" | sed -n '2,8p'
+  done
+} | tee "$root/models/hugadb/finetune.txt"
