@@ -5,7 +5,7 @@
 # answering the good ones.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 43
 
-make_walk LW:8,SA:4
+make_walk NW:2,LW:8,SA:4
 start_services
 "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1.5 --linger-s 0.5 --print-every-s 4 \
   --corrupt-every 97 --garbage-every 61 --drop-every 89 --uplink-log "$WORK/uplink.csv" \

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Kills the estimator (SIGKILL) mid-stream: the bridge's downlink must turn
 # invalid within two deadline periods (2 × 10 ms) of the last valid answer,
-# and valid again after the estimator is restarted.
+# and valid again after the estimator is restarted (3 s later) and its
+# pseudo-integrators, started from rest mid-stride, have settled (3 s more).
 source "$(dirname "$0")/lib.sh" "$1" "$2" 42
 
 make_walk NW:2,LW:14
@@ -20,28 +21,14 @@ stop bridge
 stop estimator
 stop classifier
 
-# The outage: the first stretch of more than 100 ms between two valid
-# answers once walking (400 valid answers in; the standing start has gaps). Detection: from its last valid answer to the first frame that says
-# invalid. No valid answer after it at all: never recovered.
-read -r last_valid first_invalid next_valid <<< "$(awk -F, '
-  NR > 1 {
-    t = $1 / 1e6
-    if ($3 == 1) {
-      if (!found && valid > 400 && t - prev > 100) { found = 1; start = prev; flagged = inv; resumed = t }
-      prev = t; inv = -1; valid++
-    } else if (inv < 0) { inv = t }
-  }
-  END {
-    if (!found) { start = prev; flagged = inv; resumed = -1 }
-    printf "%.3f %.3f %.3f\n", start, flagged, resumed
-  }' "$WORK/downlink.csv")"
+read -r last_valid first_invalid next_valid <<< "$(downlink_outage "$WORK/downlink.csv")"
 detection_ms=$(awk -v a="$last_valid" -v b="$first_invalid" 'BEGIN { printf "%.1f", b - a }')
 awk -v d="$detection_ms" 'BEGIN { exit !(d > 0 && d <= 20.0) }' ||
   fail "downlink did not turn invalid within 20 ms of the last valid answer (${detection_ms} ms)"
 awk -v r="$next_valid" 'BEGIN { exit !(r > 0) }' || fail "no valid answer after the estimator was restarted"
 outage_ms=$(awk -v a="$last_valid" -v b="$next_valid" 'BEGIN { printf "%.0f", b - a }')
 echo "estimator killed: last valid answer → first invalid frame ${detection_ms} ms (limit 20 ms); valid again after ${outage_ms} ms"
-awk -v o="$outage_ms" 'BEGIN { exit !(o > 2000 && o < 8000) }' || fail "the outage lasted ${outage_ms} ms, expected 3-5 s"
+awk -v o="$outage_ms" 'BEGIN { exit !(o > 5000 && o < 9000) }' || fail "the outage lasted ${outage_ms} ms, expected 6-8 s"
 after=$(awk -F, -v t="$next_valid" 'NR > 1 && $1 / 1e6 >= t && $3 == 1 { n++ } END { print n + 0 }' "$WORK/downlink.csv")
 [[ $after -gt 200 ]] || fail "only $after valid answers after the restart"
 echo "PASSED"

@@ -34,7 +34,7 @@ grep "stopped:" "$WORK/recorder.log"
 
 samples=$(($(wc -l < "$WORK/walk.csv") - 1))
 "$CHECK_RECORDING" --recordings "$WORK/recordings" --walk "$WORK/walk.csv" --calibration "$WORK/calibration.yaml" \
-  --estimator "$MODELS/estimator.model" --classifier "$MODELS/classifier.model" --min-valid $((samples - 480)) \
+  --estimator "$MODELS/estimator.model" --classifier "$MODELS/classifier.model" --min-valid $((samples - 540)) \
   --dump-csv "$WORK/decoded.csv" || fail "the recording differs from the offline pipeline"
 
 recording=$(ls "$WORK"/recordings/*.mcap | head -1)

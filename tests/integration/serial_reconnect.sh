@@ -4,7 +4,7 @@
 # sequence numbers as a new count and answer again, without a restart.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 44
 
-make_walk LW:5
+make_walk NW:2,LW:5
 start_services
 "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1.5 --linger-s 0.2 --print-every-s 0 \
   --downlink-log "$WORK/downlink-1.csv" > "$WORK/mcu-sim-1.log" 2>&1 || fail "first gait-mcu-sim failed"

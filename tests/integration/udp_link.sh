@@ -24,5 +24,5 @@ stop bridge
 stop estimator
 stop classifier
 
-check_against_batch "$WORK/sensor_bridge_udp.yaml" 480  # 2 s standing, the start of walking
+check_against_batch "$WORK/sensor_bridge_udp.yaml" 540  # 2 s standing, the start of walking
 echo "PASSED"

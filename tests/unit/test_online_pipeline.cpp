@@ -86,7 +86,8 @@ TEST(DevicePipeline, WithoutGapsItProducesTheSameWindowsAsBatchPreprocessing) {
     if (r.window_ready) {
       const auto expected = batch.row(row++);
       ASSERT_EQ(window_of(pipeline), std::vector<float>(expected.begin(), expected.end())) << i;
-      EXPECT_EQ(r.readiness, Readiness::Valid);
+      // The walk starts mid-stride: not valid before the integrators settle (3 s).
+      EXPECT_EQ(r.readiness, i + 1 >= 600 ? Readiness::Valid : Readiness::InputGap) << i;
     } else {
       EXPECT_EQ(r.readiness, Readiness::InputGap);
     }
@@ -98,6 +99,7 @@ TEST(DevicePipeline, ShortGapsAreBridgedAndLongGapsRestartTheWindow) {
   const io::Recording& walk = transitions_walk();
   DevicePipelineConfig config;
   config.max_bridged_gap_samples = 4;
+  config.restart_settle_s = 0.0;  // the gap handling alone (settling: the next test)
   DevicePipeline pipeline(config);
   pipeline.set_calibration(plausible_stats());
   for (std::uint32_t i = 0; i < 100; ++i) {
@@ -138,6 +140,46 @@ TEST(DevicePipeline, ShortGapsAreBridgedAndLongGapsRestartTheWindow) {
   EXPECT_EQ(pipeline.counters().missing_samples, 13U);
   EXPECT_EQ(pipeline.counters().bridged_samples, 3U);
   EXPECT_EQ(pipeline.counters().window_restarts, 1U);
+}
+
+TEST(DevicePipeline, AfterARestartMidWalkNothingIsValidUntilTheIntegratorsSettle) {
+  const io::Recording& walk = transitions_walk();
+  DevicePipelineConfig config;
+  DevicePipeline pipeline(config);
+  pipeline.set_calibration(plausible_stats());
+  std::uint32_t i = 0;
+  for (; i < 1000; ++i) {
+    pipeline.step({i, sample_at(walk, i), false});
+  }
+  EXPECT_EQ(pipeline.step({i, sample_at(walk, i), false}).readiness, Readiness::Valid);
+  // A 2 s gap mid-walk (a cut cable): the window refills in 60 samples, but
+  // the pseudo-integrators start from rest mid-stride.
+  i += 401;
+  std::size_t first_valid = 0;
+  for (std::size_t k = 0; k < 700; ++k, ++i) {
+    const DeviceStepResult r = pipeline.step({i, sample_at(walk, i), false});
+    if (r.readiness == Readiness::Valid && first_valid == 0) {
+      first_valid = k;
+    }
+    if (k >= 60 && k < 599) {
+      ASSERT_TRUE(r.window_ready) << k;
+      ASSERT_EQ(r.readiness, Readiness::InputGap) << k;
+    }
+  }
+  EXPECT_EQ(first_valid, 599U) << "valid again after 3 s (600 samples, counting the first one)";
+
+  // Starting from standing, rest is the right state: valid as soon as walking.
+  const io::Recording demo = sim::GaitSimulator(sim::named_scenario("demo", 3)).simulate();
+  DevicePipeline from_standing(config);
+  from_standing.set_calibration(plausible_stats());
+  std::size_t first_walking_valid = 0;
+  for (std::uint32_t k = 0; k < demo.size() && first_walking_valid == 0; ++k) {
+    if (from_standing.step({k, sample_at(demo, k), false}).readiness == Readiness::Valid) {
+      first_walking_valid = k;
+    }
+  }
+  EXPECT_GT(first_walking_valid, 600U) << "3 s standing first";
+  EXPECT_LT(first_walking_valid, 600U + 200U) << "then valid within a second of walking, not 3 s later";
 }
 
 TEST(DevicePipeline, InvalidAndDuplicateSamplesAreFaultsThatDoNotTouchTheState) {

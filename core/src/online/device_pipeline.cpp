@@ -26,7 +26,17 @@ DevicePipeline::DevicePipeline(const DevicePipelineConfig& config)
       preprocessor_(config.features),
       standstill_(config.standstill, config.features.sample_rate_hz),
       online_samples_needed_(
-          static_cast<std::size_t>(std::lround(config.online_calibration_walking_s * config.features.sample_rate_hz))) {
+          static_cast<std::size_t>(std::lround(config.online_calibration_walking_s * config.features.sample_rate_hz))),
+      restart_settle_samples_(
+          static_cast<std::size_t>(std::lround(config.restart_settle_s * config.features.sample_rate_hz))),
+      unsettled_samples_left_(restart_settle_samples_) {}
+
+void DevicePipeline::restart_window() {
+  preprocessor_.reset();
+  standstill_.reset();
+  last_sample_.reset();
+  unsettled_samples_left_ = restart_settle_samples_;
+  ++counters_.window_restarts;
 }
 
 void DevicePipeline::set_calibration(const NormalizationStats& stats) {
@@ -94,16 +104,10 @@ DeviceStepResult DevicePipeline::step(const DeviceInput& input) {
       bridge_gap(sample, seq.missing);
       result.gap_bridged = true;
     } else {
-      preprocessor_.reset();
-      standstill_.reset();
-      last_sample_.reset();
-      ++counters_.window_restarts;
+      restart_window();
     }
   } else if (seq.kind == SequenceStep::Kind::Restart) {
-    preprocessor_.reset();
-    standstill_.reset();
-    last_sample_.reset();
-    ++counters_.window_restarts;
+    restart_window();
   }
 
   if (!usable) {
@@ -114,10 +118,14 @@ DeviceStepResult DevicePipeline::step(const DeviceInput& input) {
   }
   const PreprocessStatus status = feed(sample);
   const bool standing = standstill_.step(sample.gyro_ml_radps);
+  unsettled_samples_left_ = standing ? 0 : unsettled_samples_left_ - std::min<std::size_t>(unsettled_samples_left_, 1);
   accumulate_calibration(standing, result);
   if (status == PreprocessStatus::Uncalibrated || online_) {
     result.readiness = Readiness::Calibrating;
   } else if (status != PreprocessStatus::WindowReady) {
+    result.readiness = Readiness::InputGap;
+  } else if (unsettled_samples_left_ > 0) {
+    result.window_ready = true;  // estimates are computed, but not valid yet
     result.readiness = Readiness::InputGap;
   } else {
     result.window_ready = true;

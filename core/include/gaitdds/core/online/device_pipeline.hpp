@@ -18,7 +18,7 @@ enum class Readiness {
   Valid,        // the window is full and normalised, the device is walking
   Calibrating,  // no normalisation for this device yet
   NotWalking,   // standing still
-  InputGap,     // the window is refilling after a start, a long gap or invalid input
+  InputGap,     // the window is refilling, or its integrators settling, after a start, a long gap or invalid input
   Fault,        // this sample was invalid, duplicated or out of order: it was not used
 };
 [[nodiscard]] const char* to_string(Readiness readiness);
@@ -29,6 +29,12 @@ struct DevicePipelineConfig {
   // Gaps up to this many missing samples are bridged by linear interpolation
   // between the samples either side; longer ones restart the window.
   std::uint32_t max_bridged_gap_samples = 4;
+  // After a start or a restart the pseudo-integrated features (angle, τ = 1 s)
+  // start from rest; mid-stride that is wrong and decays only with τ, so the
+  // estimates are garbage for seconds (measured: wrong mode for 2.5 s after a
+  // 2 s cut). Not valid until this many samples have passed (3 τ: 5 % left)
+  // or the device has been standing, where rest is right.
+  double restart_settle_s = 3.0;
   // Online calibration: this much walking (not standing, mode label level or
   // unknown) is accumulated before the normalisation is computed...
   double online_calibration_walking_s = 20.0;
@@ -90,6 +96,7 @@ class DevicePipeline {
   PreprocessStatus feed(const SagittalSample& sample);
   void bridge_gap(const SagittalSample& next, std::uint32_t missing);
   void accumulate_calibration(bool standing, DeviceStepResult& result);
+  void restart_window();
 
   DevicePipelineConfig config_;
   Preprocessor preprocessor_;
@@ -101,6 +108,8 @@ class DevicePipeline {
   std::size_t online_samples_needed_;
   std::optional<bool> mode_is_level_;
   std::size_t settled_samples_ = 0;  // walking samples since standing or a label change
+  std::size_t restart_settle_samples_;
+  std::size_t unsettled_samples_left_;  // after a (re)start, before the features can be trusted
   DeviceCounters counters_;
   std::string calibration_error_;
 };
