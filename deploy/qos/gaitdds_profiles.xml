@@ -35,6 +35,32 @@
       </rtps>
     </participant>
 
+    <!-- The same participant for networks without multicast: it discovers the others
+         through a Fast DDS discovery server (fast-discovery-server -i 0, whose GUID prefix
+         is the one below) at this address and port. deploy/launch.sh - -discovery-server
+         ADDR:PORT writes its own address and port into a copy of this file. -->
+    <participant profile_name="gaitdds_participant_discovery_client">
+      <rtps>
+        <userTransports><transport_id>gaitdds_udp</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <discoveryServersList>
+              <RemoteServer prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41">
+                <metatrafficUnicastLocatorList>
+                  <locator><udpv4><address>127.0.0.1</address><port>11811</port></udpv4></locator>
+                </metatrafficUnicastLocatorList>
+              </RemoteServer>
+            </discoveryServersList>
+            <clientAnnouncementPeriod><sec>0</sec><nanosec>250000000</nanosec></clientAnnouncementPeriod>
+            <leaseDuration><sec>1</sec><nanosec>0</nanosec></leaseDuration>
+            <leaseAnnouncement><sec>0</sec><nanosec>250000000</nanosec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
     <!-- gait/imu: sensor bridge → estimator, classifier, recorder. 200 Hz per device. -->
     <data_writer profile_name="imu_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>

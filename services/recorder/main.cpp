@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "gaitdds/recorder/recorder.hpp"
+#include "gaitdds/service/dds_overrides.hpp"
 
 int main(int argc, char** argv) {
   gaitdds::service::ShutdownSignal shutdown;  // first: every later thread inherits the blocked signals
@@ -14,10 +15,13 @@ int main(int argc, char** argv) {
       ->required();
   std::string output_dir;
   app.add_option("-o,--output-dir", output_dir, "folder for the recordings (overrides files.output_dir)");
+  gaitdds::service::DdsOverrides dds_overrides;
+  dds_overrides.add_options(app);
   CLI11_PARSE(app, argc, argv);
   spdlog::set_pattern("%Y-%m-%d %H:%M:%S.%e recorder %^%l%$: %v");
   try {
     auto config = gaitdds::recorder::load_recorder_config(config_path);
+    dds_overrides.apply(config.common);
     gaitdds::service::apply_log_level(config.common);
     if (!output_dir.empty()) {
       config.files.output_dir = output_dir;

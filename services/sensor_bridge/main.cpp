@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "gaitdds/sensor_bridge/sensor_bridge.hpp"
+#include "gaitdds/service/dds_overrides.hpp"
 
 int main(int argc, char** argv) {
   gaitdds::service::ShutdownSignal shutdown;  // first: every later thread inherits the blocked signals
@@ -15,10 +16,13 @@ int main(int argc, char** argv) {
       ->required();
   std::string serial_device;
   app.add_option("--serial-device", serial_device, "serial device to open (overrides link.serial.device)");
+  gaitdds::service::DdsOverrides dds_overrides;
+  dds_overrides.add_options(app);
   CLI11_PARSE(app, argc, argv);
   spdlog::set_pattern("%Y-%m-%d %H:%M:%S.%e sensor_bridge %^%l%$: %v");
   try {
     auto config = gaitdds::sensor_bridge::load_bridge_config(config_path);
+    dds_overrides.apply(config.common);
     gaitdds::service::apply_log_level(config.common);
     if (!serial_device.empty()) {
       if (!config.serial) {

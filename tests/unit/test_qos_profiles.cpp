@@ -4,6 +4,7 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include <fstream>
+#include <sstream>
 
 #include "gaitdds/service/dds_session.hpp"
 #include "gaitdds/service/topic_names.hpp"
@@ -83,6 +84,22 @@ TEST_F(QosProfiles, ParticipantsDropADeadHostWithinASecond) {
       fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile("gaitdds_participant", qos),
       ReturnCode_t::RETCODE_OK);
   EXPECT_LE(seconds(qos.wire_protocol().builtin.discovery_config.leaseDuration), 1.0);
+}
+
+TEST_F(QosProfiles, TheDiscoveryClientFindsTheServerOfId0AndDropsADeadHostAsFast) {
+  fdds::DomainParticipantQos qos;
+  ASSERT_EQ(fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+                "gaitdds_participant_discovery_client", qos),
+            ReturnCode_t::RETCODE_OK);
+  const auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  EXPECT_EQ(discovery.discoveryProtocol, eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT);
+  ASSERT_EQ(discovery.m_DiscoveryServers.size(), 1U);
+  std::ostringstream prefix;
+  prefix << discovery.m_DiscoveryServers.front().guidPrefix;
+  EXPECT_EQ(prefix.str(), "44.53.00.5f.45.50.52.4f.53.49.4d.41") << "fast-discovery-server -i 0";
+  EXPECT_LE(seconds(discovery.leaseDuration), 1.0);
+  EXPECT_TRUE(qos.transport().user_transports.size() == 1 && !qos.transport().use_builtin_transports)
+      << "UDP only, as the multicast profile";
 }
 
 class BadProfiles : public gaitdds::test::TempDirTest {};

@@ -6,6 +6,7 @@
 #include <exception>
 #include <string>
 
+#include "gaitdds/service/dds_overrides.hpp"
 #include "gaitdds/service/inference_service.hpp"
 #include "gaitdds/service/shutdown_signal.hpp"
 
@@ -25,11 +26,14 @@ int run_inference_service(int argc, char** argv, const std::string& description)
                "ignore the calibration file and calibrate every device online from its first level walking");
   app.add_option("--calibration-file", calibration_file,
                  "per-device normalisation: loaded at start, online results saved (overrides calibration.file)");
+  DdsOverrides dds_overrides;
+  dds_overrides.add_options(app);
   CLI11_PARSE(app, argc, argv);
   spdlog::set_pattern(std::string("%Y-%m-%d %H:%M:%S.%e ") + Output::kServiceName + " %^%l%$: %v");
 
   try {
     InferenceServiceConfig config = load_inference_config(config_path);
+    dds_overrides.apply(config.common);
     config.recalibrate = recalibrate;
     if (!calibration_file.empty()) {
       config.calibration_file = calibration_file;
