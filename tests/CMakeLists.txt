@@ -93,11 +93,13 @@ gaitdds_set_warnings(check_downlink)
 add_executable(check_recording integration/check_recording.cpp)
 target_link_libraries(check_recording PRIVATE gaitdds::service CLI11::CLI11)
 gaitdds_set_warnings(check_recording)
-foreach(test streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link
+foreach(test streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link launch_supervision
+             link_cut discovery_server
              online_calibration replay_record)
   add_test(NAME integration.${test}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/${test}.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${test})
-  set_tests_properties(integration.${test} PROPERTIES TIMEOUT 180 RESOURCE_LOCK realtime_pipeline)
+  set_tests_properties(integration.${test} PROPERTIES TIMEOUT 180 RESOURCE_LOCK realtime_pipeline
+                       SKIP_RETURN_CODE 77)
 endforeach()
 # Foxglove's own readers on what replay_record recorded (needs its files).
 set_tests_properties(integration.replay_record PROPERTIES FIXTURES_SETUP gaitdds_recording)
