@@ -46,6 +46,11 @@ if(NOT GAITDDS_SANITIZE)
             ${CMAKE_CURRENT_BINARY_DIR}/package_consumer)
   add_test(NAME repository.clang_format
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+  # The MCU frame decoder under libFuzzer (its own clang build with ASan and
+  # UBSan): the committed corpus, then 30 s of new inputs.
+  add_test(NAME fuzz.mcu_frame_decoder
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${CMAKE_CURRENT_BINARY_DIR}/fuzz-work 30)
+  set_tests_properties(fuzz.mcu_frame_decoder PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)
 endif()
 
 # Command-line tools, end to end (training, evaluation, bad configurations, Ctrl-C).
