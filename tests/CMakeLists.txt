@@ -99,7 +99,7 @@ add_executable(check_recording integration/check_recording.cpp)
 target_link_libraries(check_recording PRIVATE gaitdds::service CLI11::CLI11)
 gaitdds_set_warnings(check_recording)
 foreach(test streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link launch_supervision
-             link_cut discovery_server
+             link_cut discovery_server malformed_inputs
              online_calibration replay_record)
   add_test(NAME integration.${test}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/${test}.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${test})

@@ -25,9 +25,13 @@ DdsSession::DdsSession(const DdsOptions& options) {
   fdds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(options.participant_profile, qos) !=
       eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-    throw StartupError("participant profile '" + options.participant_profile +
-                       "' not found: set dds.profiles_file or FASTRTPS_DEFAULT_PROFILES_FILE to deploy/qos/"
-                       "gaitdds_profiles.xml");
+    if (options.profiles_file.empty()) {
+      throw StartupError("dds.participant_profile: '" + options.participant_profile +
+                         "' not found: set dds.profiles_file or FASTRTPS_DEFAULT_PROFILES_FILE to deploy/qos/"
+                         "gaitdds_profiles.xml");
+    }
+    throw StartupError(options.profiles_file + ": dds.participant_profile: no participant profile '" +
+                       options.participant_profile + "' in it");
   }
   if (!options.participant_name.empty()) {
     qos.name(options.participant_name);
