@@ -95,6 +95,24 @@ TEST_F(RecorderFiles, AFlushedFileSurvivesTheProcessDying) {
   EXPECT_EQ(c.messages.size(), 7U);
 }
 
+TEST_F(RecorderFiles, ARecorderRestartedWithinTheSameSecondNeverOverwritesItsPredecessor) {
+  const auto o = options(dir_ / "out");
+  std::filesystem::create_directories(o.output_dir);
+  std::string first;
+  {
+    recorder::RecordingFiles killed(o, channels_, "x");
+    write_messages(killed, 7);
+    killed.tick();
+    first = killed.stats().current_file;
+    recorder::RecordingFiles successor(o, channels_, "x");  // same prefix, same second, index 000 again
+    write_messages(successor, 3);
+    successor.tick();
+    EXPECT_NE(successor.stats().current_file, first);
+  }
+  EXPECT_EQ(mcap::read_file(first).messages.size(), 7U) << "the first file is intact";
+  EXPECT_EQ(mcap_files(dir_ / "out").size(), 2U);
+}
+
 TEST_F(RecorderFiles, AnUnwritableFolderIsAStatusNotACrashAndRecordingResumes) {
   std::ofstream(dir_ / "blocker") << "a file where the folder should be";
   recorder::RecordingFiles files(options(dir_ / "blocker" / "out"), channels_, "x");

@@ -23,9 +23,17 @@ std::filesystem::path RecordingFiles::next_path_locked() {
   gmtime_r(&now, &utc);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", &utc);
-  char index[16];
-  std::snprintf(index, sizeof index, "%03u", file_index_++);
-  return options_.output_dir / (options_.file_prefix + "-" + stamp + "-" + index + ".mcap");
+  // A recorder restarted within the same second (a crash, the launcher's
+  // 0.5 s back-off) must not overwrite the file its predecessor left.
+  while (true) {
+    char index[16];
+    std::snprintf(index, sizeof index, "%03u", file_index_++);
+    std::filesystem::path path = options_.output_dir / (options_.file_prefix + "-" + stamp + "-" + index + ".mcap");
+    std::error_code ignored;
+    if (!std::filesystem::exists(path, ignored)) {
+      return path;
+    }
+  }
 }
 
 void RecordingFiles::record_error_locked(const std::string& error) {
