@@ -1,56 +1,90 @@
 #!/usr/bin/env bash
-# deploy/launch.sh supervising a whole role: kill -9 the estimator mid-walk;
-# the bridge's downlink must turn invalid within two deadline periods (20 ms),
-# the launcher must restart the estimator (and nothing else), and valid
-# estimates must resume once the restarted estimator's pseudo-integrators
-# have settled: within 5 s of the kill (0.5 s back-off, start-up, 3 s
-# settling; the 2 s of the deployment issue are not met, docs/services.md). SIGTERM to the launcher stops
-# every service and exits 0; a role with a broken configuration exits 2.
+# deploy/launch.sh supervising a whole role, with kill -9 of the estimator,
+# then the classifier, then the recorder, mid-walk:
+#  - estimator and classifier: the bridge's downlink turns invalid within two
+#    deadline periods (20 ms); the launcher restarts the killed one and
+#    nothing else; valid estimates resume once its pseudo-integrators have
+#    settled: within 5 s of the kill (0.5 s back-off, start-up, 3 s settling;
+#    the deployment issue's 2 s are not met, docs/services.md);
+#  - recorder: its file is readable and ends at most 100 ms before the kill;
+#    the restarted recorder writes a new file.
+# SIGTERM to the launcher stops every service and exits 0; a role with a
+# broken configuration exits 2.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 49
 LAUNCH=$SOURCE_DIR/deploy/launch.sh
+LOG=$WORK/launch/launch.log
 
-make_walk NW:2,LW:16
+make_walk NW:2,LW:30
 "$LAUNCH" all --config-dir "$WORK" --bin-dir "$BUILD_DIR" --log-dir "$WORK/launch" --serial-device "$WORK/mcu" \
   --calibration-file "$WORK/calibration.yaml" > "$WORK/launcher.log" 2>&1 &
 launcher=$!
 PIDS+=("$launcher")
-for service in estimator classifier sensor_bridge; do
+for service in estimator classifier sensor_bridge recorder; do
   deadline=$((SECONDS + 20))
-  until grep -q "running:\|link:" "$WORK/launch/$service.log" 2> /dev/null; do
+  until grep -q "running:\|link:\|recording" "$WORK/launch/$service.log" 2> /dev/null; do
     [[ $SECONDS -lt $deadline ]] || fail "$service did not start under the launcher"
     sleep 0.1
   done
 done
+kill_service() {  # NAME: SIGKILL its process (the one started from this test's YAML)
+  local pid
+  pid=$(pgrep -f "services/$1/$1 -c $WORK/$1.yaml")
+  [[ -n $pid ]] || fail "no $1 process"
+  kill -KILL "$pid"
+}
 start mcu_sim "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1.5 --linger-s 0.5 \
-  --print-every-s 2 --downlink-log "$WORK/downlink.csv"
+  --print-every-s 4 --downlink-log "$WORK/downlink.csv"
 sleep 8
-estimator_pid=$(pgrep -f "services/estimator/estimator -c $WORK/estimator.yaml")
-[[ -n $estimator_pid ]] || fail "no estimator process"
-kill -KILL "$estimator_pid"
+kill_service estimator
+sleep 8
+kill_service classifier
+sleep 6
+kill_service recorder
+recorder_killed_ns=$(date +%s%N)  # just after: the loss below is an upper bound
 wait "$PID_mcu_sim" || fail "gait-mcu-sim failed"
 
 kill -TERM "$launcher"
 rc=0
 wait "$launcher" || rc=$?
-cat "$WORK/launch/launch.log"
+cat "$LOG"
 [[ $rc -eq 0 ]] || fail "the launcher exited $rc after SIGTERM"
 pgrep -f "$WORK/(estimator|classifier|sensor_bridge|recorder).yaml" && fail "services still running after the launcher stopped"
-[[ $(grep -c "died" "$WORK/launch/launch.log") -eq 1 ]] || fail "expected exactly one death (the estimator)"
-grep -q "estimator died (exit 137); restart in 0.5 s" "$WORK/launch/launch.log" || fail "the estimator was not restarted"
-[[ $(grep -c "estimator started" "$WORK/launch/launch.log") -eq 2 ]] || fail "the estimator should have started twice"
-for service in classifier sensor_bridge recorder; do
-  [[ $(grep -c "$service started" "$WORK/launch/launch.log") -eq 1 ]] || fail "$service was restarted"
+[[ $(grep -c "died" "$LOG") -eq 3 ]] || fail "expected exactly three deaths"
+for service in estimator classifier recorder; do
+  grep -q "$service died (exit 137); restart in 0.5 s" "$LOG" || fail "the $service was not restarted"
+  [[ $(grep -c "$service started" "$LOG") -eq 2 ]] || fail "the $service should have started twice"
 done
-echo "PASS: the launcher restarted the killed estimator and nothing else; SIGTERM stopped all, exit 0"
+[[ $(grep -c "sensor_bridge started" "$LOG") -eq 1 ]] || fail "the sensor_bridge was restarted"
+echo "PASS: the launcher restarted each killed service alone; SIGTERM stopped all, exit 0"
 
-# Measured from the last valid answer before the outage (at most one sample
-# period before the kill).
-read -r last_valid first_invalid next_valid <<< "$(downlink_outage "$WORK/downlink.csv")"
-detection_ms=$(awk -v a="$last_valid" -v b="$first_invalid" 'BEGIN { printf "%.1f", b - a }')
-resume_ms=$(awk -v a="$last_valid" -v r="$next_valid" 'BEGIN { printf "%.0f", r - a }')
-echo "estimator killed: last valid → first invalid ${detection_ms} ms (limit 20); valid again after ${resume_ms} ms (limit 5000)"
-awk -v d="$detection_ms" 'BEGIN { exit !(d > 0 && d <= 20.0) }' || fail "downlink not invalid within 20 ms"
-awk -v r="$resume_ms" -v n="$next_valid" 'BEGIN { exit !(n > 0 && r <= 5000) }' || fail "valid estimates did not resume within 5 s"
+# Measured from the last valid answer before each outage (at most one sample
+# period before the kill); an outage after a kill lasts seconds (restart and
+# settling), so stretches under 1 s are a loaded machine's stalls, not kills.
+outage=0
+for service in estimator classifier; do
+  outage=$((outage + 1))
+  read -r last_valid first_invalid next_valid <<< "$(downlink_outage "$WORK/downlink.csv" $outage 1000)"
+  detection_ms=$(awk -v a="$last_valid" -v b="$first_invalid" 'BEGIN { printf "%.1f", b - a }')
+  resume_ms=$(awk -v a="$last_valid" -v r="$next_valid" 'BEGIN { printf "%.0f", r - a }')
+  echo "$service killed: last valid → first invalid ${detection_ms} ms (limit 20); valid again after" \
+    "${resume_ms} ms (limit 5000)"
+  awk -v d="$detection_ms" 'BEGIN { exit !(d > 0 && d <= 20.0) }' || fail "downlink not invalid within 20 ms"
+  awk -v r="$resume_ms" -v n="$next_valid" 'BEGIN { exit !(n > 0 && r <= 5000) }' ||
+    fail "valid estimates did not resume within 5 s"
+done
+
+mapfile -t files < <(ls "$WORK"/recordings/*.mcap)
+[[ ${#files[@]} -eq 2 ]] || fail "expected the killed recorder's file and its successor's, found ${#files[@]}"
+"$BUILD_DIR/tools/gait-export/gait-export" --summary "${files[0]}" > "$WORK/killed.txt" 2>&1 ||
+  fail "the killed recorder's file is unreadable: $(cat "$WORK/killed.txt")"
+cat "$WORK/killed.txt"
+last_ns=$(sed -n 's/.*log time [0-9]* \.\. \([0-9]*\) ns.*/\1/p' "$WORK/killed.txt")
+lost_ms=$(awk -v k="$recorder_killed_ns" -v l="$last_ns" 'BEGIN { printf "%.0f", (k - l) / 1e6 }')
+echo "recorder killed: its file ends ${lost_ms} ms before the kill (limit 100)"
+awk -v l="$lost_ms" 'BEGIN { exit !(l <= 100) }' || fail "more than 100 ms lost when the recorder was killed"
+"$BUILD_DIR/tools/gait-export/gait-export" --summary "${files[1]}" | grep -q "gait/imu" ||
+  fail "the restarted recorder wrote no samples"
+echo "PASS: the killed recorder's file is readable to ${lost_ms} ms before the kill; its successor writes a new file"
 
 mkdir -p "$WORK/broken"
 sed 's|^model: .*|model: /nonexistent/estimator.model|' "$WORK/estimator.yaml" > "$WORK/broken/estimator.yaml"
