@@ -97,6 +97,7 @@ done
 mkdir -p "$log_dir"
 log_dir=$(cd "$log_dir" && pwd)
 run_dir=$(mktemp -d "${TMPDIR:-/tmp}/gaitdds-launch.XXXXXX")
+trap 'rm -rf "$run_dir"' EXIT
 
 say() { echo "$(date '+%F %T') launch: $*" | tee -a "$log_dir/launch.log"; }
 
@@ -128,6 +129,9 @@ supervise() {
   local backoff_s=0.5 started child rc
   trap 'stopping=true' INT TERM
   while true; do
+    if $stopping; then  # the stop came during a back-off
+      return 0
+    fi
     started=$SECONDS
     "$@" >> "$log_dir/$name.log" 2>&1 &
     child=$!
@@ -185,6 +189,7 @@ stop_all() {
 
 if $run_discovery_server; then
   [[ -n $discovery_server ]] || die "--run-discovery-server needs --discovery-server ADDR:PORT"
+  command -v fast-discovery-server > /dev/null || die "fast-discovery-server not found (Debian: fastdds-tools)"
   supervise discovery_server fast-discovery-server -i 0 -l "$server_address" -p "$server_port" &
   supervisors+=($!)
 fi
