@@ -30,20 +30,10 @@ validation=$(comma_list "$rec"/HuGaDB_v1_various_07_*.csv)  # the validation sub
 train=$(comma_list "${personal[@]}")
 
 mkdir -p "$work/finetune"
+source "$root/models/lib/hugadb_training.sh"
 for role in estimator classifier; do
-  cat > "$work/finetune/$role.yaml" <<YAML
-model: $role
-model_id: $role-sim-finetuned-hugadb-08
-initial_model: $root/models/sim/$role.model
-output: $role.model
-train: [$train]
-validation: [$validation]
-normalization: device
-$([[ $role == estimator ]] || echo "balance_modes: true")
-normalization_margin_samples: 50
-seed: 1
-threads: 1
-YAML
+  hugadb_train_config "$role" "$role-sim-finetuned-hugadb-08" "$train" "$validation" "$root/models/sim/$role.model" \
+    > "$work/finetune/$role.yaml"
   "$tools/gait-train/gait-train" "$work/finetune/$role.yaml" | tail -2
 done
 

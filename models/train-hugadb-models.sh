@@ -44,22 +44,9 @@ subjects() {  # the imported recordings of the given subjects, as a YAML list bo
 train=$(subjects , 1 2 3 5 6)
 validation=$(subjects , 7)
 
-# Level walking between two flights lasts 3-4 s in HuGaDB: 50 samples of
-# margin (not the paper's 258) leave enough of it for the normalisation.
-# Stairs are a fifth of the walking: the classifiers see the modes balanced.
+source "$root/models/lib/hugadb_training.sh"
 for role in estimator classifier baseline; do
-  cat > "$work/$role.yaml" <<YAML
-model: $role
-model_id: $role-hugadb-v1
-output: $role.model
-train: [$train]
-validation: [$validation]
-normalization: device
-$([[ $role == estimator ]] || echo "balance_modes: true")
-normalization_margin_samples: 50
-seed: 1
-threads: 1  # one thread: the same model files bit for bit on every run
-YAML
+  hugadb_train_config "$role" "$role-hugadb-v1" "$train" "$validation" > "$work/$role.yaml"
   "$tools/gait-train/gait-train" "$work/$role.yaml" | tail -2
   cp "$work/$role.model" "$root/models/hugadb/"
 done
