@@ -22,6 +22,7 @@ include(GNUInstallDirs)
 include(GaitddsWarnings)
 include(GaitddsSanitizers)
 include(GaitddsArch)
+include(GaitddsPrecompiledHeaders)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
