@@ -14,6 +14,7 @@ endif()
 
 option(GAITDDS_BUILD_TESTS "Build the test suite" ON)
 option(GAITDDS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(GAITDDS_BUILD_EXAMPLES "Build examples/ (a user's own subscriber; the suite runs it)" ON)
 option(GAITDDS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GAITDDS_NATIVE_ARCH "Compile for this machine's CPU (-march=native): AVX2/AVX-512 for the networks" ON)
 
@@ -36,6 +37,9 @@ add_subdirectory(mcu_link)
 find_package(CLI11 REQUIRED)
 add_subdirectory(services)
 add_subdirectory(tools)
+if(GAITDDS_BUILD_EXAMPLES)
+  add_subdirectory(examples/gait_listener)
+endif()
 
 if(GAITDDS_BUILD_TESTS)
   enable_testing()

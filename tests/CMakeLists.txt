@@ -94,6 +94,13 @@ target_compile_definitions(gaitdds_service_tests PRIVATE GAITDDS_DEPLOY_DIR="${P
 gaitdds_set_warnings(gaitdds_service_tests)
 gtest_discover_tests(gaitdds_service_tests DISCOVERY_MODE PRE_TEST)
 
+# Another vendor's DDS reading gaitdds' topics (integration.other_dds_apps);
+# without cyclonedds-dev that test skips.
+find_package(CycloneDDS QUIET)
+if(CycloneDDS_FOUND)
+  add_subdirectory(interop/cyclonedds)
+endif()
+
 # Separate processes over a pseudo-terminal and DDS (each test on its own domain).
 add_executable(check_downlink integration/check_downlink.cpp)
 target_link_libraries(check_downlink PRIVATE gaitdds::sensor_bridge CLI11::CLI11)
@@ -104,7 +111,7 @@ target_link_libraries(check_recording PRIVATE gaitdds::service CLI11::CLI11)
 gaitdds_set_warnings(check_recording)
 gaitdds_use_pch(check_recording service)
 foreach(test streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link launch_supervision
-             link_cut discovery_server malformed_inputs
+             link_cut discovery_server malformed_inputs other_dds_apps
              online_calibration replay_record)
   add_test(NAME integration.${test}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/${test}.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${test})

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the gaitdds build tree into a fresh prefix, builds the consumer
-# against that prefix only, and runs it. Usage: run.sh <gaitdds-build-dir> <work-dir>
+# and the example subscriber (examples/gait_listener) against that prefix
+# only, and runs the consumer. Usage: run.sh <gaitdds-build-dir> <work-dir>
 set -euo pipefail
 build_dir=$1
 work_dir=$2
@@ -12,3 +13,8 @@ cmake --install "$build_dir" --prefix "$work_dir/prefix" > "$work_dir.install.lo
 cmake -S "$here" -B "$work_dir/build" -DCMAKE_PREFIX_PATH="$work_dir/prefix" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$work_dir/build"
 "$work_dir/build/package_consumer"
+# The example subscriber of examples/ builds from the installed package alone too.
+cmake -S "$here/../../examples/gait_listener" -B "$work_dir/listener-build" -DCMAKE_PREFIX_PATH="$work_dir/prefix" \
+  -DCMAKE_BUILD_TYPE=Release
+cmake --build "$work_dir/listener-build"
+test -x "$work_dir/listener-build/gait_listener"
