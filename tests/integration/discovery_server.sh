@@ -9,16 +9,8 @@
 # machine cannot block multicast itself: no netfilter or tc classifiers.)
 # Needs root (ip netns): skips (77) without it.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 53
-if [[ $(id -u) -ne 0 ]] || ! ip netns add "gaitdds-probe-$$" 2> /dev/null; then
-  echo "SKIP: network namespaces need root (ip netns)"
-  exit 77
-fi
-ip netns del "gaitdds-probe-$$"
 command -v fast-discovery-server > /dev/null || fail "fast-discovery-server not installed (Debian: fastdds-tools)"
-source "$SOURCE_DIR/deploy/lib/two_hosts.sh"
-trap 'cleanup; two_hosts_down' EXIT
-two_hosts_up "gaitdds-ds-$$"
-LAUNCH=$SOURCE_DIR/deploy/launch.sh
+use_two_hosts ds
 
 run_walk() {  # NAME [launcher options...]: both roles and gait-mcu-sim over the walk
   local name=$1

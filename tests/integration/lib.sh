@@ -123,3 +123,18 @@ downlink_outage() {
       printf "%.3f %.3f %.3f\n", start, flagged, resumed
     }' "$1"
 }
+
+# use_two_hosts NAME: the two-host deployment of deploy/lib/two_hosts.sh
+# (namespaces gaitdds-NAME-PID-bridge / -companion), torn down on exit; sets
+# LAUNCH. Without root for `ip netns` the test skips (77).
+use_two_hosts() {
+  if [[ $(id -u) -ne 0 ]] || ! ip netns add "gaitdds-probe-$$" 2> /dev/null; then
+    echo "SKIP: network namespaces need root (ip netns)"
+    exit 77
+  fi
+  ip netns del "gaitdds-probe-$$"
+  source "$SOURCE_DIR/deploy/lib/two_hosts.sh"
+  trap 'cleanup; two_hosts_down' EXIT
+  two_hosts_up "gaitdds-$1-$$"
+  LAUNCH=$SOURCE_DIR/deploy/launch.sh
+}

@@ -8,15 +8,7 @@
 # leave a gap in its file, not a corrupt file. Needs root (ip netns): skips
 # (77) without it.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 51
-if [[ $(id -u) -ne 0 ]] || ! ip netns add "gaitdds-probe-$$" 2> /dev/null; then
-  echo "SKIP: network namespaces need root (ip netns)"
-  exit 77
-fi
-ip netns del "gaitdds-probe-$$"
-source "$SOURCE_DIR/deploy/lib/two_hosts.sh"
-trap 'cleanup; two_hosts_down' EXIT
-two_hosts_up "gaitdds-cut-$$"
-LAUNCH=$SOURCE_DIR/deploy/launch.sh
+use_two_hosts cut
 
 make_walk NW:2,LW:18
 start companion ip netns exec "$NS_COMPANION" "$LAUNCH" companion --config-dir "$WORK" --bin-dir "$BUILD_DIR" \

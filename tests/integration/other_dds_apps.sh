@@ -16,15 +16,7 @@ if [[ ! -x $CYCLONE_SUBSCRIBER ]]; then
   echo "SKIP: Cyclone DDS subscriber not built (install cyclonedds-dev and re-run cmake)"
   exit 77
 fi
-if [[ $(id -u) -ne 0 ]] || ! ip netns add "gaitdds-probe-$$" 2> /dev/null; then
-  echo "SKIP: network namespaces need root (ip netns)"
-  exit 77
-fi
-ip netns del "gaitdds-probe-$$"
-source "$SOURCE_DIR/deploy/lib/two_hosts.sh"
-trap 'cleanup; two_hosts_down' EXIT
-two_hosts_up "gaitdds-interop-$$"
-LAUNCH=$SOURCE_DIR/deploy/launch.sh
+use_two_hosts interop
 
 # Cyclone on the veth interface only (the namespace has nothing else but lo).
 export CYCLONEDDS_URI='<General><Interfaces><NetworkInterface name="veth-bridge"/></Interfaces></General>'

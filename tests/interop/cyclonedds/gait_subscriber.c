@@ -45,39 +45,34 @@ static dds_entity_t make_reader(dds_entity_t participant, const dds_topic_descri
   return reader;
 }
 
-static void take_phase(dds_entity_t reader, FILE* csv, TopicCount* count) {
-  gaitdds_msg_GaitPhaseEstimate data[kBatch];
-  void* samples[kBatch];
-  dds_sample_info_t infos[kBatch];
-  for (int i = 0; i < kBatch; ++i) samples[i] = &data[i];
-  int taken;
-  while ((taken = dds_take(reader, samples, infos, kBatch, kBatch)) > 0) {
-    for (int i = 0; i < taken; ++i) {
-      if (!infos[i].valid_data) continue;
-      const gaitdds_msg_GaitPhaseEstimate* e = &data[i];
-      fprintf(csv, "%s,%" PRIu32 ",%d,%.9g,%.9g\n", e->device_id, e->source_seq, (int)e->status, e->phase_percent,
-              e->slope_deg);
-      count->samples++;
-      count->valid += e->status == gaitdds_msg_ESTIMATE_VALID;
-    }
-  }
+typedef void (*WriteRow)(FILE* csv, const void* sample, TopicCount* count);
+
+static void write_phase(FILE* csv, const void* sample, TopicCount* count) {
+  const gaitdds_msg_GaitPhaseEstimate* e = sample;
+  fprintf(csv, "%s,%" PRIu32 ",%d,%.9g,%.9g\n", e->device_id, e->source_seq, (int)e->status, e->phase_percent,
+          e->slope_deg);
+  count->valid += e->status == gaitdds_msg_ESTIMATE_VALID;
 }
 
-static void take_mode(dds_entity_t reader, FILE* csv, TopicCount* count) {
-  gaitdds_msg_ModeEstimate data[kBatch];
-  void* samples[kBatch];
+static void write_mode(FILE* csv, const void* sample, TopicCount* count) {
+  const gaitdds_msg_ModeEstimate* e = sample;
+  fprintf(csv, "%s,%" PRIu32 ",%d,%d,%.9g,%.9g,%.9g\n", e->device_id, e->source_seq, (int)e->status, (int)e->mode,
+          e->probabilities[0], e->probabilities[1], e->probabilities[2]);
+  count->valid += e->status == gaitdds_msg_ESTIMATE_VALID;
+}
+
+/* Takes everything the reader holds (on Cyclone's loaned buffers), one CSV row a sample. */
+static void take_all(dds_entity_t reader, WriteRow write_row, FILE* csv, TopicCount* count) {
+  void* samples[kBatch] = {NULL};
   dds_sample_info_t infos[kBatch];
-  for (int i = 0; i < kBatch; ++i) samples[i] = &data[i];
   int taken;
   while ((taken = dds_take(reader, samples, infos, kBatch, kBatch)) > 0) {
     for (int i = 0; i < taken; ++i) {
       if (!infos[i].valid_data) continue;
-      const gaitdds_msg_ModeEstimate* e = &data[i];
-      fprintf(csv, "%s,%" PRIu32 ",%d,%d,%.9g,%.9g,%.9g\n", e->device_id, e->source_seq, (int)e->status, (int)e->mode,
-              e->probabilities[0], e->probabilities[1], e->probabilities[2]);
       count->samples++;
-      count->valid += e->status == gaitdds_msg_ESTIMATE_VALID;
+      write_row(csv, samples[i], count);
     }
+    dds_return_loan(reader, samples, taken);
   }
 }
 
@@ -125,8 +120,8 @@ int main(int argc, char** argv) {
   const dds_time_t end = dds_time() + DDS_SECS(seconds);
   while (dds_time() < end) {
     dds_waitset_wait_until(waitset, NULL, 0, dds_time() + DDS_MSECS(100));
-    take_phase(phase_reader, phase_csv, &phase);
-    take_mode(mode_reader, mode_csv, &mode);
+    take_all(phase_reader, write_phase, phase_csv, &phase);
+    take_all(mode_reader, write_mode, mode_csv, &mode);
   }
   dds_delete(participant);
   fclose(phase_csv);
