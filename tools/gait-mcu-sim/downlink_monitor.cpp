@@ -5,14 +5,11 @@
 #include <stdexcept>
 
 namespace gaitdds::mcu_sim {
-namespace {
 
 std::int64_t monotonic_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
-
-}  // namespace
 
 DownlinkMonitor::DownlinkMonitor(mcu_link::ByteLink& link, const std::optional<std::filesystem::path>& log_path)
     : link_(link), decoder_([this](const mcu_link::Message& m) { on_message(m); }) {

@@ -15,6 +15,9 @@
 
 namespace gaitdds::mcu_sim {
 
+// CLOCK_MONOTONIC in ns: the time base of both logs (uplink sends, downlink receipts).
+std::int64_t monotonic_ns();
+
 struct DownlinkStats {
   std::uint64_t answers_valid = 0;    // answers to a sample that may be acted on
   std::uint64_t answers_invalid = 0;  // answers to a sample that must not

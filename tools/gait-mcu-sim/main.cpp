@@ -99,7 +99,7 @@ class UplinkStreamer {
       if (!log_) {
         throw std::runtime_error(o.uplink_log + ": cannot write the uplink log");
       }
-      log_ << "seq,mcu_time_us,acc0,acc1,acc2,gyro0,gyro1,gyro2,sent\n";
+      log_ << "seq,mcu_time_us,acc0,acc1,acc2,gyro0,gyro1,gyro2,sent,send_monotonic_ns\n";
     }
   }
 
@@ -115,6 +115,7 @@ class UplinkStreamer {
     const bool drop = o_.drop_every > 0 && (i + 1) % o_.drop_every == 0;
     const bool corrupt = o_.corrupt_every > 0 && (i + 1) % o_.corrupt_every == 0;
     int sent = 0;
+    std::int64_t sent_at_ns = 0;
     if (!drop) {
       std::vector<std::uint8_t> frame = mcu_link::encode_frame(imu);
       if (o_.garbage_every > 0 && (i + 1) % o_.garbage_every == 0) {
@@ -124,6 +125,7 @@ class UplinkStreamer {
         frame[frame.size() / 2] ^= 0x5A;  // the bridge must reject it: CRC, or COBS if this made a 0x00
       }
       sent = link_.write(frame) ? (corrupt ? 2 : 1) : 0;
+      sent_at_ns = mcu_sim::monotonic_ns();
       sent_ += sent == 1 ? 1 : 0;
       refused_ += sent == 0 ? 1 : 0;
     }
@@ -136,7 +138,7 @@ class UplinkStreamer {
       for (const auto c : imu.gyro_counts) {
         log_ << ',' << c;
       }
-      log_ << ',' << sent << '\n';
+      log_ << ',' << sent << ',' << sent_at_ns << '\n';
     }
   }
 
@@ -298,7 +300,8 @@ int main(int argc, char** argv) {
   app.add_option("--corrupt-every", o.corrupt_every, "fault: flip bits in every Nth IMU frame (CRC errors)");
   app.add_option("--garbage-every", o.garbage_every, "fault: garbage bytes before every Nth IMU frame");
   app.add_option("--print-every-s", o.print_every_s, "seconds between printed lines (0 = none)")->capture_default_str();
-  app.add_option("--uplink-log", o.uplink_log, "CSV of every IMU frame: seq, time, raw counts, sent");
+  app.add_option("--uplink-log", o.uplink_log,
+                 "CSV of every IMU frame: seq, time, raw counts, sent, when (CLOCK_MONOTONIC ns)");
   app.add_option("--downlink-log", o.downlink_log, "CSV of every downlink frame received");
   CLI11_PARSE(app, argc, argv);
   if (o.pty_path.empty() && o.udp_bridge.empty()) {
