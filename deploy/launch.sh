@@ -30,6 +30,9 @@
 #                             (default: deploy/qos/gaitdds_profiles.xml)
 #   --run-discovery-server    also run that server here (fast-discovery-server, supervised)
 #   --max-backoff-s S         longest wait before a restart (default 8)
+#   --realtime-priority P     run the services under SCHED_FIFO at priority P (1-99; needs
+#                             root or CAP_SYS_NICE): on a loaded computer it is what keeps
+#                             the 10 ms deadlines (README, "End-to-end latency")
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/.." && pwd)
 
@@ -62,6 +65,7 @@ discovery_server=
 profiles_file=$SOURCE_DIR/deploy/qos/gaitdds_profiles.xml
 run_discovery_server=false
 max_backoff_s=8
+realtime=()
 while [[ $# -gt 0 ]]; do
   case $1 in
     --config-dir) config_dir=${2:?--config-dir needs a folder}; shift 2 ;;
@@ -73,6 +77,7 @@ while [[ $# -gt 0 ]]; do
     --profiles-file) profiles_file=${2:?--profiles-file needs a file}; shift 2 ;;
     --run-discovery-server) run_discovery_server=true; shift ;;
     --max-backoff-s) max_backoff_s=${2:?--max-backoff-s needs seconds}; shift 2 ;;
+    --realtime-priority) realtime=(chrt -f "${2:?--realtime-priority needs a priority}"); shift 2 ;;
     -h | --help) usage ;;
     *) die "unknown option '$1' (--help lists them)" ;;
   esac
@@ -94,6 +99,11 @@ for service in "${services[@]}"; do
   [[ -f $config_dir/$service.yaml ]] || die "$config_dir/$service.yaml: no configuration for $service"
   [[ -x $(binary_of "$service") ]] || die "$(binary_of "$service"): not an executable"
 done
+if [[ ${#realtime[@]} -gt 0 ]]; then
+  [[ ${realtime[2]} =~ ^[0-9]+$ && ${realtime[2]} -ge 1 && ${realtime[2]} -le 99 ]] ||
+    die "--realtime-priority must be 1-99, got '${realtime[2]}'"
+  "${realtime[@]}" true 2> /dev/null || die "--realtime-priority: SCHED_FIFO not permitted (needs root or CAP_SYS_NICE)"
+fi
 mkdir -p "$log_dir"
 log_dir=$(cd "$log_dir" && pwd)
 run_dir=$(mktemp -d "${TMPDIR:-/tmp}/gaitdds-launch.XXXXXX")
@@ -197,7 +207,7 @@ for service in "${services[@]}"; do
   args=(-c "$config_dir/$service.yaml" "${dds_args[@]}")
   [[ $service == sensor_bridge && -n $serial_device ]] && args+=(--serial-device "$serial_device")
   [[ $service == estimator && -n $calibration_file ]] && args+=(--calibration-file "$calibration_file")
-  supervise "$service" "$(binary_of "$service")" "${args[@]}" &
+  supervise "$service" "${realtime[@]}" "$(binary_of "$service")" "${args[@]}" &
   supervisors+=($!)
 done
 trap 'stop_all; exit 0' INT TERM
