@@ -11,3 +11,9 @@ gaitdds_set_warnings(bench_inference)
 add_executable(train_race train_race.cpp)
 target_link_libraries(train_race PRIVATE gaitdds::core)
 gaitdds_set_warnings(train_race)
+
+# End-to-end latency (bench/latency/run.sh): its bare Fast DDS reference.
+add_executable(gait-latency latency/gait_latency.cpp)
+target_link_libraries(gait-latency PRIVATE gaitdds::service CLI11::CLI11)
+gaitdds_set_warnings(gait-latency)
+gaitdds_use_pch(gait-latency service)

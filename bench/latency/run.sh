@@ -1,0 +1,188 @@
+#!/usr/bin/env bash
+# End-to-end latency and memory of the live pipeline, against a bare Fast DDS
+# round trip measured in the same run (docs: README "End-to-end latency").
+#
+#   bench/latency/run.sh [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--work DIR]
+#
+# 1. Reference: gait-latency ping (the bridge's part) publishes gait/imu at
+#    200 Hz; two gait-latency echo processes (the estimator's and the
+#    classifier's part) answer each sample at once on gait/phase and gait/mode
+#    — same types, topics and QoS profiles, no computation. Per sample: send →
+#    both answers back.
+# 2. Pipeline: two simulated MCUs (two devices, 200 Hz each, over UDP) →
+#    sensor_bridge → estimator + classifier (+ recorder) → back. Per valid
+#    answer: the bridge's own age of it, from the IMU frame's arrival to the
+#    second of the two estimates (gait-mcu-sim logs it as age_us).
+#    Meanwhile: deadline misses counted by every service (gait/status) over
+#    the walking window, and each service's resident memory at its end.
+# 3. The compute per sample (features + both networks, bench_inference).
+# --two-hosts puts the bridge side (ping, bridge, MCUs) and the companion side
+# (echoes, estimator, classifier, recorder) in two network namespaces joined by
+# a veth pair (needs root). --realtime-priority runs every process of both
+# parts under SCHED_FIFO at priority P (chrt; needs root). Prints one table;
+# the raw logs stay in --work.
+set -euo pipefail
+SOURCE_DIR=$(cd "$(dirname "$0")/../.." && pwd)
+BUILD_DIR=$SOURCE_DIR/build/release
+SECONDS_TO_RUN=60
+TWO_HOSTS=0
+REALTIME=()
+WORK=/tmp/gaitdds-latency
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --build-dir) BUILD_DIR=$(cd "$2" && pwd); shift 2 ;;
+    --seconds) SECONDS_TO_RUN=$2; shift 2 ;;
+    --two-hosts) TWO_HOSTS=1; shift ;;
+    --realtime-priority) REALTIME=(chrt -f "$2"); shift 2 ;;
+    --work) WORK=$2; shift 2 ;;
+    *) echo "usage: $0 [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--work DIR]" >&2; exit 2 ;;
+  esac
+done
+[[ $SECONDS_TO_RUN =~ ^[0-9]+$ && $SECONDS_TO_RUN -ge 10 ]] || { echo "run.sh: --seconds must be an integer >= 10" >&2; exit 2; }
+LATENCY=$BUILD_DIR/bench/gait-latency
+for program in "$LATENCY" "$BUILD_DIR/bench/bench_inference" "$BUILD_DIR/services/estimator/estimator"; do
+  [[ -x $program ]] || { echo "run.sh: $program not built (cmake --build $BUILD_DIR)" >&2; exit 2; }
+done
+rm -rf "$WORK"
+mkdir -p "$WORK"
+DOMAIN=71
+PROFILES=$SOURCE_DIR/deploy/qos/gaitdds_profiles.xml
+"$SOURCE_DIR/deploy/copy-configs.sh" "$WORK" "$DOMAIN"
+
+PIDS=()
+cleanup() {
+  for pid in "${PIDS[@]}"; do kill -TERM "$pid" 2> /dev/null || true; done
+  wait 2> /dev/null || true
+  [[ $TWO_HOSTS -eq 0 ]] || two_hosts_down
+}
+trap cleanup EXIT
+# Commands run directly, or in their namespace: `ip netns exec` execs the
+# program, so a background job's pid is the service's own (for its memory).
+bridge_side=("${REALTIME[@]}")
+companion_side=("${REALTIME[@]}")
+if [[ $TWO_HOSTS -eq 1 ]]; then
+  source "$SOURCE_DIR/deploy/lib/two_hosts.sh"
+  two_hosts_up "gaitdds-latency-$$"
+  bridge_side=(ip netns exec "$NS_BRIDGE" "${REALTIME[@]}")
+  companion_side=(ip netns exec "$NS_COMPANION" "${REALTIME[@]}")
+fi
+start() {  # NAME bridge|companion COMMAND...
+  local name=$1 side=$2
+  shift 2
+  local -n prefix=${side}_side
+  "${prefix[@]}" "$@" > "$WORK/$name.log" 2>&1 &
+  PIDS+=("$!")
+  printf -v "PID_$name" '%s' "$!"
+}
+wait_for_log() {  # NAME TEXT
+  local deadline=$((SECONDS + 30))
+  until grep -q -- "$2" "$WORK/$1.log" 2> /dev/null; do
+    [[ $SECONDS -lt $deadline ]] || { echo "run.sh: $1 did not log '$2'" >&2; tail -n 5 "$WORK/$1.log" >&2; exit 1; }
+    sleep 0.1
+  done
+}
+stop() { kill -TERM "${!1}" 2> /dev/null || true; wait "${!1}" 2> /dev/null || true; }
+
+echo "== reference: bare Fast DDS round trip, ${SECONDS_TO_RUN} s at 200 Hz"
+start echo_phase companion "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" echo --reply phase
+start echo_mode companion "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" echo --reply mode
+wait_for_log echo_phase answering
+wait_for_log echo_mode answering
+"${bridge_side[@]}" "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" ping --seconds "$SECONDS_TO_RUN" \
+  > "$WORK/ping.log" 2>&1 || { cat "$WORK/ping.log"; exit 1; }
+stop PID_echo_phase
+stop PID_echo_mode
+reference=$(grep '^reference:' "$WORK/ping.log")
+
+echo "== pipeline: two devices, ${SECONDS_TO_RUN} s of walking at 200 Hz each"
+walk_s=$((SECONDS_TO_RUN + 6))
+"$BUILD_DIR/tools/gait-sim/gait-sim" --out "$WORK/walk.csv" --seed 11 --stride-s 1.08 \
+  --sequence "NW:2,LW:$((walk_s / 3)),SA:$((walk_s / 6)),LW:$((walk_s / 6)),SD:$((walk_s / 6)),LW:$((walk_s / 6))" > /dev/null
+for device in right_shank left_shank; do
+  "$BUILD_DIR/tools/gait-calibrate/gait-calibrate" "$WORK/walk.csv" --model "$SOURCE_DIR/models/sim/estimator.model" \
+    --device-id "$device" -o "$WORK/calibration.yaml" > /dev/null
+done
+bridge_address=127.0.0.1
+# Two devices on one bridge over UDP; the bridge answers whichever MCU sent
+# last, so each answer reaches one of the two (both logs together hold all).
+cat > "$WORK/sensor_bridge.yaml" << YAML
+dds:
+  profiles_file: $PROFILES
+  domain_id: $DOMAIN
+log_level: info
+status_period_ms: 1000
+link:
+  udp:
+    listen: $bridge_address:5600
+devices:
+YAML
+for device in 0 1; do
+  name=$([[ $device -eq 0 ]] && echo right_shank || echo left_shank)
+  printf '  - {index: %d, device_id: %s, mounting: {anterior: +x, proximal: +y, right: +z}, acc_range_g: 16, gyro_range_dps: 2000}\n' \
+    "$device" "$name" >> "$WORK/sensor_bridge.yaml"
+done
+sed -n '/^downlink:/,$p' "$SOURCE_DIR/deploy/config/sensor_bridge.yaml" >> "$WORK/sensor_bridge.yaml"
+start estimator companion "$BUILD_DIR/services/estimator/estimator" -c "$WORK/estimator.yaml" \
+  --calibration-file "$WORK/calibration.yaml"
+start classifier companion "$BUILD_DIR/services/classifier/classifier" -c "$WORK/classifier.yaml"
+start recorder companion "$BUILD_DIR/services/recorder/recorder" -c "$WORK/recorder.yaml"
+start bridge bridge "$BUILD_DIR/services/sensor_bridge/sensor_bridge" -c "$WORK/sensor_bridge.yaml"
+for service in estimator classifier recorder; do wait_for_log "$service" "running"; done
+wait_for_log bridge "link"
+start_delay_s=3
+for device in 0 1; do
+  start "mcu$device" bridge "$BUILD_DIR/tools/gait-mcu-sim/gait-mcu-sim" --udp-bridge "$bridge_address:5600" \
+    --recording "$WORK/walk.csv" --device-index "$device" --start-delay-s "$start_delay_s" --linger-s 0.5 \
+    --print-every-s 0 --uplink-log "$WORK/uplink$device.csv" --downlink-log "$WORK/downlink$device.csv"
+done
+# The walking window: from 4 s into the walk (standing, window filling) for S s.
+sleep $((start_delay_s + 4))
+start status bridge "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" status --seconds "$SECONDS_TO_RUN"
+wait "$PID_status" || true
+rss=""
+for service in bridge estimator classifier recorder; do
+  pid_var=PID_$service
+  # The service's own process (the launcher of `ip netns exec` execs it).
+  kb=$(awk '/^VmRSS:/ { print $2 }' "/proc/${!pid_var}/status" 2> /dev/null || echo "?")
+  rss+="$service $((kb / 1024)) MiB ($kb kB); "
+done
+wait "$PID_mcu0" "$PID_mcu1" || true
+for service in bridge estimator classifier recorder; do stop "PID_$service"; done
+
+# Per-sample median (the benchmark's median_us counter) of the median repetition.
+compute_us=$("$BUILD_DIR/bench/bench_inference" --benchmark_filter='BM_FeaturesAndBothNetworksPerSample$' \
+  --benchmark_repetitions=3 --benchmark_report_aggregates_only=true 2> /dev/null |
+  awk '$1 ~ /_median$/ { for (i = 1; i <= NF; i++) if (sub(/^median_us=/, "", $i)) print $i }')
+
+# Answers of both devices in the walking window: S s from 4 s into the walk.
+window_start_ns=$(awk -F, 'NR == 2 { printf "%.0f", $1 + 4e9 }' "$WORK/downlink0.csv")
+window_end_ns=$(awk -v from="$window_start_ns" -v s="$SECONDS_TO_RUN" 'BEGIN { printf "%.0f", from + s * 1e9 }')
+awk -F, -v from="$window_start_ns" -v to="$window_end_ns" 'FNR > 1 && $1 >= from && $1 < to && $3 == 1 { print $12 }' \
+  "$WORK/downlink0.csv" "$WORK/downlink1.csv" | sort -n > "$WORK/pipeline-age-us.txt"
+invalid=$(awk -F, -v from="$window_start_ns" -v to="$window_end_ns" 'FNR > 1 && $1 >= from && $1 < to && $3 != 1 { n++ } END { print n + 0 }' \
+  "$WORK/downlink0.csv" "$WORK/downlink1.csv")
+pipeline=$(awk -v invalid="$invalid" '{ v[NR] = $1 }
+  function at(q) { i = int(NR * q); if (i < NR * q) i++; return v[i < 1 ? 1 : i] }
+  END { printf "%d valid answers, median %d us, p99 %d us, p99.9 %d us, max %d us; invalid answers %d",
+          NR, at(0.5), at(0.99), at(0.999), v[NR], invalid }' "$WORK/pipeline-age-us.txt")
+# The simulated MCUs are processes on the same VM: when one of them is
+# descheduled, samples stop and every deadline downstream trips, correctly.
+mcu_stalls=$(awk -F, -v from="$window_start_ns" -v to="$window_end_ns" 'FNR == 1 { prev = 0 }
+  FNR > 1 && $10 >= from && $10 < to { if (prev > 0 && $10 - prev > 10e6) { n++ } if (prev > 0 && $10 - prev > worst) worst = $10 - prev; prev = $10 }
+  END { printf "%d sends more than 10 ms after the previous one (longest %.1f ms)", n, worst / 1e6 }' \
+  "$WORK/uplink0.csv" "$WORK/uplink1.csv")
+misses=$(grep '^deadline misses:' "$WORK/status.log" | sed 's/^deadline misses: //' | paste -sd, - | sed 's/,/, /g')
+
+echo
+echo "setup: $([[ $TWO_HOSTS -eq 1 ]] && echo 'two network namespaces (veth)' || echo 'one host (loopback)'), $(nproc) cores, scheduling: ${REALTIME[*]:-default}"
+echo "bare Fast DDS two-hop $reference"
+echo "pipeline: $pipeline"
+echo "compute per sample (features + both networks): ${compute_us} us"
+echo "deadline misses in the ${SECONDS_TO_RUN} s window: $misses"
+echo "simulated MCUs in the window: $mcu_stalls"
+echo "resident memory after ${SECONDS_TO_RUN} s: $rss"
+awk -v ref="$reference" -v pipe="$pipeline" -v c="$compute_us" 'BEGIN {
+  match(ref, /median [0-9]+/); r = substr(ref, RSTART + 7, RLENGTH - 7)
+  match(pipe, /median [0-9]+/); p = substr(pipe, RSTART + 7, RLENGTH - 7)
+  printf "median ratio: pipeline / (bare two-hop + compute) = %d / (%d + %.1f) = %.2f (target <= 1.5)\n", p, r, c, p / (r + c)
+}'
