@@ -110,9 +110,16 @@ add_executable(check_recording integration/check_recording.cpp)
 target_link_libraries(check_recording PRIVATE gaitdds::service CLI11::CLI11)
 gaitdds_set_warnings(check_recording)
 gaitdds_use_pch(check_recording service)
-foreach(test streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link launch_supervision
-             link_cut discovery_server malformed_inputs other_dds_apps
-             online_calibration replay_record)
+set(integration_tests streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link
+                      malformed_inputs online_calibration replay_record)
+# The deployment tests (launcher, network namespaces, discovery server, other
+# vendors' DDS) run the same service code as those above and add supervision,
+# the network and its timing: the sanitizer build, whose services run 2-3x
+# slower, leaves them out (it would test the VM's timing, not more code).
+if(NOT GAITDDS_SANITIZE)
+  list(APPEND integration_tests launch_supervision link_cut discovery_server other_dds_apps)
+endif()
+foreach(test ${integration_tests})
   add_test(NAME integration.${test}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/${test}.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${test})
   set_tests_properties(integration.${test} PROPERTIES TIMEOUT 180 RESOURCE_LOCK realtime_pipeline
