@@ -43,7 +43,7 @@ namespace profiles = service::profiles;
 namespace fdds = eprosima::fastdds::dds;
 
 constexpr std::int64_t kSamplePeriodNs = 5'000'000;  // 200 Hz
-constexpr const char* kDeviceId = "latency_probe";
+constexpr const char* kDeviceId = "right_shank";     // the services' default device: same message sizes
 
 struct DdsArgs {
   std::string profiles_file;
@@ -60,32 +60,23 @@ void wait_for_match(const service::WriterCounters& counters, service::ShutdownSi
   }
 }
 
-int run_echo(const DdsArgs& args, const std::string& reply, service::ShutdownSignal& shutdown) {
-  service::DdsSession session = make_session(args, "echo " + reply);
-  service::TypedWriter<msg::GaitPhaseEstimate, msg::GaitPhaseEstimatePubSubType> phase_writer(
-      session, topics::kPhase, profiles::kEstimateWriter);
-  service::TypedWriter<msg::ModeEstimate, msg::ModeEstimatePubSubType> mode_writer(session, topics::kMode,
-                                                                                   profiles::kEstimateWriter);
-  msg::GaitPhaseEstimate phase;
-  msg::ModeEstimate mode;
-  const bool phase_reply = reply == "phase";
+// Answers every gait/imu sample at once with an Estimate on `topic`.
+template <typename Estimate, typename PubSubType>
+int run_echo(const DdsArgs& args, const char* topic, service::ShutdownSignal& shutdown) {
+  service::DdsSession session = make_session(args, std::string("echo ") + topic);
+  service::TypedWriter<Estimate, PubSubType> writer(session, topic, profiles::kEstimateWriter);
+  Estimate answer;
   service::TypedReader<msg::ImuSample, msg::ImuSamplePubSubType> imu_reader(
       session, topics::kImu, profiles::kImuReader,
       {.on_sample =
            [&](const msg::ImuSample& sample, const fdds::SampleInfo&) {
-             if (phase_reply) {
-               phase.device_id(sample.device_id());
-               phase.source_seq(sample.seq());
-               phase_writer.write(phase);
-             } else {
-               mode.device_id(sample.device_id());
-               mode.source_seq(sample.seq());
-               mode_writer.write(mode);
-             }
+             answer.device_id(sample.device_id());
+             answer.source_seq(sample.seq());
+             writer.write(answer);
            },
        .on_deadline_missed = {},
        .on_liveliness_changed = {}});
-  std::printf("gait-latency echo: answering gait/imu on gait/%s\n", reply.c_str());
+  std::printf("gait-latency echo: answering gait/imu on %s\n", topic);
   std::fflush(stdout);
   while (!shutdown.wait_for(std::chrono::milliseconds(200))) {
   }
@@ -213,7 +204,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   CLI11_PARSE(app, argc, argv);
   try {
-    if (echo->parsed()) return run_echo(args, reply, shutdown);
+    if (echo->parsed() && reply == "phase") {
+      return run_echo<msg::GaitPhaseEstimate, msg::GaitPhaseEstimatePubSubType>(args, topics::kPhase, shutdown);
+    }
+    if (echo->parsed()) return run_echo<msg::ModeEstimate, msg::ModeEstimatePubSubType>(args, topics::kMode, shutdown);
     if (ping->parsed()) return run_ping(args, seconds, shutdown);
     return run_status(args, seconds, shutdown);
   } catch (const std::exception& e) {
