@@ -23,7 +23,6 @@ include(GNUInstallDirs)
 include(GaitddsWarnings)
 include(GaitddsSanitizers)
 include(GaitddsArch)
-include(GaitddsPrecompiledHeaders)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)

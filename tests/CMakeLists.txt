@@ -31,9 +31,6 @@ add_executable(gaitdds_core_tests
 target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::core GTest::gtest_main)
 target_compile_definitions(gaitdds_core_tests PRIVATE GAITDDS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gaitdds_set_warnings(gaitdds_core_tests)
-if(GAITDDS_PRECOMPILED_HEADERS)
-  target_precompile_headers(gaitdds_core_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> ${gaitdds_pch_std_headers})
-endif()
 gtest_discover_tests(gaitdds_core_tests DISCOVERY_MODE PRE_TEST)
 
 # Generated topic types: CDR round trips and instance keys.
@@ -105,11 +102,9 @@ endif()
 add_executable(check_downlink integration/check_downlink.cpp)
 target_link_libraries(check_downlink PRIVATE gaitdds::sensor_bridge CLI11::CLI11)
 gaitdds_set_warnings(check_downlink)
-gaitdds_use_pch(check_downlink service)
 add_executable(check_recording integration/check_recording.cpp)
 target_link_libraries(check_recording PRIVATE gaitdds::service CLI11::CLI11)
 gaitdds_set_warnings(check_recording)
-gaitdds_use_pch(check_recording service)
 set(integration_tests streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link
                       malformed_inputs online_calibration replay_record)
 # The deployment tests (launcher, network namespaces, discovery server, other

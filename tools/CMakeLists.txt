@@ -1,7 +1,4 @@
 find_package(CLI11 REQUIRED)
-# The DDS-free tools share one precompiled header (the DDS tools use the
-# services' one, made in services/common).
-gaitdds_add_pch_donor(tool LINK gaitdds::core CLI11::CLI11 HEADERS <CLI/CLI.hpp> <Eigen/Dense>)
 
 add_subdirectory(gait-demo)
 add_subdirectory(gait-train)

@@ -1,5 +1,4 @@
 add_executable(classifier main.cpp mode_output.cpp)
 target_link_libraries(classifier PRIVATE gaitdds::service CLI11::CLI11)
 gaitdds_set_warnings(classifier)
-gaitdds_use_pch(classifier service)
 install(TARGETS classifier RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

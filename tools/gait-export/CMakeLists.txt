@@ -1,5 +1,4 @@
 add_executable(gait-export main.cpp)
 target_link_libraries(gait-export PRIVATE gaitdds::service CLI11::CLI11)
 gaitdds_set_warnings(gait-export)
-gaitdds_use_pch(gait-export service)
 install(TARGETS gait-export RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

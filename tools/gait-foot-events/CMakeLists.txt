@@ -1,5 +1,4 @@
 add_executable(gait-foot-events main.cpp)
 target_link_libraries(gait-foot-events PRIVATE gaitdds::core CLI11::CLI11)
 gaitdds_set_warnings(gait-foot-events)
-gaitdds_use_pch(gait-foot-events tool)
 install(TARGETS gait-foot-events RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

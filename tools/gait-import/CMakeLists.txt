@@ -1,5 +1,4 @@
 add_executable(gait-import main.cpp)
 target_link_libraries(gait-import PRIVATE gaitdds::core CLI11::CLI11)
 gaitdds_set_warnings(gait-import)
-gaitdds_use_pch(gait-import tool)
 install(TARGETS gait-import RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

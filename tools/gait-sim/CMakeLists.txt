@@ -1,5 +1,4 @@
 add_executable(gait-sim main.cpp)
 target_link_libraries(gait-sim PRIVATE gaitdds::core CLI11::CLI11)
 gaitdds_set_warnings(gait-sim)
-gaitdds_use_pch(gait-sim tool)
 install(TARGETS gait-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,5 +1,4 @@
 add_executable(gait-train main.cpp)
 target_link_libraries(gait-train PRIVATE gaitdds::core CLI11::CLI11)
 gaitdds_set_warnings(gait-train)
-gaitdds_use_pch(gait-train tool)
 install(TARGETS gait-train RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
