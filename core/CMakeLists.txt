@@ -46,6 +46,9 @@ add_library(gaitdds_core
   src/plot/svg_figure.cpp)
 add_library(gaitdds::core ALIAS gaitdds_core)
 set_target_properties(gaitdds_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+# Eight sources per compiler run: most of them instantiate the same Eigen
+# kernels, which a unity build compiles once per batch instead of once per file.
+set_target_properties(gaitdds_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 target_include_directories(gaitdds_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

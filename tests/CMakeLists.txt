@@ -31,6 +31,11 @@ add_executable(gaitdds_core_tests
 target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::core GTest::gtest_main)
 target_compile_definitions(gaitdds_core_tests PRIVATE GAITDDS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gaitdds_set_warnings(gaitdds_core_tests)
+# GoogleTest and Eigen once per eight test files (as core/CMakeLists.txt).
+# A fixture in a test file's anonymous namespace is fine in a unity batch;
+# GCC's -Wsubobject-linkage only sees that the file was #included.
+set_target_properties(gaitdds_core_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+target_compile_options(gaitdds_core_tests PRIVATE -Wno-subobject-linkage)
 gtest_discover_tests(gaitdds_core_tests DISCOVERY_MODE PRE_TEST)
 
 # Generated topic types: CDR round trips and instance keys.

@@ -16,3 +16,6 @@ add_library(gaitdds::service ALIAS gaitdds_service)
 target_include_directories(gaitdds_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gaitdds_service PUBLIC gaitdds::core gaitdds::types fastrtps spdlog::spdlog)
 gaitdds_set_warnings(gaitdds_service)
+# One compiler run per batch instead of one per file: each would parse the
+# Fast DDS API, spdlog and yaml-cpp again.
+set_target_properties(gaitdds_service PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)

@@ -38,7 +38,7 @@ class CalibrationFileTest : public gaitdds::test::TempDirTest {
   }
 };
 
-constexpr const char* kHeader =
+constexpr const char* kCalibrationFileHeader =
     "format: gaitdds-calibration-1\n"
     "features: {sample_rate_hz: 200, lowpass_cutoff_hz: 12, angle_time_constant_s: 1, velocity_time_constant_s: "
     "0.33333333333333331}\n";
@@ -62,20 +62,21 @@ TEST_F(CalibrationFileTest, RoundTripsExactly) {
 
 TEST_F(CalibrationFileTest, BadFilesAreOneLineErrorsNamingTheField) {
   const std::string device = "devices:\n  - device_id: left\n    samples_used: 10\n";
-  expect_one_line_mentioning(
-      error_of(std::string(kHeader) + device + "    feature_mean: [1, 2, 3]\n    feature_std: [1, 1, 1, 1, 1, 1]\n"),
-      "devices[0].feature_mean: needs 6 values, got 3");
-  expect_one_line_mentioning(error_of(std::string(kHeader) + device +
+  expect_one_line_mentioning(error_of(std::string(kCalibrationFileHeader) + device +
+                                      "    feature_mean: [1, 2, 3]\n    feature_std: [1, 1, 1, 1, 1, 1]\n"),
+                             "devices[0].feature_mean: needs 6 values, got 3");
+  expect_one_line_mentioning(error_of(std::string(kCalibrationFileHeader) + device +
                                       "    feature_mean: [1, 2, 3, 4, 5, 6]\n    feature_std: [1, 1, 0, 1, 1, 1]\n"),
                              "devices[0].feature_std");
-  expect_one_line_mentioning(error_of(std::string(kHeader) + device +
+  expect_one_line_mentioning(error_of(std::string(kCalibrationFileHeader) + device +
                                       "    feature_mean: [1, 2, 3, 4, 5, x]\n    feature_std: [1, 1, 1, 1, 1, 1]\n"),
                              "devices[0].feature_mean: has the wrong type");
   expect_one_line_mentioning(error_of("format: gaitdds-calibration-1\n"), "features: missing");
   expect_one_line_mentioning(error_of("format: other\n"), "format: must be gaitdds-calibration-1");
-  expect_one_line_mentioning(error_of(std::string(kHeader) + "devices: []\n"), "devices: must be a non-empty list");
+  expect_one_line_mentioning(error_of(std::string(kCalibrationFileHeader) + "devices: []\n"),
+                             "devices: must be a non-empty list");
   expect_one_line_mentioning(error_of("format: [unclosed\n"), "not valid YAML");
-  expect_one_line_mentioning(error_of(std::string(kHeader) + "colour: blue\n"), "colour: unknown field");
+  expect_one_line_mentioning(error_of(std::string(kCalibrationFileHeader) + "colour: blue\n"), "colour: unknown field");
 }
 
 TEST_F(CalibrationFileTest, AFileForOtherFiltersIsRejectedAgainstTheModel) {

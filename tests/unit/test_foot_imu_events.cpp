@@ -14,19 +14,19 @@ namespace {
 
 using namespace gaitdds::core;
 
-constexpr double kRateHz = 100.0;
+constexpr double kFootImuRateHz = 100.0;
 
 using gaitdds::test::foot_rate;
 
 TEST(FootImuEvents, FindsLiftoffAtTheHalfRiseAndTouchdownAtTheLevelCrossing) {
   std::vector<double> rate;
   for (int i = 0; i < 1200; ++i) {
-    rate.push_back(foot_rate(i / kRateHz, 0.5));  // at rest at t = 0
+    rate.push_back(foot_rate(i / kFootImuRateHz, 0.5));  // at rest at t = 0
   }
   labels::FootEventOptions o;
   o.liftoff_offset_s = 0.0;
   o.touchdown_offset_s = 0.0;
-  const labels::FootEvents e = labels::detect_foot_events(rate, kRateHz, o);
+  const labels::FootEvents e = labels::detect_foot_events(rate, kFootImuRateHz, o);
   ASSERT_EQ(e.liftoff_s.size(), 11U);  // 0.5, 1.6 … 11.5 s
   ASSERT_EQ(e.touchdown_s.size(), 11U);
   for (std::size_t k = 0; k < e.liftoff_s.size(); ++k) {
@@ -37,14 +37,15 @@ TEST(FootImuEvents, FindsLiftoffAtTheHalfRiseAndTouchdownAtTheLevelCrossing) {
     EXPECT_NEAR(e.touchdown_s[k], liftoff + 0.37, 0.002) << k;
   }
   o.liftoff_offset_s = 0.025;
-  EXPECT_NEAR(labels::detect_foot_events(rate, kRateHz, o).liftoff_s.front(), 0.5, 0.002) << "offsets shift events";
+  EXPECT_NEAR(labels::detect_foot_events(rate, kFootImuRateHz, o).liftoff_s.front(), 0.5, 0.002)
+      << "offsets shift events";
 }
 
 TEST(FootImuEvents, StandingAndNaNAreHandled) {
-  EXPECT_TRUE(labels::detect_foot_events(std::vector<double>(500, 0.01), kRateHz).liftoff_s.empty());
+  EXPECT_TRUE(labels::detect_foot_events(std::vector<double>(500, 0.01), kFootImuRateHz).liftoff_s.empty());
   std::vector<double> rate(100, 0.0);
   rate[50] = std::nan("");
-  EXPECT_THROW((void)labels::detect_foot_events(rate, kRateHz), std::invalid_argument);
+  EXPECT_THROW((void)labels::detect_foot_events(rate, kFootImuRateHz), std::invalid_argument);
 }
 
 TEST(FootImuEvents, MatchingCountsMissedAndExtra) {
@@ -72,7 +73,7 @@ TEST(FootImuEvents, AFootThatLandsFlatTouchesDownWhereItsRateReachesZero) {
   labels::FootEventOptions o;
   o.liftoff_offset_s = 0.0;
   o.flat_landing_offset_s = 0.0;
-  const labels::FootEvents e = labels::detect_foot_events(rate, kRateHz, o);
+  const labels::FootEvents e = labels::detect_foot_events(rate, kFootImuRateHz, o);
   ASSERT_EQ(e.touchdown_s.size(), 1U);
   EXPECT_GT(e.touchdown_s[0], 1.38);
   EXPECT_LT(e.touchdown_s[0], 1.41);
