@@ -73,6 +73,7 @@ static void take_all(dds_entity_t reader, WriteRow write_row, FILE* csv, TopicCo
       write_row(csv, samples[i], count);
     }
     dds_return_loan(reader, samples, taken);
+    samples[0] = NULL; /* a null first entry asks the next take for a loan again */
   }
 }
 
