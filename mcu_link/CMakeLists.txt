@@ -15,3 +15,4 @@ target_include_directories(gaitdds_mcu_link PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(gaitdds_mcu_link PUBLIC gaitdds::core)
 gaitdds_set_warnings(gaitdds_mcu_link)
+set_target_properties(gaitdds_mcu_link PROPERTIES UNITY_BUILD ON)  # six small files, one compiler run
