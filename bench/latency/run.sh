@@ -143,8 +143,8 @@ rss=""
 for service in bridge estimator classifier recorder; do
   pid_var=PID_$service
   # The service's own process (the launcher of `ip netns exec` execs it).
-  kb=$(awk '/^VmRSS:/ { print $2 }' "/proc/${!pid_var}/status" 2> /dev/null || echo "?")
-  rss+="$service $((kb / 1024)) MiB ($kb kB); "
+  rss+="$service $(awk '/^VmRSS:/ { printf "%.1f MiB (%d kB)", $2 / 1024, $2 }' "/proc/${!pid_var}/status" 2> /dev/null ||
+    echo "unknown (exited)"); "
 done
 wait "$PID_mcu0" "$PID_mcu1" || true
 for service in bridge estimator classifier recorder; do stop "PID_$service"; done
