@@ -32,6 +32,7 @@ find_package(fastrtps REQUIRED)
 
 add_subdirectory(idl)
 add_subdirectory(core)
+add_subdirectory(offline)
 add_subdirectory(mcu_link)
 find_package(CLI11 REQUIRED)
 add_subdirectory(services)

@@ -1,15 +1,15 @@
 find_package(benchmark REQUIRED)
 
 add_executable(bench_preprocessor bench_preprocessor.cpp)
-target_link_libraries(bench_preprocessor PRIVATE gaitdds::core benchmark::benchmark)
+target_link_libraries(bench_preprocessor PRIVATE gaitdds::offline benchmark::benchmark)
 gaitdds_set_warnings(bench_preprocessor)
 
 add_executable(bench_inference bench_inference.cpp)
-target_link_libraries(bench_inference PRIVATE gaitdds::core benchmark::benchmark)
+target_link_libraries(bench_inference PRIVATE gaitdds::offline benchmark::benchmark)
 gaitdds_set_warnings(bench_inference)
 
 add_executable(train_race train_race.cpp)
-target_link_libraries(train_race PRIVATE gaitdds::core)
+target_link_libraries(train_race PRIVATE gaitdds::offline)
 gaitdds_set_warnings(train_race)
 
 # End-to-end latency (bench/latency/run.sh): its bare Fast DDS reference.

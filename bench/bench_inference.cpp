@@ -58,7 +58,7 @@ void run_timed(benchmark::State& state, PerSample per_sample) {
 
 void BM_FeaturesAndBothNetworksPerSample(benchmark::State& state) {
   const auto samples = random_signal(4096);
-  Preprocessor preprocessor(FeatureConfig{}, typical_stats());
+  signal::Preprocessor preprocessor(signal::FeatureConfig{}, typical_stats());
   model::SingleSamplePredictor estimator(paper_model(model::ModelKind::Estimator, 60));
   model::SingleSamplePredictor classifier(paper_model(model::ModelKind::Classifier, 60));
   std::vector<float> window(preprocessor.window().flattened_size());

@@ -19,11 +19,11 @@ using gaitdds::bench::typical_stats;
 
 void BM_StreamingFeaturesPerSample(benchmark::State& state) {
   const auto samples = random_signal(4096);
-  Preprocessor preprocessor(FeatureConfig{}, typical_stats());
+  signal::Preprocessor preprocessor(signal::FeatureConfig{}, typical_stats());
   std::vector<float> window(preprocessor.window().flattened_size());
   std::size_t n = 0;
   for (auto _ : state) {
-    const PreprocessStatus status = preprocessor.step(samples[n++ & 4095U]);
+    const signal::PreprocessStatus status = preprocessor.step(samples[n++ & 4095U]);
     benchmark::DoNotOptimize(status);
     preprocessor.window().copy_flattened(window);
     benchmark::DoNotOptimize(window.data());
@@ -36,7 +36,7 @@ BENCHMARK(BM_StreamingFeaturesPerSample);
 void BM_BatchWindowsPerSample(benchmark::State& state) {
   const auto samples = random_signal(static_cast<std::size_t>(state.range(0)));
   for (auto _ : state) {
-    const WindowBatch batch = build_windows(FeatureConfig{}, typical_stats(), samples);
+    const signal::WindowBatch batch = signal::build_windows(signal::FeatureConfig{}, typical_stats(), samples);
     benchmark::DoNotOptimize(batch.inputs.data());
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));

@@ -15,13 +15,14 @@
 #include <vector>
 
 #include "gaitdds/core/model/predictor.hpp"
-#include "gaitdds/core/sim/gait_simulator.hpp"
-#include "gaitdds/core/training/dataset.hpp"
 #include "gaitdds/core/util/memory.hpp"
+#include "gaitdds/offline/sim/gait_simulator.hpp"
+#include "gaitdds/offline/training/dataset.hpp"
 
 namespace {
 
 using namespace gaitdds::core;
+using namespace gaitdds::offline;
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
@@ -42,17 +43,17 @@ std::vector<float> read_floats(const fs::path& path) {
 }
 
 int write_dataset(const fs::path& dir, std::size_t samples) {
-  using io::ModeLabel;
+  using formats::ModeLabel;
   const double seconds_per_mode = static_cast<double>(samples + 200) / 200.0 / 3.0;
   sim::Scenario scenario;
   scenario.segments = {{ModeLabel::LevelWalking, seconds_per_mode, 30.0},
                        {ModeLabel::StairAscent, seconds_per_mode, 30.0},
                        {ModeLabel::StairDescent, seconds_per_mode, 30.0}};
-  const io::Recording recording = sim::GaitSimulator(scenario).simulate();
-  const FeatureConfig features;
-  const NormalizationStats stats = training::level_walking_normalization(recording, features, 0, 400);
-  const nn::Dataset d = training::make_dataset(model::ModelKind::Estimator,
-                                               {training::window_recording(recording, features, stats, 0)}, false);
+  const formats::Recording recording = sim::GaitSimulator(scenario).simulate();
+  const signal::FeatureConfig features;
+  const signal::NormalizationStats stats = training::level_walking_normalization(recording, features, 0, 400);
+  const training::Dataset d = training::make_dataset(
+      model::ModelKind::Estimator, {training::window_recording(recording, features, stats, 0)}, false);
   const auto n = std::min<Eigen::Index>(d.inputs.cols(), static_cast<Eigen::Index>(samples));
   fs::create_directories(dir);
   write_floats(dir / "inputs.f32", d.inputs.data(), static_cast<std::size_t>(n * d.inputs.rows()));
@@ -81,10 +82,10 @@ int run(const fs::path& dir, std::size_t epochs, int threads) {
   const std::vector<float> inputs = read_floats(dir / "inputs.f32");
   const std::vector<float> targets = read_floats(dir / "targets.f32");
   const auto n = static_cast<Eigen::Index>(targets.size() / 3);
-  nn::Dataset train;
+  training::Dataset train;
   train.inputs = Eigen::Map<const nn::MatrixX<float>>(inputs.data(), 360, n);
   train.targets = Eigen::Map<const nn::MatrixX<float>>(targets.data(), 3, n);
-  nn::Dataset validation;
+  training::Dataset validation;
   validation.inputs = train.inputs.leftCols(2048);
   validation.targets = train.targets.leftCols(2048);
 
@@ -93,7 +94,7 @@ int run(const fs::path& dir, std::size_t epochs, int threads) {
   options.max_epochs = epochs;
   options.patience = epochs;
   options.threads = threads;
-  const nn::TrainingResult result = nn::Trainer(options).fit(estimator.network, train, validation);
+  const training::TrainingResult result = training::Trainer(options).fit(estimator.network, train, validation);
   std::vector<double> epoch_s;
   for (const auto& r : result.history) {
     epoch_s.push_back(r.seconds);

@@ -2,9 +2,10 @@
 # classifier; -march=native lets Eigen use the widest vector unit the machine
 # has (AVX-512 on the development VMs). It applies to every target of the
 # build, because Eigen objects cross library boundaries and all translation
-# units must agree on vector width and alignment. The installed package passes
-# the flag on to consumers for the same reason. Turn it off to build binaries
-# for a different (older) CPU than the build machine.
+# units must agree on vector width and alignment. The installed package does
+# not pass the flag on: gaitdds::core fixes Eigen's alignment instead
+# (core/CMakeLists.txt), so a consumer may build for any x86-64 CPU. Turn it
+# off to build binaries for a different (older) CPU than the build machine.
 if(GAITDDS_NATIVE_ARCH)
   add_compile_options(-march=native)
 endif()

@@ -1,8 +1,8 @@
-# Installs gaitdds::core and gaitdds::types as a CMake package, so that other
+# Installs gaitdds::core, gaitdds::offline and gaitdds::types as a CMake package, so that other
 # applications can `find_package(gaitdds)` from an installed prefix.
 include(CMakePackageConfigHelpers)
 
-install(TARGETS gaitdds_core gaitdds_types
+install(TARGETS gaitdds_core gaitdds_offline gaitdds_types
   EXPORT gaitddsTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

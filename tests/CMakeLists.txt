@@ -28,7 +28,7 @@ add_executable(gaitdds_core_tests
   unit/test_hugadb_import.cpp
   unit/test_scores.cpp
   unit/test_dataset.cpp)
-target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::core GTest::gtest_main)
+target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::offline GTest::gtest_main)
 target_compile_definitions(gaitdds_core_tests PRIVATE GAITDDS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gaitdds_set_warnings(gaitdds_core_tests)
 # GoogleTest and Eigen once per eight test files (as core/CMakeLists.txt).
@@ -51,6 +51,8 @@ if(NOT GAITDDS_SANITIZE)
             ${CMAKE_CURRENT_BINARY_DIR}/package_consumer)
   add_test(NAME repository.clang_format
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+  add_test(NAME repository.layers
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.sh ${PROJECT_SOURCE_DIR})
   # The MCU frame decoder under libFuzzer (its own clang build with ASan and
   # UBSan): the committed corpus, then 30 s of new inputs.
   add_test(NAME fuzz.mcu_frame_decoder
@@ -105,10 +107,10 @@ endif()
 
 # Separate processes over a pseudo-terminal and DDS (each test on its own domain).
 add_executable(check_downlink integration/check_downlink.cpp)
-target_link_libraries(check_downlink PRIVATE gaitdds::sensor_bridge CLI11::CLI11)
+target_link_libraries(check_downlink PRIVATE gaitdds::sensor_bridge gaitdds::offline CLI11::CLI11)
 gaitdds_set_warnings(check_downlink)
 add_executable(check_recording integration/check_recording.cpp)
-target_link_libraries(check_recording PRIVATE gaitdds::service CLI11::CLI11)
+target_link_libraries(check_recording PRIVATE gaitdds::service gaitdds::offline CLI11::CLI11)
 gaitdds_set_warnings(check_recording)
 set(integration_tests streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link
                       malformed_inputs online_calibration replay_record)

@@ -17,7 +17,7 @@ void PhaseOutput::fill(Message& message, std::span<const float> outputs) {
   }
   message.phase_x(outputs[0]);
   message.phase_y(outputs[1]);
-  message.phase_percent(core::vector_to_phase({outputs[0], outputs[1]}));
+  message.phase_percent(core::signal::vector_to_phase({outputs[0], outputs[1]}));
   message.slope_deg(outputs[2]);
 }
 

@@ -6,7 +6,7 @@ add_library(gaitdds_recorder
   src/recorder.cpp)
 add_library(gaitdds::recorder ALIAS gaitdds_recorder)
 target_include_directories(gaitdds_recorder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(gaitdds_recorder PUBLIC gaitdds::service)
+target_link_libraries(gaitdds_recorder PUBLIC gaitdds::service gaitdds::offline)  # offline: the MCAP writer
 gaitdds_set_warnings(gaitdds_recorder)
 
 add_executable(recorder main.cpp)

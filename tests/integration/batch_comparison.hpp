@@ -18,8 +18,9 @@ class BatchComparison {
   // phase_slope and probabilities: batch outputs, column c for this sample.
   void add(double phase_percent, double slope_deg, int mode, const std::array<double, 3>& p,
            const core::nn::MatrixX<float>& phase_slope, const core::nn::MatrixX<float>& probabilities, Eigen::Index c) {
-    const double batch_phase = core::vector_to_phase({phase_slope(0, c), phase_slope(1, c)});
-    max_phase_error_ = std::max(max_phase_error_, std::abs(core::circular_phase_error(phase_percent, batch_phase)));
+    const double batch_phase = core::signal::vector_to_phase({phase_slope(0, c), phase_slope(1, c)});
+    max_phase_error_ =
+        std::max(max_phase_error_, std::abs(core::signal::circular_phase_error(phase_percent, batch_phase)));
     max_slope_error_ = std::max(max_slope_error_, std::abs(slope_deg - phase_slope(2, c)));
     Eigen::Index best = 0;
     for (Eigen::Index k = 0; k < 3; ++k) {

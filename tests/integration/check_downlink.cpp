@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     const auto stats = core::io::load_calibration_file(calibration).devices.at(device->device_id).stats;
 
     std::vector<std::uint32_t> seqs;
-    std::vector<core::SagittalSample> samples;
+    std::vector<core::signal::SagittalSample> samples;
     for (const auto& r : read_csv(uplink)) {
       if (r.at(8) != 1.0) {
         throw std::runtime_error("the uplink log has unsent or corrupted samples; this check needs a clean stream");
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
       seqs.push_back(static_cast<std::uint32_t>(r[0]));
       samples.push_back({imu.acc_mps2[1], imu.acc_mps2[0], imu.gyro_radps[2]});
     }
-    const core::WindowBatch batch = core::build_windows(estimator.features, stats, samples);
+    const core::signal::WindowBatch batch = core::signal::build_windows(estimator.features, stats, samples);
     Eigen::Map<const core::nn::MatrixX<float>> inputs(batch.inputs.data(), static_cast<Eigen::Index>(batch.input_size),
                                                       static_cast<Eigen::Index>(batch.rows()));
     const core::nn::MatrixX<float> phase_slope = core::model::predict_batch(estimator, inputs);

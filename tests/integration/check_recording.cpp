@@ -19,19 +19,19 @@
 #include <vector>
 
 #include "batch_comparison.hpp"
-#include "gaitdds/core/eval/evaluate.hpp"
 #include "gaitdds/core/io/calibration_file.hpp"
-#include "gaitdds/core/io/mcap.hpp"
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/signal/gait_phase.hpp"
-#include "gaitdds/core/training/dataset.hpp"
+#include "gaitdds/offline/eval/evaluate.hpp"
+#include "gaitdds/offline/formats/mcap.hpp"
+#include "gaitdds/offline/training/dataset.hpp"
 #include "gaitdds/service/cdr_codec.hpp"
 #include "gaitdds/service/topic_names.hpp"
 
 namespace {
 
 using namespace gaitdds;
-namespace mcap = core::io::mcap;
+namespace mcap = offline::formats::mcap;
 
 struct Decoded {
   std::map<std::uint32_t, int> imu_count;  // by seq
@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    const core::io::Recording walk = core::io::read_recording(walk_path);
+    const offline::formats::Recording walk = offline::formats::read_recording(walk_path);
     const auto estimator = core::model::load_model(estimator_path);
     const auto classifier = core::model::load_model(classifier_path);
     const auto stats = core::io::load_calibration_file(calibration_path).devices.at(walk.metadata.device_id).stats;
@@ -122,8 +122,8 @@ int main(int argc, char** argv) {
     }
     const Decoded d = read_recordings(recordings_dir, dump);
 
-    const core::eval::RecordingPredictions batch_phase = core::eval::predict_recording(estimator, walk, stats);
-    const core::eval::RecordingPredictions batch_mode = core::eval::predict_recording(classifier, walk, stats);
+    const offline::eval::RecordingPredictions batch_phase = offline::eval::predict_recording(estimator, walk, stats);
+    const offline::eval::RecordingPredictions batch_mode = offline::eval::predict_recording(classifier, walk, stats);
     std::map<std::uint32_t, Eigen::Index> column_of_seq;
     for (std::size_t c = 0; c < batch_phase.sample_indices.size(); ++c) {
       column_of_seq[static_cast<std::uint32_t>(batch_phase.sample_indices[c])] = static_cast<Eigen::Index>(c);
@@ -132,8 +132,8 @@ int main(int argc, char** argv) {
     // Streaming = batch, sample by sample; and the paper's scores over the
     // samples the services called valid, from the recording and from batch.
     const std::vector<bool> near =
-        core::training::near_mode_change(walk.mode, core::eval::kPaperTransitionMarginSamples);
-    core::eval::ScoreAccumulator recorded_steady, batch_steady;
+        offline::training::near_mode_change(walk.mode, offline::eval::kPaperTransitionMarginSamples);
+    offline::eval::ScoreAccumulator recorded_steady, batch_steady;
     std::size_t missing_imu = 0, missing_estimates = 0, duplicated = 0, valid = 0, valid_without_reference = 0;
     test::BatchComparison comparison;
     for (std::uint32_t seq = 0; seq < walk.size(); ++seq) {
@@ -158,18 +158,20 @@ int main(int argc, char** argv) {
       }
       comparison.add(p.phase_percent(), p.slope_deg(), static_cast<int>(m.mode()), m.probabilities(),
                      batch_phase.outputs, batch_mode.outputs, column->second);
-      if (near[seq] || !core::io::is_gait_mode(walk.mode[seq])) {
+      if (near[seq] || !offline::formats::is_gait_mode(walk.mode[seq])) {
         continue;
       }
       recorded_steady.add_phase(walk.phase_percent[seq], p.phase_percent());
       recorded_steady.add_slope(walk.slope_deg[seq], p.slope_deg());
       recorded_steady.add_mode(static_cast<std::size_t>(walk.mode[seq]), static_cast<std::size_t>(m.mode()));
     }
-    const core::eval::Scores recorded = recorded_steady.scores();
-    const core::eval::Scores phase_eval =
-        core::eval::evaluate_model(estimator, walk, stats, core::eval::kPaperTransitionMarginSamples).steady.scores();
-    const core::eval::Scores mode_eval =
-        core::eval::evaluate_model(classifier, walk, stats, core::eval::kPaperTransitionMarginSamples).steady.scores();
+    const offline::eval::Scores recorded = recorded_steady.scores();
+    const offline::eval::Scores phase_eval =
+        offline::eval::evaluate_model(estimator, walk, stats, offline::eval::kPaperTransitionMarginSamples)
+            .steady.scores();
+    const offline::eval::Scores mode_eval =
+        offline::eval::evaluate_model(classifier, walk, stats, offline::eval::kPaperTransitionMarginSamples)
+            .steady.scores();
 
     std::printf(
         "check_recording: %zu files (%zu closed properly), %zu undecodable; %zu samples replayed, %zu missing from "

@@ -9,12 +9,12 @@
 #include <cstdio>
 
 int main() {
-  gaitdds::core::Preprocessor preprocessor{gaitdds::core::FeatureConfig{}};
-  if (preprocessor.step({9.81, 0.0, 0.0}) != gaitdds::core::PreprocessStatus::Uncalibrated) {
+  gaitdds::core::signal::Preprocessor preprocessor{gaitdds::core::signal::FeatureConfig{}};
+  if (preprocessor.step({9.81, 0.0, 0.0}) != gaitdds::core::signal::PreprocessStatus::Uncalibrated) {
     std::puts("package_consumer: unexpected preprocessor status");
     return 1;
   }
-  if (std::abs(gaitdds::core::circular_phase_error(99.0, 1.0) - 2.0) > 1e-12) {
+  if (std::abs(gaitdds::core::signal::circular_phase_error(99.0, 1.0) - 2.0) > 1e-12) {
     std::puts("package_consumer: wrong circular phase error");
     return 1;
   }

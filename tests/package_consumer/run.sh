@@ -10,6 +10,11 @@ here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work_dir"
 cmake --install "$build_dir" --prefix "$work_dir/prefix" > "$work_dir.install.log" 2>&1 ||
   { cat "$work_dir.install.log"; exit 1; }
+# The exported targets must not impose this machine's CPU on their users.
+if grep -rn -- '-march' "$work_dir/prefix/lib/cmake/gaitdds"; then
+  echo "package_consumer: the installed CMake package exports a -march flag (above)"
+  exit 1
+fi
 cmake -S "$here" -B "$work_dir/build" -DCMAKE_PREFIX_PATH="$work_dir/prefix" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$work_dir/build"
 "$work_dir/build/package_consumer"

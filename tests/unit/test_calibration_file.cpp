@@ -56,7 +56,7 @@ TEST_F(CalibrationFileTest, RoundTripsExactly) {
   EXPECT_EQ(d.stats.samples_used, 4000U);
   EXPECT_EQ(d.source, "online");
   EXPECT_EQ(d.computed_unix_ns, 1797161473571179461);
-  EXPECT_EQ(loaded.features, FeatureConfig{});
+  EXPECT_EQ(loaded.features, signal::FeatureConfig{});
   EXPECT_FALSE(std::filesystem::exists(path.string() + ".partial"));
 }
 
@@ -85,7 +85,7 @@ TEST_F(CalibrationFileTest, AFileForOtherFiltersIsRejectedAgainstTheModel) {
   const auto path = dir_ / "other.yaml";
   io::save_calibration_file(set, path);
   try {
-    io::check_calibration_matches(io::load_calibration_file(path), FeatureConfig{}, path);
+    io::check_calibration_matches(io::load_calibration_file(path), signal::FeatureConfig{}, path);
     FAIL() << "no error";
   } catch (const io::ConfigError& e) {
     expect_one_line_mentioning(e.what(), "features.lowpass_cutoff_hz");

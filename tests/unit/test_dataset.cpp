@@ -1,30 +1,31 @@
 #include <gtest/gtest.h>
 
-#include "gaitdds/core/sim/gait_simulator.hpp"
-#include "gaitdds/core/training/dataset.hpp"
+#include "gaitdds/offline/sim/gait_simulator.hpp"
+#include "gaitdds/offline/training/dataset.hpp"
 
 namespace {
 
 using namespace gaitdds::core;
+using namespace gaitdds::offline;
 
-io::Recording walk(io::ModeLabel mode, const std::string& device_id) {
+formats::Recording walk(formats::ModeLabel mode, const std::string& device_id) {
   sim::Scenario scenario;
-  scenario.segments = {{io::ModeLabel::NotWalking, 2.0, 30.0}, {mode, 20.0, 30.0}};
-  io::Recording r = sim::GaitSimulator(scenario).simulate();
+  scenario.segments = {{formats::ModeLabel::NotWalking, 2.0, 30.0}, {mode, 20.0, 30.0}};
+  formats::Recording r = sim::GaitSimulator(scenario).simulate();
   r.metadata.subject = "p1";
   r.metadata.device_id = device_id;
   return r;
 }
 
 TEST(SetNormalization, DeviceScopePoolsTheLevelWalkingOfOneSubjectsDevice) {
-  const FeatureConfig features;
-  const std::vector<io::Recording> set{walk(io::ModeLabel::LevelWalking, "shank"),
-                                       walk(io::ModeLabel::StairAscent, "shank")};
-  const NormalizationStats own = training::level_walking_normalization(set[0], features, 50, 1000);
+  const signal::FeatureConfig features;
+  const std::vector<formats::Recording> set{walk(formats::ModeLabel::LevelWalking, "shank"),
+                                            walk(formats::ModeLabel::StairAscent, "shank")};
+  const signal::NormalizationStats own = training::level_walking_normalization(set[0], features, 50, 1000);
 
   const auto pooled = training::set_normalization(set, features, 50, 1000, training::NormalizationScope::Device);
   ASSERT_EQ(pooled.size(), 2U);
-  for (const NormalizationStats& s : pooled) {  // the stairs-only walk is normalised by the level walk
+  for (const signal::NormalizationStats& s : pooled) {  // the stairs-only walk is normalised by the level walk
     EXPECT_EQ(s.samples_used, own.samples_used);
     for (std::size_t f = 0; f < own.mean.size(); ++f) {
       EXPECT_DOUBLE_EQ(s.mean[f], own.mean[f]);
@@ -40,7 +41,7 @@ TEST(SetNormalization, DeviceScopePoolsTheLevelWalkingOfOneSubjectsDevice) {
     EXPECT_NE(std::string(e.what()).find("subject p1, device shank"), std::string::npos) << e.what();
   }
 
-  const std::vector<io::Recording> two_devices{set[0], walk(io::ModeLabel::StairAscent, "other-shank")};
+  const std::vector<formats::Recording> two_devices{set[0], walk(formats::ModeLabel::StairAscent, "other-shank")};
   try {
     (void)training::set_normalization(two_devices, features, 50, 1000, training::NormalizationScope::Device);
     FAIL() << "another device's level walking must not normalise this one";
@@ -56,19 +57,19 @@ TEST(SetNormalization, DeviceScopePoolsTheLevelWalkingOfOneSubjectsDevice) {
 namespace {
 
 TEST(MakeDataset, BalancedModesThinLevelWalkingToTheRarestMode) {
-  const FeatureConfig features;
+  const signal::FeatureConfig features;
   std::vector<training::LabelledWindows> set;
   for (const auto& [mode, seconds] :
-       {std::pair{io::ModeLabel::LevelWalking, 40.0}, std::pair{io::ModeLabel::StairAscent, 10.0},
-        std::pair{io::ModeLabel::StairDescent, 10.0}}) {
+       {std::pair{formats::ModeLabel::LevelWalking, 40.0}, std::pair{formats::ModeLabel::StairAscent, 10.0},
+        std::pair{formats::ModeLabel::StairDescent, 10.0}}) {
     sim::Scenario scenario;
     scenario.segments = {{mode, seconds, 30.0}};
-    const io::Recording r = sim::GaitSimulator(scenario).simulate();
+    const formats::Recording r = sim::GaitSimulator(scenario).simulate();
     const auto stats =
-        training::level_walking_normalization(walk(io::ModeLabel::LevelWalking, "shank"), features, 50, 1000);
+        training::level_walking_normalization(walk(formats::ModeLabel::LevelWalking, "shank"), features, 50, 1000);
     set.push_back(training::window_recording(r, features, stats, 50));
   }
-  const auto count = [](const gaitdds::core::nn::Dataset& d, Eigen::Index mode) {
+  const auto count = [](const gaitdds::offline::training::Dataset& d, Eigen::Index mode) {
     return static_cast<std::size_t>(d.targets.row(mode).sum());
   };
   const auto all = training::make_dataset(model::ModelKind::Classifier, set, false);

@@ -8,7 +8,7 @@
 using namespace gaitdds::core;
 
 TEST(FeatureConfigValidate, NamesTheBadField) {
-  const auto message_for = [](FeatureConfig config) {
+  const auto message_for = [](signal::FeatureConfig config) {
     try {
       config.validate();
     } catch (const std::invalid_argument& e) {
@@ -16,7 +16,7 @@ TEST(FeatureConfigValidate, NamesTheBadField) {
     }
     return std::string("accepted");
   };
-  FeatureConfig c;
+  signal::FeatureConfig c;
   EXPECT_EQ(message_for(c), "accepted");
   c.sample_rate_hz = 0.0;
   EXPECT_NE(message_for(c).find("sample_rate_hz"), std::string::npos);

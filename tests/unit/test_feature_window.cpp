@@ -8,9 +8,9 @@
 using namespace gaitdds::core;
 
 namespace {
-FeatureVector sample_numbered(int k) {
-  FeatureVector v{};
-  for (std::size_t f = 0; f < kFeatureCount; ++f) {
+signal::FeatureVector sample_numbered(int k) {
+  signal::FeatureVector v{};
+  for (std::size_t f = 0; f < signal::kFeatureCount; ++f) {
     v[f] = 10.0 * k + static_cast<double>(f);
   }
   return v;
@@ -18,7 +18,7 @@ FeatureVector sample_numbered(int k) {
 }  // namespace
 
 TEST(FeatureWindow, FlattensOldestFirstAcrossTheRingWrap) {
-  FeatureWindow window(4);
+  signal::FeatureWindow window(4);
   for (int k = 1; k <= 7; ++k) {  // wraps the 4-row ring
     window.push(sample_numbered(k));
   }
@@ -27,21 +27,21 @@ TEST(FeatureWindow, FlattensOldestFirstAcrossTheRingWrap) {
   ASSERT_EQ(flat.size(), 24U);
   // Holds samples 4, 5, 6, 7, oldest first, features in order.
   for (std::size_t row = 0; row < 4; ++row) {
-    for (std::size_t f = 0; f < kFeatureCount; ++f) {
-      EXPECT_EQ(flat[row * kFeatureCount + f],
+    for (std::size_t f = 0; f < signal::kFeatureCount; ++f) {
+      EXPECT_EQ(flat[row * signal::kFeatureCount + f],
                 static_cast<float>(10.0 * (4.0 + static_cast<double>(row)) + static_cast<double>(f)));
     }
   }
 }
 
 TEST(FeatureWindow, PaperWindowHas360Inputs) {
-  FeatureWindow window(FeatureConfig{}.window_length_samples);
+  signal::FeatureWindow window(signal::FeatureConfig{}.window_length_samples);
   EXPECT_EQ(window.flattened_size(), 360U);
-  EXPECT_EQ(FeatureConfig{}.network_input_size(), 360U);
+  EXPECT_EQ(signal::FeatureConfig{}.network_input_size(), 360U);
 }
 
 TEST(FeatureWindow, ReadyOnlyAfterLengthPushesSinceLastInvalidate) {
-  FeatureWindow window(3);
+  signal::FeatureWindow window(3);
   EXPECT_FALSE(window.ready());
   window.push(sample_numbered(1));
   window.push(sample_numbered(2));
@@ -58,7 +58,7 @@ TEST(FeatureWindow, ReadyOnlyAfterLengthPushesSinceLastInvalidate) {
 }
 
 TEST(FeatureWindow, NoTimeHistoryBaselineIsOneSample) {
-  FeatureWindow window(1);
+  signal::FeatureWindow window(1);
   window.push(sample_numbered(1));
   window.push(sample_numbered(2));
   std::vector<float> flat(6);
@@ -68,8 +68,8 @@ TEST(FeatureWindow, NoTimeHistoryBaselineIsOneSample) {
 }
 
 TEST(FeatureWindow, RejectsWrongOutputSizeAndZeroLength) {
-  FeatureWindow window(2);
+  signal::FeatureWindow window(2);
   std::vector<float> wrong(11);
   EXPECT_THROW(window.copy_flattened(wrong), std::invalid_argument);
-  EXPECT_THROW(FeatureWindow{0}, std::invalid_argument);
+  EXPECT_THROW(signal::FeatureWindow{0}, std::invalid_argument);
 }

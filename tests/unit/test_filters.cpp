@@ -14,19 +14,19 @@ using namespace gaitdds::core;
 
 namespace {
 
-const FeatureConfig kPaper{};
+const signal::FeatureConfig kPaper{};
 
-FilterCoefficients filter_named(const std::string& name) {
+signal::FilterCoefficients filter_named(const std::string& name) {
   if (name == "butterworth") {
-    return design_butterworth_lowpass_2nd_order(kPaper.lowpass_cutoff_hz, kPaper.sample_rate_hz);
+    return signal::design_butterworth_lowpass_2nd_order(kPaper.lowpass_cutoff_hz, kPaper.sample_rate_hz);
   }
   if (name == "pseudo_angle") {
-    return design_pseudo_integrator(kPaper.angle_time_constant_s, kPaper.sample_rate_hz);
+    return signal::design_pseudo_integrator(kPaper.angle_time_constant_s, kPaper.sample_rate_hz);
   }
-  return design_pseudo_integrator(kPaper.velocity_time_constant_s, kPaper.sample_rate_hz);
+  return signal::design_pseudo_integrator(kPaper.velocity_time_constant_s, kPaper.sample_rate_hz);
 }
 
-void expect_coefficients_near(const FilterCoefficients& c, const std::array<double, 3>& b,
+void expect_coefficients_near(const signal::FilterCoefficients& c, const std::array<double, 3>& b,
                               const std::array<double, 3>& a, double tolerance) {
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_NEAR(c.b[i], b[i], tolerance) << "b" << i;
@@ -60,11 +60,11 @@ TEST(FilterDesign, AllCoefficientsMatchScipy) {
 }
 
 TEST(FilterDesign, RejectsImpossibleParameters) {
-  EXPECT_THROW((void)design_butterworth_lowpass_2nd_order(100.0, 200.0), std::invalid_argument);
-  EXPECT_THROW((void)design_butterworth_lowpass_2nd_order(0.0, 200.0), std::invalid_argument);
-  EXPECT_THROW((void)design_butterworth_lowpass_2nd_order(12.0, std::nan("")), std::invalid_argument);
-  EXPECT_THROW((void)design_pseudo_integrator(0.0, 200.0), std::invalid_argument);
-  EXPECT_THROW((void)design_pseudo_integrator(1.0, -200.0), std::invalid_argument);
+  EXPECT_THROW((void)signal::design_butterworth_lowpass_2nd_order(100.0, 200.0), std::invalid_argument);
+  EXPECT_THROW((void)signal::design_butterworth_lowpass_2nd_order(0.0, 200.0), std::invalid_argument);
+  EXPECT_THROW((void)signal::design_butterworth_lowpass_2nd_order(12.0, std::nan("")), std::invalid_argument);
+  EXPECT_THROW((void)signal::design_pseudo_integrator(0.0, 200.0), std::invalid_argument);
+  EXPECT_THROW((void)signal::design_pseudo_integrator(1.0, -200.0), std::invalid_argument);
 }
 
 TEST(IirFilter, ImpulseAndStepResponsesMatchScipy) {
@@ -73,8 +73,8 @@ TEST(IirFilter, ImpulseAndStepResponsesMatchScipy) {
     SCOPED_TRACE(name);
     const auto impulse_expected = golden.column(name + "_impulse");
     const auto step_expected = golden.column(name + "_step");
-    IirFilter impulse_filter(filter_named(name));
-    IirFilter step_filter(filter_named(name));
+    signal::IirFilter impulse_filter(filter_named(name));
+    signal::IirFilter step_filter(filter_named(name));
     for (std::size_t n = 0; n < golden.rows(); ++n) {
       EXPECT_NEAR(impulse_filter.step(n == 0 ? 1.0 : 0.0), impulse_expected[n], 1e-15) << "n=" << n;
       EXPECT_NEAR(step_filter.step(1.0), step_expected[n], 1e-14) << "n=" << n;
@@ -83,7 +83,7 @@ TEST(IirFilter, ImpulseAndStepResponsesMatchScipy) {
 }
 
 TEST(IirFilter, ButterworthAttenuatesCutoffByThreeDecibels) {
-  IirFilter filter(filter_named("butterworth"));
+  signal::IirFilter filter(filter_named("butterworth"));
   const double frequency_hz = kPaper.lowpass_cutoff_hz;
   const auto input = [&](std::size_t n) {
     return std::sin(2.0 * std::numbers::pi * frequency_hz * static_cast<double>(n) / kPaper.sample_rate_hz);
@@ -108,7 +108,7 @@ TEST(IirFilter, ButterworthAttenuatesCutoffByThreeDecibels) {
 TEST(IirFilter, SteadyStateStartHasNoTransient) {
   for (const std::string name : {"butterworth", "pseudo_angle", "pseudo_velocity"}) {
     SCOPED_TRACE(name);
-    IirFilter filter(filter_named(name));
+    signal::IirFilter filter(filter_named(name));
     filter.reset_to_steady_state(9.81);
     for (int n = 0; n < 1000; ++n) {
       ASSERT_NEAR(filter.step(9.81), 9.81, 1e-12) << "n=" << n;
@@ -117,7 +117,7 @@ TEST(IirFilter, SteadyStateStartHasNoTransient) {
 }
 
 TEST(IirFilter, ResetToZeroRepeatsTheImpulseResponse) {
-  IirFilter filter(filter_named("butterworth"));
+  signal::IirFilter filter(filter_named("butterworth"));
   const double first = filter.step(1.0);
   (void)filter.step(5.0);
   filter.reset_to_zero();
@@ -125,7 +125,7 @@ TEST(IirFilter, ResetToZeroRepeatsTheImpulseResponse) {
 }
 
 TEST(IirFilter, RejectsUnnormalisedCoefficients) {
-  FilterCoefficients c;
+  signal::FilterCoefficients c;
   c.a = {2.0, 0.0, 0.0};
-  EXPECT_THROW(IirFilter{c}, std::invalid_argument);
+  EXPECT_THROW(signal::IirFilter{c}, std::invalid_argument);
 }

@@ -5,14 +5,15 @@
 #include <numbers>
 #include <vector>
 
-#include "gaitdds/core/io/ipol.hpp"
-#include "gaitdds/core/labels/foot_imu_events.hpp"
+#include "gaitdds/offline/formats/ipol.hpp"
+#include "gaitdds/offline/labels/foot_imu_events.hpp"
 #include "synthetic_foot.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 using namespace gaitdds::core;
+using namespace gaitdds::offline;
 
 constexpr double kFootImuRateHz = 100.0;
 
@@ -88,7 +89,7 @@ TEST_F(Ipol, LostPacketsAreInterpolatedAndDuplicatesKeptOnce) {
                                         "2\t0\t0\t9.8\t0\t2\t0\t0\t0\t0\n"
                                         "2\t0\t0\t9.8\t0\t7\t0\t0\t0\t0\n"
                                         "5\t0\t0\t9.8\t0\t5\t0\t0\t0\t0\n";
-  const io::ipol::FootRecording r = io::ipol::read_foot_file(dir_ / "1-1_lf.txt");
+  const formats::ipol::FootRecording r = formats::ipol::read_foot_file(dir_ / "1-1_lf.txt");
   ASSERT_EQ(r.gyro_radps.size(), 6U);  // packets 0 … 5
   EXPECT_DOUBLE_EQ(r.gyro_radps[0][1], 1.0) << "before the first packet: held";
   EXPECT_DOUBLE_EQ(r.gyro_radps[2][1], 2.0) << "the first of two packets 2";
@@ -101,7 +102,7 @@ TEST_F(Ipol, LostPacketsAreInterpolatedAndDuplicatesKeptOnce) {
 TEST_F(Ipol, BadFilesNameFileLineAndField) {
   std::ofstream(dir_ / "a.txt") << "Acquisition frequency: fast\n";
   try {
-    (void)io::ipol::read_foot_file(dir_ / "a.txt");
+    (void)formats::ipol::read_foot_file(dir_ / "a.txt");
     FAIL();
   } catch (const std::runtime_error& e) {
     gaitdds::test::expect_one_line_mentioning(e.what(), "a.txt:1: expected 'Acquisition frequency");
@@ -109,14 +110,14 @@ TEST_F(Ipol, BadFilesNameFileLineAndField) {
   std::ofstream(dir_ / "t.json") << R"({"Subject": 1, "Trial": 2, "TrialBoundaries": [1], "UTurnBoundaries": [3, 4],
                                      "LeftFootEvents": [], "RightFootEvents": []})";
   try {
-    (void)io::ipol::read_trial(dir_ / "t.json");
+    (void)formats::ipol::read_trial(dir_ / "t.json");
     FAIL();
   } catch (const std::runtime_error& e) {
     gaitdds::test::expect_one_line_mentioning(e.what(), "t.json: TrialBoundaries: must be [start, end]");
   }
   std::ofstream(dir_ / "ok.json") << R"({"Subject": 3, "Trial": 2, "TrialBoundaries": [10, 900],
     "UTurnBoundaries": [400, 500], "LeftFootEvents": [[20, 60], [130, 170]], "RightFootEvents": [[75, 115]]})";
-  const io::ipol::Trial t = io::ipol::read_trial(dir_ / "ok.json");
+  const formats::ipol::Trial t = formats::ipol::read_trial(dir_ / "ok.json");
   EXPECT_EQ(t.subject, 3);
   EXPECT_EQ(t.walking.second, 900);
   ASSERT_EQ(t.left_steps.size(), 2U);

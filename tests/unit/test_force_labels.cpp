@@ -5,13 +5,14 @@
 #include <random>
 #include <vector>
 
-#include "gaitdds/core/labels/force_labels.hpp"
 #include "gaitdds/core/signal/gait_phase.hpp"
-#include "gaitdds/core/sim/gait_simulator.hpp"
+#include "gaitdds/offline/labels/force_labels.hpp"
+#include "gaitdds/offline/sim/gait_simulator.hpp"
 
 using namespace gaitdds::core;
-using namespace gaitdds::core::labels;
-using io::ModeLabel;
+using namespace gaitdds::offline;
+using namespace gaitdds::offline::labels;
+using formats::ModeLabel;
 
 namespace {
 
@@ -31,8 +32,8 @@ std::vector<double> square_force(std::size_t strides, std::size_t stance, std::s
   return f;
 }
 
-io::Recording simulated(const std::vector<sim::Segment>& segments, double stride_s, std::uint64_t seed,
-                        double noise_scale = 1.0) {
+formats::Recording simulated(const std::vector<sim::Segment>& segments, double stride_s, std::uint64_t seed,
+                             double noise_scale = 1.0) {
   sim::Scenario s;
   s.segments = segments;
   s.subject.stride_s = stride_s;
@@ -74,18 +75,18 @@ TEST(ForceLabels, ChatterShorterThanTheMinimumMakesNoEvents) {
 }
 
 TEST(ForceLabels, PhaseFromForceSensorsMatchesTheSimulatorsExactLabels) {
-  const io::Recording r = simulated({{ModeLabel::NotWalking, 3.0, 30.0},
-                                     {ModeLabel::LevelWalking, 20.0, 30.0},
-                                     {ModeLabel::StairAscent, 15.0, 30.0},
-                                     {ModeLabel::StairDescent, 15.0, 30.0},
-                                     {ModeLabel::LevelWalking, 10.0, 30.0}},
-                                    1.1, 7);
+  const formats::Recording r = simulated({{ModeLabel::NotWalking, 3.0, 30.0},
+                                          {ModeLabel::LevelWalking, 20.0, 30.0},
+                                          {ModeLabel::StairAscent, 15.0, 30.0},
+                                          {ModeLabel::StairDescent, 15.0, 30.0},
+                                          {ModeLabel::LevelWalking, 10.0, 30.0}},
+                                         1.1, 7);
   const PhaseLabelling labelled = label_gait_phase(r, ForceLabelOptions{});
   double error_sum = 0.0;
   std::size_t compared = 0;
   for (std::size_t i = 0; i < r.size(); ++i) {
     if (!std::isnan(labelled.phase_percent[i]) && !std::isnan(r.phase_percent[i])) {
-      error_sum += circular_phase_error(labelled.phase_percent[i], r.phase_percent[i]);
+      error_sum += signal::circular_phase_error(labelled.phase_percent[i], r.phase_percent[i]);
       ++compared;
     }
   }
@@ -108,7 +109,7 @@ TEST(ForceLabels, StrideCleaningRemovesTooLongTooShortAndStillStrides) {
   // Stepping in place: loading and unloading the foot without moving the shank.
   // The paper's criteria (1 °/s, 0.1 m/s²) only catch a truly still shank, so
   // the sensor noise here is a fifth of the default (peak noise < 0.3 °/s).
-  io::Recording still = simulated({{ModeLabel::NotWalking, 10.0, 30.0}}, 1.1, 1, 0.2);
+  formats::Recording still = simulated({{ModeLabel::NotWalking, 10.0, 30.0}}, 1.1, 1, 0.2);
   const auto stepping = square_force(8, 130, 90, 2.0);
   std::copy_n(stepping.begin(), std::min(stepping.size(), still.size()), still.heel_force.begin());
   const PhaseLabelling in_place = label_gait_phase(still, options);
@@ -117,7 +118,7 @@ TEST(ForceLabels, StrideCleaningRemovesTooLongTooShortAndStillStrides) {
 }
 
 TEST(ForceLabels, NeedsForceSensorsAndGivesSlopeLabels) {
-  io::Recording r = simulated({{ModeLabel::LevelWalking, 5.0, 30.0}}, 1.1, 1);
+  formats::Recording r = simulated({{ModeLabel::LevelWalking, 5.0, 30.0}}, 1.1, 1);
   r.heel_force.clear();
   r.ball_force.clear();
   r.toe_force.clear();
@@ -139,7 +140,7 @@ TEST(ForceLabels, ModeLabelsFromTheButtonHoldUntilTheNextPress) {
   // On a simulated walk the button labels equal the truth more than a second away from every change.
   sim::Scenario s;
   s.segments = {{M::LevelWalking, 15.0, 30.0}, {M::StairAscent, 15.0, 30.0}, {M::LevelWalking, 15.0, 30.0}};
-  const io::Recording r = sim::GaitSimulator(s).simulate();
+  const formats::Recording r = sim::GaitSimulator(s).simulate();
   const std::vector<M> from_button = mode_labels_from_button(r.button);
   std::size_t disagreements = 0;
   for (std::size_t i = 0; i < r.size(); ++i) {

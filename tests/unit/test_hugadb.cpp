@@ -4,13 +4,14 @@
 #include <fstream>
 #include <string>
 
-#include "gaitdds/core/io/hugadb.hpp"
+#include "gaitdds/offline/formats/hugadb.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 using namespace gaitdds::core;
-namespace hugadb = io::hugadb;
+using namespace gaitdds::offline;
+namespace hugadb = formats::hugadb;
 
 class Hugadb : public gaitdds::test::TempDirTest {
  protected:
@@ -37,9 +38,9 @@ TEST_F(Hugadb, MapsTheShankSensorOntoTheShankFrameInSIUnits) {
   EXPECT_NEAR(shank.acc_mps2[1][0], 0.5 * 9.81, 1e-9);                           // sensor z is anterior
   EXPECT_NEAR(shank.gyro_radps[1][2], 1000.0 * std::numbers::pi / 180.0, 1e-9);  // forward swing > 0
   EXPECT_EQ(shank.activity[0], hugadb::Activity::Standing);
-  EXPECT_EQ(hugadb::mode_of(shank.activity[1]), io::ModeLabel::LevelWalking);
-  EXPECT_EQ(hugadb::mode_of(hugadb::Activity::GoingDown), io::ModeLabel::StairDescent);
-  EXPECT_EQ(hugadb::mode_of(hugadb::Activity::Bicycling), io::ModeLabel::NotWalking);
+  EXPECT_EQ(hugadb::mode_of(shank.activity[1]), formats::ModeLabel::LevelWalking);
+  EXPECT_EQ(hugadb::mode_of(hugadb::Activity::GoingDown), formats::ModeLabel::StairDescent);
+  EXPECT_EQ(hugadb::mode_of(hugadb::Activity::Bicycling), formats::ModeLabel::NotWalking);
   EXPECT_DOUBLE_EQ(shank.gyro_clipped_fraction, 0.0);
   EXPECT_EQ(hugadb::subject_of(path), 6);
   EXPECT_EQ(hugadb::subject_of("notes.txt"), -1);
@@ -56,25 +57,25 @@ TEST_F(Hugadb, BadFilesNameFileLineAndColumn) {
   try {
     (void)hugadb::read_file(bad_number);
     FAIL();
-  } catch (const io::RecordingError& e) {
+  } catch (const formats::RecordingError& e) {
     gaitdds::test::expect_one_line_mentioning(e.what(), "a.txt:5:5 (gyro_rs_y): 'x5' is not an integer");
   }
   const auto short_row = write_file("b.txt", "1\t2\t3\n");
-  EXPECT_THROW((void)hugadb::read_file(short_row), io::RecordingError);
+  EXPECT_THROW((void)hugadb::read_file(short_row), formats::RecordingError);
   const auto bad_activity = write_file("c.txt", "0\t0\t0\t0\t0\t0\t13\n");
   try {
     (void)hugadb::shank_data(hugadb::read_file(bad_activity), "right");
     FAIL();
-  } catch (const io::RecordingError& e) {
+  } catch (const formats::RecordingError& e) {
     gaitdds::test::expect_one_line_mentioning(e.what(), "act: 13 at sample 0");
   }
   try {
     (void)hugadb::shank_data(hugadb::read_file(bad_activity), "left");
     FAIL();
-  } catch (const io::RecordingError& e) {
+  } catch (const formats::RecordingError& e) {
     gaitdds::test::expect_one_line_mentioning(e.what(), "missing column acc_ls_x");
   }
-  EXPECT_THROW((void)hugadb::read_file(dir_ / "absent.txt"), io::RecordingError);
+  EXPECT_THROW((void)hugadb::read_file(dir_ / "absent.txt"), formats::RecordingError);
 }
 
 TEST_F(Hugadb, ReadsTheCorruptedGyroscopeList) {
@@ -89,7 +90,7 @@ TEST_F(Hugadb, ReadsTheCorruptedGyroscopeList) {
   try {
     (void)hugadb::read_corruption_list(path);
     FAIL();
-  } catch (const io::RecordingError& e) {
+  } catch (const formats::RecordingError& e) {
     gaitdds::test::expect_one_line_mentioning(e.what(), "corrupted_gyro.tsv:2: right_shank: 'broken'");
   }
 }

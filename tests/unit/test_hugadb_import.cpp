@@ -5,14 +5,15 @@
 #include <numbers>
 #include <string>
 
-#include "gaitdds/core/import/hugadb_import.hpp"
+#include "gaitdds/offline/import/hugadb_import.hpp"
 #include "synthetic_foot.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 using namespace gaitdds::core;
-namespace hugadb = io::hugadb;
+using namespace gaitdds::offline;
+namespace hugadb = formats::hugadb;
 
 int gyro_counts(double radps) {
   return static_cast<int>(std::lround(radps * 180.0 / std::numbers::pi / hugadb::kGyroDegPerSecondPerCount));
@@ -69,15 +70,15 @@ TEST_F(HugadbImport, ResamplesTo200HzAndLabelsPhaseFromTheFootImu) {
   const import::HugadbImport result = run({});
   ASSERT_TRUE(result.recording) << result.excluded_because;
   EXPECT_EQ(result.phase_note, "");
-  const io::Recording& r = *result.recording;
+  const formats::Recording& r = *result.recording;
   EXPECT_EQ(r.metadata.sample_rate_hz, 200.0);
   EXPECT_EQ(r.metadata.subject, "hugadb-04");
   EXPECT_EQ(r.metadata.side, "right");
   EXPECT_NEAR(r.time_s.back(), 42.0, 0.05);
   EXPECT_NEAR(r.acc_mps2[100][1], 9.81, 1e-3) << "shank frame: gravity along +proximal";
-  EXPECT_EQ(r.mode[100], io::ModeLabel::NotWalking);
+  EXPECT_EQ(r.mode[100], formats::ModeLabel::NotWalking);
   EXPECT_TRUE(std::isnan(r.slope_deg[100]));
-  EXPECT_EQ(r.mode[1000], io::ModeLabel::LevelWalking);
+  EXPECT_EQ(r.mode[1000], formats::ModeLabel::LevelWalking);
   EXPECT_EQ(r.slope_deg[1000], 0.0);
 
   // 36 strides of 1.1 s in 40 s of walking; the first and the last are incomplete.
@@ -130,7 +131,7 @@ TEST_F(HugadbImport, AnAmplifiedFootGyroscopeLeavesModeLabelsButNoPhase) {
   for (const double phase : result.recording->phase_percent) {
     ASSERT_TRUE(std::isnan(phase));
   }
-  EXPECT_EQ(result.recording->mode.back(), io::ModeLabel::LevelWalking);
+  EXPECT_EQ(result.recording->mode.back(), formats::ModeLabel::LevelWalking);
 
   const hugadb::CorruptionList listed{{"HuGaDB_v1_walking_04_02.txt", {"right_foot"}}};
   result = run({}, listed);

@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "gaitdds/core/io/mcap.hpp"
+#include "gaitdds/offline/formats/mcap.hpp"
 #include "test_support.hpp"
 
 namespace {
 
-namespace mcap = gaitdds::core::io::mcap;
+namespace mcap = gaitdds::offline::formats::mcap;
 
 class Mcap : public gaitdds::test::TempDirTest {
  protected:

@@ -165,9 +165,10 @@ TEST(FrameCodec, EveryKindOfBadInputIsCountedAndTheNextFrameStillDecodes) {
 
 TEST(RawUnits, CountsToSiAndBackWithinOneCount) {
   const SensorRanges ranges{16.0, 2000.0};
-  const gaitdds::core::MountingConfig mounting = gaitdds::core::MountingConfig::from_text("-y", "+x", "+z");
-  const gaitdds::core::Vec3 acc{1.5, 9.81, -3.0};
-  const gaitdds::core::Vec3 gyro{0.2, -4.0, 6.5};
+  const gaitdds::core::signal::MountingConfig mounting =
+      gaitdds::core::signal::MountingConfig::from_text("-y", "+x", "+z");
+  const gaitdds::core::signal::Vec3 acc{1.5, 9.81, -3.0};
+  const gaitdds::core::signal::Vec3 gyro{0.2, -4.0, 6.5};
   const auto acc_counts = acc_to_counts(acc, ranges, mounting);
   const auto gyro_counts = gyro_to_counts(gyro, ranges, mounting);
   const ConvertedImu back = convert_imu(acc_counts, gyro_counts, ranges, mounting);
@@ -186,7 +187,7 @@ TEST(RawUnits, CountsToSiAndBackWithinOneCount) {
 
 TEST(RawUnits, FullScaleIsSaturationAndOutOfRangeClamps) {
   const SensorRanges ranges{2.0, 250.0};
-  const gaitdds::core::MountingConfig identity;
+  const gaitdds::core::signal::MountingConfig identity;
   const auto counts = acc_to_counts({100.0, -100.0, std::nan("")}, ranges, identity);
   EXPECT_EQ(counts[0], INT16_MAX);
   EXPECT_EQ(counts[1], INT16_MIN);

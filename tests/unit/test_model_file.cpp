@@ -178,7 +178,7 @@ TEST_F(ModelFileTest, NotAModelFileAndMissingFile) {
 
 TEST_F(ModelFileTest, IncompatibleFeatureConfigurationIsRefusedByName) {
   const Model loaded = load_model(good_);
-  FeatureConfig service;
+  signal::FeatureConfig service;
   service.window_length_samples = 4;
   EXPECT_NO_THROW(check_feature_compatibility(loaded, service, good_.string()));
   service.window_length_samples = 60;

@@ -5,10 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gaitdds/core/nn/backprop.hpp"
-#include "gaitdds/core/nn/loss.hpp"
+#include "gaitdds/offline/training/backprop.hpp"
+#include "gaitdds/offline/training/loss.hpp"
 
 using namespace gaitdds::core::nn;
+using namespace gaitdds::offline::training;
 using MatrixD = MatrixX<double>;
 
 namespace {

@@ -4,10 +4,11 @@
 #include <cstring>
 #include <limits>
 
-#include "gaitdds/core/nn/backprop.hpp"
-#include "gaitdds/core/nn/trainer.hpp"
+#include "gaitdds/offline/training/backprop.hpp"
+#include "gaitdds/offline/training/trainer.hpp"
 
 using namespace gaitdds::core::nn;
+using namespace gaitdds::offline::training;
 using MatrixF = MatrixX<float>;
 
 namespace {

@@ -5,27 +5,28 @@
 #include <vector>
 
 #include "gaitdds/core/online/device_pipeline.hpp"
-#include "gaitdds/core/sim/scenarios.hpp"
+#include "gaitdds/offline/sim/scenarios.hpp"
 
 using namespace gaitdds::core;
+using namespace gaitdds::offline;
 using namespace gaitdds::core::online;
 
 namespace {
 
-NormalizationStats plausible_stats() {
-  NormalizationStats stats;
+signal::NormalizationStats plausible_stats() {
+  signal::NormalizationStats stats;
   stats.mean = {9.81, 0.0, 0.0, 9.81, 0.0, 0.0};
   stats.std = {3.0, 2.0, 2.5, 0.5, 0.4, 0.3};
   stats.samples_used = 1000;
   return stats;
 }
 
-const io::Recording& transitions_walk() {
-  static const io::Recording walk = sim::GaitSimulator(sim::named_scenario("transitions", 3)).simulate();
+const formats::Recording& transitions_walk() {
+  static const formats::Recording walk = sim::GaitSimulator(sim::named_scenario("transitions", 3)).simulate();
   return walk;
 }
 
-SagittalSample sample_at(const io::Recording& r, std::size_t i) {
+signal::SagittalSample sample_at(const formats::Recording& r, std::size_t i) {
   return {r.acc_mps2[i][1], r.acc_mps2[i][0], r.gyro_radps[i][2]};
 }
 
@@ -53,7 +54,7 @@ TEST(SequenceTracker, FollowsWrapAroundGapsDuplicatesAndRestarts) {
 }
 
 TEST(StandstillDetector, StandingIsDetectedAndWalkingNever) {
-  const io::Recording& walk = transitions_walk();
+  const formats::Recording& walk = transitions_walk();
   StandstillDetector walking(StandstillConfig{}, 200.0);
   std::size_t standing_samples = 0;
   for (std::size_t i = 0; i < walk.size(); ++i) {
@@ -62,7 +63,7 @@ TEST(StandstillDetector, StandingIsDetectedAndWalkingNever) {
   EXPECT_EQ(standing_samples, 0U) << "level walking and stairs were taken for standing";
 
   sim::Scenario stand = sim::named_scenario("demo", 3);
-  const io::Recording demo = sim::GaitSimulator(stand).simulate();
+  const formats::Recording demo = sim::GaitSimulator(stand).simulate();
   StandstillDetector detector(StandstillConfig{}, 200.0);
   std::size_t detected_in_first_3_s = 0;
   for (std::size_t i = 0; i < 600; ++i) {
@@ -73,12 +74,12 @@ TEST(StandstillDetector, StandingIsDetectedAndWalkingNever) {
 }
 
 TEST(DevicePipeline, WithoutGapsItProducesTheSameWindowsAsBatchPreprocessing) {
-  const io::Recording& walk = transitions_walk();
-  const NormalizationStats stats = plausible_stats();
+  const formats::Recording& walk = transitions_walk();
+  const signal::NormalizationStats stats = plausible_stats();
   DevicePipelineConfig config;
   DevicePipeline pipeline(config);
   pipeline.set_calibration(stats);
-  const WindowBatch batch = build_windows(config.features, stats, walk.sagittal());
+  const signal::WindowBatch batch = signal::build_windows(config.features, stats, walk.sagittal());
   std::size_t row = 0;
   for (std::size_t i = 0; i < walk.size(); ++i) {
     const DeviceStepResult r = pipeline.step({static_cast<std::uint32_t>(i), sample_at(walk, i), false});
@@ -96,7 +97,7 @@ TEST(DevicePipeline, WithoutGapsItProducesTheSameWindowsAsBatchPreprocessing) {
 }
 
 TEST(DevicePipeline, ShortGapsAreBridgedAndLongGapsRestartTheWindow) {
-  const io::Recording& walk = transitions_walk();
+  const formats::Recording& walk = transitions_walk();
   DevicePipelineConfig config;
   config.max_bridged_gap_samples = 4;
   config.restart_settle_s = 0.0;  // the gap handling alone (settling: the next test)
@@ -119,7 +120,7 @@ TEST(DevicePipeline, ShortGapsAreBridgedAndLongGapsRestartTheWindow) {
   }
   const auto bridged = window_of(pipeline);
   const auto truth = window_of(reference);
-  const std::size_t untouched = (60 - 4) * kFeatureCount;
+  const std::size_t untouched = (60 - 4) * signal::kFeatureCount;
   for (std::size_t k = 0; k < truth.size(); ++k) {
     if (k < untouched) {
       ASSERT_EQ(bridged[k], truth[k]) << k;
@@ -143,7 +144,7 @@ TEST(DevicePipeline, ShortGapsAreBridgedAndLongGapsRestartTheWindow) {
 }
 
 TEST(DevicePipeline, AfterARestartMidWalkNothingIsValidUntilTheIntegratorsSettle) {
-  const io::Recording& walk = transitions_walk();
+  const formats::Recording& walk = transitions_walk();
   DevicePipelineConfig config;
   DevicePipeline pipeline(config);
   pipeline.set_calibration(plausible_stats());
@@ -169,7 +170,7 @@ TEST(DevicePipeline, AfterARestartMidWalkNothingIsValidUntilTheIntegratorsSettle
   EXPECT_EQ(first_valid, 599U) << "valid again after 3 s (600 samples, counting the first one)";
 
   // Starting from standing, rest is the right state: valid as soon as walking.
-  const io::Recording demo = sim::GaitSimulator(sim::named_scenario("demo", 3)).simulate();
+  const formats::Recording demo = sim::GaitSimulator(sim::named_scenario("demo", 3)).simulate();
   DevicePipeline from_standing(config);
   from_standing.set_calibration(plausible_stats());
   std::size_t first_walking_valid = 0;
@@ -183,7 +184,7 @@ TEST(DevicePipeline, AfterARestartMidWalkNothingIsValidUntilTheIntegratorsSettle
 }
 
 TEST(DevicePipeline, InvalidAndDuplicateSamplesAreFaultsThatDoNotTouchTheState) {
-  const io::Recording& walk = transitions_walk();
+  const formats::Recording& walk = transitions_walk();
   DevicePipeline pipeline(DevicePipelineConfig{});
   pipeline.set_calibration(plausible_stats());
   for (std::uint32_t i = 0; i < 100; ++i) {
@@ -192,7 +193,7 @@ TEST(DevicePipeline, InvalidAndDuplicateSamplesAreFaultsThatDoNotTouchTheState) 
   const auto before = window_of(pipeline);
   EXPECT_EQ(pipeline.step({99, sample_at(walk, 99), false}).readiness, Readiness::Fault);  // duplicate
   EXPECT_EQ(window_of(pipeline), before);
-  SagittalSample nan_sample = sample_at(walk, 100);
+  signal::SagittalSample nan_sample = sample_at(walk, 100);
   nan_sample.acc_ap_mps2 = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(pipeline.step({100, nan_sample, false}).readiness, Readiness::Fault);
   EXPECT_EQ(pipeline.step({101, sample_at(walk, 101), true}).readiness, Readiness::Fault);      // flagged by the bridge
@@ -202,17 +203,17 @@ TEST(DevicePipeline, InvalidAndDuplicateSamplesAreFaultsThatDoNotTouchTheState) 
 }
 
 TEST(DevicePipeline, CalibratesOnlineFromLevelWalkingOnly) {
-  const io::Recording& walk = transitions_walk();
+  const formats::Recording& walk = transitions_walk();
   DevicePipelineConfig config;
   config.online_calibration_walking_s = 4.0;  // 800 samples
   config.online_calibration_settle_samples = 0;
   DevicePipeline pipeline(config);
   pipeline.start_online_calibration();
-  NormalizationAccumulator expected;
-  FeatureExtractor extractor(config.features);
+  signal::NormalizationAccumulator expected;
+  signal::FeatureExtractor extractor(config.features);
   std::size_t completed_at = 0;
   for (std::size_t i = 0; i < walk.size() && completed_at == 0; ++i) {
-    const bool level = walk.mode[i] == io::ModeLabel::LevelWalking;
+    const bool level = walk.mode[i] == formats::ModeLabel::LevelWalking;
     pipeline.set_mode_is_level(level);
     const auto features = extractor.step(sample_at(walk, i));
     if (level) {
@@ -226,10 +227,10 @@ TEST(DevicePipeline, CalibratesOnlineFromLevelWalkingOnly) {
     }
   }
   ASSERT_GT(completed_at, 0U);
-  const NormalizationStats stats = *pipeline.calibration();
-  const NormalizationStats reference = expected.finish(800);
+  const signal::NormalizationStats stats = *pipeline.calibration();
+  const signal::NormalizationStats reference = expected.finish(800);
   EXPECT_EQ(stats.samples_used, 800U);
-  for (std::size_t f = 0; f < kFeatureCount; ++f) {
+  for (std::size_t f = 0; f < signal::kFeatureCount; ++f) {
     EXPECT_DOUBLE_EQ(stats.mean[f], reference.mean[f]);
     EXPECT_DOUBLE_EQ(stats.std[f], reference.std[f]);
   }
@@ -237,7 +238,7 @@ TEST(DevicePipeline, CalibratesOnlineFromLevelWalkingOnly) {
 }
 
 TEST(DevicePipeline, OnlineCalibrationLeavesOutTheFirstSamplesAfterALabelChange) {
-  const io::Recording& walk = transitions_walk();
+  const formats::Recording& walk = transitions_walk();
   const auto completion_sample = [&](std::size_t settle) {
     DevicePipelineConfig config;
     config.online_calibration_walking_s = 2.0;
@@ -256,7 +257,7 @@ TEST(DevicePipeline, OnlineCalibrationLeavesOutTheFirstSamplesAfterALabelChange)
 }
 
 TEST(DevicePipeline, ReportsNotWalkingWhileStanding) {
-  const io::Recording demo = sim::GaitSimulator(sim::named_scenario("demo", 3)).simulate();
+  const formats::Recording demo = sim::GaitSimulator(sim::named_scenario("demo", 3)).simulate();
   DevicePipeline pipeline(DevicePipelineConfig{});
   pipeline.set_calibration(plausible_stats());
   std::size_t not_walking = 0;
@@ -274,7 +275,7 @@ TEST(DevicePipeline, ABridgedGapOfALinearSignalIsTheSignalItself) {
   // pipeline must end where the unbroken one does.
   const auto ramp = [](std::uint32_t i) {
     const double x = 0.01 * i;
-    return SagittalSample{9.81 + 0.5 * x, -0.2 + 0.3 * x, 0.4 * x};
+    return signal::SagittalSample{9.81 + 0.5 * x, -0.2 + 0.3 * x, 0.4 * x};
   };
   DevicePipelineConfig config;
   DevicePipeline gapped(config), unbroken(config);

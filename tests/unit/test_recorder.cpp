@@ -6,7 +6,7 @@
 #include <fstream>
 #include <thread>
 
-#include "gaitdds/core/io/mcap.hpp"
+#include "gaitdds/offline/formats/mcap.hpp"
 #include "gaitdds/recorder/recorder.hpp"
 #include "gaitdds/recorder/recorder_config.hpp"
 #include "gaitdds/recorder/recording_files.hpp"
@@ -15,7 +15,7 @@
 namespace {
 
 using namespace gaitdds;
-namespace mcap = core::io::mcap;
+namespace mcap = offline::formats::mcap;
 
 class RecorderFiles : public gaitdds::test::TempDirTest {
  protected:

@@ -6,11 +6,12 @@
 #include <limits>
 #include <string>
 
-#include "gaitdds/core/io/recording.hpp"
+#include "gaitdds/offline/formats/recording.hpp"
 #include "test_support.hpp"
 
 using namespace gaitdds::core;
-using namespace gaitdds::core::io;
+using namespace gaitdds::offline;
+using namespace gaitdds::offline::formats;
 namespace fs = std::filesystem;
 
 namespace {
@@ -19,7 +20,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 Recording sample_recording(bool with_contact) {
   Recording r;
-  r.metadata = {"left_shank", "left", "S07", 200.0, "unit test", MountingConfig::from_text("-x", "+y", "-z")};
+  r.metadata = {"left_shank", "left", "S07", 200.0, "unit test", signal::MountingConfig::from_text("-x", "+y", "-z")};
   for (int i = 0; i < 5; ++i) {
     r.time_s.push_back(0.005 * i);
     r.acc_mps2.push_back({0.1 * i, 9.81 + i, -0.2});

@@ -5,11 +5,11 @@
 #include <numbers>
 #include <vector>
 
-#include "gaitdds/core/signal/resample.hpp"
+#include "gaitdds/offline/import/resample.hpp"
 
 namespace {
 
-using gaitdds::core::resample_lanczos;
+using gaitdds::offline::import::resample_lanczos;
 
 constexpr double kHugadbHz = 56.35;
 constexpr double kPipelineHz = 200.0;

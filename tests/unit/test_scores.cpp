@@ -2,11 +2,11 @@
 
 #include <cmath>
 
-#include "gaitdds/core/eval/scores.hpp"
+#include "gaitdds/offline/eval/scores.hpp"
 
 namespace {
 
-using gaitdds::core::eval::ScoreAccumulator;
+using gaitdds::offline::eval::ScoreAccumulator;
 
 TEST(Scores, SlopeSignCountsOnlyStairSamples) {
   ScoreAccumulator a;

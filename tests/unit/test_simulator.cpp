@@ -6,11 +6,12 @@
 #include <numbers>
 #include <vector>
 
-#include "gaitdds/core/sim/gait_simulator.hpp"
+#include "gaitdds/offline/sim/gait_simulator.hpp"
 
 using namespace gaitdds::core;
-using namespace gaitdds::core::sim;
-using io::ModeLabel;
+using namespace gaitdds::offline;
+using namespace gaitdds::offline::sim;
+using formats::ModeLabel;
 
 namespace {
 
@@ -37,7 +38,7 @@ std::vector<double> touchdown_times(const GaitSimulator& sim, double dt) {
   return times;
 }
 
-double norm(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+double norm(const signal::Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
 }  // namespace
 
@@ -86,7 +87,7 @@ TEST(GaitSimulator, AccelerometerIsTheSecondDerivativeOfSensorPositionPlusGravit
     // World → shank frame: Rᵀ(φ).
     const double fx = std::cos(angle) * ax + std::sin(angle) * ay;
     const double fy = -std::sin(angle) * ax + std::cos(angle) * ay;
-    const Vec3 acc = sim.ideal_imu(t).first;
+    const signal::Vec3 acc = sim.ideal_imu(t).first;
     worst = std::max({worst, std::abs(fx - acc[0]), std::abs(fy - acc[1]), std::abs(acc[2])});
   }
   EXPECT_LT(worst, 0.01) << "m/s²";
@@ -130,7 +131,7 @@ TEST(GaitSimulator, LabelsFollowThePaper) {
   EXPECT_TRUE(std::isnan(sim.state_at(1.0).phase_percent)) << "no gait phase while standing";
   EXPECT_TRUE(std::isnan(sim.state_at(1.0).slope_deg));
 
-  const io::Recording r = sim.simulate();
+  const formats::Recording r = sim.simulate();
   bool saw_ascent = false;
   bool saw_descent = false;
   for (std::size_t i = 0; i < r.size(); ++i) {
@@ -180,8 +181,8 @@ TEST(GaitSimulator, NoiseIsSeededAndReadingsSaturate) {
   Scenario s;
   s.segments = {{ModeLabel::LevelWalking, 5.0, 30.0}};
   s.seed = 4;
-  const io::Recording a = GaitSimulator(s).simulate();
-  const io::Recording b = GaitSimulator(s).simulate();
+  const formats::Recording a = GaitSimulator(s).simulate();
+  const formats::Recording b = GaitSimulator(s).simulate();
   EXPECT_EQ(a.acc_mps2, b.acc_mps2);
   EXPECT_EQ(a.heel_force, b.heel_force);
   s.seed = 5;
@@ -189,7 +190,7 @@ TEST(GaitSimulator, NoiseIsSeededAndReadingsSaturate) {
 
   s.sensor.acc_range_mps2 = 2.0 * kGravityMps2;
   s.sensor.gyro_range_radps = 3.0;
-  const io::Recording clipped = GaitSimulator(s).simulate();
+  const formats::Recording clipped = GaitSimulator(s).simulate();
   double max_acc = 0.0;
   double max_gyro = 0.0;
   for (std::size_t i = 0; i < clipped.size(); ++i) {
@@ -207,7 +208,7 @@ TEST(GaitSimulator, FootForceSensorsCarryLoadOnlyInStance) {
   s.segments = {{ModeLabel::LevelWalking, 11.0, 30.0}};
   s.seed = 2;
   const GaitSimulator sim(s);
-  const io::Recording r = sim.simulate();
+  const formats::Recording r = sim.simulate();
   for (std::size_t i = 0; i < r.size(); ++i) {
     const double sum = r.heel_force[i] + r.ball_force[i] + r.toe_force[i];
     if (!sim.state_at(r.time_s[i]).in_stance) {
@@ -238,7 +239,7 @@ TEST(GaitSimulator, TheButtonIsPressedOncePerModeChangeWithAHumanDelay) {
   Scenario s = walk_with_transitions();
   s.seed = 11;
   const GaitSimulator sim(s);
-  const io::Recording r = sim.simulate();
+  const formats::Recording r = sim.simulate();
   ASSERT_EQ(r.button.size(), r.size());
   std::vector<std::pair<double, ModeLabel>> presses;
   for (std::size_t i = 0; i < r.size(); ++i) {

@@ -5,11 +5,11 @@
 #include <numbers>
 #include <vector>
 
-#include "gaitdds/core/eval/stride_curves.hpp"
+#include "gaitdds/offline/eval/stride_curves.hpp"
 
 namespace {
 
-using namespace gaitdds::core::eval;
+using namespace gaitdds::offline::eval;
 
 constexpr double kRateHz = 100.0;
 constexpr double kStrideS = 1.0;

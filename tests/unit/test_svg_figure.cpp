@@ -5,12 +5,12 @@
 #include <sstream>
 #include <string>
 
-#include "gaitdds/core/plot/svg_figure.hpp"
+#include "gaitdds/offline/plot/svg_figure.hpp"
 #include "test_support.hpp"
 
 namespace {
 
-using namespace gaitdds::core::plot;
+using namespace gaitdds::offline::plot;
 
 std::size_t count(const std::string& text, const std::string& part) {
   std::size_t n = 0;

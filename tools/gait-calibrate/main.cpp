@@ -7,14 +7,15 @@
 #include <filesystem>
 #include <string>
 
-#include "gaitdds/core/eval/evaluate.hpp"
 #include "gaitdds/core/io/calibration_file.hpp"
-#include "gaitdds/core/io/recording.hpp"
 #include "gaitdds/core/model/model_file.hpp"
-#include "gaitdds/core/training/dataset.hpp"
+#include "gaitdds/offline/eval/evaluate.hpp"
+#include "gaitdds/offline/formats/recording.hpp"
+#include "gaitdds/offline/training/dataset.hpp"
 
 int main(int argc, char** argv) {
   using namespace gaitdds::core;
+  using namespace gaitdds::offline;
   CLI::App app{
       "gait-calibrate: per-device feature normalisation from the steady level walking of a labelled recording,\n"
       "as the paper computes it, written to (or merged into) a calibration file for the services."};
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    const io::Recording recording = io::read_recording(recording_path);
+    const formats::Recording recording = formats::read_recording(recording_path);
     const model::Model model = model::load_model(model_path);
     if (device_id.empty()) {
       device_id = recording.metadata.device_id;

@@ -12,18 +12,19 @@
 #include <string>
 #include <vector>
 
-#include "gaitdds/core/eval/evaluate.hpp"
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/model/predictor.hpp"
 #include "gaitdds/core/signal/gait_phase.hpp"
 #include "gaitdds/core/signal/preprocessor.hpp"
-#include "gaitdds/core/sim/gait_simulator.hpp"
-#include "gaitdds/core/sim/scenarios.hpp"
-#include "gaitdds/core/training/dataset.hpp"
+#include "gaitdds/offline/eval/evaluate.hpp"
+#include "gaitdds/offline/sim/gait_simulator.hpp"
+#include "gaitdds/offline/sim/scenarios.hpp"
+#include "gaitdds/offline/training/dataset.hpp"
 
 namespace {
 
 using namespace gaitdds::core;
+using namespace gaitdds::offline;
 using Clock = std::chrono::steady_clock;
 
 const char* mode_name(std::size_t index) { return index == 0 ? "LW" : (index == 1 ? "SA" : "SD"); }
@@ -63,7 +64,7 @@ int main(int argc, char** argv) {
 
   // A subject none of the models was trained on (see models/README.md).
   const sim::Scenario scenario = sim::named_scenario("demo", seed);
-  io::Recording recording = sim::GaitSimulator(scenario).simulate();
+  formats::Recording recording = sim::GaitSimulator(scenario).simulate();
   const std::size_t nan_index = recording.size() / 2;
   recording.gyro_radps[nan_index][2] = std::numeric_limits<double>::quiet_NaN();  // a corrupted sample
 
@@ -74,12 +75,12 @@ int main(int argc, char** argv) {
   std::printf("models: %s (%s), %s (%s)\n", estimator.model_id.c_str(), (models_dir + "/estimator.model").c_str(),
               classifier.model_id.c_str(), (models_dir + "/classifier.model").c_str());
 
-  const NormalizationStats stats =
+  const signal::NormalizationStats stats =
       training::level_walking_normalization(recording, estimator.features, eval::kPaperTransitionMarginSamples, 400);
   std::printf("normalisation: this recording's own level walking (%zu samples), as the paper does\n\n",
               stats.samples_used);
 
-  Preprocessor preprocessor(estimator.features, stats);
+  signal::Preprocessor preprocessor(estimator.features, stats);
   model::SingleSamplePredictor estimate(estimator);
   model::SingleSamplePredictor classify(classifier);
   std::vector<float> window(preprocessor.window().flattened_size());
@@ -92,34 +93,35 @@ int main(int argc, char** argv) {
               "slope°", "status");
   for (std::size_t i = 0; i < recording.size(); ++i) {
     const auto start = Clock::now();
-    const SagittalSample sample{recording.acc_mps2[i][1], recording.acc_mps2[i][0], recording.gyro_radps[i][2]};
-    const PreprocessStatus status = preprocessor.step(sample);
+    const signal::SagittalSample sample{recording.acc_mps2[i][1], recording.acc_mps2[i][0], recording.gyro_radps[i][2]};
+    const signal::PreprocessStatus status = preprocessor.step(sample);
     std::span<const float> phase_slope, probabilities;
-    if (status == PreprocessStatus::WindowReady) {
+    if (status == signal::PreprocessStatus::WindowReady) {
       preprocessor.window().copy_flattened(window);
       phase_slope = estimate.predict(window);
       probabilities = classify.predict(window);
       compute_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
     }
     const bool ready = !phase_slope.empty();
-    const double phase = ready ? vector_to_phase({phase_slope[0], phase_slope[1]}) : std::nan("");
+    const double phase = ready ? signal::vector_to_phase({phase_slope[0], phase_slope[1]}) : std::nan("");
     const std::size_t mode =
         ready ? static_cast<std::size_t>(std::max_element(probabilities.begin(), probabilities.end()) -
                                          probabilities.begin())
               : 0;
-    const bool walking = io::is_gait_mode(recording.mode[i]);
+    const bool walking = formats::is_gait_mode(recording.mode[i]);
     if (ready && walking && !near_change[i]) {
       steady.add_phase(recording.phase_percent[i], phase);
       steady.add_slope(recording.slope_deg[i], phase_slope[2]);
       steady.add_mode(static_cast<std::size_t>(recording.mode[i]), mode);
     }
-    if (i % print_every == 0 || status == PreprocessStatus::InvalidInput) {
-      const char* status_text = status == PreprocessStatus::InvalidInput ? "invalid input: rejected, window restarts"
-                                : !ready                                 ? "window filling"
-                                : walking                                ? "valid"
+    if (i % print_every == 0 || status == signal::PreprocessStatus::InvalidInput) {
+      const char* status_text = status == signal::PreprocessStatus::InvalidInput
+                                    ? "invalid input: rejected, window restarts"
+                                : !ready  ? "window filling"
+                                : walking ? "valid"
                                           : "standing: meaningless here; the services report NOT_WALKING";
       std::printf("%7.2f | %-5s %7s %7s | %-5s %6s %7s %7s | %s\n", recording.time_s[i],
-                  io::to_string(recording.mode[i]), label_text(recording.phase_percent[i], "%.1f").c_str(),
+                  formats::to_string(recording.mode[i]), label_text(recording.phase_percent[i], "%.1f").c_str(),
                   label_text(recording.slope_deg[i], "%+.1f").c_str(), ready ? mode_name(mode) : "-",
                   ready ? label_text(probabilities[mode], "%.3f").c_str() : "-", label_text(phase, "%.1f").c_str(),
                   ready ? label_text(phase_slope[2], "%+.1f").c_str() : "-", status_text);

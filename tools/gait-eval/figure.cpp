@@ -3,14 +3,15 @@
 #include <cmath>
 #include <limits>
 
-#include "gaitdds/core/eval/evaluate.hpp"
 #include "gaitdds/core/signal/gait_phase.hpp"
+#include "gaitdds/offline/eval/evaluate.hpp"
 
 namespace gaitdds::tools {
 
 namespace {
 
 using namespace gaitdds::core;
+using namespace gaitdds::offline;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kTruthColour = "#222222";
 constexpr std::array<const char*, 3> kModeColours{"#1f77b4", "#2ca02c", "#d62728"};
@@ -35,7 +36,7 @@ std::vector<double> per_sample(std::size_t samples, const eval::RecordingPredict
   return out;
 }
 
-double mode_number(io::ModeLabel m) { return io::is_gait_mode(m) ? static_cast<double>(m) : kNaN; }
+double mode_number(formats::ModeLabel m) { return formats::is_gait_mode(m) ? static_cast<double>(m) : kNaN; }
 
 std::vector<double> predicted_mode(std::size_t samples, const eval::RecordingPredictions& p) {
   return per_sample(samples, p, [](const auto& column) {
@@ -47,7 +48,7 @@ std::vector<double> predicted_mode(std::size_t samples, const eval::RecordingPre
 
 }  // namespace
 
-plot::Figure prediction_figure(const io::Recording& recording, const std::string& name, const FigureModels& models,
+plot::Figure prediction_figure(const formats::Recording& recording, const std::string& name, const FigureModels& models,
                                double from_s, double to_s) {
   const std::size_t n = recording.size();
   Stretch stretch{0, 0, {}};
@@ -81,7 +82,7 @@ plot::Figure prediction_figure(const io::Recording& recording, const std::string
     phase.series.push_back({"estimate", stretch.time_s,
                             stretch.take(per_sample(n, p,
                                                     [](const auto& c) {
-                                                      return vector_to_phase({c(0), c(1)});
+                                                      return signal::vector_to_phase({c(0), c(1)});
                                                     })),
                             "#d62728", false});
     figure.panels.push_back(std::move(phase));
@@ -106,7 +107,7 @@ plot::Figure prediction_figure(const io::Recording& recording, const std::string
     probabilities.y_range = std::pair{0.0, 1.0};
     for (Eigen::Index m = 0; m < 3; ++m) {
       probabilities.series.push_back(
-          {std::string("P(") + io::to_string(static_cast<io::ModeLabel>(m)) + ")", stretch.time_s,
+          {std::string("P(") + formats::to_string(static_cast<formats::ModeLabel>(m)) + ")", stretch.time_s,
            stretch.take(per_sample(n, p, [m](const auto& c) { return static_cast<double>(c(m)); })),
            kModeColours[static_cast<std::size_t>(m)], false});
     }

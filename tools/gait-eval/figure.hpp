@@ -3,17 +3,17 @@
 #include <optional>
 #include <string>
 
-#include "gaitdds/core/io/recording.hpp"
 #include "gaitdds/core/model/model.hpp"
-#include "gaitdds/core/plot/svg_figure.hpp"
 #include "gaitdds/core/signal/normalization.hpp"
+#include "gaitdds/offline/formats/recording.hpp"
+#include "gaitdds/offline/plot/svg_figure.hpp"
 
 namespace gaitdds::tools {
 
 // A model and the recording's own normalisation for its features, as in the scores.
 struct NormalizedModel {
   const core::model::Model* model = nullptr;
-  core::NormalizationStats stats;
+  core::signal::NormalizationStats stats;
 };
 
 struct FigureModels {
@@ -23,7 +23,8 @@ struct FigureModels {
 // The paper's Figures 3 and 4 for [from_s, to_s] of one recording: gait phase
 // and stair slope against the truth, the classifier's mode probabilities, and
 // the true and predicted mode.
-[[nodiscard]] core::plot::Figure prediction_figure(const core::io::Recording& recording, const std::string& name,
-                                                   const FigureModels& models, double from_s, double to_s);
+[[nodiscard]] offline::plot::Figure prediction_figure(const offline::formats::Recording& recording,
+                                                      const std::string& name, const FigureModels& models,
+                                                      double from_s, double to_s);
 
 }  // namespace gaitdds::tools

@@ -10,14 +10,15 @@
 #include <vector>
 
 #include "figure.hpp"
-#include "gaitdds/core/eval/evaluate.hpp"
 #include "gaitdds/core/model/model_file.hpp"
-#include "gaitdds/core/training/dataset.hpp"
 #include "gaitdds/core/util/memory.hpp"
+#include "gaitdds/offline/eval/evaluate.hpp"
+#include "gaitdds/offline/training/dataset.hpp"
 
 namespace {
 
 using namespace gaitdds::core;
+using namespace gaitdds::offline;
 
 enum Role { kEstimator, kClassifier, kBaseline, kRoles };
 constexpr const char* kRoleNames[kRoles] = {"estimator", "classifier", "baseline"};
@@ -45,9 +46,9 @@ struct Settings {
 };
 
 // The normalisation of each recording of a set for a model's features.
-std::vector<NormalizationStats> normalizations(const std::vector<io::Recording>& recordings,
-                                               const std::vector<std::string>& paths, const model::Model& m,
-                                               const Settings& settings, training::NormalizationScope scope) {
+std::vector<signal::NormalizationStats> normalizations(const std::vector<formats::Recording>& recordings,
+                                                       const std::vector<std::string>& paths, const model::Model& m,
+                                                       const Settings& settings, training::NormalizationScope scope) {
   const auto min_samples = static_cast<std::size_t>(settings.min_level_walking_s * m.features.sample_rate_hz);
   try {
     return training::set_normalization(recordings, m.features, settings.normalization_margin_samples, min_samples,
@@ -60,10 +61,10 @@ std::vector<NormalizationStats> normalizations(const std::vector<io::Recording>&
 // One column per recording of the set, every model scored.
 std::vector<Column> evaluate_set(const std::vector<std::string>& paths,
                                  const std::optional<model::Model> (&models)[kRoles], const Settings& settings) {
-  std::vector<io::Recording> recordings;
+  std::vector<formats::Recording> recordings;
   std::vector<Column> columns;
   for (const auto& path : paths) {
-    recordings.push_back(io::read_recording(path));
+    recordings.push_back(formats::read_recording(path));
     columns.push_back(Column{settings.columns_by_subject ? recordings.back().metadata.subject : path, {}, {}});
   }
   for (int r = 0; r < kRoles; ++r) {
@@ -71,7 +72,8 @@ std::vector<Column> evaluate_set(const std::vector<std::string>& paths,
       continue;
     }
     const model::Model& m = *models[r];
-    const std::vector<NormalizationStats> stats = normalizations(recordings, paths, m, settings, settings.scope);
+    const std::vector<signal::NormalizationStats> stats =
+        normalizations(recordings, paths, m, settings, settings.scope);
     for (std::size_t i = 0; i < recordings.size(); ++i) {
       const eval::ModelScores scores = eval::evaluate_model(m, recordings[i], stats[i], settings.margin_samples);
       columns[i].steady[r] = scores.steady;
@@ -182,7 +184,7 @@ struct FigureRequest {
 
 std::string draw_figure(const FigureRequest& request, const std::optional<model::Model> (&models)[kRoles],
                         const Settings& settings) {
-  const std::vector<io::Recording> recording{io::read_recording(request.recording_path)};
+  const std::vector<formats::Recording> recording{formats::read_recording(request.recording_path)};
   gaitdds::tools::FigureModels figure_models;
   std::optional<gaitdds::tools::NormalizedModel>* slots[kRoles] = {&figure_models.estimator, &figure_models.classifier,
                                                                    &figure_models.baseline};

@@ -13,16 +13,16 @@
 #include <string>
 #include <vector>
 
-#include "gaitdds/core/io/mcap.hpp"
-#include "gaitdds/core/io/recording.hpp"
+#include "gaitdds/offline/formats/mcap.hpp"
+#include "gaitdds/offline/formats/recording.hpp"
 #include "gaitdds/service/cdr_codec.hpp"
-#include "gaitdds/service/mode_conversion.hpp"
 #include "gaitdds/service/topic_names.hpp"
+#include "gaitdds/tools/mode_conversion.hpp"
 
 namespace {
 
 using namespace gaitdds;
-namespace mcap = core::io::mcap;
+namespace mcap = offline::formats::mcap;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::uint32_t kMaxFilledGap = 200;  // longer gaps (1 s at 200 Hz) are a new stretch, not missing rows
 
@@ -119,13 +119,14 @@ std::string choose_device(const Inputs& in, const std::string& requested) {
 // One row per sample of the device in recorded order; missing sequence
 // numbers (up to kMaxFilledGap) become NaN rows, as the format asks. Time is
 // the MCU's clock; after an MCU restart it continues from the host clock.
-core::io::Recording to_recording(const Inputs& in, const std::string& device, double sample_rate_hz) {
-  core::io::Recording r;
+offline::formats::Recording to_recording(const Inputs& in, const std::string& device, double sample_rate_hz) {
+  offline::formats::Recording r;
   const double period_s = 1.0 / sample_rate_hz;
   const msg::ImuSample* previous = nullptr;
   double time_offset_s = 0.0;
   std::map<std::uint32_t, std::size_t> row_of_seq;
-  const auto add_row = [&](double t, const core::Vec3& acc, const core::Vec3& gyro, const msg::ContactSample* c) {
+  const auto add_row = [&](double t, const core::signal::Vec3& acc, const core::signal::Vec3& gyro,
+                           const msg::ContactSample* c) {
     r.time_s.push_back(t);
     r.acc_mps2.push_back(acc);
     r.gyro_radps.push_back(gyro);
@@ -158,18 +159,18 @@ core::io::Recording to_recording(const Inputs& in, const std::string& device, do
   }
   r.phase_percent.assign(r.size(), kNaN);
   r.slope_deg.assign(r.size(), kNaN);
-  r.mode.assign(r.size(), core::io::ModeLabel::Unlabelled);
+  r.mode.assign(r.size(), offline::formats::ModeLabel::Unlabelled);
   if (in.contact.empty()) {
     r.heel_force.clear();
     r.ball_force.clear();
     r.toe_force.clear();
   }
   if (!in.presses.empty()) {
-    r.button.assign(r.size(), core::io::ModeLabel::Unlabelled);
+    r.button.assign(r.size(), offline::formats::ModeLabel::Unlabelled);
     for (const msg::ModeLabel& p : in.presses) {
       const auto row = row_of_seq.find(p.seq());
       if (p.device_id().to_string() == device && row != row_of_seq.end()) {
-        r.button[row->second] = service::to_mode_label(p.mode());
+        r.button[row->second] = tools::to_mode_label(p.mode());
       }
     }
   }
@@ -215,9 +216,10 @@ int main(int argc, char** argv) {
     if (side != "left" && side != "right") {
       throw std::runtime_error("--side: must be left or right, got '" + side + "'");
     }
-    core::io::Recording r = to_recording(in, device, sample_rate_hz);
-    r.metadata = {device, side, subject, sample_rate_hz, "gait-export of " + inputs.front(), core::MountingConfig{}};
-    core::io::write_recording(r, out_path);
+    offline::formats::Recording r = to_recording(in, device, sample_rate_hz);
+    r.metadata = {
+        device, side, subject, sample_rate_hz, "gait-export of " + inputs.front(), core::signal::MountingConfig{}};
+    offline::formats::write_recording(r, out_path);
     std::printf("gait-export: wrote %s: %zu rows of %s (%zu undecodable messages skipped)\n", out_path.c_str(),
                 r.size(), device.c_str(), in.undecodable);
   } catch (const std::exception& e) {

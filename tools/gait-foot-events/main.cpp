@@ -15,13 +15,14 @@
 #include <vector>
 
 #include "gaitdds/core/io/atomic_file.hpp"
-#include "gaitdds/core/io/ipol.hpp"
-#include "gaitdds/core/labels/foot_imu_events.hpp"
+#include "gaitdds/offline/formats/ipol.hpp"
+#include "gaitdds/offline/labels/foot_imu_events.hpp"
 
 namespace {
 
 using namespace gaitdds::core;
-namespace ipol = io::ipol;
+using namespace gaitdds::offline;
+namespace ipol = formats::ipol;
 
 constexpr double kMatchToleranceS = 0.15;
 constexpr std::size_t kSagittalAxis = 1;  // Gyr_Y: positive = toes swinging up/forward (checked on the data)

@@ -10,13 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "gaitdds/core/import/hugadb_import.hpp"
 #include "gaitdds/core/io/atomic_file.hpp"
+#include "gaitdds/offline/import/hugadb_import.hpp"
 
 namespace {
 
 using namespace gaitdds::core;
-namespace hugadb = io::hugadb;
+using namespace gaitdds::offline;
+namespace hugadb = formats::hugadb;
 
 struct Totals {
   std::size_t recordings = 0;
@@ -99,7 +100,7 @@ int main(int argc, char** argv) {
         hugadb::data_files(root, std::set<int>(subjects.begin(), subjects.end()));
     const hugadb::CorruptionList corrupt = hugadb::read_corruption_list(root / "corrupted_gyro.tsv");
     if (files.empty()) {
-      throw io::RecordingError(root.string() + "/Data: no HuGaDB_v1_*.txt files of the requested subjects");
+      throw formats::RecordingError(root.string() + "/Data: no HuGaDB_v1_*.txt files of the requested subjects");
     }
     std::filesystem::create_directories(out_dir);
     for (const auto& path : files) {
@@ -116,7 +117,7 @@ int main(int argc, char** argv) {
           continue;
         }
         const auto csv = std::filesystem::path(out_dir) / (path.stem().string() + "_" + leg + ".csv");
-        io::write_recording(*result.recording, csv);
+        formats::write_recording(*result.recording, csv);
         ++totals.recordings;
         totals.walking_s += result.walking_s;
         totals.strides += result.strides.strides_kept;
@@ -129,7 +130,7 @@ int main(int argc, char** argv) {
     const auto report_path = std::filesystem::path(out_dir) / "import-report.tsv";
     const std::string error = io::write_file_atomically(report_path, [&](std::ostream& out) { out << report.str(); });
     if (!error.empty()) {
-      throw io::RecordingError(error);
+      throw formats::RecordingError(error);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gait-import: %s\n", e.what());

@@ -5,11 +5,12 @@
 #include <optional>
 #include <string>
 
-#include "gaitdds/core/io/recording.hpp"
-#include "gaitdds/core/labels/force_labels.hpp"
+#include "gaitdds/offline/formats/recording.hpp"
+#include "gaitdds/offline/labels/force_labels.hpp"
 
 int main(int argc, char** argv) {
   using namespace gaitdds::core;
+  using namespace gaitdds::offline;
   CLI::App app{
       "gait-label: touchdown/liftoff from F_sum = heel + ball + toe crossing a threshold, gait phase\n"
       "0 % → 63 % (liftoff) → 100 %, the paper's stride cleaning, and optionally slope labels from the\n"
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
   options.threshold = threshold;
 
   try {
-    io::Recording recording = io::read_recording(in_path);
+    formats::Recording recording = formats::read_recording(in_path);
     const labels::PhaseLabelling result = labels::label_gait_phase(recording, options);
     recording.phase_percent = result.phase_percent;
     if (mode_from_button) {
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
     if (stair_slope_deg) {
       recording.slope_deg = labels::slope_labels_from_modes(recording.mode, *stair_slope_deg);
     }
-    io::write_recording(recording, out_path);
+    formats::write_recording(recording, out_path);
     std::printf("gait-label: %s: threshold %.2f%s, %zu touchdowns, %zu liftoffs\n", in_path.c_str(),
                 result.events.threshold, threshold ? " (given)" : " (automatic)", result.events.touchdowns.size(),
                 result.events.liftoffs.size());

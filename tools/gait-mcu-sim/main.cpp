@@ -15,19 +15,19 @@
 #include <thread>
 
 #include "downlink_monitor.hpp"
-#include "gaitdds/core/eval/evaluate.hpp"
-#include "gaitdds/core/eval/scores.hpp"
-#include "gaitdds/core/io/recording.hpp"
-#include "gaitdds/core/sim/scenarios.hpp"
-#include "gaitdds/core/training/dataset.hpp"
 #include "gaitdds/mcu_link/pseudo_terminal.hpp"
 #include "gaitdds/mcu_link/raw_units.hpp"
 #include "gaitdds/mcu_link/udp_link.hpp"
+#include "gaitdds/offline/eval/evaluate.hpp"
+#include "gaitdds/offline/eval/scores.hpp"
+#include "gaitdds/offline/formats/recording.hpp"
+#include "gaitdds/offline/sim/scenarios.hpp"
+#include "gaitdds/offline/training/dataset.hpp"
 
 namespace {
 
 using namespace gaitdds;
-using core::io::ModeLabel;
+using offline::formats::ModeLabel;
 
 struct Options {
   std::string pty_path;
@@ -68,21 +68,21 @@ std::string reasons_text(std::uint16_t reasons) {
   return text;
 }
 
-core::io::Recording load_walk(const Options& o) {
+offline::formats::Recording load_walk(const Options& o) {
   if (!o.recording_path.empty()) {
-    return core::io::read_recording(o.recording_path);
+    return offline::formats::read_recording(o.recording_path);
   }
-  return core::sim::GaitSimulator(core::sim::named_scenario(o.scenario, o.seed)).simulate();
+  return offline::sim::GaitSimulator(offline::sim::named_scenario(o.scenario, o.seed)).simulate();
 }
 
-core::MountingConfig parse_mounting(const std::string& text) {
+core::signal::MountingConfig parse_mounting(const std::string& text) {
   const auto first = text.find(',');
   const auto second = text.find(',', first + 1);
   if (first == std::string::npos || second == std::string::npos) {
     throw std::invalid_argument("--mounting must be anterior,proximal,right sensor axes, e.g. +x,+y,+z");
   }
-  return core::MountingConfig::from_text(text.substr(0, first), text.substr(first + 1, second - first - 1),
-                                         text.substr(second + 1));
+  return core::signal::MountingConfig::from_text(text.substr(0, first), text.substr(first + 1, second - first - 1),
+                                                 text.substr(second + 1));
 }
 
 std::uint16_t force_counts(double value) {
@@ -92,7 +92,7 @@ std::uint16_t force_counts(double value) {
 // Sends the walk at its sample rate (× speed) with the requested faults.
 class UplinkStreamer {
  public:
-  UplinkStreamer(const Options& o, mcu_link::ByteLink& link, const core::io::Recording& walk)
+  UplinkStreamer(const Options& o, mcu_link::ByteLink& link, const offline::formats::Recording& walk)
       : o_(o), link_(link), walk_(walk), mounting_(parse_mounting(o.mounting)), rng_(o.seed) {
     if (!o.uplink_log.empty()) {
       log_.open(o.uplink_log, std::ios::trunc);
@@ -156,7 +156,7 @@ class UplinkStreamer {
                             force_counts(walk_.toe_force[i])};
       link_.write(mcu_link::encode_frame(force));
     }
-    if (!walk_.button.empty() && core::io::is_gait_mode(walk_.button[i])) {
+    if (!walk_.button.empty() && offline::formats::is_gait_mode(walk_.button[i])) {
       mcu_link::ModeButtonMessage press;
       press.device_index = static_cast<std::uint8_t>(o_.device_index);
       press.mode = static_cast<std::uint8_t>(walk_.button[i]);
@@ -178,8 +178,8 @@ class UplinkStreamer {
 
   const Options& o_;
   mcu_link::ByteLink& link_;
-  const core::io::Recording& walk_;
-  core::MountingConfig mounting_;
+  const offline::formats::Recording& walk_;
+  core::signal::MountingConfig mounting_;
   std::mt19937 rng_;
   std::ofstream log_;
   std::uint64_t sent_ = 0;
@@ -221,17 +221,17 @@ void print_summary(const mcu_sim::DownlinkStats& s, std::uint64_t sent, std::uin
 
 // How the valid answers compare with the walk's labels (simulator truth or
 // a labelled recording): what a person wants to know after a run.
-void print_accuracy(const mcu_sim::DownlinkStats& s, const core::io::Recording& walk, std::uint32_t first_seq) {
+void print_accuracy(const mcu_sim::DownlinkStats& s, const offline::formats::Recording& walk, std::uint32_t first_seq) {
   const std::vector<bool> near_change =
-      core::training::near_mode_change(walk.mode, core::eval::kPaperTransitionMarginSamples);
-  core::eval::ScoreAccumulator steady, all;
+      offline::training::near_mode_change(walk.mode, offline::eval::kPaperTransitionMarginSamples);
+  offline::eval::ScoreAccumulator steady, all;
   std::size_t walking_answered_valid = 0, standing_answered = 0, standing_answered_valid = 0;
   for (const auto& a : s.answers) {
     const std::size_t i = a.source_seq - first_seq;
     if (i >= walk.size()) {
       continue;
     }
-    const bool walking = core::io::is_gait_mode(walk.mode[i]);
+    const bool walking = offline::formats::is_gait_mode(walk.mode[i]);
     if (!walking) {
       ++standing_answered;
       standing_answered_valid += a.valid != 0 ? 1U : 0U;
@@ -250,7 +250,7 @@ void print_accuracy(const mcu_sim::DownlinkStats& s, const core::io::Recording& 
     }
   }
   const std::size_t walking_samples = static_cast<std::size_t>(
-      std::count_if(walk.mode.begin(), walk.mode.end(), [](auto m) { return core::io::is_gait_mode(m); }));
+      std::count_if(walk.mode.begin(), walk.mode.end(), [](auto m) { return offline::formats::is_gait_mode(m); }));
   if (walking_samples == 0 || walk.phase_percent.empty()) {
     return;
   }
@@ -261,7 +261,7 @@ void print_accuracy(const mcu_sim::DownlinkStats& s, const core::io::Recording& 
     std::printf("; standing: %zu of %zu answers were valid", standing_answered_valid, standing_answered);
   }
   std::printf("\n");
-  const auto line = [](const char* what, const core::eval::Scores& sc) {
+  const auto line = [](const char* what, const offline::eval::Scores& sc) {
     std::printf("  %-42s phase MAE %5.2f %%  slope MAE %5.2f°  mode accuracy %6.2f %%  (%zu samples)\n", what,
                 sc.phase_mae_percent, sc.slope_mae_deg, 100.0 * sc.accuracy, sc.phase_samples);
   };
@@ -314,7 +314,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    const core::io::Recording walk = load_walk(o);
+    const offline::formats::Recording walk = load_walk(o);
     std::unique_ptr<mcu_link::ByteLink> link;
     if (!o.pty_path.empty()) {
       link = std::make_unique<mcu_link::PseudoTerminal>(o.pty_path);
@@ -340,7 +340,7 @@ int main(int argc, char** argv) {
       if (o.print_every_s > 0 && i % print_every == 0) {
         const auto d = monitor.latest();
         std::printf("t %6.2f s | truth %-2s %6.1f%% %+5.1f° | downlink ", walk.time_s[i],
-                    core::io::to_string(walk.mode[i]), walk.phase_percent[i], walk.slope_deg[i]);
+                    offline::formats::to_string(walk.mode[i]), walk.phase_percent[i], walk.slope_deg[i]);
         if (!d) {
           std::printf("nothing yet\n");
         } else if (d->valid != 0) {

@@ -12,18 +12,20 @@
 #include <string>
 #include <vector>
 
-#include "gaitdds/core/eval/stride_curves.hpp"
 #include "gaitdds/core/io/atomic_file.hpp"
-#include "gaitdds/core/io/hugadb.hpp"
-#include "gaitdds/core/plot/svg_figure.hpp"
-#include "gaitdds/core/sim/gait_simulator.hpp"
+#include "gaitdds/offline/eval/stride_curves.hpp"
+#include "gaitdds/offline/formats/hugadb.hpp"
+#include "gaitdds/offline/plot/svg_figure.hpp"
+#include "gaitdds/offline/sim/gait_simulator.hpp"
 
 namespace {
 
 using namespace gaitdds::core;
-namespace hugadb = io::hugadb;
+using namespace gaitdds::offline;
+namespace hugadb = formats::hugadb;
 
-constexpr std::array kModes{io::ModeLabel::LevelWalking, io::ModeLabel::StairAscent, io::ModeLabel::StairDescent};
+constexpr std::array kModes{formats::ModeLabel::LevelWalking, formats::ModeLabel::StairAscent,
+                            formats::ModeLabel::StairDescent};
 constexpr std::array<const char*, 3> kChannelNames{"gyro_right_radps", "acc_proximal_mps2", "acc_anterior_mps2"};
 constexpr std::array<const char*, 3> kChannelTitles{"sagittal angular rate (rad/s)", "long-axis acceleration (m/s²)",
                                                     "anterior acceleration (m/s²)"};
@@ -34,7 +36,7 @@ constexpr double kHugadbAccRangeMps2 = 2.0 * 9.81;
 // The three sagittal channels of a stretch, in the order of kChannelNames.
 struct Channels {
   std::array<std::vector<double>, 3> values;
-  void append(const Vec3& acc, const Vec3& gyro) {
+  void append(const signal::Vec3& acc, const signal::Vec3& gyro) {
     values[0].push_back(gyro[2]);
     values[1].push_back(acc[1]);
     values[2].push_back(acc[0]);
@@ -42,7 +44,7 @@ struct Channels {
   [[nodiscard]] std::vector<std::span<const double>> spans() const { return {values[0], values[1], values[2]}; }
 };
 
-std::size_t mode_index(io::ModeLabel mode) { return static_cast<std::size_t>(mode); }
+std::size_t mode_index(formats::ModeLabel mode) { return static_cast<std::size_t>(mode); }
 
 struct RealData {
   std::vector<eval::StrideAverager> averagers{3, eval::StrideAverager(3)};
@@ -66,8 +68,8 @@ void add_hugadb_shank(const hugadb::File& file, const std::string& side, RealDat
     while (end < shank.activity.size() && shank.activity[end] == shank.activity[begin]) {
       ++end;
     }
-    const io::ModeLabel mode = hugadb::mode_of(shank.activity[begin]);
-    if (io::is_gait_mode(mode) && static_cast<double>(end - begin) >= kMinRunS * hugadb::kSampleRateHz) {
+    const formats::ModeLabel mode = hugadb::mode_of(shank.activity[begin]);
+    if (formats::is_gait_mode(mode) && static_cast<double>(end - begin) >= kMinRunS * hugadb::kSampleRateHz) {
       Channels run;
       for (std::size_t i = begin; i < end; ++i) {
         run.append(shank.acc_mps2[i], shank.gyro_radps[i]);
@@ -98,13 +100,13 @@ RealData read_hugadb(const std::filesystem::path& root, const std::set<int>& sub
 
 // The simulator's default subject walking one mode on 30° stairs, recorded
 // the way HuGaDB was: mid-shin, 56.35 Hz, ±2 g accelerometer.
-eval::StrideCurves simulate(io::ModeLabel mode, double sensor_height_m) {
+eval::StrideCurves simulate(formats::ModeLabel mode, double sensor_height_m) {
   sim::Scenario scenario;
-  scenario.segments = {{io::ModeLabel::NotWalking, 2.0, 30.0}, {mode, 90.0, 30.0}};
+  scenario.segments = {{formats::ModeLabel::NotWalking, 2.0, 30.0}, {mode, 90.0, 30.0}};
   scenario.sample_rate_hz = hugadb::kSampleRateHz;
   scenario.sensor.height_above_ankle_m = sensor_height_m;
   scenario.sensor.acc_range_mps2 = kHugadbAccRangeMps2;
-  const io::Recording recording = sim::GaitSimulator(scenario).simulate();
+  const formats::Recording recording = sim::GaitSimulator(scenario).simulate();
   Channels walk;
   for (std::size_t i = 0; i < recording.size(); ++i) {
     if (recording.time_s[i] >= kSimSettleS) {
@@ -122,10 +124,10 @@ plot::Figure comparison_figure(const std::vector<eval::StrideCurves>& real,
   figure.title = "gait-sim vs HuGaDB: stride-normalised mean curves (mid-swing to mid-swing)";
   figure.columns = 3;
   for (std::size_t c = 0; c < kChannelNames.size(); ++c) {
-    for (const io::ModeLabel mode : kModes) {
+    for (const formats::ModeLabel mode : kModes) {
       const std::size_t m = mode_index(mode);
       plot::Panel panel;
-      panel.title = std::string(io::to_string(mode)) + ": " + kChannelTitles[c];
+      panel.title = std::string(formats::to_string(mode)) + ": " + kChannelTitles[c];
       panel.x_label = "% of stride from mid-swing";
       std::vector<double> x(real[m].mean.empty() ? 0 : real[m].mean[c].size());
       for (std::size_t i = 0; i < x.size(); ++i) {
@@ -190,7 +192,7 @@ int main(int argc, char** argv) {
   RealData data;
   try {
     data = read_hugadb(hugadb_dir, parse_subjects(subjects_text));
-    for (const io::ModeLabel mode : kModes) {
+    for (const formats::ModeLabel mode : kModes) {
       real.push_back(data.averagers[mode_index(mode)].result());
       simulated.push_back(simulate(mode, sensor_height_m));
     }
@@ -208,22 +210,22 @@ int main(int argc, char** argv) {
     json.open(json_path);
     json << "{\"shank_recordings_used\": " << data.shanks_used << ", \"modes\": {";
   }
-  for (const io::ModeLabel mode : kModes) {
+  for (const formats::ModeLabel mode : kModes) {
     const std::size_t m = mode_index(mode);
     if (real[m].strides == 0 || simulated[m].strides == 0) {
-      std::printf("%-4s no strides found (real %zu, simulated %zu)\n", io::to_string(mode), real[m].strides,
+      std::printf("%-4s no strides found (real %zu, simulated %zu)\n", formats::to_string(mode), real[m].strides,
                   simulated[m].strides);
       meets = false;
       continue;
     }
     if (json.is_open()) {
-      json << (m == 0 ? "" : ", ") << "\"" << io::to_string(mode) << "\": {\"real_strides\": " << real[m].strides
+      json << (m == 0 ? "" : ", ") << "\"" << formats::to_string(mode) << "\": {\"real_strides\": " << real[m].strides
            << ", \"real_stride_s\": " << real[m].mean_stride_s << ", \"sim_stride_s\": " << simulated[m].mean_stride_s
            << ", \"channels\": {";
     }
     for (std::size_t c = 0; c < kChannelNames.size(); ++c) {
       const eval::CurveComparison cmp = eval::compare_curves(simulated[m].mean[c], real[m].mean[c]);
-      std::printf("%-4s %-18s %8zu %8zu %4.2f/%4.2f %10.3f %12.2f\n", io::to_string(mode), kChannelNames[c],
+      std::printf("%-4s %-18s %8zu %8zu %4.2f/%4.2f %10.3f %12.2f\n", formats::to_string(mode), kChannelNames[c],
                   real[m].strides, simulated[m].strides, real[m].mean_stride_s, simulated[m].mean_stride_s,
                   cmp.correlation, cmp.amplitude_ratio);
       if (c == 0 && cmp.correlation < required_correlation) {
@@ -254,12 +256,12 @@ int main(int argc, char** argv) {
   if (!csv_path.empty()) {
     const std::string error = io::write_file_atomically(csv_path, [&](std::ostream& out) {
       out << "mode,channel,percent_from_midswing,hugadb,sim\n";
-      for (const io::ModeLabel mode : kModes) {
+      for (const formats::ModeLabel mode : kModes) {
         const std::size_t m = mode_index(mode);
         for (std::size_t c = 0; c < kChannelNames.size() && !real[m].mean.empty() && !simulated[m].mean.empty(); ++c) {
           const std::size_t points = real[m].mean[c].size();
           for (std::size_t p = 0; p < points; ++p) {
-            out << io::to_string(mode) << ',' << kChannelNames[c] << ','
+            out << formats::to_string(mode) << ',' << kChannelNames[c] << ','
                 << 100.0 * static_cast<double>(p) / static_cast<double>(points - 1) << ',' << real[m].mean[c][p] << ','
                 << simulated[m].mean[c][p] << '\n';
           }

@@ -6,25 +6,25 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "gaitdds/core/io/mcap.hpp"
-#include "gaitdds/core/io/recording.hpp"
+#include "gaitdds/offline/formats/mcap.hpp"
+#include "gaitdds/offline/formats/recording.hpp"
 #include "gaitdds/service/cdr_codec.hpp"
-#include "gaitdds/service/mode_conversion.hpp"
 #include "gaitdds/service/topic_names.hpp"
+#include "gaitdds/tools/mode_conversion.hpp"
 
 namespace gaitdds::tools {
 
 namespace {
 
-bool finite(const core::Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+bool finite(const core::signal::Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 
 }  // namespace
 
 ReplaySource read_csv_source(const std::filesystem::path& path, const std::string& device_id) {
-  const core::io::Recording r = core::io::read_recording(path);
+  const offline::formats::Recording r = offline::formats::read_recording(path);
   const std::string id = device_id.empty() ? r.metadata.device_id : device_id;
   if (id.empty() || id.size() > 32) {
-    throw core::io::RecordingError(path.string() + ": device_id '" + id + "' must be 1..32 characters");
+    throw offline::formats::RecordingError(path.string() + ": device_id '" + id + "' must be 1..32 characters");
   }
   ReplaySource source;
   source.description = path.string() + " (" + id + ")";
@@ -54,12 +54,12 @@ ReplaySource read_csv_source(const std::filesystem::path& path, const std::strin
       contact.toe_force(r.toe_force[i]);
       source.events.push_back({t, contact});
     }
-    if (!r.button.empty() && core::io::is_gait_mode(r.button[i])) {
+    if (!r.button.empty() && offline::formats::is_gait_mode(r.button[i])) {
       msg::ModeLabel press;
       press.device_id(id);
       press.seq(seq);
       press.mcu_time_us(mcu_time_us);
-      press.mode(service::to_locomotion_mode(r.button[i]));
+      press.mode(tools::to_locomotion_mode(r.button[i]));
       source.events.push_back({t, press});
     }
   }
@@ -67,17 +67,17 @@ ReplaySource read_csv_source(const std::filesystem::path& path, const std::strin
 }
 
 ReplaySource read_mcap_source(const std::filesystem::path& path) {
-  const core::io::mcap::Contents contents = core::io::mcap::read_file(path);
+  const offline::formats::mcap::Contents contents = offline::formats::mcap::read_file(path);
   ReplaySource source;
   source.description = path.string() + (contents.complete ? "" : " (cut: " + contents.truncation + ")");
-  const auto decode = [&](const core::io::mcap::Message& m, auto sample, auto type) {
+  const auto decode = [&](const offline::formats::mcap::Message& m, auto sample, auto type) {
     if (service::from_cdr<decltype(type)>(m.data, sample)) {
       source.events.push_back({static_cast<double>(m.log_time_ns) * 1e-9, sample});
     } else {
       ++source.skipped;
     }
   };
-  for (const core::io::mcap::Message& m : contents.messages) {
+  for (const offline::formats::mcap::Message& m : contents.messages) {
     const std::string& topic = contents.channels.at(m.channel_id).topic;
     if (topic == service::topics::kImu) {
       decode(m, msg::ImuSample{}, msg::ImuSamplePubSubType{});

@@ -24,7 +24,7 @@ struct ReplaySource {
 // A labelled recording (CSV + YAML): gait/imu from every row with finite IMU
 // values (seq = row index, so a dropped row is a sequence gap), gait/contact
 // from the force columns, gait/mode_label from button presses.
-// device_id "" = the recording's own. Throws core::io::RecordingError.
+// device_id "" = the recording's own. Throws offline::formats::RecordingError.
 [[nodiscard]] ReplaySource read_csv_source(const std::filesystem::path& path, const std::string& device_id);
 
 // An MCAP recording of the recorder: its gait/imu, gait/contact and

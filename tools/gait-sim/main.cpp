@@ -8,12 +8,13 @@
 #include <sstream>
 #include <string>
 
-#include "gaitdds/core/io/recording.hpp"
-#include "gaitdds/core/sim/gait_simulator.hpp"
+#include "gaitdds/offline/formats/recording.hpp"
+#include "gaitdds/offline/sim/gait_simulator.hpp"
 
 namespace {
 
 using namespace gaitdds::core;
+using namespace gaitdds::offline;
 
 // The number after `marker` in item, up to the next marker; nullopt if absent.
 std::optional<double> field_after(const std::string& item, char marker) {
@@ -38,8 +39,8 @@ std::vector<sim::Segment> parse_sequence(const std::string& text, double default
   std::string item;
   while (std::getline(items, item, ',')) {
     const auto colon = item.find(':');
-    const auto mode = colon == std::string::npos ? std::nullopt : io::parse_mode_label(item.substr(0, colon));
-    if (!mode || *mode == io::ModeLabel::Unlabelled) {
+    const auto mode = colon == std::string::npos ? std::nullopt : formats::parse_mode_label(item.substr(0, colon));
+    if (!mode || *mode == formats::ModeLabel::Unlabelled) {
       throw std::invalid_argument("--sequence: '" + item +
                                   "' must look like LW:20, SA:15@35, LW:20/0.9, LW:3~180 or NW:3 (LW, SA, SD, NW)");
     }
@@ -81,9 +82,9 @@ std::array<double, 3> parse_triple(const std::string& option, const std::string&
 // The same walk on both shanks: the left leg lags half a stride, and each
 // leg's stance is longer or shorter by half the asymmetry. One hand-held
 // button, so both files carry the right leg's presses.
-std::vector<std::pair<std::string, io::Recording>> simulate_legs(const sim::Scenario& scenario,
-                                                                 const std::string& out_path, bool both_legs,
-                                                                 double stance_asymmetry) {
+std::vector<std::pair<std::string, formats::Recording>> simulate_legs(const sim::Scenario& scenario,
+                                                                      const std::string& out_path, bool both_legs,
+                                                                      double stance_asymmetry) {
   if (!both_legs) {
     return {{out_path, sim::GaitSimulator(scenario).simulate()}};
   }
@@ -100,9 +101,9 @@ std::vector<std::pair<std::string, io::Recording>> simulate_legs(const sim::Scen
   left.lead_in_s = 0.5 * scenario.subject.stride_s;
   left.seed = scenario.seed + 1;  // independent sensor noise
   left.button.enabled = false;
-  io::Recording right_recording = sim::GaitSimulator(right).simulate();
-  io::Recording left_recording = sim::GaitSimulator(left).simulate();
-  left_recording.button.assign(left_recording.size(), io::ModeLabel::Unlabelled);
+  formats::Recording right_recording = sim::GaitSimulator(right).simulate();
+  formats::Recording left_recording = sim::GaitSimulator(left).simulate();
+  left_recording.button.assign(left_recording.size(), formats::ModeLabel::Unlabelled);
   for (std::size_t i = 0; i < std::min(right_recording.button.size(), left_recording.size()); ++i) {
     left_recording.button[i] = right_recording.button[i];
   }
@@ -173,7 +174,7 @@ int main(int argc, char** argv) {
       scenario.side = "right";  // validated per leg below
     }
     for (const auto& [path, recording] : simulate_legs(scenario, out_path, both_legs, stance_asymmetry)) {
-      io::write_recording(recording, path);
+      formats::write_recording(recording, path);
       std::printf("gait-sim: wrote %s: %zu samples (%.1f s) at %.0f Hz, %zu segments\n", path.c_str(), recording.size(),
                   static_cast<double>(recording.size()) / scenario.sample_rate_hz, scenario.sample_rate_hz,
                   scenario.segments.size());

@@ -9,15 +9,16 @@
 #include <fstream>
 #include <string>
 
-#include "gaitdds/core/io/recording.hpp"
 #include "gaitdds/core/model/model_file.hpp"
-#include "gaitdds/core/training/dataset.hpp"
-#include "gaitdds/core/training/train_config.hpp"
 #include "gaitdds/core/util/memory.hpp"
+#include "gaitdds/offline/formats/recording.hpp"
+#include "gaitdds/offline/training/dataset.hpp"
+#include "gaitdds/offline/training/train_config.hpp"
 
 namespace {
 
 using namespace gaitdds::core;
+using namespace gaitdds::offline;
 
 std::atomic<bool> g_stop_requested{false};
 
@@ -43,10 +44,10 @@ std::string duration_text(double seconds) {
 // scope (its own, or its subject's and device's).
 std::vector<training::LabelledWindows> load_set(const training::TrainConfig& config,
                                                 const std::vector<std::filesystem::path>& paths, const char* name) {
-  std::vector<io::Recording> recordings;
+  std::vector<formats::Recording> recordings;
   for (const auto& path : paths) {
-    recordings.push_back(io::read_recording(path));
-    const io::Recording& recording = recordings.back();
+    recordings.push_back(formats::read_recording(path));
+    const formats::Recording& recording = recordings.back();
     for (const auto& column : recording.ignored_columns) {
       std::printf("  note: %s: column %s is not used\n", path.string().c_str(), column.c_str());
     }
@@ -56,7 +57,7 @@ std::vector<training::LabelledWindows> load_set(const training::TrainConfig& con
     }
   }
   const auto min_samples = static_cast<std::size_t>(config.min_level_walking_s * config.features.sample_rate_hz);
-  std::vector<NormalizationStats> stats;
+  std::vector<signal::NormalizationStats> stats;
   try {
     stats = training::set_normalization(recordings, config.features, config.normalization_margin_samples, min_samples,
                                         config.normalization);
@@ -81,7 +82,7 @@ class TrainingLog {
     }
     out_ << "epoch,train_loss,validation_loss,best_epoch,best_validation_loss,seconds\n";
   }
-  void add(const nn::EpochReport& r) {
+  void add(const training::EpochReport& r) {
     out_ << r.epoch << ',' << r.train_loss << ',' << r.validation_loss << ',' << r.best_epoch << ','
          << r.best_validation_loss << ',' << r.seconds << '\n'
          << std::flush;
@@ -91,7 +92,7 @@ class TrainingLog {
   std::ofstream out_;
 };
 
-model::Model new_model(const training::TrainConfig& config, const nn::Dataset& train) {
+model::Model new_model(const training::TrainConfig& config, const training::Dataset& train) {
   model::Model model;
   model.kind = config.kind();
   model.features = config.features;
@@ -126,9 +127,9 @@ int run(const training::TrainConfig& config, const std::filesystem::path& config
               config.model_id.c_str(), config.features.window_length_samples, config.features.network_input_size());
   const auto train_set = load_set(config, config.train, "train");
   const auto validation_set = load_set(config, config.validation, "validation");
-  nn::Dataset train =
+  training::Dataset train =
       training::make_dataset(config.kind(), train_set, config.skip_near_mode_change, config.balance_modes);
-  nn::Dataset validation = training::make_dataset(config.kind(), validation_set, config.skip_near_mode_change);
+  training::Dataset validation = training::make_dataset(config.kind(), validation_set, config.skip_near_mode_change);
   std::printf("training samples: %zu, validation samples: %zu\n", train.samples(), validation.samples());
 
   model::Model model = config.initial_model.empty() ? new_model(config, train) : initial_model(config);
@@ -143,7 +144,7 @@ int run(const training::TrainConfig& config, const std::filesystem::path& config
               static_cast<unsigned long long>(o.seed), o.threads);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  const auto on_epoch = [&](const nn::EpochReport& r) {
+  const auto on_epoch = [&](const training::EpochReport& r) {
     log.add(r);
     const std::size_t patience_left = o.patience - (r.epoch - r.best_epoch);
     std::printf(
@@ -153,14 +154,14 @@ int run(const training::TrainConfig& config, const std::filesystem::path& config
         duration_text(r.seconds * static_cast<double>(o.max_epochs - r.epoch)).c_str(), patience_left);
     std::fflush(stdout);
   };
-  const nn::TrainingResult result =
-      nn::Trainer(o).fit(model.network, train, validation, on_epoch, [] { return g_stop_requested.load(); });
+  const training::TrainingResult result =
+      training::Trainer(o).fit(model.network, train, validation, on_epoch, [] { return g_stop_requested.load(); });
 
   if (result.best_epoch == 0) {
     std::fprintf(stderr, "gait-train: interrupted before the first epoch ended: no model written\n");
     return 130;
   }
-  const nn::EpochReport& best = result.history[result.best_epoch - 1];
+  const training::EpochReport& best = result.history[result.best_epoch - 1];
   model::TrainingMetadata& meta = model.training;
   // Relative to the configuration file, as its author wrote them: no build paths in a shipped model.
   for (const auto& p : config.train) {

@@ -9,17 +9,18 @@ namespace {
 
 constexpr const char* kFormat = "gaitdds-calibration-1";
 
-FeatureVector feature_vector(const YamlConfigReader& reader, const std::string& field) {
+signal::FeatureVector feature_vector(const YamlConfigReader& reader, const std::string& field) {
   const auto values = reader.required<std::vector<double>>(field);
-  if (values.size() != kFeatureCount) {
-    reader.fail(field, "needs " + std::to_string(kFeatureCount) + " values, got " + std::to_string(values.size()));
+  if (values.size() != signal::kFeatureCount) {
+    reader.fail(field,
+                "needs " + std::to_string(signal::kFeatureCount) + " values, got " + std::to_string(values.size()));
   }
-  FeatureVector v{};
+  signal::FeatureVector v{};
   std::copy(values.begin(), values.end(), v.begin());
   return v;
 }
 
-void emit_vector(YAML::Emitter& out, const char* key, const FeatureVector& v) {
+void emit_vector(YAML::Emitter& out, const char* key, const signal::FeatureVector& v) {
   out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (const double x : v) {
     out << x;
@@ -53,7 +54,7 @@ CalibrationSet load_calibration_file(const std::filesystem::path& path) {
     calibration.stats.std = feature_vector(device, "feature_std");
     try {
       calibration.stats.validate();
-    } catch (const NormalizationError& e) {
+    } catch (const signal::NormalizationError& e) {
       device.fail("feature_std", e.what());
     }
     if (!set.devices.emplace(id, calibration).second) {
@@ -95,7 +96,7 @@ void save_calibration_file(const CalibrationSet& calibration, const std::filesys
   }
 }
 
-void check_calibration_matches(const CalibrationSet& calibration, const FeatureConfig& model_features,
+void check_calibration_matches(const CalibrationSet& calibration, const signal::FeatureConfig& model_features,
                                const std::filesystem::path& calibration_path) {
   const auto check = [&](const char* field, double file_value, double model_value) {
     if (file_value != model_value) {

@@ -105,12 +105,13 @@ const nn::MatrixX<float>& BatchPredictor::predict(const Eigen::Ref<const nn::Mat
   return outputs;
 }
 
-void check_feature_compatibility(const Model& model, const FeatureConfig& runtime, const std::string& model_path) {
+void check_feature_compatibility(const Model& model, const signal::FeatureConfig& runtime,
+                                 const std::string& model_path) {
   const auto mismatch = [&](const char* field, double trained, double used) {
     throw std::invalid_argument("model " + model_path + " was trained with feature_config." + field + " = " +
                                 std::to_string(trained) + ", but this configuration uses " + std::to_string(used));
   };
-  const FeatureConfig& trained = model.features;
+  const signal::FeatureConfig& trained = model.features;
   if (trained.sample_rate_hz != runtime.sample_rate_hz) {
     mismatch("sample_rate_hz", trained.sample_rate_hz, runtime.sample_rate_hz);
   }

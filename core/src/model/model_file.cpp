@@ -78,7 +78,7 @@ std::string header_yaml(const Model& model, const std::vector<float>& flat) {
   }
   out << YAML::EndSeq << YAML::EndMap;
 
-  const FeatureConfig& f = model.features;
+  const signal::FeatureConfig& f = model.features;
   out << YAML::Key << "feature_config" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "sample_rate_hz" << YAML::Value << f.sample_rate_hz;
   out << YAML::Key << "lowpass" << YAML::Value << "butterworth order 2, bilinear with pre-warping";
@@ -89,7 +89,7 @@ std::string header_yaml(const Model& model, const std::vector<float>& flat) {
   out << YAML::Key << "input_channels" << YAML::Value << YAML::Flow
       << std::vector<std::string>{"acc_long_mps2", "acc_ap_mps2", "gyro_ml_radps"};
   out << YAML::Key << "features" << YAML::Value << YAML::Flow
-      << std::vector<std::string>(kFeatureNames.begin(), kFeatureNames.end());
+      << std::vector<std::string>(signal::kFeatureNames.begin(), signal::kFeatureNames.end());
   out << YAML::Key << "window_layout" << YAML::Value << "oldest sample first, 6 features per sample";
   out << YAML::Key << "normalization" << YAML::Value << "per device, z-score over its steady level walking";
   out << YAML::EndMap;

@@ -39,7 +39,7 @@ void DevicePipeline::restart_window() {
   ++counters_.window_restarts;
 }
 
-void DevicePipeline::set_calibration(const NormalizationStats& stats) {
+void DevicePipeline::set_calibration(const signal::NormalizationStats& stats) {
   preprocessor_.set_normalization(stats);
   calibration_ = stats;
   online_.reset();
@@ -61,21 +61,21 @@ double DevicePipeline::online_calibration_progress() const {
   return static_cast<double>(online_->count()) / static_cast<double>(online_samples_needed_);
 }
 
-PreprocessStatus DevicePipeline::feed(const SagittalSample& sample) {
-  const PreprocessStatus status = preprocessor_.step(sample);
-  if (status != PreprocessStatus::InvalidInput) {
+signal::PreprocessStatus DevicePipeline::feed(const signal::SagittalSample& sample) {
+  const signal::PreprocessStatus status = preprocessor_.step(sample);
+  if (status != signal::PreprocessStatus::InvalidInput) {
     last_sample_ = sample;
   }
   return status;
 }
 
-void DevicePipeline::bridge_gap(const SagittalSample& next, std::uint32_t missing) {
-  const SagittalSample before = *last_sample_;  // a copy: feed() moves last_sample_ on
+void DevicePipeline::bridge_gap(const signal::SagittalSample& next, std::uint32_t missing) {
+  const signal::SagittalSample before = *last_sample_;  // a copy: feed() moves last_sample_ on
   for (std::uint32_t k = 1; k <= missing; ++k) {
     const double t = static_cast<double>(k) / static_cast<double>(missing + 1);
-    const SagittalSample between{before.acc_long_mps2 + t * (next.acc_long_mps2 - before.acc_long_mps2),
-                                 before.acc_ap_mps2 + t * (next.acc_ap_mps2 - before.acc_ap_mps2),
-                                 before.gyro_ml_radps + t * (next.gyro_ml_radps - before.gyro_ml_radps)};
+    const signal::SagittalSample between{before.acc_long_mps2 + t * (next.acc_long_mps2 - before.acc_long_mps2),
+                                         before.acc_ap_mps2 + t * (next.acc_ap_mps2 - before.acc_ap_mps2),
+                                         before.gyro_ml_radps + t * (next.gyro_ml_radps - before.gyro_ml_radps)};
     feed(between);
     standstill_.step(between.gyro_ml_radps);
   }
@@ -91,7 +91,7 @@ DeviceStepResult DevicePipeline::step(const DeviceInput& input) {
     result.readiness = Readiness::Fault;
     return result;
   }
-  SagittalSample sample = input.sample;
+  signal::SagittalSample sample = input.sample;
   if (input.flagged_invalid) {
     sample.gyro_ml_radps = std::numeric_limits<double>::quiet_NaN();
   }
@@ -116,13 +116,13 @@ DeviceStepResult DevicePipeline::step(const DeviceInput& input) {
     result.readiness = Readiness::Fault;
     return result;
   }
-  const PreprocessStatus status = feed(sample);
+  const signal::PreprocessStatus status = feed(sample);
   const bool standing = standstill_.step(sample.gyro_ml_radps);
   unsettled_samples_left_ = standing ? 0 : unsettled_samples_left_ - std::min<std::size_t>(unsettled_samples_left_, 1);
   accumulate_calibration(standing, result);
-  if (status == PreprocessStatus::Uncalibrated || online_) {
+  if (status == signal::PreprocessStatus::Uncalibrated || online_) {
     result.readiness = Readiness::Calibrating;
-  } else if (status != PreprocessStatus::WindowReady) {
+  } else if (status != signal::PreprocessStatus::WindowReady) {
     result.readiness = Readiness::InputGap;
   } else if (unsettled_samples_left_ > 0) {
     result.window_ready = true;  // estimates are computed, but not valid yet
@@ -147,7 +147,7 @@ void DevicePipeline::accumulate_calibration(bool standing, DeviceStepResult& res
   try {
     set_calibration(online_->finish(online_samples_needed_));
     result.calibration_completed = true;
-  } catch (const NormalizationError& e) {
+  } catch (const signal::NormalizationError& e) {
     calibration_error_ = e.what();
     online_.emplace();  // a dead channel or no movement: start over, stay Calibrating
   }

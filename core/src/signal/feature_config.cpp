@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace gaitdds::core {
+namespace gaitdds::core::signal {
 
 namespace {
 void require_positive(double value, const char* field) {
@@ -29,4 +29,4 @@ void FeatureConfig::validate() const {
   }
 }
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

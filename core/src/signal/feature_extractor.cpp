@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace gaitdds::core {
+namespace gaitdds::core::signal {
 
 bool SagittalSample::is_finite() const {
   return std::isfinite(acc_long_mps2) && std::isfinite(acc_ap_mps2) && std::isfinite(gyro_ml_radps);
@@ -56,4 +56,4 @@ std::optional<FeatureVector> FeatureExtractor::step(const SagittalSample& sample
                        angle_ml_integrator_.step(gyro_ml)};
 }
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace gaitdds::core {
+namespace gaitdds::core::signal {
 
 FeatureWindow::FeatureWindow(std::size_t length_samples)
     : length_(length_samples), ring_(length_samples * kFeatureCount, 0.0F) {
@@ -35,4 +35,4 @@ void FeatureWindow::copy_flattened(std::span<float> out) const {
   std::copy(ring_.begin(), ring_.begin() + split, tail);
 }
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace gaitdds::core {
+namespace gaitdds::core::signal {
 
 namespace {
 constexpr double kRadiansPerPercent = 2.0 * std::numbers::pi / 100.0;
@@ -30,4 +30,4 @@ double circular_phase_error(double phase_a_percent, double phase_b_percent) {
   return difference > 50.0 ? 100.0 - difference : difference;
 }
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

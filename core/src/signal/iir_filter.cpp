@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace gaitdds::core {
+namespace gaitdds::core::signal {
 
 double FilterCoefficients::dc_gain() const { return (b[0] + b[1] + b[2]) / (a[0] + a[1] + a[2]); }
 
@@ -64,4 +64,4 @@ double IirFilter::step(double x) {
   return y;
 }
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace gaitdds::core {
+namespace gaitdds::core::signal {
 
 SignedAxis SignedAxis::parse(std::string_view text) {
   std::string_view rest = text;
@@ -81,4 +81,4 @@ std::string MountingConfig::describe() const {
   return "anterior=" + axes_[0].to_string() + " proximal=" + axes_[1].to_string() + " right=" + axes_[2].to_string();
 }
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-namespace gaitdds::core {
+namespace gaitdds::core::signal {
 
 namespace {
 bool is_finite(const FeatureVector& v) {
@@ -73,4 +73,4 @@ bool Normalizer::apply(const FeatureVector& in, FeatureVector& out) const {
   return is_finite(out);
 }
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

@@ -1,6 +1,6 @@
 #include "gaitdds/core/signal/preprocessor.hpp"
 
-namespace gaitdds::core {
+namespace gaitdds::core::signal {
 
 Preprocessor::Preprocessor(const FeatureConfig& config)
     : config_(config), extractor_(config), window_(config.window_length_samples) {}
@@ -74,4 +74,4 @@ WindowBatch build_windows(const FeatureConfig& config, const NormalizationStats&
   return batch;
 }
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

@@ -22,13 +22,14 @@ std::optional<core::io::DeviceCalibration> from_message(const msg::Calibration& 
   calibration.computed_unix_ns = message.computed_host_time_ns();
   try {
     calibration.stats.validate();
-  } catch (const core::NormalizationError&) {
+  } catch (const core::signal::NormalizationError&) {
     return std::nullopt;
   }
   return calibration;
 }
 
-CalibrationFile::CalibrationFile(std::optional<std::filesystem::path> path, const core::FeatureConfig& model_features)
+CalibrationFile::CalibrationFile(std::optional<std::filesystem::path> path,
+                                 const core::signal::FeatureConfig& model_features)
     : path_(std::move(path)) {
   set_.features = model_features;
   if (path_ && std::filesystem::exists(*path_)) {

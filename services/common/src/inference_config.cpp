@@ -21,7 +21,7 @@ InferenceServiceConfig load_inference_config(const std::filesystem::path& path) 
       config.devices.insert(id);
     }
   }
-  core::FeatureConfig& features = config.pipeline.features;
+  core::signal::FeatureConfig& features = config.pipeline.features;
   if (const auto section = root.optional_section("features")) {
     section->reject_unknown({"sample_rate_hz", "lowpass_cutoff_hz", "angle_time_constant_s", "velocity_time_constant_s",
                              "window_length_samples"});

@@ -7,7 +7,7 @@
 
 namespace gaitdds::recorder {
 
-namespace mcap = core::io::mcap;
+namespace mcap = offline::formats::mcap;
 
 RecordingFiles::RecordingFiles(FileOptions options, std::vector<TopicChannel> channels, std::string idl_text)
     : options_(std::move(options)), channels_(std::move(channels)), idl_text_(std::move(idl_text)) {

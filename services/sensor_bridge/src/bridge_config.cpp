@@ -32,9 +32,9 @@ DeviceConfig read_device(const YamlConfigReader& d) {
   if (const auto m = d.optional_section("mounting")) {
     m->reject_unknown({"anterior", "proximal", "right"});
     try {
-      device.mounting =
-          core::MountingConfig::from_text(m->required<std::string>("anterior"), m->required<std::string>("proximal"),
-                                          m->required<std::string>("right"));
+      device.mounting = core::signal::MountingConfig::from_text(m->required<std::string>("anterior"),
+                                                                m->required<std::string>("proximal"),
+                                                                m->required<std::string>("right"));
     } catch (const std::invalid_argument& e) {
       m->fail("", e.what());
     }

@@ -17,8 +17,8 @@ struct SensorRanges {
 
 // One IMU reading in SI units and the shank frame, with saturation noted.
 struct ConvertedImu {
-  core::Vec3 acc_mps2{};
-  core::Vec3 gyro_radps{};
+  core::signal::Vec3 acc_mps2{};
+  core::signal::Vec3 gyro_radps{};
   bool acc_saturated = false;
   bool gyro_saturated = false;
 };
@@ -27,13 +27,15 @@ struct ConvertedImu {
 // function serves the bridge and the tests that check its output offline.
 [[nodiscard]] ConvertedImu convert_imu(const std::array<std::int16_t, 3>& acc_counts,
                                        const std::array<std::int16_t, 3>& gyro_counts, const SensorRanges& ranges,
-                                       const core::MountingConfig& mounting);
+                                       const core::signal::MountingConfig& mounting);
 
 // The inverse, rounded and clamped to int16: what a sensor with these ranges
 // reports for a shank-frame vector (gait-mcu-sim).
-[[nodiscard]] std::array<std::int16_t, 3> acc_to_counts(const core::Vec3& shank_acc_mps2, const SensorRanges& ranges,
-                                                        const core::MountingConfig& mounting);
-[[nodiscard]] std::array<std::int16_t, 3> gyro_to_counts(const core::Vec3& shank_gyro_radps, const SensorRanges& ranges,
-                                                         const core::MountingConfig& mounting);
+[[nodiscard]] std::array<std::int16_t, 3> acc_to_counts(const core::signal::Vec3& shank_acc_mps2,
+                                                        const SensorRanges& ranges,
+                                                        const core::signal::MountingConfig& mounting);
+[[nodiscard]] std::array<std::int16_t, 3> gyro_to_counts(const core::signal::Vec3& shank_gyro_radps,
+                                                         const SensorRanges& ranges,
+                                                         const core::signal::MountingConfig& mounting);
 
 }  // namespace gaitdds::mcu_link

@@ -12,7 +12,7 @@
 namespace gaitdds::core::io {
 
 struct DeviceCalibration {
-  NormalizationStats stats;
+  signal::NormalizationStats stats;
   std::string source = "file";  // "file", "online" or "offline" (computed by gait-calibrate)
   std::int64_t computed_unix_ns = 0;
 };
@@ -20,7 +20,7 @@ struct DeviceCalibration {
 // The per-device normalisations one setup uses, with the feature
 // configuration they were computed under (docs/calibration.md).
 struct CalibrationSet {
-  FeatureConfig features;
+  signal::FeatureConfig features;
   std::map<std::string, DeviceCalibration> devices;  // by device_id
 };
 
@@ -33,7 +33,7 @@ void save_calibration_file(const CalibrationSet& calibration, const std::filesys
 // Throws ConfigError naming the first filter setting in which a calibration
 // file's features differ from what the model was trained with: its numbers
 // would normalise other features than the network expects.
-void check_calibration_matches(const CalibrationSet& calibration, const FeatureConfig& model_features,
+void check_calibration_matches(const CalibrationSet& calibration, const signal::FeatureConfig& model_features,
                                const std::filesystem::path& calibration_path);
 
 }  // namespace gaitdds::core::io

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "gaitdds/core/nn/mlp.hpp"
-#include "gaitdds/core/nn/trainer.hpp"
+#include "gaitdds/core/nn/training_options.hpp"
 #include "gaitdds/core/signal/feature_config.hpp"
 
 namespace gaitdds::core::model {
@@ -50,7 +50,7 @@ struct TrainingMetadata {
 struct Model {
   std::string model_id;
   ModelKind kind = ModelKind::Estimator;
-  FeatureConfig features;
+  signal::FeatureConfig features;
   std::vector<std::string> output_names;
   OutputScaling scaling;
   TrainingMetadata training;
@@ -78,6 +78,7 @@ class BatchPredictor {
 
 // Throws std::invalid_argument naming the first field in which the model's
 // feature configuration differs from the one a service or tool runs with.
-void check_feature_compatibility(const Model& model, const FeatureConfig& runtime, const std::string& model_path);
+void check_feature_compatibility(const Model& model, const signal::FeatureConfig& runtime,
+                                 const std::string& model_path);
 
 }  // namespace gaitdds::core::model

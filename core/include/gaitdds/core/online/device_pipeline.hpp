@@ -5,9 +5,9 @@
 #include <span>
 #include <string>
 
-#include "gaitdds/core/eval/evaluate.hpp"
 #include "gaitdds/core/online/sequence_tracker.hpp"
 #include "gaitdds/core/online/standstill_detector.hpp"
+#include "gaitdds/core/paper_constants.hpp"
 #include "gaitdds/core/signal/normalization.hpp"
 #include "gaitdds/core/signal/preprocessor.hpp"
 
@@ -24,7 +24,7 @@ enum class Readiness {
 [[nodiscard]] const char* to_string(Readiness readiness);
 
 struct DevicePipelineConfig {
-  FeatureConfig features;
+  signal::FeatureConfig features;
   StandstillConfig standstill;
   // Gaps up to this many missing samples are bridged by linear interpolation
   // between the samples either side; longer ones restart the window.
@@ -40,12 +40,12 @@ struct DevicePipelineConfig {
   double online_calibration_walking_s = 20.0;
   // ...leaving out the first samples after a start from standing or a mode
   // label change, as the paper leaves out ±1.29 s around transitions.
-  std::size_t online_calibration_settle_samples = eval::kPaperTransitionMarginSamples;
+  std::size_t online_calibration_settle_samples = paper::kTransitionMarginSamples;
 };
 
 struct DeviceInput {
   std::uint32_t seq = 0;
-  SagittalSample sample;
+  signal::SagittalSample sample;
   bool flagged_invalid = false;  // the bridge marked it (SAMPLE_FLAG_VALUE_INVALID)
 };
 
@@ -76,7 +76,7 @@ class DevicePipeline {
 
   DeviceStepResult step(const DeviceInput& input);
 
-  void set_calibration(const NormalizationStats& stats);
+  void set_calibration(const signal::NormalizationStats& stats);
   // Starts accumulating a new normalisation from the walking that follows;
   // readiness is Calibrating until it completes.
   void start_online_calibration();
@@ -84,8 +84,8 @@ class DevicePipeline {
   // only level walking. std::nullopt = unknown.
   void set_mode_is_level(std::optional<bool> level);
 
-  [[nodiscard]] const FeatureWindow& window() const { return preprocessor_.window(); }
-  [[nodiscard]] std::optional<NormalizationStats> calibration() const { return calibration_; }
+  [[nodiscard]] const signal::FeatureWindow& window() const { return preprocessor_.window(); }
+  [[nodiscard]] std::optional<signal::NormalizationStats> calibration() const { return calibration_; }
   [[nodiscard]] bool calibrating_online() const { return online_.has_value(); }
   [[nodiscard]] double online_calibration_progress() const;
   [[nodiscard]] const DeviceCounters& counters() const { return counters_; }
@@ -93,18 +93,18 @@ class DevicePipeline {
   [[nodiscard]] const std::string& calibration_error() const { return calibration_error_; }
 
  private:
-  PreprocessStatus feed(const SagittalSample& sample);
-  void bridge_gap(const SagittalSample& next, std::uint32_t missing);
+  signal::PreprocessStatus feed(const signal::SagittalSample& sample);
+  void bridge_gap(const signal::SagittalSample& next, std::uint32_t missing);
   void accumulate_calibration(bool standing, DeviceStepResult& result);
   void restart_window();
 
   DevicePipelineConfig config_;
-  Preprocessor preprocessor_;
+  signal::Preprocessor preprocessor_;
   SequenceTracker sequence_;
   StandstillDetector standstill_;
-  std::optional<SagittalSample> last_sample_;
-  std::optional<NormalizationStats> calibration_;
-  std::optional<NormalizationAccumulator> online_;
+  std::optional<signal::SagittalSample> last_sample_;
+  std::optional<signal::NormalizationStats> calibration_;
+  std::optional<signal::NormalizationAccumulator> online_;
   std::size_t online_samples_needed_;
   std::optional<bool> mode_is_level_;
   std::size_t settled_samples_ = 0;  // walking samples since standing or a label change

@@ -4,7 +4,9 @@
 #include <cstddef>
 #include <string_view>
 
-namespace gaitdds::core {
+#include "gaitdds/core/paper_constants.hpp"
+
+namespace gaitdds::core::signal {
 
 // The paper's six features per sample (section II.C), in this order everywhere:
 // in the window, in Calibration messages and in model files.
@@ -25,11 +27,11 @@ using FeatureVector = std::array<double, kFeatureCount>;
 // Everything that decides what a feature window contains. Defaults are the
 // paper's values; a model file stores the configuration it was trained with.
 struct FeatureConfig {
-  double sample_rate_hz = 200.0;
-  double lowpass_cutoff_hz = 12.0;              // 2nd-order Butterworth
-  double angle_time_constant_s = 1.0;           // pseudo-integration of the angular rate
-  double velocity_time_constant_s = 1.0 / 3.0;  // pseudo-integration of the accelerations
-  std::size_t window_length_samples = 60;       // 300 ms at 200 Hz
+  double sample_rate_hz = paper::kSampleRateHz;
+  double lowpass_cutoff_hz = paper::kLowpassCutoffHz;
+  double angle_time_constant_s = paper::kAngleTimeConstantS;
+  double velocity_time_constant_s = paper::kVelocityTimeConstantS;
+  std::size_t window_length_samples = paper::kWindowLengthSamples;
 
   [[nodiscard]] std::size_t network_input_size() const { return window_length_samples * kFeatureCount; }
 
@@ -39,4 +41,4 @@ struct FeatureConfig {
   friend bool operator==(const FeatureConfig&, const FeatureConfig&) = default;
 };
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

@@ -7,7 +7,7 @@
 #include "gaitdds/core/signal/iir_filter.hpp"
 #include "gaitdds/core/signal/sagittal_sample.hpp"
 
-namespace gaitdds::core {
+namespace gaitdds::core::signal {
 
 // The paper's preprocessing (II.C.1–2) for one device, one sample at a time:
 // low-pass each sagittal signal, pseudo-integrate each low-passed signal.
@@ -40,4 +40,4 @@ class FeatureExtractor {
   std::uint64_t rejected_samples_ = 0;
 };
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

@@ -6,7 +6,7 @@
 
 #include "gaitdds/core/signal/feature_config.hpp"
 
-namespace gaitdds::core {
+namespace gaitdds::core::signal {
 
 // The latest `length` normalised feature vectors (paper II.A: 60 × 6 = 360
 // network inputs), stored in float, the networks' input precision.
@@ -37,4 +37,4 @@ class FeatureWindow {
   std::size_t valid_samples_ = 0;
 };
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

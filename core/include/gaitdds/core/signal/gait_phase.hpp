@@ -1,10 +1,12 @@
 #pragma once
 
-namespace gaitdds::core {
+#include "gaitdds/core/paper_constants.hpp"
+
+namespace gaitdds::core::signal {
 
 // Gait phase in % of the stride: 0 at touchdown, 100 at the next touchdown of
 // the same foot. Liftoff is fixed at 63 % (paper II.C.3).
-inline constexpr double kLiftoffPhasePercent = 63.0;
+inline constexpr double kLiftoffPhasePercent = paper::kLiftoffPhasePercent;
 
 // The paper's continuous representation (II.C.4) with r = 1:
 // x = cos(2π g / 100), y = sin(2π g / 100).
@@ -21,4 +23,4 @@ struct PhaseVector {
 // Shortest distance on the phase circle, in [0, 50]: 99 % vs 1 % is 2 %.
 [[nodiscard]] double circular_phase_error(double phase_a_percent, double phase_b_percent);
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

@@ -2,7 +2,7 @@
 
 #include <array>
 
-namespace gaitdds::core {
+namespace gaitdds::core::signal {
 
 // Coefficients of a causal IIR filter of order ≤ 2, normalised so that a0 = 1:
 //   y[n] = b0 x[n] + b1 x[n-1] + b2 x[n-2] - a1 y[n-1] - a2 y[n-2]
@@ -47,4 +47,4 @@ class IirFilter {
   double state2_ = 0.0;
 };
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

@@ -7,7 +7,7 @@
 
 #include "gaitdds/core/signal/sagittal_sample.hpp"
 
-namespace gaitdds::core {
+namespace gaitdds::core::signal {
 
 using Vec3 = std::array<double, 3>;
 
@@ -53,4 +53,4 @@ class MountingConfig {
   std::array<SignedAxis, 3> axes_{SignedAxis{0, 1}, SignedAxis{1, 1}, SignedAxis{2, 1}};
 };
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

@@ -5,7 +5,7 @@
 
 #include "gaitdds/core/signal/feature_config.hpp"
 
-namespace gaitdds::core {
+namespace gaitdds::core::signal {
 
 // A standard deviation at or below this (in the feature's own unit) means a
 // dead or constant channel: normalising by it would blow the feature up.
@@ -64,4 +64,4 @@ class Normalizer {
   FeatureVector inverse_std_{};
 };
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

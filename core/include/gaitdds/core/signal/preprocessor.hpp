@@ -12,7 +12,7 @@
 #include "gaitdds/core/signal/normalization.hpp"
 #include "gaitdds/core/signal/sagittal_sample.hpp"
 
-namespace gaitdds::core {
+namespace gaitdds::core::signal {
 
 enum class PreprocessStatus {
   WindowReady,    // window() holds `window_length` consecutive valid samples
@@ -74,4 +74,4 @@ struct WindowBatch {
 [[nodiscard]] WindowBatch build_windows(const FeatureConfig& config, const NormalizationStats& stats,
                                         std::span<const SagittalSample> samples);
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

@@ -1,6 +1,6 @@
 #pragma once
 
-namespace gaitdds::core {
+namespace gaitdds::core::signal {
 
 // The three sagittal-plane inputs of the method (paper II.A), already in the
 // shank convention of docs/conventions.md.
@@ -12,4 +12,4 @@ struct SagittalSample {
   [[nodiscard]] bool is_finite() const;
 };
 
-}  // namespace gaitdds::core
+}  // namespace gaitdds::core::signal

@@ -23,7 +23,7 @@ class CalibrationFile {
  public:
   // Throws core::io::ConfigError when an existing file is broken or was
   // computed for other features than `model_features`. A missing file is fine.
-  CalibrationFile(std::optional<std::filesystem::path> path, const core::FeatureConfig& model_features);
+  CalibrationFile(std::optional<std::filesystem::path> path, const core::signal::FeatureConfig& model_features);
 
   [[nodiscard]] const core::io::CalibrationSet& contents() const { return set_; }
   // Records and saves; returns "" or the one-line reason saving failed.

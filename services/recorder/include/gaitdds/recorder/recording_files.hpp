@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "gaitdds/core/io/mcap.hpp"
+#include "gaitdds/offline/formats/mcap.hpp"
 #include "gaitdds/recorder/recorder_config.hpp"
 
 namespace gaitdds::recorder {
@@ -58,7 +58,7 @@ class RecordingFiles {
   std::vector<TopicChannel> channels_;
   std::string idl_text_;
   mutable std::mutex mutex_;
-  core::io::mcap::Writer writer_;
+  offline::formats::mcap::Writer writer_;
   RecordingStats stats_;
   unsigned file_index_ = 0;
   std::chrono::steady_clock::time_point opened_at_;

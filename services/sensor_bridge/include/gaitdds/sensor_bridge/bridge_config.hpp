@@ -16,7 +16,7 @@ namespace gaitdds::sensor_bridge {
 struct DeviceConfig {
   std::uint8_t index = 0;  // device_index in the MCU's frames
   std::string device_id;   // instance key on every topic, e.g. "left_shank"
-  core::MountingConfig mounting;
+  core::signal::MountingConfig mounting;
   mcu_link::SensorRanges ranges;
   double force_newton_per_count = 1.0;  // foot force sensors; 1 = publish raw counts
 };

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <vector>
+
+#include "gaitdds/core/model/model.hpp"
+#include "gaitdds/core/signal/normalization.hpp"
+#include "gaitdds/offline/eval/scores.hpp"
+#include "gaitdds/offline/formats/recording.hpp"
+#include "gaitdds/offline/realtime_names.hpp"
+
+namespace gaitdds::offline::eval {
+
+// The paper's exclusion around labelled mode changes.
+inline constexpr std::size_t kPaperTransitionMarginSamples = core::paper::kTransitionMarginSamples;
+
+// One model scored on one recording, separately for steady gait (more than
+// the margin away from every labelled mode change) and for the transition
+// segments the paper leaves out.
+struct ModelScores {
+  ScoreAccumulator steady;
+  ScoreAccumulator transitions;
+};
+
+// Runs `model` over the recording in batches, with the recording's own
+// normalisation `stats`, and scores every sample whose window is ready and
+// whose label is known: phase and slope for an estimator (in a gait mode),
+// mode for a classifier (labelled LW, SA or SD).
+// What a model answers for every sample of a recording whose window is
+// ready: one column of `outputs` per entry of `sample_indices`, in real units
+// (estimator: phase_x, phase_y, slope_deg; classifier: P(LW), P(SA), P(SD)).
+struct RecordingPredictions {
+  std::vector<std::size_t> sample_indices;
+  nn::MatrixX<float> outputs;
+};
+[[nodiscard]] RecordingPredictions predict_recording(const model::Model& model, const formats::Recording& recording,
+                                                     const signal::NormalizationStats& stats);
+
+[[nodiscard]] ModelScores evaluate_model(const model::Model& model, const formats::Recording& recording,
+                                         const signal::NormalizationStats& stats, std::size_t margin_samples);
+
+}  // namespace gaitdds::offline::eval

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gaitdds/core/io/yaml_config.hpp"
+#include "gaitdds/core/model/model.hpp"
+#include "gaitdds/core/signal/feature_config.hpp"
+#include "gaitdds/offline/realtime_names.hpp"
+#include "gaitdds/offline/training/dataset.hpp"
+#include "gaitdds/offline/training/trainer.hpp"
+
+namespace gaitdds::offline::training {
+
+enum class NetworkRole { Estimator, Classifier, Baseline };  // baseline: classifier without time history
+
+// What gait-train does, from its YAML file (docs/training.md). Every field
+// but model, output, train and validation has the paper's value as default.
+struct TrainConfig {
+  NetworkRole role = NetworkRole::Estimator;
+  std::string model_id;
+  std::filesystem::path output;
+  std::filesystem::path log;
+  std::vector<std::filesystem::path> train;
+  std::vector<std::filesystem::path> validation;
+  signal::FeatureConfig features;
+  nn::TrainingOptions options;
+  NormalizationScope normalization = NormalizationScope::Recording;
+  std::size_t normalization_margin_samples = 258;  // level walking this far from a mode change normalises
+  double min_level_walking_s = 5.0;
+  bool skip_near_mode_change = false;  // leave transition windows out of training
+  bool balance_modes = false;          // classifier: thin LW/SA/SD rows to the rarest mode's count
+  // Fine-tuning: start from this model's weights, output scaling and features
+  // instead of random weights (empty: train from scratch).
+  std::filesystem::path initial_model;
+
+  [[nodiscard]] model::ModelKind kind() const {
+    return role == NetworkRole::Estimator ? model::ModelKind::Estimator : model::ModelKind::Classifier;
+  }
+  [[nodiscard]] nn::Architecture architecture() const;
+};
+
+// "<file>: <field>: <problem>", one line.
+using TrainConfigError = io::ConfigError;
+
+// Relative paths in the file are taken relative to the file's folder.
+[[nodiscard]] TrainConfig load_train_config(const std::filesystem::path& path);
+
+}  // namespace gaitdds::offline::training

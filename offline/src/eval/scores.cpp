@@ -1,0 +1,74 @@
+#include "gaitdds/offline/eval/scores.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "gaitdds/core/signal/gait_phase.hpp"
+
+namespace gaitdds::offline::eval {
+
+void ScoreAccumulator::add_phase(double truth_percent, double estimate_percent) {
+  const double error = signal::circular_phase_error(truth_percent, estimate_percent);
+  ++phase_n_;
+  phase_abs_ += error;
+  phase_sq_ += error * error;
+}
+
+void ScoreAccumulator::add_slope(double truth_deg, double estimate_deg) {
+  const double error = estimate_deg - truth_deg;
+  ++slope_n_;
+  slope_abs_ += std::abs(error);
+  slope_sq_ += error * error;
+  if (truth_deg != 0.0) {
+    ++slope_sign_n_;
+    slope_sign_correct_ += (estimate_deg > 0.0) == (truth_deg > 0.0) ? 1U : 0U;
+  }
+}
+
+void ScoreAccumulator::add_mode(std::size_t truth, std::size_t predicted) {
+  if (truth > 2 || predicted > 2) {
+    throw std::out_of_range("mode index must be 0 (LW), 1 (SA) or 2 (SD)");
+  }
+  ++confusion_[truth][predicted];
+}
+
+void ScoreAccumulator::merge(const ScoreAccumulator& other) {
+  phase_n_ += other.phase_n_;
+  phase_abs_ += other.phase_abs_;
+  phase_sq_ += other.phase_sq_;
+  slope_n_ += other.slope_n_;
+  slope_abs_ += other.slope_abs_;
+  slope_sq_ += other.slope_sq_;
+  slope_sign_n_ += other.slope_sign_n_;
+  slope_sign_correct_ += other.slope_sign_correct_;
+  for (std::size_t t = 0; t < 3; ++t) {
+    for (std::size_t p = 0; p < 3; ++p) {
+      confusion_[t][p] += other.confusion_[t][p];
+    }
+  }
+}
+
+Scores ScoreAccumulator::scores() const {
+  const auto mean = [](double sum, std::size_t n) { return n == 0 ? std::nan("") : sum / static_cast<double>(n); };
+  Scores s;
+  s.phase_samples = phase_n_;
+  s.phase_mae_percent = mean(phase_abs_, phase_n_);
+  s.phase_rmse_percent = std::sqrt(mean(phase_sq_, phase_n_));
+  s.slope_samples = slope_n_;
+  s.slope_mae_deg = mean(slope_abs_, slope_n_);
+  s.slope_rmse_deg = std::sqrt(mean(slope_sq_, slope_n_));
+  s.slope_sign_samples = slope_sign_n_;
+  s.slope_sign_accuracy = mean(static_cast<double>(slope_sign_correct_), slope_sign_n_);
+  s.confusion = confusion_;
+  std::size_t correct = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    correct += confusion_[k][k];
+    for (std::size_t p = 0; p < 3; ++p) {
+      s.mode_samples += confusion_[k][p];
+    }
+  }
+  s.accuracy = mean(static_cast<double>(correct), s.mode_samples);
+  return s;
+}
+
+}  // namespace gaitdds::offline::eval

@@ -1,0 +1,362 @@
+#include "gaitdds/offline/formats/recording.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <string_view>
+
+namespace gaitdds::offline::formats {
+
+namespace {
+
+constexpr std::array<const char*, 7> kRequiredColumns = {
+    "time_s",          "acc_anterior_mps2",   "acc_proximal_mps2",
+    "acc_right_mps2",  "gyro_anterior_radps", "gyro_proximal_radps",
+    "gyro_right_radps"};
+constexpr std::array<const char*, 3> kContactColumns = {"heel_force", "ball_force", "toe_force"};
+constexpr std::array<const char*, 4> kLabelColumns = {"phase_percent", "slope_deg", "mode", "button"};
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.back() == '\r' || s.back() == ' ')) {
+    s.remove_suffix(1);
+  }
+  while (!s.empty() && s.front() == ' ') {
+    s.remove_prefix(1);
+  }
+  return s;
+}
+
+std::vector<std::string_view> split_commas(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  while (true) {
+    const auto comma = line.find(',', start);
+    fields.push_back(
+        trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    if (comma == std::string_view::npos) {
+      return fields;
+    }
+    start = comma + 1;
+  }
+}
+
+// Empty, "nan" and "NaN" mean unknown; anything else must be a number.
+std::optional<double> parse_number(std::string_view text) {
+  if (text.empty() || text == "nan" || text == "NaN") {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size()) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+void write_metadata(const RecordingMetadata& m, const std::filesystem::path& path) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  out << YAML::Key << "format" << YAML::Value << "gaitdds-recording";
+  out << YAML::Key << "format_version" << YAML::Value << 1;
+  out << YAML::Key << "device_id" << YAML::Value << m.device_id;
+  out << YAML::Key << "side" << YAML::Value << m.side;
+  out << YAML::Key << "subject" << YAML::Value << m.subject;
+  out << YAML::Key << "sample_rate_hz" << YAML::Value << m.sample_rate_hz;
+  out << YAML::Key << "source" << YAML::Value << m.source;
+  out << YAML::Key << "mounting" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "anterior" << YAML::Value << m.mounting.anterior().to_string();
+  out << YAML::Key << "proximal" << YAML::Value << m.mounting.proximal().to_string();
+  out << YAML::Key << "right" << YAML::Value << m.mounting.right().to_string();
+  out << YAML::EndMap << YAML::EndMap;
+  std::ofstream file(path);
+  file << out.c_str() << "\n";
+  if (!file) {
+    throw RecordingError(path.string() + ": cannot write recording metadata");
+  }
+}
+
+RecordingMetadata read_metadata(const std::filesystem::path& path) {
+  const std::string p = path.string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(p);
+  } catch (const YAML::BadFile&) {
+    throw RecordingError(p + ": cannot open recording metadata (every CSV needs its .yaml beside it)");
+  } catch (const YAML::Exception& e) {
+    throw RecordingError(p + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  const auto field = [&](const char* name) {
+    if (!root.IsMap() || !root[name]) {
+      throw RecordingError(p + ": " + name + ": missing");
+    }
+    return root[name];
+  };
+  const auto text = [&](const char* name) {
+    try {
+      return field(name).as<std::string>();
+    } catch (const YAML::Exception&) {
+      throw RecordingError(p + ": " + name + ": must be text");
+    }
+  };
+  if (text("format") != "gaitdds-recording") {
+    throw RecordingError(p + ": format: must be gaitdds-recording");
+  }
+  RecordingMetadata m;
+  try {
+    if (field("format_version").as<int>() != 1) {
+      throw RecordingError(p + ": format_version: unknown version (this gaitdds reads 1)");
+    }
+    m.sample_rate_hz = field("sample_rate_hz").as<double>();
+  } catch (const YAML::Exception&) {
+    throw RecordingError(p + ": format_version and sample_rate_hz must be numbers");
+  }
+  if (!(m.sample_rate_hz > 0.0)) {
+    throw RecordingError(p + ": sample_rate_hz: must be > 0");
+  }
+  m.device_id = text("device_id");
+  m.side = text("side");
+  if (m.side != "left" && m.side != "right") {
+    throw RecordingError(p + ": side: must be left or right, got '" + m.side + "'");
+  }
+  m.subject = text("subject");
+  m.source = root["source"] ? text("source") : std::string();
+  const YAML::Node mounting = field("mounting");
+  try {
+    m.mounting =
+        signal::MountingConfig::from_text(mounting["anterior"].as<std::string>(),
+                                          mounting["proximal"].as<std::string>(), mounting["right"].as<std::string>());
+  } catch (const YAML::Exception&) {
+    throw RecordingError(
+        p + ": mounting: needs anterior, proximal and right, e.g. {anterior: +x, proximal: +y, right: +z}");
+  } catch (const std::invalid_argument& e) {
+    throw RecordingError(p + ": mounting: " + e.what());
+  }
+  return m;
+}
+
+void append_number(std::string& line, double value) {
+  if (std::isnan(value)) {
+    line += ',';
+    return;
+  }
+  std::array<char, 32> buffer{};
+  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  line += ',';
+  line.append(buffer.data(), error == std::errc() ? end : buffer.data());
+}
+
+}  // namespace
+
+const char* to_string(ModeLabel mode) {
+  switch (mode) {
+    case ModeLabel::LevelWalking:
+      return "LW";
+    case ModeLabel::StairAscent:
+      return "SA";
+    case ModeLabel::StairDescent:
+      return "SD";
+    case ModeLabel::NotWalking:
+      return "NW";
+    case ModeLabel::Unlabelled:
+      break;
+  }
+  return "";
+}
+
+std::optional<ModeLabel> parse_mode_label(std::string_view text) {
+  for (const ModeLabel m : {ModeLabel::LevelWalking, ModeLabel::StairAscent, ModeLabel::StairDescent,
+                            ModeLabel::NotWalking, ModeLabel::Unlabelled}) {
+    if (text == to_string(m)) {
+      return m;
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<signal::SagittalSample> Recording::sagittal() const {
+  std::vector<signal::SagittalSample> samples(size());
+  for (std::size_t i = 0; i < size(); ++i) {
+    samples[i] = {.acc_long_mps2 = acc_mps2[i][1], .acc_ap_mps2 = acc_mps2[i][0], .gyro_ml_radps = gyro_radps[i][2]};
+  }
+  return samples;
+}
+
+void Recording::validate() const {
+  const std::size_t n = size();
+  const bool contact_ok = heel_force.empty()
+                              ? ball_force.empty() && toe_force.empty()
+                              : heel_force.size() == n && ball_force.size() == n && toe_force.size() == n;
+  if (acc_mps2.size() != n || gyro_radps.size() != n || phase_percent.size() != n || slope_deg.size() != n ||
+      mode.size() != n || !contact_ok || (!button.empty() && button.size() != n)) {
+    throw std::invalid_argument("recording: columns differ in length");
+  }
+}
+
+std::filesystem::path metadata_path_for(const std::filesystem::path& csv_path) {
+  std::filesystem::path p = csv_path;
+  return p.replace_extension(".yaml");
+}
+
+void write_recording(const Recording& r, const std::filesystem::path& csv_path) {
+  try {
+    r.validate();
+  } catch (const std::invalid_argument& e) {
+    throw RecordingError(csv_path.string() + ": " + e.what());
+  }
+  std::ofstream out(csv_path);
+  std::string header =
+      "time_s,acc_anterior_mps2,acc_proximal_mps2,acc_right_mps2,gyro_anterior_radps,"
+      "gyro_proximal_radps,gyro_right_radps";
+  if (r.has_contact()) {
+    header += ",heel_force,ball_force,toe_force";
+  }
+  out << header << ",phase_percent,slope_deg,mode" << (r.button.empty() ? "" : ",button") << "\n";
+  std::string line;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    line.clear();
+    append_number(line, r.time_s[i]);
+    line.erase(0, 1);  // no comma before the first field
+    for (const double v : r.acc_mps2[i]) {
+      append_number(line, v);
+    }
+    for (const double v : r.gyro_radps[i]) {
+      append_number(line, v);
+    }
+    if (r.has_contact()) {
+      append_number(line, r.heel_force[i]);
+      append_number(line, r.ball_force[i]);
+      append_number(line, r.toe_force[i]);
+    }
+    append_number(line, r.phase_percent[i]);
+    append_number(line, r.slope_deg[i]);
+    line += ',';
+    line += to_string(r.mode[i]);
+    if (!r.button.empty()) {
+      line += ',';
+      line += to_string(r.button[i]);
+    }
+    line += '\n';
+    out << line;
+  }
+  if (!out) {
+    throw RecordingError(csv_path.string() + ": cannot write recording");
+  }
+  write_metadata(r.metadata, metadata_path_for(csv_path));
+}
+
+Recording read_recording(const std::filesystem::path& csv_path) {
+  const std::string p = csv_path.string();
+  Recording r;
+  r.metadata = read_metadata(metadata_path_for(csv_path));
+
+  std::ifstream in(csv_path);
+  if (!in) {
+    throw RecordingError(p + ": cannot open recording");
+  }
+  std::string line;
+  if (!std::getline(in, line)) {
+    throw RecordingError(p + ":1: empty file, expected a header line");
+  }
+  const std::vector<std::string_view> header_fields = split_commas(line);
+  const std::vector<std::string> header(header_fields.begin(), header_fields.end());
+  std::map<std::string, std::size_t> column;
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    if (!column.emplace(header[c], c).second) {
+      throw RecordingError(p + ":1:" + std::to_string(c + 1) + ": column " + header[c] + " appears twice");
+    }
+  }
+  for (const char* name : kRequiredColumns) {
+    if (!column.contains(name)) {
+      throw RecordingError(p + ":1: missing column " + name);
+    }
+  }
+  const bool has_contact = column.contains(kContactColumns[0]);
+  for (const char* name : kContactColumns) {
+    if (column.contains(name) != has_contact) {
+      throw RecordingError(p + ":1: heel_force, ball_force and toe_force come together; " + name + " is missing");
+    }
+  }
+  for (const auto& name : header) {
+    const auto known = [&](const auto& names) {
+      return std::find_if(names.begin(), names.end(), [&](const char* n) { return name == n; }) != names.end();
+    };
+    if (!known(kRequiredColumns) && !known(kContactColumns) && !known(kLabelColumns)) {
+      r.ignored_columns.push_back(name);
+    }
+  }
+
+  std::size_t line_number = 1;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (trim(line).empty()) {
+      continue;
+    }
+    const std::vector<std::string_view> fields = split_commas(line);
+    if (fields.size() != header.size()) {
+      throw RecordingError(p + ":" + std::to_string(line_number) + ": " + std::to_string(fields.size()) +
+                           " fields, the header has " + std::to_string(header.size()));
+    }
+    const auto number = [&](const char* name, bool required) {
+      const std::size_t c = column.at(name);
+      const std::optional<double> value = parse_number(fields[c]);
+      if (!value || (required && std::isnan(*value))) {
+        throw RecordingError(p + ":" + std::to_string(line_number) + ":" + std::to_string(c + 1) + " (" + name +
+                             "): '" + std::string(fields[c]) + "' is not a number");
+      }
+      return *value;
+    };
+    const double t = number("time_s", true);
+    if (!r.time_s.empty() && !(t > r.time_s.back())) {
+      throw RecordingError(p + ":" + std::to_string(line_number) + ":" + std::to_string(column.at("time_s") + 1) +
+                           " (time_s): " + std::string(fields[column.at("time_s")]) +
+                           " does not increase (time must be strictly monotonic)");
+    }
+    r.time_s.push_back(t);
+    // IMU values may be NaN (a dropped or invalid sample): the pipeline flags them.
+    r.acc_mps2.push_back(
+        {number("acc_anterior_mps2", false), number("acc_proximal_mps2", false), number("acc_right_mps2", false)});
+    r.gyro_radps.push_back({number("gyro_anterior_radps", false), number("gyro_proximal_radps", false),
+                            number("gyro_right_radps", false)});
+    if (has_contact) {
+      r.heel_force.push_back(number("heel_force", false));
+      r.ball_force.push_back(number("ball_force", false));
+      r.toe_force.push_back(number("toe_force", false));
+    }
+    const auto optional_number = [&](const char* name) {
+      return column.contains(name) ? number(name, false) : std::numeric_limits<double>::quiet_NaN();
+    };
+    r.phase_percent.push_back(optional_number("phase_percent"));
+    r.slope_deg.push_back(optional_number("slope_deg"));
+    const auto mode_field = [&](const char* name) {
+      if (!column.contains(name)) {
+        return ModeLabel::Unlabelled;
+      }
+      const std::size_t c = column.at(name);
+      const std::optional<ModeLabel> parsed = parse_mode_label(fields[c]);
+      if (!parsed) {
+        throw RecordingError(p + ":" + std::to_string(line_number) + ":" + std::to_string(c + 1) + " (" + name +
+                             "): '" + std::string(fields[c]) + "' is not LW, SA, SD, NW or empty");
+      }
+      return *parsed;
+    };
+    r.mode.push_back(mode_field("mode"));
+    if (column.contains("button")) {
+      r.button.push_back(mode_field("button"));
+    }
+  }
+  if (r.size() == 0) {
+    throw RecordingError(p + ":2: no samples after the header");
+  }
+  return r;
+}
+
+}  // namespace gaitdds::offline::formats

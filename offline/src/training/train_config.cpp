@@ -1,0 +1,114 @@
+#include "gaitdds/offline/training/train_config.hpp"
+
+#include "gaitdds/core/io/yaml_config.hpp"
+
+namespace gaitdds::offline::training {
+
+nn::Architecture TrainConfig::architecture() const {
+  const std::size_t inputs = features.network_input_size();
+  return role == NetworkRole::Estimator ? nn::Architecture::estimator(inputs) : nn::Architecture::classifier(inputs);
+}
+
+namespace {
+
+NetworkRole parse_role(const io::YamlConfigReader& reader, const std::string& text) {
+  if (text == "estimator") {
+    return NetworkRole::Estimator;
+  }
+  if (text == "classifier") {
+    return NetworkRole::Classifier;
+  }
+  if (text == "baseline") {
+    return NetworkRole::Baseline;
+  }
+  reader.fail("model", "must be estimator, classifier or baseline, got '" + text + "'");
+}
+
+}  // namespace
+
+TrainConfig load_train_config(const std::filesystem::path& path) {
+  const io::YamlConfigReader reader = io::YamlConfigReader::load_file(path);
+  reader.reject_unknown({"model",
+                         "model_id",
+                         "output",
+                         "log",
+                         "train",
+                         "validation",
+                         "window_length_samples",
+                         "sample_rate_hz",
+                         "batch_size",
+                         "max_epochs",
+                         "patience",
+                         "dropout_rate",
+                         "learning_rate",
+                         "beta1",
+                         "beta2",
+                         "epsilon",
+                         "seed",
+                         "threads",
+                         "normalization",
+                         "normalization_margin_samples",
+                         "min_level_walking_s",
+                         "skip_near_mode_change",
+                         "balance_modes",
+                         "initial_model"});
+
+  TrainConfig config;
+  config.role = parse_role(reader, reader.required<std::string>("model"));
+  config.options = config.role == NetworkRole::Estimator ? nn::TrainingOptions::paper_estimator()
+                                                         : nn::TrainingOptions::paper_classifier();
+  if (config.role == NetworkRole::Baseline) {
+    config.features.window_length_samples = 1;
+  }
+  config.output = reader.path_field("output");
+  config.log = config.output;
+  config.log += ".train.csv";
+  if (reader.has("log")) {
+    config.log = reader.path_field("log");
+  }
+  config.model_id = config.output.stem().string();
+  reader.optional("model_id", config.model_id);
+  config.train = reader.path_list("train");
+  config.validation = reader.path_list("validation");
+
+  reader.optional("window_length_samples", config.features.window_length_samples);
+  reader.optional("sample_rate_hz", config.features.sample_rate_hz);
+  nn::TrainingOptions& o = config.options;
+  reader.optional("batch_size", o.batch_size);
+  reader.optional("max_epochs", o.max_epochs);
+  reader.optional("patience", o.patience);
+  reader.optional("dropout_rate", o.dropout_rate);
+  reader.optional("learning_rate", o.adam.learning_rate);
+  reader.optional("beta1", o.adam.beta1);
+  reader.optional("beta2", o.adam.beta2);
+  reader.optional("epsilon", o.adam.epsilon);
+  reader.optional("seed", o.seed);
+  reader.optional("threads", o.threads);
+  if (reader.has("normalization")) {
+    const auto text = reader.required<std::string>("normalization");
+    const auto scope = parse_normalization_scope(text);
+    if (!scope) {
+      reader.fail("normalization", "must be recording or device, got '" + text + "'");
+    }
+    config.normalization = *scope;
+  }
+  reader.optional("normalization_margin_samples", config.normalization_margin_samples);
+  reader.optional("min_level_walking_s", config.min_level_walking_s);
+  reader.optional("skip_near_mode_change", config.skip_near_mode_change);
+  reader.optional("balance_modes", config.balance_modes);
+  if (reader.has("initial_model")) {
+    config.initial_model = reader.path_field("initial_model");
+  }
+  try {
+    config.features.validate();
+    o.validate();
+  } catch (const std::invalid_argument& e) {
+    throw TrainConfigError(path.string() + ": " + e.what());
+  }
+  if (!(config.min_level_walking_s > 0.0)) {
+    reader.fail("min_level_walking_s", "must be > 0");
+  }
+  return config;
+}
+
+}  // namespace gaitdds::offline::training
