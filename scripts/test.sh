@@ -18,8 +18,21 @@ run_suite() {
   echo "=== test suite: $name build ==="
   cmake -S . -B "build/$name" -G Ninja "$@"
   cmake --build "build/$name"
-  ctest --test-dir "build/$name" --output-on-failure -j "$jobs"
+  reports+=("$name=$PWD/build/$name/ctest-report.xml")
+  ctest --test-dir "build/$name" --output-on-failure -j "$jobs" --output-junit "$PWD/build/$name/ctest-report.xml"
 }
+# At the end, pass or fail: every skipped test with its reason, and the
+# totals of both builds. Under CI=true a test that lacks a tool, package or
+# privilege fails instead of skipping (tests/lib/skip.sh); only absent
+# ../shared/data may skip.
+reports=()
+summarise() {
+  local status=$?
+  echo
+  [ ${#reports[@]} -eq 0 ] || scripts/skipped-tests.py "${reports[@]}"
+  exit $status
+}
+trap summarise EXIT
 
 run_suite release -DCMAKE_BUILD_TYPE=Release
 # new_delete_type_mismatch=0: Fast DDS 2.9.1 itself allocates a

@@ -7,14 +7,14 @@
 # --update-corpus merges what the run found into tests/fuzz/corpus/ (minimised).
 # Skips (77) without clang++ or libFuzzer (Debian: clang, libclang-rt-14-dev).
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/skip.sh"
 src=$(cd "$(dirname "$0")/../.." && pwd)
 work=$1
 seconds=${2:-30}
 update=${3:-}
 clang=$(command -v clang++ || command -v clang++-14 || true)
 if [[ -z $clang ]]; then
-  echo "SKIP: clang++ not installed (apt install clang libclang-rt-14-dev)"
-  exit 77
+  skip_without_tool "clang++ not installed (apt install clang libclang-rt-14-dev)"
 fi
 rm -rf "$work"
 mkdir -p "$work/new"
@@ -23,8 +23,7 @@ includes=(-I "$src/mcu_link/include" -I "$src/core/include")
 if ! "$clang" -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined "${includes[@]}" \
   "$src/tests/fuzz/frame_decoder_fuzz.cpp" "${sources[@]}" -o "$work/frame_decoder_fuzz" 2> "$work/build.log"; then
   if grep -q "libclang_rt.fuzzer\|cannot find -l" "$work/build.log"; then
-    echo "SKIP: libFuzzer runtime missing (apt install libclang-rt-14-dev)"
-    exit 77
+    skip_without_tool "libFuzzer runtime missing (apt install libclang-rt-14-dev)"
   fi
   cat "$work/build.log"
   exit 1

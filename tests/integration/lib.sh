@@ -2,6 +2,7 @@
 # (own DDS domain, own pty, own calibration file) and process management.
 # Usage: source lib.sh BUILD_DIR WORK_DIR DOMAIN_ID
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/skip.sh"
 
 BUILD_DIR=$(cd "$1" && pwd)
 WORK=$2
@@ -128,9 +129,15 @@ downlink_outage() {
 # (namespaces gaitdds-NAME-PID-bridge / -companion), torn down on exit; sets
 # LAUNCH. Without root for `ip netns` the test skips (77).
 use_two_hosts() {
-  if [[ $(id -u) -ne 0 ]] || ! ip netns add "gaitdds-probe-$$" 2> /dev/null; then
-    echo "SKIP: network namespaces need root (ip netns)"
-    exit 77
+  if ! command -v ip > /dev/null; then
+    skip_without_tool "network namespaces need the ip command (apt install iproute2)"
+  fi
+  if [[ $(id -u) -ne 0 ]]; then
+    skip_without_tool "network namespaces need root (ip netns add), and this runs as $(id -un)"
+  fi
+  local probe_error
+  if ! probe_error=$(ip netns add "gaitdds-probe-$$" 2>&1); then
+    skip_without_tool "cannot create a network namespace: ${probe_error:-ip netns add failed}"
   fi
   ip netns del "gaitdds-probe-$$"
   source "$SOURCE_DIR/deploy/lib/two_hosts.sh"

@@ -13,8 +13,7 @@ source "$(dirname "$0")/lib.sh" "$1" "$2" 57
 CYCLONE_SUBSCRIBER=$BUILD_DIR/tests/interop/cyclonedds/gait_subscriber
 LISTENER=$BUILD_DIR/examples/gait_listener/gait_listener
 if [[ ! -x $CYCLONE_SUBSCRIBER ]]; then
-  echo "SKIP: Cyclone DDS subscriber not built (install cyclonedds-dev and re-run cmake)"
-  exit 77
+  skip_without_tool "Cyclone DDS subscriber not built (install cyclonedds-dev and re-run cmake)"
 fi
 use_two_hosts interop
 

@@ -8,13 +8,13 @@
 # Skips (77) when the data is absent.
 # Usage: gait_foot_events.sh <tools-build-dir> <work-dir> <ipol-dir>
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/skip.sh"
 tools=$1
 work=$2
 ipol=$3
 tool="$tools/gait-foot-events/gait-foot-events"
 if [ ! -d "$ipol/GaitData" ]; then
-  echo "SKIP: $ipol not found (real data is not part of the repository; see docs/labelling.md#foot-imu)"
-  exit 77
+  skip_without_data "$ipol not found (real data is not part of the repository; see docs/labelling.md#foot-imu)"
 fi
 rm -rf "$work"
 mkdir -p "$work"

@@ -7,14 +7,14 @@
 # Skips (77) when the data is absent.
 # Usage: gait_import.sh <tools-build-dir> <work-dir> <hugadb-dir> <models-dir>
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/skip.sh"
 tools=$1
 work=$2
 hugadb=$3
 models=$4
 min_accuracy=93.3  # the steady-gait accuracy measured on subjects 8 and 9 (94.31 %), less 1 point
 if [ ! -d "$hugadb/Data" ]; then
-  echo "SKIP: $hugadb not found (real data is not part of the repository; see docs/real-data.md)"
-  exit 77
+  skip_without_data "$hugadb not found (real data is not part of the repository; see docs/real-data.md)"
 fi
 rm -rf "$work"
 mkdir -p "$work"

@@ -5,13 +5,13 @@
 # input is one line and exit code 2. Skips (77) when ../shared/data is absent.
 # Usage: gait_realism.sh <tools-build-dir> <work-dir> <hugadb-dir>
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/skip.sh"
 tools=$1
 work=$2
 hugadb=$3
 tool="$tools/gait-realism/gait-realism"
 if [ ! -d "$hugadb/Data" ]; then
-  echo "SKIP: $hugadb not found (real data is not part of the repository; see docs/simulator.md#realism)"
-  exit 77
+  skip_without_data "$hugadb not found (real data is not part of the repository; see docs/simulator.md#realism)"
 fi
 rm -rf "$work"
 mkdir -p "$work"
