@@ -90,7 +90,8 @@ gtest_discover_tests(gaitdds_mcu_link_tests DISCOVERY_MODE PRE_TEST)
 
 # The services' logic that needs no running peer: downlink rules, configuration
 # files, QoS profiles (these do create a participant, on a private domain).
-add_executable(gaitdds_service_tests unit/test_downlink_gate.cpp unit/test_service_config.cpp
+add_executable(gaitdds_service_tests unit/test_downlink_gate.cpp unit/test_uplink_checker.cpp
+                                     unit/test_inference_engine.cpp unit/test_service_config.cpp
                                      unit/test_qos_profiles.cpp unit/test_recorder.cpp)
 target_link_libraries(gaitdds_service_tests PRIVATE gaitdds::sensor_bridge gaitdds::recorder GTest::gtest_main)
 target_compile_definitions(gaitdds_service_tests PRIVATE GAITDDS_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy"

@@ -3,18 +3,22 @@
 # status topic, signal handling and the common YAML configuration.
 find_package(spdlog REQUIRED)
 add_library(gaitdds_service
+  src/calibration_policy.cpp
   src/calibration_sync.cpp
   src/dds_session.cpp
-  src/estimate_status.cpp
   src/host_clock.cpp
   src/inference_config.cpp
+  src/inference_engine.cpp
+  src/inference_service.cpp
   src/latency_window.cpp
   src/service_config.cpp
+  src/service_main.cpp
+  src/service_warnings.cpp
   src/shutdown_signal.cpp
   src/status_reporter.cpp)
 add_library(gaitdds::service ALIAS gaitdds_service)
 target_include_directories(gaitdds_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(gaitdds_service PUBLIC gaitdds::core gaitdds::types fastrtps spdlog::spdlog)
+target_link_libraries(gaitdds_service PUBLIC gaitdds::core gaitdds::types fastrtps spdlog::spdlog CLI11::CLI11)
 gaitdds_set_warnings(gaitdds_service)
 # One compiler run per batch instead of one per file: each would parse the
 # Fast DDS API, spdlog and yaml-cpp again.

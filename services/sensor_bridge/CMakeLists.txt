@@ -3,7 +3,8 @@
 add_library(gaitdds_sensor_bridge
   src/bridge_config.cpp
   src/downlink_gate.cpp
-  src/sensor_bridge.cpp)
+  src/sensor_bridge.cpp
+  src/uplink_checker.cpp)
 add_library(gaitdds::sensor_bridge ALIAS gaitdds_sensor_bridge)
 target_include_directories(gaitdds_sensor_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gaitdds_sensor_bridge PUBLIC gaitdds::service gaitdds::mcu_link)

@@ -28,27 +28,4 @@ std::optional<core::io::DeviceCalibration> from_message(const msg::Calibration& 
   return calibration;
 }
 
-CalibrationFile::CalibrationFile(std::optional<std::filesystem::path> path,
-                                 const core::signal::FeatureConfig& model_features)
-    : path_(std::move(path)) {
-  set_.features = model_features;
-  if (path_ && std::filesystem::exists(*path_)) {
-    set_ = core::io::load_calibration_file(*path_);
-    core::io::check_calibration_matches(set_, model_features, *path_);
-  }
-}
-
-std::string CalibrationFile::update(const std::string& device_id, const core::io::DeviceCalibration& calibration) {
-  set_.devices[device_id] = calibration;
-  if (!path_) {
-    return "";
-  }
-  try {
-    core::io::save_calibration_file(set_, *path_);
-  } catch (const core::io::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 }  // namespace gaitdds::service

@@ -1,11 +1,18 @@
 #include "gaitdds/service/dds_session.hpp"
 
+#include "gaitdds/service/host_clock.hpp"
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
 #include <filesystem>
 
 namespace gaitdds::service {
+
+DdsOptions named_participant(DdsOptions options, const std::string& service_name) {
+  options.participant_name = "gaitdds " + service_name + "@" + host_name();
+  return options;
+}
 
 void load_qos_profiles(const std::string& profiles_file) {
   if (!std::filesystem::is_regular_file(profiles_file)) {

@@ -17,12 +17,6 @@ using service::realtime_ns;
 namespace topics = service::topics;
 namespace profiles = service::profiles;
 
-service::DdsOptions participant_options(const BridgeConfig& config) {
-  service::DdsOptions options = config.common.dds;
-  options.participant_name = "gaitdds sensor_bridge@" + service::host_name();
-  return options;
-}
-
 }  // namespace
 
 std::unique_ptr<mcu_link::ByteLink> open_link(const BridgeConfig& config) {
@@ -41,7 +35,7 @@ SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLi
       link_(std::move(link)),
       decoder_([this](const mcu_link::Message& m) { on_message(m); }),
       devices_(make_devices(config_)),
-      session_(participant_options(config_)),
+      session_(service::named_participant(config_.common.dds, "sensor_bridge")),
       imu_writer_(session_, topics::kImu, profiles::kImuWriter),
       contact_writer_(session_, topics::kContact, profiles::kLabelWriter),
       label_writer_(session_, topics::kModeLabel, profiles::kLabelWriter),
@@ -49,11 +43,12 @@ SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLi
           session_, topics::kPhase, profiles::kEstimateReader,
           {.on_sample = [this](const msg::GaitPhaseEstimate& e, const service::fdds::SampleInfo&) { on_phase(e); },
            .on_deadline_missed = {},
-           .on_liveliness_changed = [this](std::int32_t alive) { on_liveliness(true, alive); }}),
-      mode_reader_(session_, topics::kMode, profiles::kEstimateReader,
-                   {.on_sample = [this](const msg::ModeEstimate& e, const service::fdds::SampleInfo&) { on_mode(e); },
-                    .on_deadline_missed = {},
-                    .on_liveliness_changed = [this](std::int32_t alive) { on_liveliness(false, alive); }}),
+           .on_liveliness_changed = [this](std::int32_t alive) { on_liveliness(EstimateTopic::Phase, alive); }}),
+      mode_reader_(
+          session_, topics::kMode, profiles::kEstimateReader,
+          {.on_sample = [this](const msg::ModeEstimate& e, const service::fdds::SampleInfo&) { on_mode(e); },
+           .on_deadline_missed = {},
+           .on_liveliness_changed = [this](std::int32_t alive) { on_liveliness(EstimateTopic::Mode, alive); }}),
       status_(
           session_, "sensor_bridge", "", [this] { return snapshot(); }, config_.common.status_period) {
   watchdog_ = std::thread([this] { watchdog_loop(); });
@@ -65,7 +60,7 @@ std::map<std::uint8_t, SensorBridge::Device> SensorBridge::make_devices(const Br
   const std::int64_t now = monotonic_ns();
   std::map<std::uint8_t, Device> devices;
   for (const DeviceConfig& d : config.devices) {
-    Device device{&d, core::online::SequenceTracker{}, std::nullopt, DownlinkGate(d.index, config.downlink, now)};
+    Device device{&d, UplinkChecker(d), DownlinkGate(d.index, config.downlink, now)};
     device.gate.set_publishers_alive(false);  // until DDS reports both estimate writers alive
     devices.emplace(d.index, std::move(device));
   }
@@ -91,16 +86,15 @@ void SensorBridge::run(service::ShutdownSignal& stop) {
         spdlog::info("link up: {} (reconnects so far: {})", link_->describe(), link_->reconnects());
       } else {
         std::lock_guard lock(mutex_);
-        last_warning_ = "link down: " + link_->describe() + "; reconnecting";
-        spdlog::warn("{}", last_warning_);
+        warnings_.warn_now("link down: " + link_->describe() + "; reconnecting");
       }
     }
     decoder_.feed(std::span<const std::uint8_t>(buffer.data(), result.bytes));
     if (decoder_.counters().rejected_frames() != rejected_before) {
       rejected_before = decoder_.counters().rejected_frames();
       std::lock_guard lock(mutex_);
-      warn(decode_log_, std::string("bad frame from the MCU: ") + decoder_.last_error() + " (" +
-                            std::to_string(rejected_before) + " rejected so far)");
+      warnings_.warn(decode_log_, std::string("bad frame from the MCU: ") + decoder_.last_error() + " (" +
+                                      std::to_string(rejected_before) + " rejected so far)");
     }
   }
 }
@@ -115,7 +109,7 @@ SensorBridge::Device* SensorBridge::device_by_index(std::uint8_t index) {
     return &found->second;
   }
   ++counters_.unknown_device_frames;
-  warn(device_log_, "frame for device index " + std::to_string(index) + ", which is not configured: dropped");
+  warnings_.warn(device_log_, "frame for device index " + std::to_string(index) + ", which is not configured: dropped");
   return nullptr;
 }
 
@@ -128,33 +122,30 @@ SensorBridge::Device* SensorBridge::device_by_id(const std::string& id) {
   return nullptr;
 }
 
-std::uint32_t SensorBridge::uplink_flags(Device& device, const core::online::SequenceStep& step,
-                                         const mcu_link::ImuSampleMessage& m) {
-  std::uint32_t flags = 0;
-  if (step.kind == core::online::SequenceStep::Kind::Restart) {
-    device.gate.restart_sequence();
-  }
-  if (step.kind == core::online::SequenceStep::Kind::Gap || step.kind == core::online::SequenceStep::Kind::Restart) {
-    flags |= msg::SAMPLE_FLAG_SEQUENCE_GAP;
+// Counters and (rate-limited) warnings for what the uplink check found.
+void SensorBridge::count_and_report(const Device& device, std::uint32_t seq, const CheckedImuSample& sample) {
+  using Kind = core::online::SequenceStep::Kind;
+  const std::string& id = device.config->device_id;
+  if (sample.step.kind == Kind::Gap || sample.step.kind == Kind::Restart) {
     ++counters_.sequence_gaps;
-    counters_.missing_samples += step.missing;
-    warn(sequence_log_, device.config->device_id + ": " +
-                            (step.kind == core::online::SequenceStep::Kind::Gap
-                                 ? std::to_string(step.missing) + " samples missing before seq " + std::to_string(m.seq)
-                                 : "sequence restarted at " + std::to_string(m.seq) + " (MCU reset?)"));
+    counters_.missing_samples += sample.step.missing;
+    warnings_.warn(sequence_log_,
+                   id + ": " +
+                       (sample.step.kind == Kind::Gap
+                            ? std::to_string(sample.step.missing) + " samples missing before seq " + std::to_string(seq)
+                            : "sequence restarted at " + std::to_string(seq) + " (MCU reset?)"));
   }
-  if (device.last_mcu_time_us && m.mcu_time_us < *device.last_mcu_time_us) {
-    flags |= msg::SAMPLE_FLAG_TIME_BACKWARDS;
+  if (sample.time_backwards) {
     ++counters_.time_backwards;
-    warn(sequence_log_, device.config->device_id + ": MCU time went backwards at seq " + std::to_string(m.seq));
+    warnings_.warn(sequence_log_, id + ": MCU time went backwards at seq " + std::to_string(seq));
   }
-  device.last_mcu_time_us = m.mcu_time_us;
-  if ((m.status & mcu_link::kImuStatusReadError) != 0) {
-    flags |= msg::SAMPLE_FLAG_VALUE_INVALID;
+  if (sample.read_error) {
     ++counters_.invalid_values;
-    warn(value_log_, device.config->device_id + ": MCU reports an IMU read error at seq " + std::to_string(m.seq));
+    warnings_.warn(value_log_, id + ": MCU reports an IMU read error at seq " + std::to_string(seq));
   }
-  return flags;
+  if (sample.imu.acc_saturated || sample.imu.gyro_saturated) {
+    ++counters_.saturated_samples;
+  }
 }
 
 void SensorBridge::handle(const mcu_link::ImuSampleMessage& m) {
@@ -167,29 +158,26 @@ void SensorBridge::handle(const mcu_link::ImuSampleMessage& m) {
     if (device == nullptr) {
       return;
     }
-    const auto previous = device->imu_sequence.last();
-    const core::online::SequenceStep step = device->imu_sequence.next(m.seq);
-    if (step.kind == core::online::SequenceStep::Kind::Duplicate) {
+    const std::optional<std::uint32_t> previous = device->uplink.last_seq();
+    const std::optional<CheckedImuSample> checked = device->uplink.check(m);
+    if (!checked) {
       ++counters_.duplicate_samples;
-      warn(sequence_log_, device->config->device_id + ": duplicate or late sample seq " + std::to_string(m.seq) +
-                              " dropped (last was " + std::to_string(previous.value_or(0)) + ")");
+      warnings_.warn(sequence_log_, device->config->device_id + ": duplicate or late sample seq " +
+                                        std::to_string(m.seq) + " dropped (last was " +
+                                        std::to_string(previous.value_or(0)) + ")");
       return;
     }
-    std::uint32_t flags = uplink_flags(*device, step, m);
-    const mcu_link::ConvertedImu imu =
-        mcu_link::convert_imu(m.acc_counts, m.gyro_counts, device->config->ranges, device->config->mounting);
-    if (imu.acc_saturated || imu.gyro_saturated) {
-      ++counters_.saturated_samples;
-      flags |= (imu.acc_saturated ? msg::SAMPLE_FLAG_ACC_SATURATED : 0U) |
-               (imu.gyro_saturated ? msg::SAMPLE_FLAG_GYRO_SATURATED : 0U);
+    if (checked->step.kind == core::online::SequenceStep::Kind::Restart) {
+      device->gate.restart_sequence();
     }
-    device->gate.sample_received(m.seq, now, (flags & msg::SAMPLE_FLAG_VALUE_INVALID) != 0);
+    count_and_report(*device, m.seq, *checked);
+    device->gate.sample_received(m.seq, now, (checked->flags & msg::SAMPLE_FLAG_VALUE_INVALID) != 0);
     sample.device_id(device->config->device_id);
     sample.seq(m.seq);
     sample.mcu_time_us(m.mcu_time_us);
-    sample.acc_mps2(imu.acc_mps2);
-    sample.gyro_radps(imu.gyro_radps);
-    sample.flags(flags);
+    sample.acc_mps2(checked->imu.acc_mps2);
+    sample.gyro_radps(checked->imu.gyro_radps);
+    sample.flags(checked->flags);
   }
   sample.host_time_ns(realtime_ns());
   if (imu_writer_.write(sample)) {
@@ -228,8 +216,8 @@ void SensorBridge::handle(const mcu_link::ModeButtonMessage& m) {
     }
     if (m.mode > 2) {
       ++counters_.invalid_values;
-      warn(value_log_, device->config->device_id + ": mode button sent mode " + std::to_string(m.mode) +
-                           " (only 0 LW, 1 SA, 2 SD exist): dropped");
+      warnings_.warn(value_log_, device->config->device_id + ": mode button sent mode " + std::to_string(m.mode) +
+                                     " (only 0 LW, 1 SA, 2 SD exist): dropped");
       return;
     }
     label.device_id(device->config->device_id);
@@ -246,7 +234,7 @@ void SensorBridge::handle(const mcu_link::ModeButtonMessage& m) {
 void SensorBridge::handle(const mcu_link::EstimateMessage&) {
   std::lock_guard lock(mutex_);
   ++counters_.invalid_values;
-  warn(value_log_, "the MCU sent a downlink (estimate) message upstream: dropped");
+  warnings_.warn(value_log_, "the MCU sent a downlink (estimate) message upstream: dropped");
 }
 
 void SensorBridge::on_phase(const msg::GaitPhaseEstimate& e) {
@@ -278,15 +266,14 @@ void SensorBridge::on_mode(const msg::ModeEstimate& e) {
   send(out);
 }
 
-void SensorBridge::on_liveliness(bool phase_side, std::int32_t alive_count) {
+void SensorBridge::on_liveliness(EstimateTopic topic, std::int32_t alive_count) {
+  const char* topic_name = topic == EstimateTopic::Phase ? topics::kPhase : topics::kMode;
   std::lock_guard lock(mutex_);
-  (phase_side ? phase_alive_ : mode_alive_) = alive_count > 0;
+  (topic == EstimateTopic::Phase ? phase_alive_ : mode_alive_) = alive_count > 0;
   if (alive_count == 0) {
-    last_warning_ = std::string("lost the ") + (phase_side ? topics::kPhase : topics::kMode) +
-                    " publisher: downlink invalid until it is back";
-    spdlog::warn("{}", last_warning_);
+    warnings_.warn_now(std::string("lost the ") + topic_name + " publisher: downlink invalid until it is back");
   } else {
-    spdlog::info("{} publisher alive", phase_side ? topics::kPhase : topics::kMode);
+    spdlog::info("{} publisher alive", topic_name);
   }
   for (auto& [index, device] : devices_) {
     device.gate.set_publishers_alive(phase_alive_ && mode_alive_);
@@ -333,14 +320,6 @@ void SensorBridge::send(const std::optional<mcu_link::EstimateMessage>& message)
   }
 }
 
-void SensorBridge::warn(service::RateLimitedLog& log, const std::string& text) {
-  last_warning_ = text;
-  std::uint64_t suppressed = 0;
-  if (log.allow(suppressed)) {
-    spdlog::warn("{}{}", text, suppressed > 0 ? " (+" + std::to_string(suppressed) + " similar)" : "");
-  }
-}
-
 service::StatusSnapshot SensorBridge::snapshot() {
   service::StatusSnapshot s;
   const mcu_link::DecoderCounters decoded = decoder_.counters();
@@ -354,12 +333,12 @@ service::StatusSnapshot SensorBridge::snapshot() {
   s.latency_median_us = round_trip.median_us;
   s.latency_max_us = round_trip.max_us;
   std::lock_guard lock(mutex_);
-  const bool healthy = last_warning_.empty() && phase_alive_ && mode_alive_ && round_trip.count > 0;
+  const bool healthy = !warnings_.any() && phase_alive_ && mode_alive_ && round_trip.count > 0;
   s.state = counters_.imu_frames == 0 ? msg::SERVICE_STARTING : healthy ? msg::SERVICE_RUNNING : msg::SERVICE_DEGRADED;
-  s.message = last_warning_.empty() ? "downlink valid " + std::to_string(counters_.downlink_valid.load()) +
-                                          ", invalid " + std::to_string(counters_.downlink_invalid.load())
-                                    : last_warning_;
-  last_warning_.clear();
+  const std::string warning = warnings_.take();
+  s.message = warning.empty() ? "downlink valid " + std::to_string(counters_.downlink_valid.load()) + ", invalid " +
+                                    std::to_string(counters_.downlink_invalid.load())
+                              : warning;
   return s;
 }
 

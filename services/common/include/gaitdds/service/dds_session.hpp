@@ -34,6 +34,10 @@ struct DdsOptions {
 // only logs the problem).
 void load_qos_profiles(const std::string& profiles_file);
 
+// `options` with the participant named "gaitdds <service>@<host>", as
+// discovery tools show it.
+[[nodiscard]] DdsOptions named_participant(DdsOptions options, const std::string& service_name);
+
 // One DomainParticipant with one publisher and one subscriber, and the
 // topics the service uses. Writers and readers are created from named XML
 // profiles: QoS live in deploy/qos, never in code.

@@ -9,13 +9,13 @@
 #include <string>
 #include <thread>
 
-#include "gaitdds/core/online/sequence_tracker.hpp"
 #include "gaitdds/mcu_link/byte_link.hpp"
 #include "gaitdds/mcu_link/frame_codec.hpp"
 #include "gaitdds/sensor_bridge/bridge_config.hpp"
 #include "gaitdds/sensor_bridge/downlink_gate.hpp"
+#include "gaitdds/sensor_bridge/uplink_checker.hpp"
 #include "gaitdds/service/latency_window.hpp"
-#include "gaitdds/service/rate_limited_log.hpp"
+#include "gaitdds/service/service_warnings.hpp"
 #include "gaitdds/service/shutdown_signal.hpp"
 #include "gaitdds/service/status_reporter.hpp"
 #include "gaitdds/service/typed_reader.hpp"
@@ -58,8 +58,7 @@ class SensorBridge {
  private:
   struct Device {
     const DeviceConfig* config = nullptr;
-    core::online::SequenceTracker imu_sequence;
-    std::optional<std::uint64_t> last_mcu_time_us;
+    UplinkChecker uplink;
     DownlinkGate gate;
   };
 
@@ -71,14 +70,13 @@ class SensorBridge {
   void handle(const mcu_link::EstimateMessage& m);
   void on_phase(const msg::GaitPhaseEstimate& estimate);
   void on_mode(const msg::ModeEstimate& estimate);
-  void on_liveliness(bool phase_side, std::int32_t alive_count);
+  enum class EstimateTopic { Phase, Mode };
+  void on_liveliness(EstimateTopic topic, std::int32_t alive_count);
   void watchdog_loop();
   void send(const std::optional<mcu_link::EstimateMessage>& message);
-  void warn(service::RateLimitedLog& log, const std::string& text);
   Device* device_by_index(std::uint8_t index);
   Device* device_by_id(const std::string& id);
-  std::uint32_t uplink_flags(Device& device, const core::online::SequenceStep& step,
-                             const mcu_link::ImuSampleMessage& m);
+  void count_and_report(const Device& device, std::uint32_t seq, const CheckedImuSample& sample);
 
   BridgeConfig config_;
   std::unique_ptr<mcu_link::ByteLink> link_;
@@ -86,12 +84,12 @@ class SensorBridge {
   BridgeCounters counters_;
   service::LatencyWindow round_trip_;
 
-  std::mutex mutex_;  // devices_ (gates), liveliness, last_warning_
+  std::mutex mutex_;  // devices_ (gates), liveliness, warnings_
   std::map<std::uint8_t, Device> devices_;
   bool phase_alive_ = false;
   bool mode_alive_ = false;
-  std::string last_warning_;
-  service::RateLimitedLog decode_log_, sequence_log_, device_log_, value_log_, link_log_;
+  service::ServiceWarnings warnings_;
+  service::RateLimitedLog decode_log_, sequence_log_, device_log_, value_log_;
 
   service::DdsSession session_;
   service::TypedWriter<msg::ImuSample, msg::ImuSamplePubSubType> imu_writer_;

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gaitdds/core/io/calibration_file.hpp"
+#include "gaitdds/core/signal/feature_config.hpp"
+
+namespace gaitdds::service {
+
+// Where a service's per-device normalisation comes from, and where it goes.
+// The one owner of calibration in the estimator and the classifier:
+//  * file: calibration.file is read at start; a device it lists starts
+//    calibrated, unless `recalibrate` (command line --recalibrate) says to
+//    ignore the file;
+//  * online: a device without a calibration from the file calibrates from
+//    its first level walking (online_calibration), and the result is saved
+//    to the file;
+//  * topic: calibrations other services publish on gait/calibration are
+//    followed (follow_topic), ours are published (publish).
+struct CalibrationPolicyConfig {
+  std::optional<std::filesystem::path> file;
+  bool online = true;
+  bool publish = true;
+  bool follow_topic = true;
+  bool recalibrate = false;
+};
+
+// How a device seen for the first time starts.
+struct DeviceStart {
+  enum class Kind { FromFile, Online, WaitForTopic };
+  Kind kind = Kind::WaitForTopic;
+  std::optional<core::io::DeviceCalibration> calibration;  // for FromFile
+};
+
+class CalibrationPolicy {
+ public:
+  // Reads the file if it exists. Throws core::io::ConfigError when it is
+  // broken or was computed for other features than `model_features`.
+  CalibrationPolicy(CalibrationPolicyConfig config, const core::signal::FeatureConfig& model_features);
+
+  [[nodiscard]] DeviceStart start_for(const std::string& device_id) const;
+  // The file's calibrations, to publish at start (none with recalibrate or
+  // when not publishing).
+  [[nodiscard]] std::vector<std::pair<std::string, core::io::DeviceCalibration>> to_publish_at_start() const;
+  // An online calibration finished: remember it and save the file. Throws
+  // core::io::ConfigError naming the file when saving fails; the
+  // calibration is kept in memory either way.
+  void record_online_result(const std::string& device_id, const core::io::DeviceCalibration& calibration);
+
+  [[nodiscard]] bool publishes() const { return config_.publish; }
+  [[nodiscard]] bool follows_topic() const { return config_.follow_topic; }
+  [[nodiscard]] const std::optional<std::filesystem::path>& file() const { return config_.file; }
+
+ private:
+  CalibrationPolicyConfig config_;
+  core::io::CalibrationSet known_;
+};
+
+}  // namespace gaitdds::service

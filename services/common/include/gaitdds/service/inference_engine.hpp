@@ -1,0 +1,94 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <set>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "gaitdds/core/io/calibration_file.hpp"
+#include "gaitdds/core/model/model.hpp"
+#include "gaitdds/core/model/predictor.hpp"
+#include "gaitdds/core/online/device_pipeline.hpp"
+#include "gaitdds/service/calibration_policy.hpp"
+#include "gaitdds/service/service_warnings.hpp"
+
+namespace gaitdds::service {
+
+// One IMU sample as the estimator and the classifier see it, in the
+// project's sagittal frame (docs/topics.md: acc_mps2[1] is the long axis,
+// acc_mps2[0] anterior-posterior, gyro_radps[2] medio-lateral).
+struct InferenceInput {
+  std::string device_id;
+  std::uint32_t seq = 0;
+  core::signal::SagittalSample sample;
+  bool flagged_invalid = false;   // the bridge said the MCU could not read the IMU
+  std::int64_t wall_time_ns = 0;  // when it arrived (Unix ns): stamps a calibration it completes
+};
+
+// What the engine made of one sample.
+struct InferenceStep {
+  bool known_device = false;  // false: not in `devices:`, ignored (nothing below is set)
+  core::online::DeviceStepResult device;
+  // The network's outputs in their real units when device.readiness is
+  // Valid; empty otherwise. Valid until the next step().
+  std::span<const float> outputs;
+  // An online calibration finished with this sample: publish it.
+  std::optional<core::io::DeviceCalibration> completed_calibration;
+};
+
+// Totals over every device, for gait/status.
+struct InferenceTotals {
+  std::uint64_t rejected_samples = 0;  // unknown devices, invalid values, duplicates
+  std::uint64_t sequence_gaps = 0;
+};
+
+// The estimator's and the classifier's work without DDS: per device a
+// DevicePipeline (sequence, preprocessing, standstill, online calibration),
+// then one network. The service shell (InferenceService) turns gait/imu
+// messages into step() calls and the results into estimates. Not
+// thread-safe: the shell holds one lock around every call.
+class InferenceEngine {
+ public:
+  struct Settings {
+    std::set<std::string> devices;  // empty: every device
+    core::online::DevicePipelineConfig pipeline;
+  };
+
+  InferenceEngine(Settings settings, core::model::Model model, CalibrationPolicy calibration);
+  InferenceEngine(const InferenceEngine&) = delete;
+  InferenceEngine& operator=(const InferenceEngine&) = delete;
+
+  InferenceStep step(const InferenceInput& input);
+  // A calibration another service published on gait/calibration. Returns
+  // true when the device now uses it.
+  bool adopt_published_calibration(const std::string& device_id, const core::io::DeviceCalibration& calibration);
+  // The subject's mode button: online calibration uses level walking only.
+  void set_mode_label(const std::string& device_id, bool level_walking);
+
+  [[nodiscard]] const core::model::Model& model() const { return model_; }
+  [[nodiscard]] const CalibrationPolicy& calibration() const { return calibration_; }
+  [[nodiscard]] InferenceTotals totals() const;
+  // "left_shank, right_shank calibrating 40%": for the status message.
+  [[nodiscard]] std::string device_summary() const;
+  [[nodiscard]] ServiceWarnings& warnings() { return warnings_; }
+
+ private:
+  core::online::DevicePipeline* device_for(const std::string& id);
+  void report_input_problems(const InferenceInput& input, const core::online::DeviceStepResult& result);
+  void record_online_result(const std::string& id, const core::io::DeviceCalibration& calibration);
+
+  Settings settings_;
+  core::model::Model model_;
+  core::model::SingleSamplePredictor predictor_;
+  std::vector<float> window_;
+  CalibrationPolicy calibration_;
+  std::map<std::string, core::online::DevicePipeline> devices_;
+  std::uint64_t unknown_device_samples_ = 0;
+  ServiceWarnings warnings_;
+  RateLimitedLog unknown_device_log_, gap_log_, fault_log_;
+};
+
+}  // namespace gaitdds::service

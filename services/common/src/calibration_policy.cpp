@@ -1,0 +1,36 @@
+#include "gaitdds/service/calibration_policy.hpp"
+
+namespace gaitdds::service {
+
+CalibrationPolicy::CalibrationPolicy(CalibrationPolicyConfig config, const core::signal::FeatureConfig& model_features)
+    : config_(std::move(config)) {
+  known_.features = model_features;
+  if (config_.file && std::filesystem::exists(*config_.file)) {
+    known_ = core::io::load_calibration_file(*config_.file);
+    core::io::check_calibration_matches(known_, model_features, *config_.file);
+  }
+}
+
+DeviceStart CalibrationPolicy::start_for(const std::string& device_id) const {
+  if (const auto it = known_.devices.find(device_id); it != known_.devices.end() && !config_.recalibrate) {
+    return {DeviceStart::Kind::FromFile, it->second};
+  }
+  return {config_.online ? DeviceStart::Kind::Online : DeviceStart::Kind::WaitForTopic, std::nullopt};
+}
+
+std::vector<std::pair<std::string, core::io::DeviceCalibration>> CalibrationPolicy::to_publish_at_start() const {
+  if (!config_.publish || config_.recalibrate) {
+    return {};
+  }
+  return {known_.devices.begin(), known_.devices.end()};
+}
+
+void CalibrationPolicy::record_online_result(const std::string& device_id,
+                                             const core::io::DeviceCalibration& calibration) {
+  known_.devices[device_id] = calibration;
+  if (config_.file) {
+    core::io::save_calibration_file(known_, *config_.file);
+  }
+}
+
+}  // namespace gaitdds::service

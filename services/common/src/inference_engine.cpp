@@ -1,0 +1,134 @@
+#include "gaitdds/service/inference_engine.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "gaitdds/core/io/yaml_config.hpp"
+
+namespace gaitdds::service {
+
+using core::online::DevicePipeline;
+using core::online::Readiness;
+
+InferenceEngine::InferenceEngine(Settings settings, core::model::Model model, CalibrationPolicy calibration)
+    : settings_(std::move(settings)),
+      model_(std::move(model)),
+      predictor_(model_),
+      window_(model_.features.network_input_size()),
+      calibration_(std::move(calibration)) {}
+
+DevicePipeline* InferenceEngine::device_for(const std::string& id) {
+  if (const auto found = devices_.find(id); found != devices_.end()) {
+    return &found->second;
+  }
+  if (!settings_.devices.empty() && !settings_.devices.contains(id)) {
+    return nullptr;
+  }
+  DevicePipeline& device = devices_.emplace(id, DevicePipeline(settings_.pipeline)).first->second;
+  const DeviceStart start = calibration_.start_for(id);
+  switch (start.kind) {
+    case DeviceStart::Kind::FromFile:
+      device.set_calibration(start.calibration->stats);
+      spdlog::info("{}: normalisation from {} ({} samples)", id, calibration_.file()->string(),
+                   start.calibration->stats.samples_used);
+      break;
+    case DeviceStart::Kind::Online:
+      device.start_online_calibration();
+      spdlog::info("{}: calibrating online from the first {:.0f} s of level walking", id,
+                   settings_.pipeline.online_calibration_walking_s);
+      break;
+    case DeviceStart::Kind::WaitForTopic:
+      spdlog::info("{}: waiting for a calibration on gait/calibration", id);
+      break;
+  }
+  return &device;
+}
+
+InferenceStep InferenceEngine::step(const InferenceInput& input) {
+  InferenceStep step;
+  DevicePipeline* device = device_for(input.device_id);
+  if (device == nullptr) {
+    ++unknown_device_samples_;
+    warnings_.warn(unknown_device_log_,
+                   "samples from device '" + input.device_id + "', which is not in devices: ignored");
+    return step;
+  }
+  step.known_device = true;
+  step.device = device->step({input.seq, input.sample, input.flagged_invalid});
+  report_input_problems(input, step.device);
+  if (step.device.readiness == Readiness::Valid) {
+    device->window().copy_flattened(window_);
+    step.outputs = predictor_.predict(window_);
+  }
+  if (step.device.calibration_completed) {
+    step.completed_calibration = core::io::DeviceCalibration{*device->calibration(), "online", input.wall_time_ns};
+    record_online_result(input.device_id, *step.completed_calibration);
+  }
+  return step;
+}
+
+void InferenceEngine::record_online_result(const std::string& id, const core::io::DeviceCalibration& calibration) {
+  spdlog::info("{}: online calibration complete ({} samples)", id, calibration.stats.samples_used);
+  try {
+    calibration_.record_online_result(id, calibration);
+  } catch (const core::io::ConfigError& e) {
+    warnings_.warn_now(e.what());
+  }
+}
+
+void InferenceEngine::report_input_problems(const InferenceInput& input, const core::online::DeviceStepResult& result) {
+  if (result.missing_before > 0) {
+    warnings_.warn(gap_log_, input.device_id + ": " + std::to_string(result.missing_before) +
+                                 " samples missing before seq " + std::to_string(input.seq) +
+                                 (result.gap_bridged ? " (bridged)" : " (window restarts)"));
+  }
+  if (result.readiness == Readiness::Fault) {
+    warnings_.warn(fault_log_, input.device_id + ": sample seq " + std::to_string(input.seq) +
+                                   " not used (invalid value, duplicate or out of order)");
+  }
+}
+
+bool InferenceEngine::adopt_published_calibration(const std::string& device_id,
+                                                  const core::io::DeviceCalibration& calibration) {
+  if (!calibration_.follows_topic()) {
+    return false;
+  }
+  DevicePipeline* device = device_for(device_id);
+  if (device == nullptr) {
+    return false;
+  }
+  const auto current = device->calibration();
+  if (current && current->mean == calibration.stats.mean && current->std == calibration.stats.std) {
+    return false;
+  }
+  device->set_calibration(calibration.stats);
+  spdlog::info("{}: normalisation from gait/calibration ({} samples)", device_id, calibration.stats.samples_used);
+  return true;
+}
+
+void InferenceEngine::set_mode_label(const std::string& device_id, bool level_walking) {
+  if (DevicePipeline* device = device_for(device_id)) {
+    device->set_mode_is_level(level_walking);
+  }
+}
+
+InferenceTotals InferenceEngine::totals() const {
+  InferenceTotals totals{unknown_device_samples_, 0};
+  for (const auto& [id, device] : devices_) {
+    totals.rejected_samples += device.counters().invalid_samples + device.counters().duplicates;
+    totals.sequence_gaps += device.counters().gaps;
+  }
+  return totals;
+}
+
+std::string InferenceEngine::device_summary() const {
+  std::string text;
+  for (const auto& [id, device] : devices_) {
+    text += (text.empty() ? "" : ", ") + id;
+    if (device.calibrating_online()) {
+      text += " calibrating " + std::to_string(static_cast<int>(100.0 * device.online_calibration_progress())) + "%";
+    }
+  }
+  return text;
+}
+
+}  // namespace gaitdds::service

@@ -1,0 +1,162 @@
+// The estimator's and classifier's logic without DDS: the calibration policy
+// and the inference engine, driven directly.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <vector>
+
+#include "gaitdds/core/model/model_file.hpp"
+#include "gaitdds/core/model/predictor.hpp"
+#include "gaitdds/offline/sim/scenarios.hpp"
+#include "gaitdds/service/inference_engine.hpp"
+
+using namespace gaitdds;
+using core::online::Readiness;
+using service::CalibrationPolicy;
+using service::DeviceStart;
+using service::InferenceEngine;
+
+namespace {
+
+std::filesystem::path scratch_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("gaitdds_engine_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+core::model::Model estimator_model() {
+  return core::model::load_model(std::filesystem::path(GAITDDS_MODELS_DIR) / "estimator.model");
+}
+
+core::io::DeviceCalibration some_calibration() {
+  core::io::DeviceCalibration c;
+  c.stats.mean = {9.81, 0.0, 0.0, 9.81, 0.0, 0.0};
+  c.stats.std = {3.0, 2.0, 2.5, 0.5, 0.4, 0.3};
+  c.stats.samples_used = 1000;
+  c.source = "online";
+  return c;
+}
+
+service::InferenceInput input_at(const offline::formats::Recording& r, std::size_t i) {
+  return {
+      "left_shank", static_cast<std::uint32_t>(i), {r.acc_mps2[i][1], r.acc_mps2[i][0], r.gyro_radps[i][2]}, false, 0};
+}
+
+}  // namespace
+
+TEST(CalibrationPolicy, FileOnlineTopicAndRecalibrate) {
+  const auto dir = scratch_dir("policy");
+  const core::signal::FeatureConfig features;
+  service::CalibrationPolicyConfig config{dir / "calibration.yaml", true, true, true, false};
+  {
+    CalibrationPolicy empty(config, features);  // a missing file is fine
+    EXPECT_EQ(empty.start_for("left_shank").kind, DeviceStart::Kind::Online);
+    empty.record_online_result("left_shank", some_calibration());
+  }
+  ASSERT_TRUE(std::filesystem::exists(dir / "calibration.yaml"));
+
+  CalibrationPolicy from_file(config, features);
+  const DeviceStart start = from_file.start_for("left_shank");
+  EXPECT_EQ(start.kind, DeviceStart::Kind::FromFile);
+  ASSERT_TRUE(start.calibration);
+  EXPECT_EQ(start.calibration->stats.std, some_calibration().stats.std);
+  EXPECT_EQ(from_file.to_publish_at_start().size(), 1U);
+  EXPECT_EQ(from_file.start_for("right_shank").kind, DeviceStart::Kind::Online);
+
+  config.recalibrate = true;
+  CalibrationPolicy recalibrating(config, features);
+  EXPECT_EQ(recalibrating.start_for("left_shank").kind, DeviceStart::Kind::Online);
+  EXPECT_TRUE(recalibrating.to_publish_at_start().empty());
+
+  config.recalibrate = false;
+  config.online = false;
+  EXPECT_EQ(CalibrationPolicy(config, features).start_for("right_shank").kind, DeviceStart::Kind::WaitForTopic);
+}
+
+TEST(CalibrationPolicy, RefusesAFileForOtherFeaturesAndNamesAFailedSave) {
+  const auto dir = scratch_dir("policy_errors");
+  service::CalibrationPolicyConfig config{dir / "calibration.yaml", true, true, true, false};
+  CalibrationPolicy(config, core::signal::FeatureConfig{}).record_online_result("left_shank", some_calibration());
+  core::signal::FeatureConfig other;
+  other.lowpass_cutoff_hz = 10.0;
+  EXPECT_THROW(CalibrationPolicy(config, other), core::io::ConfigError);
+
+  config.file = dir / "no-such-folder" / "calibration.yaml";
+  CalibrationPolicy unsavable(config, core::signal::FeatureConfig{});
+  try {
+    unsavable.record_online_result("left_shank", some_calibration());
+    FAIL() << "saving into a missing folder must fail";
+  } catch (const core::io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("no-such-folder"), std::string::npos) << e.what();
+  }
+  // Kept in memory all the same: the device stays calibrated until the service stops.
+  EXPECT_EQ(unsavable.start_for("left_shank").kind, DeviceStart::Kind::FromFile);
+}
+
+TEST(InferenceEngine, IgnoresDevicesNotConfiguredAndCountsThem) {
+  InferenceEngine engine({{"right_shank"}, {}}, estimator_model(),
+                         CalibrationPolicy({std::nullopt, true, true, true, false}, core::signal::FeatureConfig{}));
+  const service::InferenceStep step = engine.step({"left_shank", 1, {9.81, 0.0, 0.0}, false, 0});
+  EXPECT_FALSE(step.known_device);
+  EXPECT_EQ(engine.totals().rejected_samples, 1U);
+  EXPECT_TRUE(engine.warnings().any());
+}
+
+// The engine is exactly a DevicePipeline followed by the network: the same
+// readiness and the same outputs, sample for sample.
+TEST(InferenceEngine, AnswersAsThePipelineAndTheNetworkDoTogether) {
+  const auto walk = offline::sim::GaitSimulator(offline::sim::named_scenario("demo", 5)).simulate();
+  const core::model::Model model = estimator_model();
+  const core::io::DeviceCalibration calibration = some_calibration();
+
+  InferenceEngine engine({{}, {}}, model, CalibrationPolicy({std::nullopt, false, true, true, false}, model.features));
+  EXPECT_TRUE(engine.adopt_published_calibration("left_shank", calibration));
+  EXPECT_FALSE(engine.adopt_published_calibration("left_shank", calibration));  // unchanged
+
+  core::online::DevicePipeline reference(core::online::DevicePipelineConfig{});
+  reference.set_calibration(calibration.stats);
+  core::model::SingleSamplePredictor predictor(model);
+  std::vector<float> window(model.features.network_input_size());
+
+  std::size_t valid = 0;
+  for (std::size_t i = 0; i < walk.size(); ++i) {
+    const service::InferenceInput input = input_at(walk, i);
+    const service::InferenceStep step = engine.step(input);
+    const core::online::DeviceStepResult expected = reference.step({input.seq, input.sample, false});
+    ASSERT_TRUE(step.known_device);
+    ASSERT_EQ(step.device.readiness, expected.readiness) << "sample " << i;
+    if (expected.readiness != Readiness::Valid) {
+      EXPECT_TRUE(step.outputs.empty());
+      continue;
+    }
+    ++valid;
+    reference.window().copy_flattened(window);
+    const std::span<const float> outputs = predictor.predict(window);
+    ASSERT_EQ(step.outputs.size(), outputs.size());
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+      EXPECT_EQ(step.outputs[k], outputs[k]) << "sample " << i << " output " << k;
+    }
+  }
+  EXPECT_GT(valid, walk.size() / 2);
+}
+
+TEST(InferenceEngine, OnlineCalibrationCompletesSavesAndIsStamped) {
+  const auto dir = scratch_dir("online");
+  const auto walk = offline::sim::GaitSimulator(offline::sim::named_scenario("demo", 6)).simulate();
+  const core::model::Model model = estimator_model();
+  InferenceEngine engine({{}, {}}, model,
+                         CalibrationPolicy({dir / "calibration.yaml", true, true, true, false}, model.features));
+  std::optional<core::io::DeviceCalibration> completed;
+  for (std::size_t i = 0; i < walk.size() && !completed; ++i) {
+    service::InferenceInput input = input_at(walk, i);
+    input.wall_time_ns = 1'700'000'000'000'000'000 + static_cast<std::int64_t>(i);
+    completed = engine.step(input).completed_calibration;
+    if (completed) {
+      EXPECT_EQ(completed->computed_unix_ns, input.wall_time_ns);
+    }
+  }
+  ASSERT_TRUE(completed) << "a level walk of " << walk.size() << " samples must complete online calibration";
+  EXPECT_EQ(completed->source, "online");
+  EXPECT_EQ(core::io::load_calibration_file(dir / "calibration.yaml").devices.count("left_shank"), 1U);
+}

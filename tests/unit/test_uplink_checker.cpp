@@ -1,0 +1,70 @@
+// The bridge's uplink checks without DDS: sequence, MCU time, read errors, saturation.
+#include <gtest/gtest.h>
+
+#include <gaitdds/msg/gaitdds.h>
+
+#include "gaitdds/sensor_bridge/uplink_checker.hpp"
+
+using namespace gaitdds;
+using sensor_bridge::UplinkChecker;
+using Kind = core::online::SequenceStep::Kind;
+
+namespace {
+
+mcu_link::ImuSampleMessage frame(std::uint32_t seq, std::uint64_t mcu_time_us) {
+  mcu_link::ImuSampleMessage m;
+  m.seq = seq;
+  m.mcu_time_us = mcu_time_us;
+  m.acc_counts = {0, -2048, 0};
+  return m;
+}
+
+}  // namespace
+
+TEST(UplinkChecker, DropsDuplicatesAndFlagsGapsAndRestarts) {
+  const sensor_bridge::DeviceConfig device;
+  UplinkChecker checker(device);
+  ASSERT_TRUE(checker.check(frame(1010, 1000)));
+  const auto in_order = checker.check(frame(1011, 6000));
+  ASSERT_TRUE(in_order);
+  EXPECT_EQ(in_order->flags, 0U);
+  EXPECT_FALSE(checker.check(frame(1011, 6000))) << "a duplicate never reaches gait/imu";
+  EXPECT_FALSE(checker.check(frame(1009, 6000))) << "nor a late sample";
+  EXPECT_EQ(checker.last_seq(), 1011U);
+
+  const auto gap = checker.check(frame(1015, 26000));
+  ASSERT_TRUE(gap);
+  EXPECT_EQ(gap->step.kind, Kind::Gap);
+  EXPECT_EQ(gap->step.missing, 3U);
+  EXPECT_EQ(gap->flags, msg::SAMPLE_FLAG_SEQUENCE_GAP);
+
+  const auto restart = checker.check(frame(0, 30000));  // far back (> 200): the MCU rebooted
+  ASSERT_TRUE(restart);
+  EXPECT_EQ(restart->step.kind, Kind::Restart);
+  EXPECT_NE(restart->flags & msg::SAMPLE_FLAG_SEQUENCE_GAP, 0U);
+}
+
+TEST(UplinkChecker, FlagsTimeGoingBackReadErrorsAndSaturation) {
+  sensor_bridge::DeviceConfig device;
+  device.ranges.acc_range_g = 16.0;
+  UplinkChecker checker(device);
+  ASSERT_TRUE(checker.check(frame(1, 5000)));
+  const auto back = checker.check(frame(2, 4000));
+  ASSERT_TRUE(back);
+  EXPECT_TRUE(back->time_backwards);
+  EXPECT_EQ(back->flags, msg::SAMPLE_FLAG_TIME_BACKWARDS);
+
+  auto bad = frame(3, 10000);
+  bad.status = mcu_link::kImuStatusReadError;
+  bad.acc_counts = {32767, 0, 0};
+  bad.gyro_counts = {0, 0, -32768};
+  const auto checked = checker.check(bad);
+  ASSERT_TRUE(checked);
+  EXPECT_TRUE(checked->read_error);
+  EXPECT_EQ(checked->flags,
+            msg::SAMPLE_FLAG_VALUE_INVALID | msg::SAMPLE_FLAG_ACC_SATURATED | msg::SAMPLE_FLAG_GYRO_SATURATED);
+  EXPECT_NEAR(checked->imu.acc_mps2[0] * checked->imu.acc_mps2[0] +
+                  checked->imu.acc_mps2[1] * checked->imu.acc_mps2[1] +
+                  checked->imu.acc_mps2[2] * checked->imu.acc_mps2[2],
+              (16.0 * 9.80665) * (16.0 * 9.80665), 20.0 * 16.0 * 9.80665);
+}
