@@ -1,9 +1,12 @@
 // gaitdds side of the race against PyTorch (bench/pytorch_race/run.sh).
-//   train_race write DIR [samples]   writes the shared data set: inputs.f32
-//                                    (samples × 360, row-major), targets.f32
-//                                    (samples × 3) from a simulated walk
-//   train_race run DIR EPOCHS THREADS trains the paper's estimator on it and
-//                                    prints one JSON line of timings
+//   train_race write DIR [samples]   writes the shared data set from a simulated
+//                                    walk: inputs.f32 (samples × 360, row-major)
+//                                    and targets.f32 (samples × 3, standardised
+//                                    per output), and a held-out tenth as
+//                                    validation_inputs.f32 / validation_targets.f32
+//   train_race run DIR EPOCHS THREADS trains the paper's estimator on it with
+//                                    training::train_model() and prints one
+//                                    JSON line of timings and losses per epoch
 #include <Eigen/Core>
 #include <algorithm>
 #include <chrono>
@@ -18,6 +21,7 @@
 #include "gaitdds/core/util/memory.hpp"
 #include "gaitdds/offline/sim/gait_simulator.hpp"
 #include "gaitdds/offline/training/dataset.hpp"
+#include "gaitdds/offline/training/train_model.hpp"
 
 namespace {
 
@@ -42,9 +46,12 @@ std::vector<float> read_floats(const fs::path& path) {
   return values;
 }
 
+// The first `samples` windows train, the next tenth validates; targets are
+// standardised so that both frameworks fit the same numbers.
 int write_dataset(const fs::path& dir, std::size_t samples) {
   using formats::ModeLabel;
-  const double seconds_per_mode = static_cast<double>(samples + 200) / 200.0 / 3.0;
+  const std::size_t validation_samples = samples / 10;
+  const double seconds_per_mode = static_cast<double>(samples + validation_samples + 200) / 200.0 / 3.0;
   sim::Scenario scenario;
   scenario.segments = {{ModeLabel::LevelWalking, seconds_per_mode, 30.0},
                        {ModeLabel::StairAscent, seconds_per_mode, 30.0},
@@ -52,25 +59,54 @@ int write_dataset(const fs::path& dir, std::size_t samples) {
   const formats::Recording recording = sim::GaitSimulator(scenario).simulate();
   const signal::FeatureConfig features;
   const signal::NormalizationStats stats = training::level_walking_normalization(recording, features, 0, 400);
-  const training::Dataset d = training::make_dataset(
+  training::Dataset d = training::make_dataset(
       model::ModelKind::Estimator, {training::window_recording(recording, features, stats, 0)}, false);
-  const auto n = std::min<Eigen::Index>(d.inputs.cols(), static_cast<Eigen::Index>(samples));
+  const auto train_n = std::min<Eigen::Index>(d.inputs.cols(), static_cast<Eigen::Index>(samples));
+  const auto validation_n =
+      std::min<Eigen::Index>(d.inputs.cols() - train_n, static_cast<Eigen::Index>(validation_samples));
+  model::OutputScaling::fit(d.targets.leftCols(train_n), nn::MatrixX<float>()).normalize_in_place(d.targets);
   fs::create_directories(dir);
-  write_floats(dir / "inputs.f32", d.inputs.data(), static_cast<std::size_t>(n * d.inputs.rows()));
-  write_floats(dir / "targets.f32", d.targets.data(), static_cast<std::size_t>(n * d.targets.rows()));
-  std::printf("wrote %ld samples of 360 inputs and 3 targets to %s\n", static_cast<long>(n), dir.c_str());
+  const auto write_columns = [&](const std::string& prefix, Eigen::Index first, Eigen::Index n) {
+    const nn::MatrixX<float> inputs = d.inputs.middleCols(first, n);
+    const nn::MatrixX<float> targets = d.targets.middleCols(first, n);
+    write_floats(dir / (prefix + "inputs.f32"), inputs.data(), static_cast<std::size_t>(inputs.size()));
+    write_floats(dir / (prefix + "targets.f32"), targets.data(), static_cast<std::size_t>(targets.size()));
+  };
+  write_columns("", 0, train_n);
+  write_columns("validation_", train_n, validation_n);
+  std::printf("wrote %ld training and %ld validation samples of 360 inputs and 3 targets to %s\n",
+              static_cast<long>(train_n), static_cast<long>(validation_n), dir.c_str());
   return 0;
 }
 
-model::Model paper_model(model::ModelKind kind) {
+training::Dataset read_dataset(const fs::path& dir, const std::string& prefix) {
+  const std::vector<float> inputs = read_floats(dir / (prefix + "inputs.f32"));
+  const std::vector<float> targets = read_floats(dir / (prefix + "targets.f32"));
+  const auto n = static_cast<Eigen::Index>(targets.size() / 3);
+  training::Dataset d;
+  d.inputs = Eigen::Map<const nn::MatrixX<float>>(inputs.data(), 360, n);
+  d.targets = Eigen::Map<const nn::MatrixX<float>>(targets.data(), 3, n);
+  return d;
+}
+
+model::Model paper_classifier() {
   model::Model m;
-  m.kind = kind;
-  m.network = nn::Mlp<float>(kind == model::ModelKind::Estimator ? nn::Architecture::estimator()
-                                                                 : nn::Architecture::classifier());
+  m.kind = model::ModelKind::Classifier;
+  m.network = nn::Mlp<float>(nn::Architecture::classifier());
   m.network.initialize_glorot_uniform(1);
   m.output_names = {"a", "b", "c"};
   m.scaling = model::OutputScaling::identity(3);
   return m;
+}
+
+std::string json_list(const std::vector<double>& values) {
+  std::string text = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    char number[32];
+    std::snprintf(number, sizeof number, "%s%.5f", i ? ", " : "", values[i]);
+    text += number;
+  }
+  return text + "]";
 }
 
 double median(std::vector<double> v) {
@@ -79,28 +115,26 @@ double median(std::vector<double> v) {
 }
 
 int run(const fs::path& dir, std::size_t epochs, int threads) {
-  const std::vector<float> inputs = read_floats(dir / "inputs.f32");
-  const std::vector<float> targets = read_floats(dir / "targets.f32");
-  const auto n = static_cast<Eigen::Index>(targets.size() / 3);
-  training::Dataset train;
-  train.inputs = Eigen::Map<const nn::MatrixX<float>>(inputs.data(), 360, n);
-  train.targets = Eigen::Map<const nn::MatrixX<float>>(targets.data(), 3, n);
-  training::Dataset validation;
-  validation.inputs = train.inputs.leftCols(2048);
-  validation.targets = train.targets.leftCols(2048);
+  const training::Dataset train = read_dataset(dir, "");
+  const training::Dataset validation = read_dataset(dir, "validation_");
+  const Eigen::Index n = train.inputs.cols();
 
-  model::Model estimator = paper_model(model::ModelKind::Estimator);
-  nn::TrainingOptions options = nn::TrainingOptions::paper_estimator();
-  options.max_epochs = epochs;
-  options.patience = epochs;
-  options.threads = threads;
-  const training::TrainingResult result = training::Trainer(options).fit(estimator.network, train, validation);
-  std::vector<double> epoch_s;
-  for (const auto& r : result.history) {
+  training::TrainConfig config;
+  config.model_id = "race";
+  config.options.max_epochs = epochs;
+  config.options.patience = epochs;
+  config.options.threads = threads;
+  config.options.seed = 1;
+  std::vector<double> epoch_s, train_loss, validation_loss;
+  training::TrainingHooks hooks;
+  hooks.on_epoch = [&](const training::EpochReport& r) {
     epoch_s.push_back(r.seconds);
-  }
+    train_loss.push_back(r.train_loss);
+    validation_loss.push_back(r.validation_loss);
+  };
+  const model::Model estimator = training::train_model(config, train, validation, hooks).model;
 
-  const model::Model classifier = paper_model(model::ModelKind::Classifier);
+  const model::Model classifier = paper_classifier();
   Eigen::setNbThreads(threads);
   const Eigen::Index batch_samples = std::min<Eigen::Index>(n, 65536);
   model::BatchPredictor estimate_batch(estimator);
@@ -131,9 +165,10 @@ int run(const fs::path& dir, std::size_t epochs, int threads) {
   }
   std::printf(
       "{\"framework\": \"gaitdds\", \"samples\": %ld, \"threads\": %d, \"epoch_s\": %.4f, \"batch_samples_per_s\": "
-      "%.0f, \"single_sample_us\": %.3f, \"final_train_loss\": %.5f}\n",
+      "%.0f, \"single_sample_us\": %.3f, \"epoch_seconds\": %s, \"epoch_mean_train_loss\": %s, "
+      "\"validation_loss\": %s}\n",
       static_cast<long>(n), threads, median(epoch_s), median(batch_rates), median(single_us),
-      result.history.back().train_loss);
+      json_list(epoch_s).c_str(), json_list(train_loss).c_str(), json_list(validation_loss).c_str());
   return 0;
 }
 

@@ -24,6 +24,7 @@ add_library(gaitdds_offline
   src/training/dataset.cpp
   src/training/loss.cpp
   src/training/train_config.cpp
+  src/training/train_model.cpp
   src/training/trainer.cpp)
 add_library(gaitdds::offline ALIAS gaitdds_offline)
 set_target_properties(gaitdds_offline PROPERTIES EXPORT_NAME offline POSITION_INDEPENDENT_CODE ON)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -14,25 +15,34 @@ namespace {
 
 namespace mcap = gaitdds::offline::formats::mcap;
 
+// The message of the McapError `write` throws, "" if it throws none.
+std::string error_of(const std::function<void()>& write) {
+  try {
+    write();
+  } catch (const mcap::McapError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 class Mcap : public gaitdds::test::TempDirTest {
  protected:
   // Two channels on one schema, n messages alternating between them.
   std::filesystem::path write_file(int n, bool close = true) {
     const auto path = dir_ / "r.mcap";
-    EXPECT_EQ(writer_.open(path, "gaitdds test"), "");
-    EXPECT_EQ(writer_.add_schema({1, "gaitdds::msg::ImuSample", "omgidl", "module gaitdds { };"}), "");
-    EXPECT_EQ(writer_.add_channel({1, 1, "gait/imu", "cdr", {{"device", "left_shank"}}}), "");
-    EXPECT_EQ(writer_.add_channel({2, 1, "gait/imu_copy", "cdr", {}}), "");
+    EXPECT_NO_THROW(writer_.open(path, "gaitdds test"));
+    EXPECT_NO_THROW(writer_.add_schema({1, "gaitdds::msg::ImuSample", "omgidl", "module gaitdds { };"}));
+    EXPECT_NO_THROW(writer_.add_channel({1, 1, "gait/imu", "cdr", {{"device", "left_shank"}}}));
+    EXPECT_NO_THROW(writer_.add_channel({2, 1, "gait/imu_copy", "cdr", {}}));
     for (int i = 0; i < n; ++i) {
       const auto byte = static_cast<std::uint8_t>(i);
-      EXPECT_EQ(writer_.write({static_cast<std::uint16_t>(1 + i % 2),
+      EXPECT_NO_THROW(writer_.write({static_cast<std::uint16_t>(1 + i % 2),
                                static_cast<std::uint32_t>(i),
                                1000u + static_cast<std::uint64_t>(i),
                                900u + static_cast<std::uint64_t>(i),
-                               {byte, 0x00, 0x01, byte}}),
-                "");
+                               {byte, 0x00, 0x01, byte}}));
     }
-    EXPECT_EQ(close ? writer_.close() : writer_.flush(), "");
+    EXPECT_NO_THROW(close ? writer_.close() : writer_.flush());
     return path;
   }
 
@@ -82,16 +92,16 @@ TEST_F(Mcap, ACutFileYieldsEveryWholeMessageBeforeTheCut) {
 
 TEST_F(Mcap, EachFlushIsAChunkAndACorruptChunkIsNamed) {
   const auto path = dir_ / "chunks.mcap";
-  ASSERT_EQ(writer_.open(path, "t"), "");
-  ASSERT_EQ(writer_.add_schema({1, "s", "omgidl", "x"}), "");
-  ASSERT_EQ(writer_.add_channel({1, 1, "a", "cdr", {}}), "");
+  ASSERT_NO_THROW(writer_.open(path, "t"));
+  ASSERT_NO_THROW(writer_.add_schema({1, "s", "omgidl", "x"}));
+  ASSERT_NO_THROW(writer_.add_channel({1, 1, "a", "cdr", {}}));
   for (std::uint32_t i = 0; i < 30; ++i) {
-    ASSERT_EQ(writer_.write({1, i, 100u + i, 100u + i, {0xAB, 0xCD}}), "");
+    ASSERT_NO_THROW(writer_.write({1, i, 100u + i, 100u + i, {0xAB, 0xCD}}));
     if (i % 10 == 9) {
-      ASSERT_EQ(writer_.flush(), "");
+      ASSERT_NO_THROW(writer_.flush());
     }
   }
-  ASSERT_EQ(writer_.close(), "");
+  ASSERT_NO_THROW(writer_.close());
   const mcap::Contents c = mcap::read_file(path);
   EXPECT_TRUE(c.complete);
   ASSERT_EQ(c.messages.size(), 30U);
@@ -121,21 +131,21 @@ TEST_F(Mcap, NotMcapAndUnwritableAreOneLineNamingTheFile) {
     gaitdds::test::expect_one_line_mentioning(e.what(), "x.mcap: not an MCAP file (bad magic)");
   }
   mcap::Writer w;
-  gaitdds::test::expect_one_line_mentioning(w.open(dir_ / "no" / "such" / "dir.mcap", "t"),
+  gaitdds::test::expect_one_line_mentioning(error_of([&] { w.open(dir_ / "no" / "such" / "dir.mcap", "t"); }),
                                             "dir.mcap: cannot create recording: No such file or directory");
   EXPECT_FALSE(w.is_open());
 }
 
 TEST_F(Mcap, DiskFullIsAnErrorNotACrash) {
   mcap::Writer w;
-  ASSERT_EQ(w.open("/dev/full", "t"), "");  // every write to /dev/full fails with ENOSPC
-  std::string error = w.add_schema({1, "s", "omgidl", std::string(10000, 'x')});
-  if (error.empty()) {
-    error = w.flush();
-  }
+  ASSERT_NO_THROW(w.open("/dev/full", "t"));  // every write to /dev/full fails with ENOSPC
+  const std::string error = error_of([&] {
+    w.add_schema({1, "s", "omgidl", std::string(10000, 'x')});
+    w.flush();
+  });
   gaitdds::test::expect_one_line_mentioning(error, "/dev/full: write failed: No space left on device");
   EXPECT_FALSE(w.is_open());
-  EXPECT_EQ(w.write({1, 0, 0, 0, {1}}), error) << "later calls report the same error";
+  EXPECT_EQ(error_of([&] { w.write({1, 0, 0, 0, {1}}); }), error) << "later calls report the same error";
 }
 
 }  // namespace

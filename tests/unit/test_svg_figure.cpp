@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "gaitdds/core/io/atomic_file.hpp"
 #include "gaitdds/offline/plot/svg_figure.hpp"
 #include "test_support.hpp"
 
@@ -48,12 +49,17 @@ class SvgFile : public gaitdds::test::TempDirTest {};
 TEST_F(SvgFile, WritesTheFileOrNamesIt) {
   Figure figure;
   figure.panels.push_back({"a", "", "", {{"x", {0, 1}, {0, 1}, "#000", false}}, {}});
-  EXPECT_EQ(write_svg(figure, dir_ / "f.svg"), "");
+  EXPECT_NO_THROW(write_svg(figure, dir_ / "f.svg"));
   std::ifstream in(dir_ / "f.svg");
   std::stringstream text;
   text << in.rdbuf();
   EXPECT_EQ(text.str(), render_svg(figure));
-  gaitdds::test::expect_one_line_mentioning(write_svg(figure, dir_ / "missing" / "f.svg"), "f.svg");
+  try {
+    write_svg(figure, dir_ / "missing" / "f.svg");
+    FAIL() << "no error for a missing folder";
+  } catch (const gaitdds::core::io::FileWriteError& e) {
+    gaitdds::test::expect_one_line_mentioning(e.what(), "f.svg");
+  }
 }
 
 }  // namespace

@@ -4,12 +4,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <ostream>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "figure.hpp"
+#include "gaitdds/core/io/atomic_file.hpp"
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/util/memory.hpp"
 #include "gaitdds/offline/eval/evaluate.hpp"
@@ -45,22 +47,21 @@ struct Settings {
   training::NormalizationScope scope = training::NormalizationScope::Recording;
 };
 
+// The loaded models by role; a role without a model is empty.
+using Models = std::optional<model::Model>[kRoles];
+
 // The normalisation of each recording of a set for a model's features.
 std::vector<signal::NormalizationStats> normalizations(const std::vector<formats::Recording>& recordings,
                                                        const std::vector<std::string>& paths, const model::Model& m,
                                                        const Settings& settings, training::NormalizationScope scope) {
   const auto min_samples = static_cast<std::size_t>(settings.min_level_walking_s * m.features.sample_rate_hz);
-  try {
-    return training::set_normalization(recordings, m.features, settings.normalization_margin_samples, min_samples,
-                                       scope);
-  } catch (const training::SetNormalizationError& e) {
-    throw std::runtime_error(paths[e.recording_index] + ": " + e.what());
-  }
+  return training::set_normalization_of_files(recordings, {paths.begin(), paths.end()}, m.features,
+                                              settings.normalization_margin_samples, min_samples, scope);
 }
 
 // One column per recording of the set, every model scored.
 std::vector<Column> evaluate_set(const std::vector<std::string>& paths,
-                                 const std::optional<model::Model> (&models)[kRoles], const Settings& settings) {
+                                 const Models& models, const Settings& settings) {
   std::vector<formats::Recording> recordings;
   std::vector<Column> columns;
   for (const auto& path : paths) {
@@ -148,7 +149,7 @@ void print_confusion(const char* title, const eval::Scores& s) {
   }
 }
 
-void write_scores_json(std::ofstream& out, const eval::Scores& s) {
+void write_scores_json(std::ostream& out, const eval::Scores& s) {
   const auto value = [](double v) { return std::isnan(v) ? std::string("null") : std::to_string(v); };
   out << "{\"phase_samples\": " << s.phase_samples << ", \"phase_mae_percent\": " << value(s.phase_mae_percent)
       << ", \"phase_rmse_percent\": " << value(s.phase_rmse_percent) << ", \"slope_samples\": " << s.slope_samples
@@ -162,7 +163,7 @@ void write_scores_json(std::ofstream& out, const eval::Scores& s) {
   out << "]}";
 }
 
-void write_column_json(std::ofstream& out, const Column& c) {
+void write_column_json(std::ostream& out, const Column& c) {
   out << "{\"name\": \"" << c.name << "\"";
   for (const auto& [kind, accumulators] : {std::pair{"steady", c.steady}, std::pair{"transitions", c.transitions}}) {
     out << ", \"" << kind << "\": {";
@@ -182,7 +183,7 @@ struct FigureRequest {
   double to_s = 30.0;
 };
 
-std::string draw_figure(const FigureRequest& request, const std::optional<model::Model> (&models)[kRoles],
+void draw_figure(const FigureRequest& request, const Models& models,
                         const Settings& settings) {
   const std::vector<formats::Recording> recording{formats::read_recording(request.recording_path)};
   gaitdds::tools::FigureModels figure_models;
@@ -199,7 +200,155 @@ std::string draw_figure(const FigureRequest& request, const std::optional<model:
   const plot::Figure figure = gaitdds::tools::prediction_figure(
       recording.front(), std::filesystem::path(request.recording_path).filename().string(), figure_models,
       request.from_s, request.to_s);
-  return plot::write_svg(figure, request.svg_path);
+  plot::write_svg(figure, request.svg_path);
+}
+
+// Everything the command line asks for.
+struct Request {
+  std::string model_paths[kRoles];
+  std::vector<std::string> train, validation, test;
+  Settings settings{eval::kPaperTransitionMarginSamples, eval::kPaperTransitionMarginSamples, 5.0};
+  std::optional<std::size_t> normalization_margin;
+  std::string normalization = "recording";
+  std::string json_path;
+  FigureRequest figure;
+};
+
+void add_options(CLI::App& app, Request& r) {
+  app.add_option("--estimator", r.model_paths[kEstimator], "gait phase / slope model file");
+  app.add_option("--classifier", r.model_paths[kClassifier], "mode classifier model file (300 ms window)");
+  app.add_option("--baseline", r.model_paths[kBaseline], "mode classifier without time history");
+  app.add_option("--train", r.train, "recordings of the training subjects (a Train column)");
+  app.add_option("--validation", r.validation, "recordings of the validation subjects (a Val column)");
+  app.add_option("test", r.test, "test recordings: a Test column and one column each")->required();
+  app.add_option("--margin-samples", r.settings.margin_samples, "samples excluded before and after each mode change")
+      ->capture_default_str();
+  app.add_option("--min-level-walking-s", r.settings.min_level_walking_s, "level walking needed for normalisation")
+      ->capture_default_str();
+  app.add_option(
+      "--normalization-margin-samples", r.normalization_margin,
+      "level walking this close to a mode change stays out of the normalisation (default: --margin-samples)");
+  app.add_option("--normalization", r.normalization,
+                 "recording: each by its own level walking (the paper); device: by all level walking of its subject "
+                 "and device in the set (the figure always uses its own)")
+      ->check(CLI::IsMember({"recording", "device"}))
+      ->capture_default_str();
+  app.add_flag("--columns-by-subject", r.settings.columns_by_subject,
+               "one test column per subject (metadata 'subject') instead of one per recording");
+  app.add_option("--json", r.json_path, "also write every score as JSON");
+  app.add_option("--figure", r.figure.svg_path, "draw estimates against the truth over time (SVG, Figures 3/4)");
+  app.add_option("--figure-recording", r.figure.recording_path, "recording to draw (default: the first test one)");
+  app.add_option("--figure-from-s", r.figure.from_s, "start of the drawn stretch")->capture_default_str();
+  app.add_option("--figure-to-s", r.figure.to_s, "end of the drawn stretch")->capture_default_str();
+}
+
+// A request that cannot run: exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void load_models(const Request& request, Models& models) {
+  try {
+    for (int r = 0; r < kRoles; ++r) {
+      if (!request.model_paths[r].empty()) {
+        models[r] = model::load_model(request.model_paths[r]);
+      }
+    }
+  } catch (const std::exception& e) {
+    throw UsageError(e.what());
+  }
+  if (!models[kEstimator] && !models[kClassifier] && !models[kBaseline]) {
+    throw UsageError("give at least one of --estimator, --classifier, --baseline");
+  }
+}
+
+// The set columns (Train, Val, Test, as given) and one column per test recording or subject.
+struct Columns {
+  std::vector<Column> sets;
+  std::vector<Column> tests;
+
+  [[nodiscard]] std::vector<const Column*> all() const {
+    std::vector<const Column*> columns;
+    for (const auto* group : {&sets, &tests}) {
+      for (const Column& c : *group) {
+        columns.push_back(&c);
+      }
+    }
+    return columns;
+  }
+};
+
+Columns evaluate_all(const Request& request, const Models& models) {
+  Columns columns;
+  for (const auto& [name, paths] : {std::pair{"Train", &request.train}, std::pair{"Val", &request.validation},
+                                    std::pair{"Test", &request.test}}) {
+    if (paths->empty()) {
+      continue;
+    }
+    Column set{name, {}, {}};
+    for (Column& column : evaluate_set(*paths, models, request.settings)) {
+      set.merge(column);
+      if (paths == &request.test) {
+        add_test_column(columns.tests, std::move(column));
+      }
+    }
+    columns.sets.push_back(std::move(set));
+  }
+  return columns;
+}
+
+void print_report(const Columns& columns, const Models& models, std::size_t margin_samples) {
+  char steady_title[160];
+  std::snprintf(steady_title, sizeof steady_title,
+                "Steady gait (samples more than %zu from a labelled mode change), as the paper's Table II:",
+                margin_samples);
+  print_table(steady_title, columns.all(), false);
+  print_table("Transitions (the samples excluded above):", columns.all(), true);
+  const Column& test_set = columns.sets.back();
+  if (models[kClassifier]) {
+    print_confusion("classifier, Test, steady", test_set.steady[kClassifier].scores());
+  }
+  if (models[kBaseline]) {
+    print_confusion("baseline, Test, steady", test_set.steady[kBaseline].scores());
+  }
+}
+
+void write_json(const Columns& columns, std::size_t margin_samples, const std::filesystem::path& path) {
+  io::write_file_atomically(path, [&](std::ostream& out) {
+    out << "{\"margin_samples\": " << margin_samples << ", \"columns\": [";
+    const std::vector<const Column*> all = columns.all();
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      out << (i ? ", " : "");
+      write_column_json(out, *all[i]);
+    }
+    out << "]}\n";
+  });
+}
+
+int run(Request& request) {
+  request.settings.normalization_margin_samples = request.normalization_margin.value_or(request.settings.margin_samples);
+  request.settings.scope = *training::parse_normalization_scope(request.normalization);
+  FigureRequest& figure = request.figure;
+  if (figure.recording_path.empty()) {
+    figure.recording_path = request.test.front();
+  }
+  if (!(figure.to_s > figure.from_s)) {
+    throw UsageError("--figure-to-s must be after --figure-from-s");
+  }
+  Models models;
+  load_models(request, models);
+  const Columns columns = evaluate_all(request, models);
+  print_report(columns, models, request.settings.margin_samples);
+  if (!request.json_path.empty()) {
+    write_json(columns, request.settings.margin_samples, request.json_path);
+  }
+  if (!figure.svg_path.empty()) {
+    draw_figure(figure, models, request.settings);
+    std::printf("\nwrote %s (%s, %.1f-%.1f s)\n", figure.svg_path.c_str(), figure.recording_path.c_str(), figure.from_s,
+                figure.to_s);
+  }
+  return 0;
 }
 
 }  // namespace
@@ -209,135 +358,17 @@ int main(int argc, char** argv) {
       "gait-eval: gait phase MAE (circular), slope MAE and mode accuracy of trained models in the layout\n"
       "of the paper's Table II. Each recording is normalised by its own level walking; samples within\n"
       "--margin-samples of a labelled mode change are scored separately (the paper excludes 258 = 1.29 s)."};
-  std::string model_paths[kRoles];
-  std::string json_path;
-  Settings settings{eval::kPaperTransitionMarginSamples, eval::kPaperTransitionMarginSamples, 5.0};
-  std::optional<std::size_t> normalization_margin;
-  std::string normalization = "recording";
-  std::vector<std::string> train, validation, test;
-  app.add_option("--estimator", model_paths[kEstimator], "gait phase / slope model file");
-  app.add_option("--classifier", model_paths[kClassifier], "mode classifier model file (300 ms window)");
-  app.add_option("--baseline", model_paths[kBaseline], "mode classifier without time history");
-  app.add_option("--train", train, "recordings of the training subjects (a Train column)");
-  app.add_option("--validation", validation, "recordings of the validation subjects (a Val column)");
-  app.add_option("test", test, "test recordings: a Test column and one column each")->required();
-  app.add_option("--margin-samples", settings.margin_samples, "samples excluded before and after each mode change")
-      ->capture_default_str();
-  app.add_option("--min-level-walking-s", settings.min_level_walking_s, "level walking needed for normalisation")
-      ->capture_default_str();
-  app.add_option(
-      "--normalization-margin-samples", normalization_margin,
-      "level walking this close to a mode change stays out of the normalisation (default: --margin-samples)");
-  app.add_option("--normalization", normalization,
-                 "recording: each by its own level walking (the paper); device: by all level walking of its subject "
-                 "and device in the set (the figure always uses its own)")
-      ->check(CLI::IsMember({"recording", "device"}))
-      ->capture_default_str();
-  app.add_flag("--columns-by-subject", settings.columns_by_subject,
-               "one test column per subject (metadata 'subject') instead of one per recording");
-  app.add_option("--json", json_path, "also write every score as JSON");
-  FigureRequest figure;
-  app.add_option("--figure", figure.svg_path, "draw estimates against the truth over time (SVG, Figures 3/4)");
-  app.add_option("--figure-recording", figure.recording_path, "recording to draw (default: the first test one)");
-  app.add_option("--figure-from-s", figure.from_s, "start of the drawn stretch")->capture_default_str();
-  app.add_option("--figure-to-s", figure.to_s, "end of the drawn stretch")->capture_default_str();
+  Request request;
+  add_options(app, request);
   CLI11_PARSE(app, argc, argv);
-  settings.normalization_margin_samples = normalization_margin.value_or(settings.margin_samples);
-  settings.scope = *training::parse_normalization_scope(normalization);
-  if (figure.recording_path.empty()) {
-    figure.recording_path = test.front();
-  }
-  if (!(figure.to_s > figure.from_s)) {
-    std::fprintf(stderr, "gait-eval: --figure-to-s must be after --figure-from-s\n");
-    return 2;
-  }
   util::keep_freed_memory_for_reuse();
-
-  std::optional<model::Model> models[kRoles];
   try {
-    for (int r = 0; r < kRoles; ++r) {
-      if (!model_paths[r].empty()) {
-        models[r] = model::load_model(model_paths[r]);
-      }
-    }
-  } catch (const std::exception& e) {
+    return run(request);
+  } catch (const UsageError& e) {
     std::fprintf(stderr, "gait-eval: %s\n", e.what());
     return 2;
-  }
-  if (!models[kEstimator] && !models[kClassifier] && !models[kBaseline]) {
-    std::fprintf(stderr, "gait-eval: give at least one of --estimator, --classifier, --baseline\n");
-    return 2;
-  }
-
-  std::vector<Column> sets;
-  std::vector<Column> test_columns;
-  try {
-    for (const auto& [name, paths] :
-         {std::pair{"Train", &train}, std::pair{"Val", &validation}, std::pair{"Test", &test}}) {
-      if (paths->empty()) {
-        continue;
-      }
-      Column set{name, {}, {}};
-      for (Column& column : evaluate_set(*paths, models, settings)) {
-        set.merge(column);
-        if (paths == &test) {
-          add_test_column(test_columns, std::move(column));
-        }
-      }
-      sets.push_back(std::move(set));
-    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gait-eval: %s\n", e.what());
     return 1;
   }
-
-  std::vector<const Column*> columns;
-  for (const auto& c : sets) {
-    columns.push_back(&c);
-  }
-  for (const auto& c : test_columns) {
-    columns.push_back(&c);
-  }
-  char steady_title[160];
-  std::snprintf(steady_title, sizeof steady_title,
-                "Steady gait (samples more than %zu from a labelled mode change), as the paper's Table II:",
-                settings.margin_samples);
-  print_table(steady_title, columns, false);
-  print_table("Transitions (the samples excluded above):", columns, true);
-  const Column& test_set = sets.back();
-  if (models[kClassifier]) {
-    print_confusion("classifier, Test, steady", test_set.steady[kClassifier].scores());
-  }
-  if (models[kBaseline]) {
-    print_confusion("baseline, Test, steady", test_set.steady[kBaseline].scores());
-  }
-
-  if (!json_path.empty()) {
-    std::ofstream out(json_path);
-    out << "{\"margin_samples\": " << settings.margin_samples << ", \"columns\": [";
-    for (std::size_t i = 0; i < columns.size(); ++i) {
-      out << (i ? ", " : "");
-      write_column_json(out, *columns[i]);
-    }
-    out << "]}\n";
-    if (!out) {
-      std::fprintf(stderr, "gait-eval: %s: cannot write\n", json_path.c_str());
-      return 1;
-    }
-  }
-  if (!figure.svg_path.empty()) {
-    std::string error;
-    try {
-      error = draw_figure(figure, models, settings);
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-    if (!error.empty()) {
-      std::fprintf(stderr, "gait-eval: %s\n", error.c_str());
-      return 1;
-    }
-    std::printf("\nwrote %s (%s, %.1f-%.1f s)\n", figure.svg_path.c_str(), figure.recording_path.c_str(), figure.from_s,
-                figure.to_s);
-  }
-  return 0;
 }

@@ -220,9 +220,10 @@ int main(int argc, char** argv) {
     json << "}\n";
   }
   if (!misses_path.empty()) {
-    const std::string error = io::write_file_atomically(misses_path, [&](std::ostream& out) { out << misses.str(); });
-    if (!error.empty()) {
-      std::fprintf(stderr, "gait-foot-events: %s\n", error.c_str());
+    try {
+      io::write_file_atomically(misses_path, [&](std::ostream& out) { out << misses.str(); });
+    } catch (const io::FileWriteError& e) {
+      std::fprintf(stderr, "gait-foot-events: %s\n", e.what());
       return 2;
     }
   }

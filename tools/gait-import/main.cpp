@@ -128,10 +128,7 @@ int main(int argc, char** argv) {
       }
     }
     const auto report_path = std::filesystem::path(out_dir) / "import-report.tsv";
-    const std::string error = io::write_file_atomically(report_path, [&](std::ostream& out) { out << report.str(); });
-    if (!error.empty()) {
-      throw formats::RecordingError(error);
-    }
+    io::write_file_atomically(report_path, [&](std::ostream& out) { out << report.str(); });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gait-import: %s\n", e.what());
     return 2;

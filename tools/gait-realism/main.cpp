@@ -7,8 +7,8 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -163,12 +163,7 @@ std::set<int> parse_subjects(const std::string& text) {
   return subjects;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{
-      "gait-realism: compares the simulator's stride-normalised mean sagittal angular rate and accelerations\n"
-      "with the same curves measured from HuGaDB, per mode (level walking, stair ascent, stair descent)."};
+struct Request {
   std::string hugadb_dir;
   std::string subjects_text;
   std::string json_path;
@@ -176,105 +171,142 @@ int main(int argc, char** argv) {
   std::string csv_path;
   double sensor_height_m = 0.20;
   double required_correlation = 0.0;
-  app.add_option("--hugadb", hugadb_dir, "HuGaDB folder (with Data/ and corrupted_gyro.tsv)")->required();
-  app.add_option("--subjects", subjects_text, "only these subjects, e.g. 1,2,3 (default: all)");
-  app.add_option("--sensor-height-m", sensor_height_m, "simulated sensor height above the ankle (mid-shin)")
+};
+
+// Real and simulated mean curves, indexed by mode_index().
+struct Comparison {
+  RealData data;
+  std::vector<eval::StrideCurves> real;
+  std::vector<eval::StrideCurves> simulated;
+
+  [[nodiscard]] bool has_strides(std::size_t m) const { return real[m].strides > 0 && simulated[m].strides > 0; }
+  [[nodiscard]] eval::CurveComparison channel(std::size_t m, std::size_t c) const {
+    return eval::compare_curves(simulated[m].mean[c], real[m].mean[c]);
+  }
+};
+
+Comparison compare(const Request& request) {
+  Comparison comparison;
+  comparison.data = read_hugadb(request.hugadb_dir, parse_subjects(request.subjects_text));
+  for (const formats::ModeLabel mode : kModes) {
+    comparison.real.push_back(comparison.data.averagers[mode_index(mode)].result());
+    comparison.simulated.push_back(simulate(mode, request.sensor_height_m));
+  }
+  return comparison;
+}
+
+// Prints one row per mode and channel; false when a mode has no strides or the
+// angular rate correlates less than required.
+bool print_table(const Comparison& comparison, double required_correlation) {
+  std::printf("HuGaDB: %zu shank recordings used, %zu skipped (corrupted gyroscope)\n", comparison.data.shanks_used,
+              comparison.data.skipped.size());
+  std::printf("%-4s %-18s %8s %8s %10s %10s %12s\n", "mode", "channel", "strides", "sim", "stride_s", "corr",
+              "amp_ratio");
+  bool meets = true;
+  for (const formats::ModeLabel mode : kModes) {
+    const std::size_t m = mode_index(mode);
+    const eval::StrideCurves& real = comparison.real[m];
+    const eval::StrideCurves& simulated = comparison.simulated[m];
+    if (!comparison.has_strides(m)) {
+      std::printf("%-4s no strides found (real %zu, simulated %zu)\n", formats::to_string(mode), real.strides,
+                  simulated.strides);
+      meets = false;
+      continue;
+    }
+    for (std::size_t c = 0; c < kChannelNames.size(); ++c) {
+      const eval::CurveComparison cmp = comparison.channel(m, c);
+      std::printf("%-4s %-18s %8zu %8zu %4.2f/%4.2f %10.3f %12.2f\n", formats::to_string(mode), kChannelNames[c],
+                  real.strides, simulated.strides, real.mean_stride_s, simulated.mean_stride_s, cmp.correlation,
+                  cmp.amplitude_ratio);
+      if (c == 0 && cmp.correlation < required_correlation) {
+        meets = false;
+      }
+    }
+  }
+  return meets;
+}
+
+void write_json(const Comparison& comparison, const std::filesystem::path& path) {
+  io::write_file_atomically(path, [&](std::ostream& json) {
+    json << "{\"shank_recordings_used\": " << comparison.data.shanks_used << ", \"modes\": {";
+    const char* separator = "";
+    for (const formats::ModeLabel mode : kModes) {
+      const std::size_t m = mode_index(mode);
+      if (!comparison.has_strides(m)) {
+        continue;
+      }
+      json << separator << "\"" << formats::to_string(mode) << "\": {\"real_strides\": " << comparison.real[m].strides
+           << ", \"real_stride_s\": " << comparison.real[m].mean_stride_s
+           << ", \"sim_stride_s\": " << comparison.simulated[m].mean_stride_s << ", \"channels\": {";
+      separator = ", ";
+      for (std::size_t c = 0; c < kChannelNames.size(); ++c) {
+        const eval::CurveComparison cmp = comparison.channel(m, c);
+        json << (c == 0 ? "" : ", ") << "\"" << kChannelNames[c] << "\": {\"correlation\": " << cmp.correlation
+             << ", \"amplitude_ratio\": " << cmp.amplitude_ratio << "}";
+      }
+      json << "}}";
+    }
+    json << "}}\n";
+  });
+}
+
+void write_curves_csv(const Comparison& comparison, const std::filesystem::path& path) {
+  io::write_file_atomically(path, [&](std::ostream& out) {
+    out << "mode,channel,percent_from_midswing,hugadb,sim\n";
+    for (const formats::ModeLabel mode : kModes) {
+      const std::size_t m = mode_index(mode);
+      const eval::StrideCurves& real = comparison.real[m];
+      const eval::StrideCurves& simulated = comparison.simulated[m];
+      for (std::size_t c = 0; c < kChannelNames.size() && !real.mean.empty() && !simulated.mean.empty(); ++c) {
+        const std::size_t points = real.mean[c].size();
+        for (std::size_t p = 0; p < points; ++p) {
+          out << formats::to_string(mode) << ',' << kChannelNames[c] << ','
+              << 100.0 * static_cast<double>(p) / static_cast<double>(points - 1) << ',' << real.mean[c][p] << ','
+              << simulated.mean[c][p] << '\n';
+        }
+      }
+    }
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "gait-realism: compares the simulator's stride-normalised mean sagittal angular rate and accelerations\n"
+      "with the same curves measured from HuGaDB, per mode (level walking, stair ascent, stair descent)."};
+  Request request;
+  app.add_option("--hugadb", request.hugadb_dir, "HuGaDB folder (with Data/ and corrupted_gyro.tsv)")->required();
+  app.add_option("--subjects", request.subjects_text, "only these subjects, e.g. 1,2,3 (default: all)");
+  app.add_option("--sensor-height-m", request.sensor_height_m, "simulated sensor height above the ankle (mid-shin)")
       ->capture_default_str();
-  app.add_option("--json", json_path, "write the comparison as JSON");
-  app.add_option("--plot", plot_path, "draw the curves into this SVG file");
-  app.add_option("--curves-csv", csv_path, "write the mean curves (mode, channel, point, hugadb, sim) as CSV");
-  app.add_option("--require-gyro-correlation", required_correlation,
+  app.add_option("--json", request.json_path, "write the comparison as JSON");
+  app.add_option("--plot", request.plot_path, "draw the curves into this SVG file");
+  app.add_option("--curves-csv", request.csv_path, "write the mean curves (mode, channel, point, hugadb, sim) as CSV");
+  app.add_option("--require-gyro-correlation", request.required_correlation,
                  "exit 1 if the sagittal angular rate correlates less than this in any mode");
   CLI11_PARSE(app, argc, argv);
 
-  std::vector<eval::StrideCurves> real;
-  std::vector<eval::StrideCurves> simulated;
-  RealData data;
+  bool meets = false;
   try {
-    data = read_hugadb(hugadb_dir, parse_subjects(subjects_text));
-    for (const formats::ModeLabel mode : kModes) {
-      real.push_back(data.averagers[mode_index(mode)].result());
-      simulated.push_back(simulate(mode, sensor_height_m));
+    const Comparison comparison = compare(request);
+    meets = print_table(comparison, request.required_correlation);
+    if (!request.json_path.empty()) {
+      write_json(comparison, request.json_path);
+    }
+    if (!request.plot_path.empty()) {
+      plot::write_svg(comparison_figure(comparison.real, comparison.simulated), request.plot_path);
+    }
+    if (!request.csv_path.empty()) {
+      write_curves_csv(comparison, request.csv_path);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gait-realism: %s\n", e.what());
     return 2;
   }
-  std::printf("HuGaDB: %zu shank recordings used, %zu skipped (corrupted gyroscope)\n", data.shanks_used,
-              data.skipped.size());
-  std::printf("%-4s %-18s %8s %8s %10s %10s %12s\n", "mode", "channel", "strides", "sim", "stride_s", "corr",
-              "amp_ratio");
-  bool meets = true;
-  std::ofstream json;
-  if (!json_path.empty()) {
-    json.open(json_path);
-    json << "{\"shank_recordings_used\": " << data.shanks_used << ", \"modes\": {";
-  }
-  for (const formats::ModeLabel mode : kModes) {
-    const std::size_t m = mode_index(mode);
-    if (real[m].strides == 0 || simulated[m].strides == 0) {
-      std::printf("%-4s no strides found (real %zu, simulated %zu)\n", formats::to_string(mode), real[m].strides,
-                  simulated[m].strides);
-      meets = false;
-      continue;
-    }
-    if (json.is_open()) {
-      json << (m == 0 ? "" : ", ") << "\"" << formats::to_string(mode) << "\": {\"real_strides\": " << real[m].strides
-           << ", \"real_stride_s\": " << real[m].mean_stride_s << ", \"sim_stride_s\": " << simulated[m].mean_stride_s
-           << ", \"channels\": {";
-    }
-    for (std::size_t c = 0; c < kChannelNames.size(); ++c) {
-      const eval::CurveComparison cmp = eval::compare_curves(simulated[m].mean[c], real[m].mean[c]);
-      std::printf("%-4s %-18s %8zu %8zu %4.2f/%4.2f %10.3f %12.2f\n", formats::to_string(mode), kChannelNames[c],
-                  real[m].strides, simulated[m].strides, real[m].mean_stride_s, simulated[m].mean_stride_s,
-                  cmp.correlation, cmp.amplitude_ratio);
-      if (c == 0 && cmp.correlation < required_correlation) {
-        meets = false;
-      }
-      if (json.is_open()) {
-        json << (c == 0 ? "" : ", ") << "\"" << kChannelNames[c] << "\": {\"correlation\": " << cmp.correlation
-             << ", \"amplitude_ratio\": " << cmp.amplitude_ratio << "}";
-      }
-    }
-    if (json.is_open()) {
-      json << "}}";
-    }
-  }
-  if (json.is_open()) {
-    json << "}}\n";
-    if (!json) {
-      std::fprintf(stderr, "gait-realism: %s: cannot write\n", json_path.c_str());
-      return 2;
-    }
-  }
-  if (!plot_path.empty()) {
-    if (const std::string error = plot::write_svg(comparison_figure(real, simulated), plot_path); !error.empty()) {
-      std::fprintf(stderr, "gait-realism: %s\n", error.c_str());
-      return 2;
-    }
-  }
-  if (!csv_path.empty()) {
-    const std::string error = io::write_file_atomically(csv_path, [&](std::ostream& out) {
-      out << "mode,channel,percent_from_midswing,hugadb,sim\n";
-      for (const formats::ModeLabel mode : kModes) {
-        const std::size_t m = mode_index(mode);
-        for (std::size_t c = 0; c < kChannelNames.size() && !real[m].mean.empty() && !simulated[m].mean.empty(); ++c) {
-          const std::size_t points = real[m].mean[c].size();
-          for (std::size_t p = 0; p < points; ++p) {
-            out << formats::to_string(mode) << ',' << kChannelNames[c] << ','
-                << 100.0 * static_cast<double>(p) / static_cast<double>(points - 1) << ',' << real[m].mean[c][p] << ','
-                << simulated[m].mean[c][p] << '\n';
-          }
-        }
-      }
-    });
-    if (!error.empty()) {
-      std::fprintf(stderr, "gait-realism: %s\n", error.c_str());
-      return 2;
-    }
-  }
-  if (!meets && required_correlation > 0.0) {
-    std::printf("gait-realism: sagittal angular rate correlation below %.2f in some mode\n", required_correlation);
+  if (!meets && request.required_correlation > 0.0) {
+    std::printf("gait-realism: sagittal angular rate correlation below %.2f in some mode\n",
+                request.required_correlation);
     return 1;
   }
   return 0;

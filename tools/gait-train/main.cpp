@@ -2,10 +2,8 @@
 // from labelled recordings (docs/training.md).
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <string>
 
@@ -14,6 +12,7 @@
 #include "gaitdds/offline/formats/recording.hpp"
 #include "gaitdds/offline/training/dataset.hpp"
 #include "gaitdds/offline/training/train_config.hpp"
+#include "gaitdds/offline/training/train_model.hpp"
 
 namespace {
 
@@ -23,15 +22,6 @@ using namespace gaitdds::offline;
 std::atomic<bool> g_stop_requested{false};
 
 void request_stop(int /*signal*/) { g_stop_requested.store(true); }
-
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
 
 std::string duration_text(double seconds) {
   const auto s = static_cast<long>(seconds + 0.5);
@@ -57,13 +47,8 @@ std::vector<training::LabelledWindows> load_set(const training::TrainConfig& con
     }
   }
   const auto min_samples = static_cast<std::size_t>(config.min_level_walking_s * config.features.sample_rate_hz);
-  std::vector<signal::NormalizationStats> stats;
-  try {
-    stats = training::set_normalization(recordings, config.features, config.normalization_margin_samples, min_samples,
-                                        config.normalization);
-  } catch (const training::SetNormalizationError& e) {
-    throw std::runtime_error(paths[e.recording_index].string() + ": " + e.what());
-  }
+  const std::vector<signal::NormalizationStats> stats = training::set_normalization_of_files(
+      recordings, paths, config.features, config.normalization_margin_samples, min_samples, config.normalization);
   std::vector<training::LabelledWindows> set;
   for (std::size_t i = 0; i < recordings.size(); ++i) {
     set.push_back(
@@ -92,34 +77,14 @@ class TrainingLog {
   std::ofstream out_;
 };
 
-model::Model new_model(const training::TrainConfig& config, const training::Dataset& train) {
-  model::Model model;
-  model.kind = config.kind();
-  model.features = config.features;
-  model.output_names = training::output_names(config.kind());
-  model.scaling = config.kind() == model::ModelKind::Estimator ? model::OutputScaling::fit(train.targets, train.mask)
-                                                               : model::OutputScaling::identity(3);
-  model.network = nn::Mlp<float>(config.architecture());
-  model.network.initialize_glorot_uniform(config.options.seed);
-  return model;
-}
-
-// Fine-tuning keeps the model's output scaling, so its weights mean what they
-// meant; its features must be the ones the configuration asks for.
-model::Model initial_model(const training::TrainConfig& config) {
-  model::Model model = model::load_model(config.initial_model);
-  const std::string where = config.initial_model.string() + ": initial_model: ";
-  if (model.kind != config.kind()) {
-    throw training::TrainConfigError(where + "is of kind " + to_string(model.kind) +
-                                     ", the configuration trains kind " + to_string(config.kind()));
-  }
-  if (!(model.features == config.features)) {
-    throw training::TrainConfigError(where + "its features (window " +
-                                     std::to_string(model.features.window_length_samples) +
-                                     " samples, filters, rate) differ from the configuration's");
-  }
-  std::printf("fine-tuning %s (%s)\n", config.initial_model.string().c_str(), model.model_id.c_str());
-  return model;
+void print_epoch(const training::EpochReport& r, const nn::TrainingOptions& o) {
+  const std::size_t patience_left = o.patience - (r.epoch - r.best_epoch);
+  std::printf(
+      "epoch %4zu  train %.5f  val %.5f  best %zu (%.5f)  %.1f s  left: at most %s, early stop in %zu epochs "
+      "without improvement\n",
+      r.epoch, r.train_loss, r.validation_loss, r.best_epoch, r.best_validation_loss, r.seconds,
+      duration_text(r.seconds * static_cast<double>(o.max_epochs - r.epoch)).c_str(), patience_left);
+  std::fflush(stdout);
 }
 
 int run(const training::TrainConfig& config, const std::filesystem::path& config_folder) {
@@ -131,11 +96,9 @@ int run(const training::TrainConfig& config, const std::filesystem::path& config
       training::make_dataset(config.kind(), train_set, config.skip_near_mode_change, config.balance_modes);
   training::Dataset validation = training::make_dataset(config.kind(), validation_set, config.skip_near_mode_change);
   std::printf("training samples: %zu, validation samples: %zu\n", train.samples(), validation.samples());
-
-  model::Model model = config.initial_model.empty() ? new_model(config, train) : initial_model(config);
-  model.model_id = config.model_id;
-  model.scaling.normalize_in_place(train.targets);
-  model.scaling.normalize_in_place(validation.targets);
+  if (!config.initial_model.empty()) {
+    std::printf("fine-tuning %s\n", config.initial_model.string().c_str());
+  }
 
   TrainingLog log(config.log);
   const nn::TrainingOptions& o = config.options;
@@ -144,40 +107,28 @@ int run(const training::TrainConfig& config, const std::filesystem::path& config
               static_cast<unsigned long long>(o.seed), o.threads);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  const auto on_epoch = [&](const training::EpochReport& r) {
+  training::TrainingHooks hooks;
+  hooks.on_epoch = [&](const training::EpochReport& r) {
     log.add(r);
-    const std::size_t patience_left = o.patience - (r.epoch - r.best_epoch);
-    std::printf(
-        "epoch %4zu  train %.5f  val %.5f  best %zu (%.5f)  %.1f s  left: at most %s, early stop in %zu epochs "
-        "without improvement\n",
-        r.epoch, r.train_loss, r.validation_loss, r.best_epoch, r.best_validation_loss, r.seconds,
-        duration_text(r.seconds * static_cast<double>(o.max_epochs - r.epoch)).c_str(), patience_left);
-    std::fflush(stdout);
+    print_epoch(r, o);
   };
-  const training::TrainingResult result =
-      training::Trainer(o).fit(model.network, train, validation, on_epoch, [] { return g_stop_requested.load(); });
+  hooks.stop_requested = [] { return g_stop_requested.load(); };
+  training::TrainedModel trained = training::train_model(config, std::move(train), std::move(validation), hooks);
 
+  const training::TrainingResult& result = trained.result;
   if (result.best_epoch == 0) {
     std::fprintf(stderr, "gait-train: interrupted before the first epoch ended: no model written\n");
     return 130;
   }
-  const training::EpochReport& best = result.history[result.best_epoch - 1];
-  model::TrainingMetadata& meta = model.training;
   // Relative to the configuration file, as its author wrote them: no build paths in a shipped model.
   for (const auto& p : config.train) {
-    meta.data.push_back(p.lexically_relative(config_folder).string());
+    trained.model.training.data.push_back(p.lexically_relative(config_folder).string());
   }
-  meta.seed = o.seed;
-  meta.epochs_run = result.history.size();
-  meta.best_epoch = result.best_epoch;
-  meta.train_loss = best.train_loss;
-  meta.validation_loss = best.validation_loss;
-  meta.created_utc = utc_now();
-  meta.options = o;
-  model::save_model(model, config.output);
+  model::save_model(trained.model, config.output);
 
   const char* why =
       result.interrupted ? "interrupted (Ctrl-C)" : (result.early_stopped ? "early stopping" : "max_epochs reached");
+  const model::TrainingMetadata& meta = trained.model.training;
   std::printf("%s after %zu epochs; best epoch %zu, validation loss %.5f\n", why, meta.epochs_run, meta.best_epoch,
               meta.validation_loss);
   std::printf("wrote %s and %s\n", config.output.string().c_str(), config.log.string().c_str());

@@ -4,22 +4,21 @@
 
 namespace gaitdds::core::io {
 
-std::string write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
+void write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
   const std::filesystem::path temporary = path.string() + ".partial";
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     write(out);
     out.flush();
     if (!out) {
-      return temporary.string() + ": cannot write";
+      throw FileWriteError(temporary.string() + ": cannot write");
     }
   }
   std::error_code error;
   std::filesystem::rename(temporary, path, error);
   if (error) {
-    return path.string() + ": cannot rename " + temporary.string() + ": " + error.message();
+    throw FileWriteError(path.string() + ": cannot rename " + temporary.string() + ": " + error.message());
   }
-  return "";
 }
 
 }  // namespace gaitdds::core::io

@@ -88,11 +88,12 @@ void save_calibration_file(const CalibrationSet& calibration, const std::filesys
   }
   out << YAML::EndSeq << YAML::EndMap;
 
-  const std::string error = write_file_atomically(path, [&](std::ostream& file) {
-    file << "# gaitdds per-device feature normalisation (docs/calibration.md)\n" << out.c_str() << "\n";
-  });
-  if (!error.empty()) {
-    throw ConfigError(error);
+  try {
+    write_file_atomically(path, [&](std::ostream& file) {
+      file << "# gaitdds per-device feature normalisation (docs/calibration.md)\n" << out.c_str() << "\n";
+    });
+  } catch (const FileWriteError& e) {
+    throw ConfigError(e.what());
   }
 }
 

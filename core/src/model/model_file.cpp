@@ -188,14 +188,15 @@ void save_model(const Model& model, const std::filesystem::path& path) {
   }
   const std::vector<float> flat = flatten_weights(model.network);
   const std::string header = header_yaml(model, flat);
-  const std::string error = io::write_file_atomically(path, [&](std::ostream& out) {
-    out << kMagic << "\n"
-        << "header_bytes: " << header.size() << "\n"
-        << header;
-    out.write(reinterpret_cast<const char*>(flat.data()), static_cast<std::streamsize>(flat.size() * sizeof(float)));
-  });
-  if (!error.empty()) {
-    throw ModelFileError(error);
+  try {
+    io::write_file_atomically(path, [&](std::ostream& out) {
+      out << kMagic << "\n"
+          << "header_bytes: " << header.size() << "\n"
+          << header;
+      out.write(reinterpret_cast<const char*>(flat.data()), static_cast<std::streamsize>(flat.size() * sizeof(float)));
+    });
+  } catch (const io::FileWriteError& e) {
+    throw ModelFileError(e.what());
   }
 }
 

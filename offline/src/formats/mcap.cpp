@@ -151,38 +151,43 @@ class FieldReader {
 
 Writer::~Writer() {
   if (file_ != nullptr) {
-    (void)close();
+    try {
+      close();
+    } catch (const McapError&) {
+      // The file stays as far as it was flushed; nobody is left to tell.
+    }
   }
 }
 
-std::string Writer::fail(const std::string& what) {
+void Writer::fail(const std::string& what) {
   error_ = path_.string() + ": " + what + (errno != 0 ? std::string(": ") + std::strerror(errno) : "");
   if (file_ != nullptr) {
     std::fclose(file_);
     file_ = nullptr;
   }
-  return error_;
+  throw McapError(error_);
 }
 
-std::string Writer::put(const std::vector<std::uint8_t>& bytes) {
+void Writer::throw_closed() const { throw McapError(error_.empty() ? path_.string() + ": not open" : error_); }
+
+void Writer::put(const std::vector<std::uint8_t>& bytes) {
   if (file_ == nullptr) {
-    return error_.empty() ? path_.string() + ": not open" : error_;
+    throw_closed();
   }
   errno = 0;
   if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
-    return fail("write failed");
+    fail("write failed");
   }
   offset_ += bytes.size();
-  return "";
 }
 
-std::string Writer::open(const std::filesystem::path& path, const std::string& library) {
+void Writer::open(const std::filesystem::path& path, const std::string& library) {
   path_ = path;
   error_.clear();
   errno = 0;
   file_ = std::fopen(path.c_str(), "wb");
   if (file_ == nullptr) {
-    return fail("cannot create recording");
+    fail("cannot create recording");
   }
   offset_ = 0;
   schemas_.clear();
@@ -193,26 +198,24 @@ std::string Writer::open(const std::filesystem::path& path, const std::string& l
   chunk_indexes_.clear();
   message_count_ = 0;
   first_log_time_ns_ = last_log_time_ns_ = 0;
-  if (auto e = put(std::vector<std::uint8_t>(kMagic.begin(), kMagic.end())); !e.empty()) {
-    return e;
-  }
+  put(std::vector<std::uint8_t>(kMagic.begin(), kMagic.end()));
   RecordBuilder header(kHeader);
-  return put(header.string("").string(library).finish());
+  put(header.string("").string(library).finish());
 }
 
-std::string Writer::add_schema(const Schema& schema) {
+void Writer::add_schema(const Schema& schema) {
   schemas_.push_back(schema);
-  return put(schema_record(schema));
+  put(schema_record(schema));
 }
 
-std::string Writer::add_channel(const Channel& channel) {
+void Writer::add_channel(const Channel& channel) {
   channels_.push_back(channel);
-  return put(channel_record(channel));
+  put(channel_record(channel));
 }
 
-std::string Writer::write(const Message& m) {
+void Writer::write(const Message& m) {
   if (file_ == nullptr) {
-    return error_.empty() ? path_.string() + ": not open" : error_;
+    throw_closed();
   }
   RecordBuilder r(kMessage);
   r.integer(m.channel_id).integer(m.sequence).integer(m.log_time_ns).integer(m.publish_time_ns).bytes(m.data);
@@ -230,12 +233,11 @@ std::string Writer::write(const Message& m) {
   last_log_time_ns_ = std::max(last_log_time_ns_, m.log_time_ns);
   ++message_count_;
   ++channel_message_counts_[m.channel_id];
-  return "";
 }
 
-std::string Writer::write_chunk() {
+void Writer::write_chunk() {
   if (chunk_message_index_.empty()) {
-    return "";
+    return;
   }
   const auto* records = reinterpret_cast<const std::byte*>(chunk_.data());
   RecordBuilder chunk(kChunk);
@@ -249,9 +251,7 @@ std::string Writer::write_chunk() {
   ChunkIndex index{chunk_start_ns_, chunk_end_ns_, offset_, 0, {}, 0, chunk_.size()};
   const std::vector<std::uint8_t> chunk_record = chunk.finish();
   index.length = chunk_record.size();
-  if (auto e = put(chunk_record); !e.empty()) {
-    return e;
-  }
+  put(chunk_record);
   const std::uint64_t message_index_start = offset_;
   for (const auto& [channel, entries] : chunk_message_index_) {
     RecordBuilder message_index(kMessageIndex);
@@ -260,52 +260,38 @@ std::string Writer::write_chunk() {
       message_index.integer(log_time).integer(chunk_offset);
     }
     index.message_index_offsets[channel] = offset_;
-    if (auto e = put(message_index.finish()); !e.empty()) {
-      return e;
-    }
+    put(message_index.finish());
   }
   index.message_index_length = offset_ - message_index_start;
   chunk_indexes_.push_back(std::move(index));
   chunk_.clear();
   chunk_message_index_.clear();
-  return "";
 }
 
-std::string Writer::flush() {
+void Writer::flush() {
   if (file_ == nullptr) {
-    return error_.empty() ? path_.string() + ": not open" : error_;
+    throw_closed();
   }
-  if (auto e = write_chunk(); !e.empty()) {
-    return e;
-  }
+  write_chunk();
   errno = 0;
   if (std::fflush(file_) != 0) {
-    return fail("write failed");
+    fail("write failed");
   }
-  return "";
 }
 
-std::string Writer::close() {
+void Writer::close() {
   if (file_ == nullptr) {
-    return error_;
+    throw_closed();
   }
-  if (auto e = write_chunk(); !e.empty()) {
-    return e;
-  }
+  write_chunk();
   RecordBuilder data_end(kDataEnd);
-  if (auto e = put(data_end.integer(std::uint32_t{0}).finish()); !e.empty()) {
-    return e;
-  }
+  put(data_end.integer(std::uint32_t{0}).finish());
   const std::uint64_t summary_start = offset_;
   for (const Schema& s : schemas_) {
-    if (auto e = put(schema_record(s)); !e.empty()) {
-      return e;
-    }
+    put(schema_record(s));
   }
   for (const Channel& c : channels_) {
-    if (auto e = put(channel_record(c)); !e.empty()) {
-      return e;
-    }
+    put(channel_record(c));
   }
   for (const ChunkIndex& c : chunk_indexes_) {
     RecordBuilder index(kChunkIndex);
@@ -315,9 +301,7 @@ std::string Writer::close() {
       index.integer(channel).integer(offset);
     }
     index.integer(c.message_index_length).string("").integer(c.records_size).integer(c.records_size);
-    if (auto e = put(index.finish()); !e.empty()) {
-      return e;
-    }
+    put(index.finish());
   }
   RecordBuilder statistics(kStatistics);
   statistics.integer(message_count_)
@@ -329,24 +313,16 @@ std::string Writer::close() {
       .integer(first_log_time_ns_)
       .integer(last_log_time_ns_)
       .count_map(channel_message_counts_);
-  if (auto e = put(statistics.finish()); !e.empty()) {
-    return e;
-  }
+  put(statistics.finish());
   RecordBuilder footer(kFooter);
-  if (auto e = put(footer.integer(summary_start).integer(std::uint64_t{0}).integer(std::uint32_t{0}).finish());
-      !e.empty()) {
-    return e;
-  }
-  if (auto e = put(std::vector<std::uint8_t>(kMagic.begin(), kMagic.end())); !e.empty()) {
-    return e;
-  }
+  put(footer.integer(summary_start).integer(std::uint64_t{0}).integer(std::uint32_t{0}).finish());
+  put(std::vector<std::uint8_t>(kMagic.begin(), kMagic.end()));
   errno = 0;
   if (std::fflush(file_) != 0 || ::fsync(::fileno(file_)) != 0) {
-    return fail("write failed");
+    fail("write failed");
   }
   std::fclose(file_);
   file_ = nullptr;
-  return "";
 }
 
 namespace {

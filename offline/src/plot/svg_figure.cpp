@@ -255,9 +255,9 @@ std::string render_svg(const Figure& figure) {
   return svg.str();
 }
 
-std::string write_svg(const Figure& figure, const std::filesystem::path& path) {
+void write_svg(const Figure& figure, const std::filesystem::path& path) {
   const std::string text = render_svg(figure);
-  return io::write_file_atomically(path, [&](std::ostream& out) { out << text; });
+  io::write_file_atomically(path, [&](std::ostream& out) { out << text; });
 }
 
 }  // namespace gaitdds::offline::plot

@@ -93,6 +93,18 @@ std::vector<signal::NormalizationStats> set_normalization(const std::vector<form
   return stats;
 }
 
+std::vector<signal::NormalizationStats> set_normalization_of_files(const std::vector<formats::Recording>& recordings,
+                                                                   const std::vector<std::filesystem::path>& paths,
+                                                                   const signal::FeatureConfig& features,
+                                                                   std::size_t margin_samples, std::size_t min_samples,
+                                                                   NormalizationScope scope) {
+  try {
+    return set_normalization(recordings, features, margin_samples, min_samples, scope);
+  } catch (const SetNormalizationError& e) {
+    throw std::runtime_error(paths.at(e.recording_index).string() + ": " + e.what());
+  }
+}
+
 LabelledWindows window_recording(const formats::Recording& recording, const signal::FeatureConfig& features,
                                  const signal::NormalizationStats& stats, std::size_t margin_samples) {
   LabelledWindows out;

@@ -54,20 +54,17 @@ void RecordingFiles::open_next_locked() {
     return;
   }
   const std::filesystem::path path = next_path_locked();
-  std::string error = writer_.open(path, "gaitdds recorder");
-  // One schema per type; schema ids follow the channel ids (1-based).
-  for (std::size_t i = 0; i < channels_.size() && error.empty(); ++i) {
-    const auto id = static_cast<std::uint16_t>(i + 1);
-    error = writer_.add_schema({id, channels_[i].type_name, "omgidl", idl_text_});
-    if (error.empty()) {
-      error = writer_.add_channel({id, id, channels_[i].topic, "cdr", {}});
+  try {
+    writer_.open(path, "gaitdds recorder");
+    // One schema per type; schema ids follow the channel ids (1-based).
+    for (std::size_t i = 0; i < channels_.size(); ++i) {
+      const auto id = static_cast<std::uint16_t>(i + 1);
+      writer_.add_schema({id, channels_[i].type_name, "omgidl", idl_text_});
+      writer_.add_channel({id, id, channels_[i].topic, "cdr", {}});
     }
-  }
-  if (error.empty()) {
-    error = writer_.flush();
-  }
-  if (!error.empty()) {
-    record_error_locked(error);
+    writer_.flush();
+  } catch (const mcap::McapError& e) {
+    record_error_locked(e.what());
     return;
   }
   opened_at_ = std::chrono::steady_clock::now();
@@ -80,8 +77,10 @@ void RecordingFiles::close_locked() {
   if (!writer_.is_open()) {
     return;
   }
-  if (const std::string error = writer_.close(); !error.empty()) {
-    record_error_locked(error);
+  try {
+    writer_.close();
+  } catch (const mcap::McapError& e) {
+    record_error_locked(e.what());
     return;
   }
   ++stats_.files_closed;
@@ -97,11 +96,12 @@ void RecordingFiles::write(std::size_t channel_index, std::uint32_t sequence, st
     ++stats_.messages_dropped;
     return;
   }
-  const std::string error = writer_.write(
-      {static_cast<std::uint16_t>(channel_index + 1), sequence, log_time_ns, publish_time_ns, std::move(cdr)});
-  if (!error.empty()) {
+  try {
+    writer_.write(
+        {static_cast<std::uint16_t>(channel_index + 1), sequence, log_time_ns, publish_time_ns, std::move(cdr)});
+  } catch (const mcap::McapError& e) {
     ++stats_.messages_dropped;
-    record_error_locked(error);
+    record_error_locked(e.what());
     return;
   }
   ++stats_.messages_written;
@@ -116,8 +116,10 @@ void RecordingFiles::tick() {
     }
     return;
   }
-  if (const std::string error = writer_.flush(); !error.empty()) {
-    record_error_locked(error);
+  try {
+    writer_.flush();
+  } catch (const mcap::McapError& e) {
+    record_error_locked(e.what());
     return;
   }
   if (writer_.bytes_written() >= options_.rotate_bytes || now - opened_at_ >= options_.rotate_after) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 #include "gaitdds/offline/realtime_names.hpp"
@@ -41,8 +42,14 @@ struct Message {
   std::vector<std::uint8_t> data;
 };
 
-// Writes one MCAP file. Every call returns "" or a one-line error naming the
-// file; after an error the writer is closed and further calls fail the same way.
+// A write that failed: "<file>: <what>: <errno text>", one line.
+class McapError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Writes one MCAP file. Every call throws McapError naming the file when it
+// fails; after an error the writer is closed and further calls throw the same.
 class Writer {
  public:
   Writer() = default;
@@ -50,16 +57,16 @@ class Writer {
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
-  [[nodiscard]] std::string open(const std::filesystem::path& path, const std::string& library);
-  [[nodiscard]] std::string add_schema(const Schema& schema);
-  [[nodiscard]] std::string add_channel(const Channel& channel);
+  void open(const std::filesystem::path& path, const std::string& library);
+  void add_schema(const Schema& schema);
+  void add_channel(const Channel& channel);
   // Adds the message to the current chunk (in memory until the next flush).
-  [[nodiscard]] std::string write(const Message& message);
+  void write(const Message& message);
   // Writes the current chunk and hands everything to the kernel: after this
   // a SIGKILL loses nothing.
-  [[nodiscard]] std::string flush();
+  void flush();
   // Writes Data End, the summary and the Footer, syncs and closes.
-  [[nodiscard]] std::string close();
+  void close();
 
   [[nodiscard]] bool is_open() const { return file_ != nullptr; }
   [[nodiscard]] std::uint64_t bytes_written() const { return offset_ + chunk_.size(); }
@@ -72,9 +79,10 @@ class Writer {
     std::map<std::uint16_t, std::uint64_t> message_index_offsets;
     std::uint64_t message_index_length, records_size;
   };
-  [[nodiscard]] std::string put(const std::vector<std::uint8_t>& bytes);
-  [[nodiscard]] std::string write_chunk();
-  [[nodiscard]] std::string fail(const std::string& what);
+  void put(const std::vector<std::uint8_t>& bytes);
+  void write_chunk();
+  [[noreturn]] void fail(const std::string& what);
+  [[noreturn]] void throw_closed() const;
 
   std::FILE* file_ = nullptr;
   std::filesystem::path path_;

@@ -38,8 +38,8 @@ struct Figure {
 
 [[nodiscard]] std::string render_svg(const Figure& figure);
 
-// Writes the SVG atomically; returns "" or the one-line reason naming the file.
-[[nodiscard]] std::string write_svg(const Figure& figure, const std::filesystem::path& path);
+// Writes the SVG atomically; throws io::FileWriteError naming the file.
+void write_svg(const Figure& figure, const std::filesystem::path& path);
 
 // Round tick positions (1, 2 or 5 × 10ⁿ apart) covering [low, high].
 [[nodiscard]] std::vector<double> nice_ticks(double low, double high, int approximate_count);

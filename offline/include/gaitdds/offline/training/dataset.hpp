@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -52,6 +53,13 @@ class SetNormalizationError : public signal::NormalizationError {
 [[nodiscard]] std::vector<signal::NormalizationStats> set_normalization(
     const std::vector<formats::Recording>& recordings, const signal::FeatureConfig& features,
     std::size_t margin_samples, std::size_t min_samples, NormalizationScope scope);
+
+// set_normalization of recordings read from `paths` (in the same order); throws
+// std::runtime_error "<path>: <problem>" for the recording that falls short.
+[[nodiscard]] std::vector<signal::NormalizationStats> set_normalization_of_files(
+    const std::vector<formats::Recording>& recordings, const std::vector<std::filesystem::path>& paths,
+    const signal::FeatureConfig& features, std::size_t margin_samples, std::size_t min_samples,
+    NormalizationScope scope);
 
 // Network inputs of one recording with the labels of the sample that
 // completed each window.
