@@ -49,7 +49,7 @@ PseudoTerminal::~PseudoTerminal() {
   ::close(master_fd_);
 }
 
-bool PseudoTerminal::write(std::span<const std::uint8_t> bytes) {
+WriteResult PseudoTerminal::write(std::span<const std::uint8_t> bytes) {
   std::size_t written = 0;
   while (written < bytes.size()) {
     const ssize_t n = ::write(master_fd_, bytes.data() + written, bytes.size() - written);
@@ -65,9 +65,9 @@ bool PseudoTerminal::write(std::span<const std::uint8_t> bytes) {
     if (n < 0 && errno == EINTR) {
       continue;
     }
-    return false;  // buffer full (nobody reads) or the pty is gone
+    return WriteResult::NotSent;  // buffer full (nobody reads) or the pty is gone
   }
-  return true;
+  return WriteResult::Sent;
 }
 
 ReadResult PseudoTerminal::read(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout) {

@@ -122,11 +122,11 @@ ReadResult SerialLink::read(std::span<std::uint8_t> buffer, std::chrono::millise
   return {0, false};
 }
 
-bool SerialLink::write(std::span<const std::uint8_t> bytes) {
+WriteResult SerialLink::write(std::span<const std::uint8_t> bytes) {
   std::lock_guard lock(write_mutex_);
   const int fd = fd_;
   if (fd < 0) {
-    return false;
+    return WriteResult::NotSent;
   }
   std::size_t written = 0;
   int stalls = 0;
@@ -141,9 +141,9 @@ bool SerialLink::write(std::span<const std::uint8_t> bytes) {
       ::poll(&pfd, 1, 1);
       continue;
     }
-    return false;  // the reader thread notices the dead device and reconnects
+    return WriteResult::NotSent;  // the reader thread notices the dead device and reconnects
   }
-  return true;
+  return WriteResult::Sent;
 }
 
 }  // namespace gaitdds::mcu_link

@@ -99,18 +99,18 @@ ReadResult UdpLink::read(std::span<std::uint8_t> buffer, std::chrono::millisecon
   return {static_cast<std::size_t>(n), true};
 }
 
-bool UdpLink::write(std::span<const std::uint8_t> bytes) {
+WriteResult UdpLink::write(std::span<const std::uint8_t> bytes) {
   std::optional<sockaddr_in> peer;
   {
     std::lock_guard lock(peer_mutex_);
     peer = peer_;
   }
   if (!peer) {
-    return false;
+    return WriteResult::NotSent;
   }
   const ssize_t n =
       ::sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&*peer), sizeof *peer);
-  return n == static_cast<ssize_t>(bytes.size());
+  return n == static_cast<ssize_t>(bytes.size()) ? WriteResult::Sent : WriteResult::NotSent;
 }
 
 }  // namespace gaitdds::mcu_link

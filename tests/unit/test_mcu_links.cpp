@@ -53,12 +53,12 @@ TEST_F(PtyLinkTest, BytesTravelBothWaysUnchanged) {
   ASSERT_TRUE(bridge.is_open());
   // Raw mode: 0x00, 0x0A (LF), 0x0D (CR), 0x03 (Ctrl-C), 0x11 (XON) pass untouched.
   const Bytes tricky = {0x00, 0x0A, 0x0D, 0x03, 0x11, 0x13, 0x7F, 0xFF};
-  ASSERT_TRUE(mcu.write(tricky));
-  ASSERT_TRUE(mcu.write(kFrame));
+  ASSERT_EQ(mcu.write(tricky), WriteResult::Sent);
+  ASSERT_EQ(mcu.write(kFrame), WriteResult::Sent);
   Bytes expected = tricky;
   expected.insert(expected.end(), kFrame.begin(), kFrame.end());
   EXPECT_EQ(read_bytes(bridge, expected.size()), expected);
-  ASSERT_TRUE(bridge.write(kFrame));
+  ASSERT_EQ(bridge.write(kFrame), WriteResult::Sent);
   EXPECT_EQ(read_bytes(mcu, kFrame.size()), kFrame);
 }
 
@@ -69,9 +69,9 @@ TEST_F(PtyLinkTest, ReconnectsWhenTheDeviceDisappearsAndReturns) {
   ASSERT_TRUE(bridge.is_open());
   mcu.reset();  // the cable is pulled
   EXPECT_TRUE(goes_down(bridge));
-  EXPECT_FALSE(bridge.write(kFrame));
+  EXPECT_EQ(bridge.write(kFrame), WriteResult::NotSent);
   mcu = std::make_unique<PseudoTerminal>(path);  // plugged in again (a new pty behind the same path)
-  ASSERT_TRUE(mcu->write(kFrame));               // before the bridge reopens: stale, flushed on open
+  ASSERT_EQ(mcu->write(kFrame), WriteResult::Sent);  // before the bridge reopens: stale, flushed on open
   std::this_thread::sleep_for(50ms);
   const auto give_up = std::chrono::steady_clock::now() + 2s;
   std::array<std::uint8_t, 64> buffer{};
@@ -81,7 +81,7 @@ TEST_F(PtyLinkTest, ReconnectsWhenTheDeviceDisappearsAndReturns) {
   ASSERT_TRUE(bridge.is_open());
   EXPECT_EQ(bridge.reconnects(), 1U);
   const Bytes fresh = encode_frame(ImuSampleMessage{.seq = 10});
-  ASSERT_TRUE(mcu->write(fresh));
+  ASSERT_EQ(mcu->write(fresh), WriteResult::Sent);
   EXPECT_EQ(read_bytes(bridge, fresh.size()), fresh);
 }
 
@@ -99,10 +99,10 @@ TEST(SerialLink, AnUnsupportedBaudRateIsAConfigurationError) {
 TEST(UdpLink, DatagramsOnLoopbackAndRepliesToTheLastSender) {
   UdpLink bridge(UdpEndpoint::parse("127.0.0.1:0"), std::nullopt);
   UdpLink mcu(UdpEndpoint::parse("127.0.0.1:0"), UdpEndpoint{"127.0.0.1", bridge.local_port()});
-  EXPECT_FALSE(bridge.write(kFrame)) << "no peer known yet";
-  ASSERT_TRUE(mcu.write(kFrame));
+  EXPECT_EQ(bridge.write(kFrame), WriteResult::NotSent) << "no peer known yet";
+  ASSERT_EQ(mcu.write(kFrame), WriteResult::Sent);
   EXPECT_EQ(read_bytes(bridge, kFrame.size()), kFrame);
-  ASSERT_TRUE(bridge.write(kFrame));
+  ASSERT_EQ(bridge.write(kFrame), WriteResult::Sent);
   EXPECT_EQ(read_bytes(mcu, kFrame.size()), kFrame);
 }
 

@@ -74,7 +74,7 @@ void DownlinkMonitor::on_message(const mcu_link::Message& message) {
   }
 }
 
-std::optional<mcu_link::EstimateMessage> DownlinkMonitor::latest() {
+std::optional<mcu_link::EstimateMessage> DownlinkMonitor::latest() const {
   std::lock_guard lock(mutex_);
   return latest_;
 }

@@ -38,7 +38,7 @@ class DownlinkMonitor {
   DownlinkMonitor& operator=(const DownlinkMonitor&) = delete;
 
   void stop();
-  [[nodiscard]] std::optional<mcu_link::EstimateMessage> latest();
+  [[nodiscard]] std::optional<mcu_link::EstimateMessage> latest() const;
   [[nodiscard]] DownlinkStats stats();
 
  private:
@@ -47,7 +47,7 @@ class DownlinkMonitor {
 
   mcu_link::ByteLink& link_;
   std::ofstream log_;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   mcu_link::FrameDecoder decoder_;
   std::optional<mcu_link::EstimateMessage> latest_;
   DownlinkStats stats_;

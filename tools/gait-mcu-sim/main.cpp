@@ -7,14 +7,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <optional>
-#include <random>
 #include <string>
 #include <thread>
 
 #include "downlink_monitor.hpp"
+#include "options.hpp"
+#include "uplink_streamer.hpp"
 #include "gaitdds/mcu_link/pseudo_terminal.hpp"
 #include "gaitdds/mcu_link/raw_units.hpp"
 #include "gaitdds/mcu_link/udp_link.hpp"
@@ -27,29 +27,9 @@
 namespace {
 
 using namespace gaitdds;
+using mcu_sim::Options;
 using offline::formats::ModeLabel;
 
-struct Options {
-  std::string pty_path;
-  std::string udp_bridge;
-  std::string udp_listen = "127.0.0.1:0";
-  std::string recording_path;
-  std::string scenario = "transitions";
-  std::uint64_t seed = 7;
-  int device_index = 0;
-  mcu_link::SensorRanges ranges;
-  std::string mounting = "+x,+y,+z";
-  double start_delay_s = 2.0;
-  double linger_s = 1.0;
-  double speed = 1.0;
-  std::uint32_t first_seq = 0;
-  unsigned drop_every = 0;
-  unsigned corrupt_every = 0;
-  unsigned garbage_every = 0;
-  double print_every_s = 1.0;
-  std::string uplink_log;
-  std::string downlink_log;
-};
 
 const char* mode_name(std::uint8_t mode) { return mode == 0 ? "LW" : mode == 1 ? "SA" : mode == 2 ? "SD" : "?"; }
 
@@ -75,118 +55,6 @@ offline::formats::Recording load_walk(const Options& o) {
   return offline::sim::GaitSimulator(offline::sim::named_scenario(o.scenario, o.seed)).simulate();
 }
 
-core::signal::MountingConfig parse_mounting(const std::string& text) {
-  const auto first = text.find(',');
-  const auto second = text.find(',', first + 1);
-  if (first == std::string::npos || second == std::string::npos) {
-    throw std::invalid_argument("--mounting must be anterior,proximal,right sensor axes, e.g. +x,+y,+z");
-  }
-  return core::signal::MountingConfig::from_text(text.substr(0, first), text.substr(first + 1, second - first - 1),
-                                                 text.substr(second + 1));
-}
-
-std::uint16_t force_counts(double value) {
-  return static_cast<std::uint16_t>(std::clamp(std::isfinite(value) ? std::round(value) : 0.0, 0.0, 65535.0));
-}
-
-// Sends the walk at its sample rate (× speed) with the requested faults.
-class UplinkStreamer {
- public:
-  UplinkStreamer(const Options& o, mcu_link::ByteLink& link, const offline::formats::Recording& walk)
-      : o_(o), link_(link), walk_(walk), mounting_(parse_mounting(o.mounting)), rng_(o.seed) {
-    if (!o.uplink_log.empty()) {
-      log_.open(o.uplink_log, std::ios::trunc);
-      if (!log_) {
-        throw std::runtime_error(o.uplink_log + ": cannot write the uplink log");
-      }
-      log_ << "seq,mcu_time_us,acc0,acc1,acc2,gyro0,gyro1,gyro2,sent,send_monotonic_ns\n";
-    }
-  }
-
-  // The frames for sample i, with any fault due for it.
-  void send_sample(std::size_t i) {
-    const std::uint32_t seq = o_.first_seq + static_cast<std::uint32_t>(i);
-    mcu_link::ImuSampleMessage imu;
-    imu.device_index = static_cast<std::uint8_t>(o_.device_index);
-    imu.seq = seq;
-    imu.mcu_time_us = static_cast<std::uint64_t>(std::llround(walk_.time_s[i] * 1e6));
-    imu.acc_counts = mcu_link::acc_to_counts(walk_.acc_mps2[i], o_.ranges, mounting_);
-    imu.gyro_counts = mcu_link::gyro_to_counts(walk_.gyro_radps[i], o_.ranges, mounting_);
-    const bool drop = o_.drop_every > 0 && (i + 1) % o_.drop_every == 0;
-    const bool corrupt = o_.corrupt_every > 0 && (i + 1) % o_.corrupt_every == 0;
-    int sent = 0;
-    std::int64_t sent_at_ns = 0;
-    if (!drop) {
-      std::vector<std::uint8_t> frame = mcu_link::encode_frame(imu);
-      if (o_.garbage_every > 0 && (i + 1) % o_.garbage_every == 0) {
-        inject_garbage();
-      }
-      if (corrupt) {
-        frame[frame.size() / 2] ^= 0x5A;  // the bridge must reject it: CRC, or COBS if this made a 0x00
-      }
-      sent = link_.write(frame) ? (corrupt ? 2 : 1) : 0;
-      sent_at_ns = mcu_sim::monotonic_ns();
-      sent_ += sent == 1 ? 1 : 0;
-      refused_ += sent == 0 ? 1 : 0;
-    }
-    send_side_channels(i, seq, imu.mcu_time_us);
-    if (log_.is_open()) {
-      log_ << seq << ',' << imu.mcu_time_us;
-      for (const auto c : imu.acc_counts) {
-        log_ << ',' << c;
-      }
-      for (const auto c : imu.gyro_counts) {
-        log_ << ',' << c;
-      }
-      log_ << ',' << sent << ',' << sent_at_ns << '\n';
-    }
-  }
-
-  [[nodiscard]] std::uint64_t sent() const { return sent_; }
-  [[nodiscard]] std::uint64_t refused() const { return refused_; }
-
- private:
-  void send_side_channels(std::size_t i, std::uint32_t seq, std::uint64_t time_us) {
-    if (walk_.has_contact()) {
-      mcu_link::FootForceMessage force;
-      force.device_index = static_cast<std::uint8_t>(o_.device_index);
-      force.seq = seq;
-      force.mcu_time_us = time_us;
-      force.force_counts = {force_counts(walk_.heel_force[i]), force_counts(walk_.ball_force[i]),
-                            force_counts(walk_.toe_force[i])};
-      link_.write(mcu_link::encode_frame(force));
-    }
-    if (!walk_.button.empty() && offline::formats::is_gait_mode(walk_.button[i])) {
-      mcu_link::ModeButtonMessage press;
-      press.device_index = static_cast<std::uint8_t>(o_.device_index);
-      press.mode = static_cast<std::uint8_t>(walk_.button[i]);
-      press.press_seq = ++presses_;
-      press.mcu_time_us = time_us;
-      link_.write(mcu_link::encode_frame(press));
-    }
-  }
-
-  void inject_garbage() {
-    std::uniform_int_distribution<int> byte(1, 255);
-    std::vector<std::uint8_t> garbage(17);
-    for (auto& b : garbage) {
-      b = static_cast<std::uint8_t>(byte(rng_));
-    }
-    garbage.push_back(0);  // ends as a frame would; the decoder must reject it
-    link_.write(garbage);
-  }
-
-  const Options& o_;
-  mcu_link::ByteLink& link_;
-  const offline::formats::Recording& walk_;
-  core::signal::MountingConfig mounting_;
-  std::mt19937 rng_;
-  std::ofstream log_;
-  std::uint64_t sent_ = 0;
-  std::uint64_t refused_ = 0;
-  std::uint32_t presses_ = 0;
-};
-
 void sleep_until(const timespec& deadline) {
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR) {
   }
@@ -199,11 +67,12 @@ timespec add_ns(timespec t, std::int64_t ns) {
   return t;
 }
 
-void print_summary(const mcu_sim::DownlinkStats& s, std::uint64_t sent, std::uint64_t refused) {
+void print_summary(const mcu_sim::DownlinkStats& s, const mcu_sim::UplinkStreamer& uplink) {
   std::vector<double> ages = s.valid_age_us;
   std::sort(ages.begin(), ages.end());
-  std::printf("\nuplink: %llu IMU frames sent, %llu refused by the link (nobody reading)\n",
-              static_cast<unsigned long long>(sent), static_cast<unsigned long long>(refused));
+  std::printf("\nuplink: %llu IMU frames sent, %llu refused by the link (nobody reading), %llu other frames refused\n",
+              static_cast<unsigned long long>(uplink.sent()), static_cast<unsigned long long>(uplink.refused()),
+              static_cast<unsigned long long>(uplink.side_frames_refused()));
   std::printf("downlink: %llu valid answers, %llu invalid answers, %llu watchdog frames, %llu bad frames\n",
               static_cast<unsigned long long>(s.answers_valid), static_cast<unsigned long long>(s.answers_invalid),
               static_cast<unsigned long long>(s.watchdog_frames),
@@ -269,13 +138,7 @@ void print_accuracy(const mcu_sim::DownlinkStats& s, const offline::formats::Rec
   line("all walking, transitions included:", all.scores());
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{
-      "gait-mcu-sim: plays the prosthesis MCU for the sensor bridge. Streams a simulated or recorded walk as MCU\n"
-      "frames at 200 Hz over a pseudo-terminal or UDP and prints what comes back on the downlink."};
-  Options o;
+void add_options(CLI::App& app, Options& o) {
   auto* pty = app.add_option("--pty", o.pty_path, "create a pseudo-terminal; this path becomes a symlink to it");
   auto* udp = app.add_option("--udp-bridge", o.udp_bridge, "send UDP datagrams to the bridge at address:port");
   pty->excludes(udp);
@@ -303,6 +166,76 @@ int main(int argc, char** argv) {
   app.add_option("--uplink-log", o.uplink_log,
                  "CSV of every IMU frame: seq, time, raw counts, sent, when (CLOCK_MONOTONIC ns)");
   app.add_option("--downlink-log", o.downlink_log, "CSV of every downlink frame received");
+}
+
+std::unique_ptr<mcu_link::ByteLink> open_link(const Options& o) {
+  if (!o.pty_path.empty()) {
+    return std::make_unique<mcu_link::PseudoTerminal>(o.pty_path);
+  }
+  return std::make_unique<mcu_link::UdpLink>(mcu_link::UdpEndpoint::parse(o.udp_listen),
+                                             mcu_link::UdpEndpoint::parse(o.udp_bridge));
+}
+
+// One line: the walk's truth at sample i next to the latest downlink frame.
+void print_progress(const offline::formats::Recording& walk, std::size_t i, const mcu_sim::DownlinkMonitor& monitor) {
+  const auto d = monitor.latest();
+  std::printf("t %6.2f s | truth %-2s %6.1f%% %+5.1f° | downlink ", walk.time_s[i],
+              offline::formats::to_string(walk.mode[i]), walk.phase_percent[i], walk.slope_deg[i]);
+  if (!d) {
+    std::printf("nothing yet\n");
+  } else if (d->valid != 0) {
+    std::printf("valid   %-2s %6.1f%% %+5.1f° (seq %u, age %u µs)\n", mode_name(d->mode), d->phase_percent,
+                d->slope_deg, d->source_seq, d->age_us);
+  } else {
+    std::printf("INVALID (%s)\n", reasons_text(d->invalid_reasons).c_str());
+  }
+  std::fflush(stdout);
+}
+
+// Sends every sample on the walk's own clock (× speed), printing as asked.
+void stream(const Options& o, const offline::formats::Recording& walk, mcu_sim::UplinkStreamer& streamer,
+            const mcu_sim::DownlinkMonitor& monitor) {
+  const auto period_ns = static_cast<std::int64_t>(1e9 / (walk.metadata.sample_rate_hz * o.speed));
+  const auto print_every = static_cast<std::size_t>(std::max(1.0, o.print_every_s * walk.metadata.sample_rate_hz));
+  timespec next{};
+  clock_gettime(CLOCK_MONOTONIC, &next);
+  for (std::size_t i = 0; i < walk.size(); ++i) {
+    streamer.send_sample(i);
+    if (o.print_every_s > 0 && i % print_every == 0) {
+      print_progress(walk, i, monitor);
+    }
+    next = add_ns(next, period_ns);
+    sleep_until(next);
+  }
+}
+
+void run(const Options& o) {
+  const offline::formats::Recording walk = load_walk(o);
+  const std::unique_ptr<mcu_link::ByteLink> link = open_link(o);
+  std::printf("gait-mcu-sim: %zu samples (%.1f s at %.0f Hz) over %s, device index %d\n", walk.size(),
+              static_cast<double>(walk.size()) / walk.metadata.sample_rate_hz, walk.metadata.sample_rate_hz,
+              link->describe().c_str(), o.device_index);
+  std::fflush(stdout);
+  mcu_sim::DownlinkMonitor monitor(
+      *link, o.downlink_log.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.downlink_log));
+  mcu_sim::UplinkStreamer streamer(o, *link, walk);
+  std::this_thread::sleep_for(std::chrono::duration<double>(o.start_delay_s));
+  stream(o, walk, streamer, monitor);
+  std::this_thread::sleep_for(std::chrono::duration<double>(o.linger_s));
+  monitor.stop();
+  const mcu_sim::DownlinkStats stats = monitor.stats();
+  print_summary(stats, streamer);
+  print_accuracy(stats, walk, o.first_seq);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "gait-mcu-sim: plays the prosthesis MCU for the sensor bridge. Streams a simulated or recorded walk as MCU\n"
+      "frames at 200 Hz over a pseudo-terminal or UDP and prints what comes back on the downlink."};
+  Options o;
+  add_options(app, o);
   CLI11_PARSE(app, argc, argv);
   if (o.pty_path.empty() && o.udp_bridge.empty()) {
     std::fprintf(stderr, "gait-mcu-sim: give --pty PATH or --udp-bridge ADDRESS:PORT\n");
@@ -312,53 +245,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "gait-mcu-sim: --speed must be > 0\n");
     return 2;
   }
-
   try {
-    const offline::formats::Recording walk = load_walk(o);
-    std::unique_ptr<mcu_link::ByteLink> link;
-    if (!o.pty_path.empty()) {
-      link = std::make_unique<mcu_link::PseudoTerminal>(o.pty_path);
-    } else {
-      link = std::make_unique<mcu_link::UdpLink>(mcu_link::UdpEndpoint::parse(o.udp_listen),
-                                                 mcu_link::UdpEndpoint::parse(o.udp_bridge));
-    }
-    std::printf("gait-mcu-sim: %zu samples (%.1f s at %.0f Hz) over %s, device index %d\n", walk.size(),
-                static_cast<double>(walk.size()) / walk.metadata.sample_rate_hz, walk.metadata.sample_rate_hz,
-                link->describe().c_str(), o.device_index);
-    std::fflush(stdout);
-    mcu_sim::DownlinkMonitor monitor(
-        *link, o.downlink_log.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.downlink_log));
-    UplinkStreamer streamer(o, *link, walk);
-    std::this_thread::sleep_for(std::chrono::duration<double>(o.start_delay_s));
-
-    const auto period_ns = static_cast<std::int64_t>(1e9 / (walk.metadata.sample_rate_hz * o.speed));
-    const auto print_every = static_cast<std::size_t>(std::max(1.0, o.print_every_s * walk.metadata.sample_rate_hz));
-    timespec next{};
-    clock_gettime(CLOCK_MONOTONIC, &next);
-    for (std::size_t i = 0; i < walk.size(); ++i) {
-      streamer.send_sample(i);
-      if (o.print_every_s > 0 && i % print_every == 0) {
-        const auto d = monitor.latest();
-        std::printf("t %6.2f s | truth %-2s %6.1f%% %+5.1f° | downlink ", walk.time_s[i],
-                    offline::formats::to_string(walk.mode[i]), walk.phase_percent[i], walk.slope_deg[i]);
-        if (!d) {
-          std::printf("nothing yet\n");
-        } else if (d->valid != 0) {
-          std::printf("valid   %-2s %6.1f%% %+5.1f° (seq %u, age %u µs)\n", mode_name(d->mode), d->phase_percent,
-                      d->slope_deg, d->source_seq, d->age_us);
-        } else {
-          std::printf("INVALID (%s)\n", reasons_text(d->invalid_reasons).c_str());
-        }
-        std::fflush(stdout);
-      }
-      next = add_ns(next, period_ns);
-      sleep_until(next);
-    }
-    std::this_thread::sleep_for(std::chrono::duration<double>(o.linger_s));
-    monitor.stop();
-    const mcu_sim::DownlinkStats stats = monitor.stats();
-    print_summary(stats, streamer.sent(), streamer.refused());
-    print_accuracy(stats, walk, o.first_seq);
+    run(o);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gait-mcu-sim: %s\n", e.what());
     return 2;

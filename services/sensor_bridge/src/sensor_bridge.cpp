@@ -315,7 +315,7 @@ void SensorBridge::send(const std::optional<mcu_link::EstimateMessage>& message)
   } else {
     ++counters_.downlink_invalid;
   }
-  if (!link_->write(mcu_link::encode_frame(*message))) {
+  if (link_->write(mcu_link::encode_frame(*message)) == mcu_link::WriteResult::NotSent) {
     ++counters_.downlink_write_failures;
   }
 }

@@ -16,6 +16,10 @@ class LinkError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Whether a whole frame went out. NotSent is a state of the world (no device,
+// no peer yet, a full buffer), not an error: the caller counts it.
+enum class [[nodiscard]] WriteResult { Sent, NotSent };
+
 struct ReadResult {
   std::size_t bytes = 0;  // 0 on timeout or while the link is down
   bool link_up = true;
@@ -33,8 +37,8 @@ class ByteLink {
   // Waits up to `timeout` for bytes. While the link is down it tries to
   // reconnect and returns {0, false}.
   virtual ReadResult read(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout) = 0;
-  // Sends all of `bytes`; false when the link is down or the write failed.
-  virtual bool write(std::span<const std::uint8_t> bytes) = 0;
+  // Sends all of `bytes`; NotSent when the link is down or the write failed.
+  virtual WriteResult write(std::span<const std::uint8_t> bytes) = 0;
   // How often the link came back after going down.
   [[nodiscard]] virtual std::uint64_t reconnects() const = 0;
   // "serial /dev/ttyACM0 @ 921600" / "udp 0.0.0.0:5600 → 127.0.0.1:5601"

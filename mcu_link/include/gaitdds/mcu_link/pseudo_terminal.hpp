@@ -21,7 +21,7 @@ class PseudoTerminal final : public ByteLink {
   [[nodiscard]] const std::string& slave_path() const { return slave_path_; }
 
   ReadResult read(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout) override;
-  bool write(std::span<const std::uint8_t> bytes) override;
+  WriteResult write(std::span<const std::uint8_t> bytes) override;
   [[nodiscard]] std::uint64_t reconnects() const override { return 0; }
   [[nodiscard]] std::string describe() const override { return "pty " + slave_path_; }
 

@@ -19,7 +19,7 @@ class SerialLink final : public ByteLink {
   ~SerialLink() override;
 
   ReadResult read(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout) override;
-  bool write(std::span<const std::uint8_t> bytes) override;
+  WriteResult write(std::span<const std::uint8_t> bytes) override;
   [[nodiscard]] std::uint64_t reconnects() const override { return reconnects_; }
   [[nodiscard]] std::string describe() const override;
   [[nodiscard]] bool is_open() const { return fd_ >= 0; }

@@ -29,7 +29,7 @@ class UdpLink final : public ByteLink {
   ~UdpLink() override;
 
   ReadResult read(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout) override;
-  bool write(std::span<const std::uint8_t> bytes) override;
+  WriteResult write(std::span<const std::uint8_t> bytes) override;
   [[nodiscard]] std::uint64_t reconnects() const override { return 0; }
   [[nodiscard]] std::string describe() const override;
   // The port actually bound (useful when `local.port` was 0).

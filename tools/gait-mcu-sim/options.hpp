@@ -1,0 +1,33 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "gaitdds/mcu_link/raw_units.hpp"
+
+namespace gaitdds::mcu_sim {
+
+// gait-mcu-sim's command line (see main.cpp for the meaning of each).
+struct Options {
+  std::string pty_path;
+  std::string udp_bridge;
+  std::string udp_listen = "127.0.0.1:0";
+  std::string recording_path;
+  std::string scenario = "transitions";
+  std::uint64_t seed = 7;
+  int device_index = 0;
+  mcu_link::SensorRanges ranges;
+  std::string mounting = "+x,+y,+z";
+  double start_delay_s = 2.0;
+  double linger_s = 1.0;
+  double speed = 1.0;
+  std::uint32_t first_seq = 0;
+  unsigned drop_every = 0;
+  unsigned corrupt_every = 0;
+  unsigned garbage_every = 0;
+  double print_every_s = 1.0;
+  std::string uplink_log;
+  std::string downlink_log;
+};
+
+}  // namespace gaitdds::mcu_sim
