@@ -200,10 +200,16 @@ void save_model(const Model& model, const std::filesystem::path& path) {
   }
 }
 
-Model load_model(const std::filesystem::path& path) {
-  const std::string p = path.string();
-  const std::string bytes = read_whole_file(path);
+namespace {
 
+// A model file's three parts: the magic line and header size, the YAML
+// header, the raw weights.
+struct FileParts {
+  std::string header_yaml;
+  std::string_view weights;
+};
+
+FileParts split_model_file(const std::string& bytes, const std::string& p) {
   const std::string magic_line = std::string(kMagic) + "\n";
   if (bytes.compare(0, magic_line.size(), magic_line) != 0) {
     throw ModelFileError(p + ": not a gaitdds model file (first line is not " + kMagic + ")");
@@ -224,21 +230,18 @@ Model load_model(const std::filesystem::path& path) {
     throw ModelFileError(p + ": truncated: header_bytes says " + std::to_string(header_bytes) + " but only " +
                          std::to_string(bytes.size() - header_start) + " bytes follow");
   }
+  return {bytes.substr(header_start, header_bytes), std::string_view(bytes).substr(header_start + header_bytes)};
+}
 
-  YAML::Node root;
+YAML::Node parse_header(const std::string& yaml, const std::string& p) {
   try {
-    root = YAML::Load(bytes.substr(header_start, header_bytes));
+    return YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
     throw ModelFileError(p + ": header is not valid YAML (line " + std::to_string(e.mark.line + 3) + "): " + e.msg);
   }
-  const HeaderReader header(root, p);
+}
 
-  const int version = header.get<int>("format_version");
-  if (version != kModelFormatVersion) {
-    header.fail("format_version", "unknown version " + std::to_string(version) + " (this gaitdds reads " +
-                                      std::to_string(kModelFormatVersion) + ")");
-  }
-
+nn::Architecture read_architecture(const HeaderReader& header, const std::string& p) {
   nn::Architecture architecture;
   architecture.inputs = header.get<std::size_t>("architecture.inputs");
   const YAML::Node layers = header.node("architecture.layers");
@@ -257,14 +260,19 @@ Model load_model(const std::filesystem::path& path) {
       header.fail(field, std::string(e.what()).substr(p.size() + 2));
     }
   }
-
-  Model model;
   try {
     architecture.validate();
-    model.network = nn::Mlp<float>(architecture);
-    model.kind = parse_model_kind(header.get<std::string>("kind"));
   } catch (const std::invalid_argument& e) {
     header.fail("architecture", e.what());
+  }
+  return architecture;
+}
+
+void read_description(const HeaderReader& header, Model& model) {
+  try {
+    model.kind = parse_model_kind(header.get<std::string>("kind"));
+  } catch (const std::invalid_argument& e) {
+    header.fail("kind", e.what());
   }
   model.model_id = header.get<std::string>("model_id");
   model.features.sample_rate_hz = header.get<double>("feature_config.sample_rate_hz");
@@ -275,8 +283,10 @@ Model load_model(const std::filesystem::path& path) {
   model.output_names = header.get<std::vector<std::string>>("outputs");
   model.scaling.mean = header.get<std::vector<double>>("output_scaling.mean");
   model.scaling.std = header.get<std::vector<double>>("output_scaling.std");
+}
 
-  TrainingMetadata& t = model.training;
+TrainingMetadata read_training(const HeaderReader& header) {
+  TrainingMetadata t;
   t.data = header.get<std::vector<std::string>>("training.data");
   t.seed = header.get<std::uint64_t>("training.seed");
   t.epochs_run = header.get<std::size_t>("training.epochs_run");
@@ -289,28 +299,52 @@ Model load_model(const std::filesystem::path& path) {
   t.options.patience = header.get<std::size_t>("training.patience");
   t.options.dropout_rate = header.get<double>("training.dropout_rate");
   t.options.adam.learning_rate = header.get<double>("training.learning_rate");
+  return t;
+}
 
-  const std::size_t expected_count = architecture.parameter_count();
+// The weights after the header: their count, size and CRC must be the header's.
+std::vector<float> read_weights(const HeaderReader& header, std::string_view weights, std::size_t expected_count,
+                                const std::string& p) {
   const std::size_t count = header.get<std::size_t>("weights.count");
   if (count != expected_count) {
     header.fail("weights.count", "wrong shape: " + std::to_string(count) + " weights, the architecture needs " +
                                      std::to_string(expected_count));
   }
-  const std::size_t weight_bytes = bytes.size() - header_start - header_bytes;
-  if (weight_bytes != count * sizeof(float)) {
-    throw ModelFileError(p + ": " + (weight_bytes < count * sizeof(float) ? "truncated" : "trailing bytes") +
-                         ": weights take " + std::to_string(weight_bytes) + " bytes, expected " +
+  if (weights.size() != count * sizeof(float)) {
+    throw ModelFileError(p + ": " + (weights.size() < count * sizeof(float) ? "truncated" : "trailing bytes") +
+                         ": weights take " + std::to_string(weights.size()) + " bytes, expected " +
                          std::to_string(count * sizeof(float)));
   }
   std::vector<float> flat(count);
-  std::memcpy(flat.data(), bytes.data() + header_start + header_bytes, weight_bytes);
+  std::memcpy(flat.data(), weights.data(), weights.size());
   const std::string stored_crc = header.get<std::string>("weights.crc32");
   if (stored_crc != hex32(weights_crc(flat))) {
     header.fail("weights.crc32", "checksum mismatch: stored " + stored_crc + ", computed " + hex32(weights_crc(flat)) +
                                      " (file corrupted?)");
   }
-  unflatten_weights(flat, model.network);
+  return flat;
+}
 
+}  // namespace
+
+Model load_model(const std::filesystem::path& path) {
+  const std::string p = path.string();
+  const std::string bytes = read_whole_file(path);
+  const FileParts parts = split_model_file(bytes, p);
+  const YAML::Node root = parse_header(parts.header_yaml, p);
+  const HeaderReader header(root, p);
+
+  const int version = header.get<int>("format_version");
+  if (version != kModelFormatVersion) {
+    header.fail("format_version", "unknown version " + std::to_string(version) + " (this gaitdds reads " +
+                                      std::to_string(kModelFormatVersion) + ")");
+  }
+  const nn::Architecture architecture = read_architecture(header, p);
+  Model model;
+  model.network = nn::Mlp<float>(architecture);
+  read_description(header, model);
+  model.training = read_training(header);
+  unflatten_weights(read_weights(header, parts.weights, architecture.parameter_count(), p), model.network);
   try {
     model.validate();
   } catch (const std::invalid_argument& e) {

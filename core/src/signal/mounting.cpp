@@ -72,9 +72,7 @@ Vec3 MountingConfig::to_sensor_frame(const Vec3& shank_vector) const {
 }
 
 SagittalSample MountingConfig::to_sagittal(const Vec3& sensor_acc_mps2, const Vec3& sensor_gyro_radps) const {
-  const Vec3 acc = to_shank_frame(sensor_acc_mps2);
-  const Vec3 gyro = to_shank_frame(sensor_gyro_radps);
-  return SagittalSample{.acc_long_mps2 = acc[1], .acc_ap_mps2 = acc[0], .gyro_ml_radps = gyro[2]};
+  return SagittalSample::from_shank_frame(to_shank_frame(sensor_acc_mps2), to_shank_frame(sensor_gyro_radps));
 }
 
 std::string MountingConfig::describe() const {

@@ -185,7 +185,7 @@ std::optional<ModeLabel> parse_mode_label(std::string_view text) {
 std::vector<signal::SagittalSample> Recording::sagittal() const {
   std::vector<signal::SagittalSample> samples(size());
   for (std::size_t i = 0; i < size(); ++i) {
-    samples[i] = {.acc_long_mps2 = acc_mps2[i][1], .acc_ap_mps2 = acc_mps2[i][0], .gyro_ml_radps = gyro_radps[i][2]};
+    samples[i] = signal::SagittalSample::from_shank_frame(acc_mps2[i], gyro_radps[i]);
   }
   return samples;
 }
@@ -253,6 +253,123 @@ void write_recording(const Recording& r, const std::filesystem::path& csv_path) 
   write_metadata(r.metadata, metadata_path_for(csv_path));
 }
 
+namespace {
+
+// The header line of a recording: which column holds which field.
+struct CsvHeader {
+  std::size_t columns = 0;
+  std::map<std::string, std::size_t> index;
+  bool has_contact = false;
+
+  [[nodiscard]] bool has(const char* name) const { return index.contains(name); }
+};
+
+CsvHeader read_header(const std::string& line, const std::string& p, std::vector<std::string>& ignored_columns) {
+  const std::vector<std::string_view> fields = split_commas(line);
+  CsvHeader header;
+  header.columns = fields.size();
+  for (std::size_t c = 0; c < fields.size(); ++c) {
+    if (!header.index.emplace(std::string(fields[c]), c).second) {
+      throw RecordingError(p + ":1:" + std::to_string(c + 1) + ": column " + std::string(fields[c]) +
+                           " appears twice");
+    }
+  }
+  for (const char* name : kRequiredColumns) {
+    if (!header.has(name)) {
+      throw RecordingError(p + ":1: missing column " + name);
+    }
+  }
+  header.has_contact = header.has(kContactColumns[0]);
+  for (const char* name : kContactColumns) {
+    if (header.has(name) != header.has_contact) {
+      throw RecordingError(p + ":1: heel_force, ball_force and toe_force come together; " + name + " is missing");
+    }
+  }
+  for (const std::string_view name : fields) {
+    const auto known = [&](const auto& names) {
+      return std::find_if(names.begin(), names.end(), [&](const char* n) { return name == n; }) != names.end();
+    };
+    if (!known(kRequiredColumns) && !known(kContactColumns) && !known(kLabelColumns)) {
+      ignored_columns.emplace_back(name);
+    }
+  }
+  return header;
+}
+
+// One data line, its fields read by column name; errors name file, line and column.
+class CsvRow {
+ public:
+  CsvRow(const CsvHeader& header, const std::string& p, std::size_t line_number, const std::string& line)
+      : header_(header), p_(p), line_number_(line_number), fields_(split_commas(line)) {
+    if (fields_.size() != header.columns) {
+      throw RecordingError(where() + ": " + std::to_string(fields_.size()) + " fields, the header has " +
+                           std::to_string(header.columns));
+    }
+  }
+
+  // NaN is allowed unless `required`.
+  [[nodiscard]] double number(const char* name, bool required) const {
+    const std::size_t c = header_.index.at(name);
+    const std::optional<double> value = parse_number(fields_[c]);
+    if (!value || (required && std::isnan(*value))) {
+      throw RecordingError(where(c, name) + "'" + std::string(fields_[c]) + "' is not a number");
+    }
+    return *value;
+  }
+  [[nodiscard]] double optional_number(const char* name) const {
+    return header_.has(name) ? number(name, false) : std::numeric_limits<double>::quiet_NaN();
+  }
+  [[nodiscard]] ModeLabel mode(const char* name) const {
+    if (!header_.has(name)) {
+      return ModeLabel::Unlabelled;
+    }
+    const std::size_t c = header_.index.at(name);
+    const std::optional<ModeLabel> parsed = parse_mode_label(fields_[c]);
+    if (!parsed) {
+      throw RecordingError(where(c, name) + "'" + std::string(fields_[c]) + "' is not LW, SA, SD, NW or empty");
+    }
+    return *parsed;
+  }
+  [[nodiscard]] std::string where() const { return p_ + ":" + std::to_string(line_number_); }
+  [[nodiscard]] std::string where(std::size_t c, const char* name) const {
+    return where() + ":" + std::to_string(c + 1) + " (" + name + "): ";
+  }
+  [[nodiscard]] std::string_view field(const char* name) const { return fields_[header_.index.at(name)]; }
+
+ private:
+  const CsvHeader& header_;
+  const std::string& p_;
+  std::size_t line_number_;
+  std::vector<std::string_view> fields_;
+};
+
+void append_row(const CsvHeader& header, const CsvRow& row, Recording& r) {
+  const double t = row.number("time_s", true);
+  if (!r.time_s.empty() && !(t > r.time_s.back())) {
+    throw RecordingError(row.where(header.index.at("time_s"), "time_s") + std::string(row.field("time_s")) +
+                         " does not increase (time must be strictly monotonic)");
+  }
+  r.time_s.push_back(t);
+  // IMU values may be NaN (a dropped or invalid sample): the pipeline flags them.
+  r.acc_mps2.push_back({row.number("acc_anterior_mps2", false), row.number("acc_proximal_mps2", false),
+                        row.number("acc_right_mps2", false)});
+  r.gyro_radps.push_back({row.number("gyro_anterior_radps", false), row.number("gyro_proximal_radps", false),
+                          row.number("gyro_right_radps", false)});
+  if (header.has_contact) {
+    r.heel_force.push_back(row.number("heel_force", false));
+    r.ball_force.push_back(row.number("ball_force", false));
+    r.toe_force.push_back(row.number("toe_force", false));
+  }
+  r.phase_percent.push_back(row.optional_number("phase_percent"));
+  r.slope_deg.push_back(row.optional_number("slope_deg"));
+  r.mode.push_back(row.mode("mode"));
+  if (header.has("button")) {
+    r.button.push_back(row.mode("button"));
+  }
+}
+
+}  // namespace
+
 Recording read_recording(const std::filesystem::path& csv_path) {
   const std::string p = csv_path.string();
   Recording r;
@@ -266,91 +383,12 @@ Recording read_recording(const std::filesystem::path& csv_path) {
   if (!std::getline(in, line)) {
     throw RecordingError(p + ":1: empty file, expected a header line");
   }
-  const std::vector<std::string_view> header_fields = split_commas(line);
-  const std::vector<std::string> header(header_fields.begin(), header_fields.end());
-  std::map<std::string, std::size_t> column;
-  for (std::size_t c = 0; c < header.size(); ++c) {
-    if (!column.emplace(header[c], c).second) {
-      throw RecordingError(p + ":1:" + std::to_string(c + 1) + ": column " + header[c] + " appears twice");
-    }
-  }
-  for (const char* name : kRequiredColumns) {
-    if (!column.contains(name)) {
-      throw RecordingError(p + ":1: missing column " + name);
-    }
-  }
-  const bool has_contact = column.contains(kContactColumns[0]);
-  for (const char* name : kContactColumns) {
-    if (column.contains(name) != has_contact) {
-      throw RecordingError(p + ":1: heel_force, ball_force and toe_force come together; " + name + " is missing");
-    }
-  }
-  for (const auto& name : header) {
-    const auto known = [&](const auto& names) {
-      return std::find_if(names.begin(), names.end(), [&](const char* n) { return name == n; }) != names.end();
-    };
-    if (!known(kRequiredColumns) && !known(kContactColumns) && !known(kLabelColumns)) {
-      r.ignored_columns.push_back(name);
-    }
-  }
-
+  const CsvHeader header = read_header(line, p, r.ignored_columns);
   std::size_t line_number = 1;
   while (std::getline(in, line)) {
     ++line_number;
-    if (trim(line).empty()) {
-      continue;
-    }
-    const std::vector<std::string_view> fields = split_commas(line);
-    if (fields.size() != header.size()) {
-      throw RecordingError(p + ":" + std::to_string(line_number) + ": " + std::to_string(fields.size()) +
-                           " fields, the header has " + std::to_string(header.size()));
-    }
-    const auto number = [&](const char* name, bool required) {
-      const std::size_t c = column.at(name);
-      const std::optional<double> value = parse_number(fields[c]);
-      if (!value || (required && std::isnan(*value))) {
-        throw RecordingError(p + ":" + std::to_string(line_number) + ":" + std::to_string(c + 1) + " (" + name +
-                             "): '" + std::string(fields[c]) + "' is not a number");
-      }
-      return *value;
-    };
-    const double t = number("time_s", true);
-    if (!r.time_s.empty() && !(t > r.time_s.back())) {
-      throw RecordingError(p + ":" + std::to_string(line_number) + ":" + std::to_string(column.at("time_s") + 1) +
-                           " (time_s): " + std::string(fields[column.at("time_s")]) +
-                           " does not increase (time must be strictly monotonic)");
-    }
-    r.time_s.push_back(t);
-    // IMU values may be NaN (a dropped or invalid sample): the pipeline flags them.
-    r.acc_mps2.push_back(
-        {number("acc_anterior_mps2", false), number("acc_proximal_mps2", false), number("acc_right_mps2", false)});
-    r.gyro_radps.push_back({number("gyro_anterior_radps", false), number("gyro_proximal_radps", false),
-                            number("gyro_right_radps", false)});
-    if (has_contact) {
-      r.heel_force.push_back(number("heel_force", false));
-      r.ball_force.push_back(number("ball_force", false));
-      r.toe_force.push_back(number("toe_force", false));
-    }
-    const auto optional_number = [&](const char* name) {
-      return column.contains(name) ? number(name, false) : std::numeric_limits<double>::quiet_NaN();
-    };
-    r.phase_percent.push_back(optional_number("phase_percent"));
-    r.slope_deg.push_back(optional_number("slope_deg"));
-    const auto mode_field = [&](const char* name) {
-      if (!column.contains(name)) {
-        return ModeLabel::Unlabelled;
-      }
-      const std::size_t c = column.at(name);
-      const std::optional<ModeLabel> parsed = parse_mode_label(fields[c]);
-      if (!parsed) {
-        throw RecordingError(p + ":" + std::to_string(line_number) + ":" + std::to_string(c + 1) + " (" + name +
-                             "): '" + std::string(fields[c]) + "' is not LW, SA, SD, NW or empty");
-      }
-      return *parsed;
-    };
-    r.mode.push_back(mode_field("mode"));
-    if (column.contains("button")) {
-      r.button.push_back(mode_field("button"));
+    if (!trim(line).empty()) {
+      append_row(header, CsvRow(header, p, line_number, line), r);
     }
   }
   if (r.size() == 0) {

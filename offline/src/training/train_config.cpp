@@ -1,5 +1,8 @@
 #include "gaitdds/offline/training/train_config.hpp"
 
+#include <set>
+#include <string>
+
 #include "gaitdds/core/io/yaml_config.hpp"
 
 namespace gaitdds::offline::training {
@@ -24,11 +27,7 @@ NetworkRole parse_role(const io::YamlConfigReader& reader, const std::string& te
   reader.fail("model", "must be estimator, classifier or baseline, got '" + text + "'");
 }
 
-}  // namespace
-
-TrainConfig load_train_config(const std::filesystem::path& path) {
-  const io::YamlConfigReader reader = io::YamlConfigReader::load_file(path);
-  reader.reject_unknown({"model",
+const std::set<std::string> kFields = {"model",
                          "model_id",
                          "output",
                          "log",
@@ -51,7 +50,41 @@ TrainConfig load_train_config(const std::filesystem::path& path) {
                          "min_level_walking_s",
                          "skip_near_mode_change",
                          "balance_modes",
-                         "initial_model"});
+                         "initial_model"};
+
+void read_training_options(const io::YamlConfigReader& reader, nn::TrainingOptions& o) {
+  reader.optional("batch_size", o.batch_size);
+  reader.optional("max_epochs", o.max_epochs);
+  reader.optional("patience", o.patience);
+  reader.optional("dropout_rate", o.dropout_rate);
+  reader.optional("learning_rate", o.adam.learning_rate);
+  reader.optional("beta1", o.adam.beta1);
+  reader.optional("beta2", o.adam.beta2);
+  reader.optional("epsilon", o.adam.epsilon);
+  reader.optional("seed", o.seed);
+  reader.optional("threads", o.threads);
+}
+
+void read_data_options(const io::YamlConfigReader& reader, TrainConfig& config) {
+  if (reader.has("normalization")) {
+    const auto text = reader.required<std::string>("normalization");
+    const auto scope = parse_normalization_scope(text);
+    if (!scope) {
+      reader.fail("normalization", "must be recording or device, got '" + text + "'");
+    }
+    config.normalization = *scope;
+  }
+  reader.optional("normalization_margin_samples", config.normalization_margin_samples);
+  reader.optional("min_level_walking_s", config.min_level_walking_s);
+  reader.optional("skip_near_mode_change", config.skip_near_mode_change);
+  reader.optional("balance_modes", config.balance_modes);
+}
+
+}  // namespace
+
+TrainConfig load_train_config(const std::filesystem::path& path) {
+  const io::YamlConfigReader reader = io::YamlConfigReader::load_file(path);
+  reader.reject_unknown(kFields);
 
   TrainConfig config;
   config.role = parse_role(reader, reader.required<std::string>("model"));
@@ -73,35 +106,14 @@ TrainConfig load_train_config(const std::filesystem::path& path) {
 
   reader.optional("window_length_samples", config.features.window_length_samples);
   reader.optional("sample_rate_hz", config.features.sample_rate_hz);
-  nn::TrainingOptions& o = config.options;
-  reader.optional("batch_size", o.batch_size);
-  reader.optional("max_epochs", o.max_epochs);
-  reader.optional("patience", o.patience);
-  reader.optional("dropout_rate", o.dropout_rate);
-  reader.optional("learning_rate", o.adam.learning_rate);
-  reader.optional("beta1", o.adam.beta1);
-  reader.optional("beta2", o.adam.beta2);
-  reader.optional("epsilon", o.adam.epsilon);
-  reader.optional("seed", o.seed);
-  reader.optional("threads", o.threads);
-  if (reader.has("normalization")) {
-    const auto text = reader.required<std::string>("normalization");
-    const auto scope = parse_normalization_scope(text);
-    if (!scope) {
-      reader.fail("normalization", "must be recording or device, got '" + text + "'");
-    }
-    config.normalization = *scope;
-  }
-  reader.optional("normalization_margin_samples", config.normalization_margin_samples);
-  reader.optional("min_level_walking_s", config.min_level_walking_s);
-  reader.optional("skip_near_mode_change", config.skip_near_mode_change);
-  reader.optional("balance_modes", config.balance_modes);
+  read_training_options(reader, config.options);
+  read_data_options(reader, config);
   if (reader.has("initial_model")) {
     config.initial_model = reader.path_field("initial_model");
   }
   try {
     config.features.validate();
-    o.validate();
+    config.options.validate();
   } catch (const std::invalid_argument& e) {
     throw TrainConfigError(path.string() + ": " + e.what());
   }

@@ -21,7 +21,7 @@ msg::EstimateStatus to_estimate_status(core::online::Readiness readiness) {
 InferenceInput to_inference_input(const msg::ImuSample& sample) {
   return {sample.device_id().to_string(),
           sample.seq(),
-          {sample.acc_mps2()[1], sample.acc_mps2()[0], sample.gyro_radps()[2]},
+          core::signal::SagittalSample::from_shank_frame(sample.acc_mps2(), sample.gyro_radps()),
           (sample.flags() & msg::SAMPLE_FLAG_VALUE_INVALID) != 0,
           0};
 }

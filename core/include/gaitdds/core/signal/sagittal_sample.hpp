@@ -10,6 +10,15 @@ struct SagittalSample {
   double gyro_ml_radps = 0.0;  // angular rate about the subject's right axis, + foot swinging forward
 
   [[nodiscard]] bool is_finite() const;
+
+  // The sagittal channels of vectors in the shank frame (anterior, proximal,
+  // right; docs/conventions.md): the one place that picks them out.
+  template <typename Vector>
+  [[nodiscard]] static SagittalSample from_shank_frame(const Vector& acc_mps2, const Vector& gyro_radps) {
+    return {.acc_long_mps2 = static_cast<double>(acc_mps2[1]),
+            .acc_ap_mps2 = static_cast<double>(acc_mps2[0]),
+            .gyro_ml_radps = static_cast<double>(gyro_radps[2])};
+  }
 };
 
 }  // namespace gaitdds::core::signal

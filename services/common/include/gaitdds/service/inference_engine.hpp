@@ -17,9 +17,8 @@
 
 namespace gaitdds::service {
 
-// One IMU sample as the estimator and the classifier see it, in the
-// project's sagittal frame (docs/topics.md: acc_mps2[1] is the long axis,
-// acc_mps2[0] anterior-posterior, gyro_radps[2] medio-lateral).
+// One IMU sample as the estimator and the classifier see it: its sagittal
+// channels (SagittalSample::from_shank_frame).
 struct InferenceInput {
   std::string device_id;
   std::uint32_t seq = 0;
