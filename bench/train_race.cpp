@@ -59,8 +59,8 @@ int write_dataset(const fs::path& dir, std::size_t samples) {
   const formats::Recording recording = sim::GaitSimulator(scenario).simulate();
   const signal::FeatureConfig features;
   const signal::NormalizationStats stats = training::level_walking_normalization(recording, features, 0, 400);
-  training::Dataset d = training::make_dataset(
-      model::ModelKind::Estimator, {training::window_recording(recording, features, stats, 0)}, false);
+  training::Dataset d = training::make_dataset(model::ModelKind::Estimator,
+                                               {training::window_recording(recording, features, stats, 0)}, false);
   const auto train_n = std::min<Eigen::Index>(d.inputs.cols(), static_cast<Eigen::Index>(samples));
   const auto validation_n =
       std::min<Eigen::Index>(d.inputs.cols() - train_n, static_cast<Eigen::Index>(validation_samples));

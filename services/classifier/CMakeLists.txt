@@ -1,4 +1,5 @@
-add_executable(classifier main.cpp mode_output.cpp)
+add_executable(classifier main.cpp src/mode_output.cpp)
+target_include_directories(classifier PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(classifier PRIVATE gaitdds::service CLI11::CLI11)
 gaitdds_set_warnings(classifier)
 install(TARGETS classifier RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

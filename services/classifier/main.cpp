@@ -1,6 +1,6 @@
 // classifier: gait/imu → locomotion mode (level walking, stair ascent, stair descent) on gait/mode.
+#include "gaitdds/classifier/mode_output.hpp"
 #include "gaitdds/service/inference_main.hpp"
-#include "mode_output.hpp"
 
 int main(int argc, char** argv) {
   return gaitdds::service::run_inference_service<gaitdds::classifier::ModeOutput>(

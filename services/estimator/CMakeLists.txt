@@ -1,4 +1,5 @@
-add_executable(estimator main.cpp phase_output.cpp)
+add_executable(estimator main.cpp src/phase_output.cpp)
+target_include_directories(estimator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(estimator PRIVATE gaitdds::service CLI11::CLI11)
 gaitdds_set_warnings(estimator)
 install(TARGETS estimator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,6 +1,6 @@
 // estimator: gait/imu → gait phase and stair slope (paper section II) on gait/phase.
+#include "gaitdds/estimator/phase_output.hpp"
 #include "gaitdds/service/inference_main.hpp"
-#include "phase_output.hpp"
 
 int main(int argc, char** argv) {
   return gaitdds::service::run_inference_service<gaitdds::estimator::PhaseOutput>(

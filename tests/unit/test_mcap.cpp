@@ -37,10 +37,10 @@ class Mcap : public gaitdds::test::TempDirTest {
     for (int i = 0; i < n; ++i) {
       const auto byte = static_cast<std::uint8_t>(i);
       EXPECT_NO_THROW(writer_.write({static_cast<std::uint16_t>(1 + i % 2),
-                               static_cast<std::uint32_t>(i),
-                               1000u + static_cast<std::uint64_t>(i),
-                               900u + static_cast<std::uint64_t>(i),
-                               {byte, 0x00, 0x01, byte}}));
+                                     static_cast<std::uint32_t>(i),
+                                     1000u + static_cast<std::uint64_t>(i),
+                                     900u + static_cast<std::uint64_t>(i),
+                                     {byte, 0x00, 0x01, byte}}));
     }
     EXPECT_NO_THROW(close ? writer_.close() : writer_.flush());
     return path;

@@ -70,7 +70,7 @@ TEST_F(PtyLinkTest, ReconnectsWhenTheDeviceDisappearsAndReturns) {
   mcu.reset();  // the cable is pulled
   EXPECT_TRUE(goes_down(bridge));
   EXPECT_EQ(bridge.write(kFrame), WriteResult::NotSent);
-  mcu = std::make_unique<PseudoTerminal>(path);  // plugged in again (a new pty behind the same path)
+  mcu = std::make_unique<PseudoTerminal>(path);      // plugged in again (a new pty behind the same path)
   ASSERT_EQ(mcu->write(kFrame), WriteResult::Sent);  // before the bridge reopens: stale, flushed on open
   std::this_thread::sleep_for(50ms);
   const auto give_up = std::chrono::steady_clock::now() + 2s;

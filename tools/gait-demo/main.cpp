@@ -71,8 +71,8 @@ class DemoRun {
 
   void step(std::size_t i, bool print) {
     const auto start = Clock::now();
-    const signal::PreprocessStatus status = preprocessor_.step(
-        signal::SagittalSample::from_shank_frame(recording_.acc_mps2[i], recording_.gyro_radps[i]));
+    const signal::PreprocessStatus status =
+        preprocessor_.step(signal::SagittalSample::from_shank_frame(recording_.acc_mps2[i], recording_.gyro_radps[i]));
     std::span<const float> phase_slope, probabilities;
     if (status == signal::PreprocessStatus::WindowReady) {
       preprocessor_.window().copy_flattened(window_);

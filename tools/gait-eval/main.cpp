@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <ostream>
 #include <optional>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -60,8 +60,8 @@ std::vector<signal::NormalizationStats> normalizations(const std::vector<formats
 }
 
 // One column per recording of the set, every model scored.
-std::vector<Column> evaluate_set(const std::vector<std::string>& paths,
-                                 const Models& models, const Settings& settings) {
+std::vector<Column> evaluate_set(const std::vector<std::string>& paths, const Models& models,
+                                 const Settings& settings) {
   std::vector<formats::Recording> recordings;
   std::vector<Column> columns;
   for (const auto& path : paths) {
@@ -183,8 +183,7 @@ struct FigureRequest {
   double to_s = 30.0;
 };
 
-void draw_figure(const FigureRequest& request, const Models& models,
-                        const Settings& settings) {
+void draw_figure(const FigureRequest& request, const Models& models, const Settings& settings) {
   const std::vector<formats::Recording> recording{formats::read_recording(request.recording_path)};
   gaitdds::tools::FigureModels figure_models;
   std::optional<gaitdds::tools::NormalizedModel>* slots[kRoles] = {&figure_models.estimator, &figure_models.classifier,
@@ -281,8 +280,8 @@ struct Columns {
 
 Columns evaluate_all(const Request& request, const Models& models) {
   Columns columns;
-  for (const auto& [name, paths] : {std::pair{"Train", &request.train}, std::pair{"Val", &request.validation},
-                                    std::pair{"Test", &request.test}}) {
+  for (const auto& [name, paths] :
+       {std::pair{"Train", &request.train}, std::pair{"Val", &request.validation}, std::pair{"Test", &request.test}}) {
     if (paths->empty()) {
       continue;
     }
@@ -300,9 +299,9 @@ Columns evaluate_all(const Request& request, const Models& models) {
 
 void print_report(const Columns& columns, const Models& models, std::size_t margin_samples) {
   char steady_title[160];
-  std::snprintf(steady_title, sizeof steady_title,
-                "Steady gait (samples more than %zu from a labelled mode change), as the paper's Table II:",
-                margin_samples);
+  std::snprintf(
+      steady_title, sizeof steady_title,
+      "Steady gait (samples more than %zu from a labelled mode change), as the paper's Table II:", margin_samples);
   print_table(steady_title, columns.all(), false);
   print_table("Transitions (the samples excluded above):", columns.all(), true);
   const Column& test_set = columns.sets.back();
@@ -327,7 +326,8 @@ void write_json(const Columns& columns, std::size_t margin_samples, const std::f
 }
 
 int run(Request& request) {
-  request.settings.normalization_margin_samples = request.normalization_margin.value_or(request.settings.margin_samples);
+  request.settings.normalization_margin_samples =
+      request.normalization_margin.value_or(request.settings.margin_samples);
   request.settings.scope = *training::parse_normalization_scope(request.normalization);
   FigureRequest& figure = request.figure;
   if (figure.recording_path.empty()) {

@@ -174,8 +174,7 @@ void score_foot(const Request& request, const ipol::Trial& trial, const std::str
   list_misses(results.misses, trial_name, foot_name, "liftoff", liftoff_ref, liftoffs, liftoff);
   list_misses(results.misses, trial_name, foot_name, "touchdown", touchdown_ref, touchdowns, touchdown);
   results.groups["all subjects"].add(liftoff, touchdown, reference.size());
-  results.groups[trial.subject <= 6 ? "fitted on (1-6)" : "held out (7-12)"].add(liftoff, touchdown,
-                                                                                 reference.size());
+  results.groups[trial.subject <= 6 ? "fitted on (1-6)" : "held out (7-12)"].add(liftoff, touchdown, reference.size());
 }
 
 void score_all(const Request& request, Results& results) {

@@ -13,8 +13,6 @@
 #include <thread>
 
 #include "downlink_monitor.hpp"
-#include "options.hpp"
-#include "uplink_streamer.hpp"
 #include "gaitdds/mcu_link/pseudo_terminal.hpp"
 #include "gaitdds/mcu_link/raw_units.hpp"
 #include "gaitdds/mcu_link/udp_link.hpp"
@@ -23,13 +21,14 @@
 #include "gaitdds/offline/formats/recording.hpp"
 #include "gaitdds/offline/sim/scenarios.hpp"
 #include "gaitdds/offline/training/dataset.hpp"
+#include "options.hpp"
+#include "uplink_streamer.hpp"
 
 namespace {
 
 using namespace gaitdds;
 using mcu_sim::Options;
 using offline::formats::ModeLabel;
-
 
 const char* mode_name(std::uint8_t mode) { return mode == 0 ? "LW" : mode == 1 ? "SA" : mode == 2 ? "SD" : "?"; }
 

@@ -270,8 +270,7 @@ CsvHeader read_header(const std::string& line, const std::string& p, std::vector
   header.columns = fields.size();
   for (std::size_t c = 0; c < fields.size(); ++c) {
     if (!header.index.emplace(std::string(fields[c]), c).second) {
-      throw RecordingError(p + ":1:" + std::to_string(c + 1) + ": column " + std::string(fields[c]) +
-                           " appears twice");
+      throw RecordingError(p + ":1:" + std::to_string(c + 1) + ": column " + std::string(fields[c]) + " appears twice");
     }
   }
   for (const char* name : kRequiredColumns) {

@@ -19,11 +19,9 @@ msg::EstimateStatus to_estimate_status(core::online::Readiness readiness) {
 }
 
 InferenceInput to_inference_input(const msg::ImuSample& sample) {
-  return {sample.device_id().to_string(),
-          sample.seq(),
+  return {sample.device_id().to_string(), sample.seq(),
           core::signal::SagittalSample::from_shank_frame(sample.acc_mps2(), sample.gyro_radps()),
-          (sample.flags() & msg::SAMPLE_FLAG_VALUE_INVALID) != 0,
-          0};
+          (sample.flags() & msg::SAMPLE_FLAG_VALUE_INVALID) != 0, 0};
 }
 
 InferenceEngine make_inference_engine(const InferenceServiceConfig& config, core::model::Model model) {

@@ -18,7 +18,7 @@ class LinkError : public std::runtime_error {
 
 // Whether a whole frame went out. NotSent is a state of the world (no device,
 // no peer yet, a full buffer), not an error: the caller counts it.
-enum class [[nodiscard]] WriteResult { Sent, NotSent };
+enum class [[nodiscard]] WriteResult{Sent, NotSent};
 
 struct ReadResult {
   std::size_t bytes = 0;  // 0 on timeout or while the link is down

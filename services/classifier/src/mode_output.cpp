@@ -1,4 +1,4 @@
-#include "mode_output.hpp"
+#include "gaitdds/classifier/mode_output.hpp"
 
 #include <algorithm>
 #include <limits>

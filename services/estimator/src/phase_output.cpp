@@ -1,4 +1,4 @@
-#include "phase_output.hpp"
+#include "gaitdds/estimator/phase_output.hpp"
 
 #include <limits>
 
