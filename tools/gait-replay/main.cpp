@@ -57,14 +57,7 @@ struct InputWriters {
   service::TypedWriter<msg::ModeLabel, msg::ModeLabelPubSubType> mode_label;
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  service::ShutdownSignal shutdown;
-  CLI::App app{
-      "gait-replay: publishes a recording (labelled CSV or the recorder's MCAP) on gait/imu, gait/contact and\n"
-      "gait/mode_label with its original inter-sample timing, in real time, N times faster, or as fast as the\n"
-      "readers acknowledge."};
+struct Request {
   std::string recording_path;
   std::string profiles_file;
   int domain_id = 0;
@@ -73,72 +66,102 @@ int main(int argc, char** argv) {
   int wait_readers = 0;
   double wait_readers_s = 30.0;
   double linger_s = 0.5;
-  app.add_option("recording", recording_path, "recording.csv (with its .yaml) or recording.mcap")->required();
-  app.add_option("--qos-file", profiles_file, "Fast DDS profiles (deploy/qos/gaitdds_profiles.xml)")->required();
-  app.add_option("--domain", domain_id, "DDS domain")->capture_default_str();
-  app.add_option("--speed", speed, "1 = real time, 4 = four times faster, 0 = as fast as the readers acknowledge")
+};
+
+void add_options(CLI::App& app, Request& r) {
+  app.add_option("recording", r.recording_path, "recording.csv (with its .yaml) or recording.mcap")->required();
+  app.add_option("--qos-file", r.profiles_file, "Fast DDS profiles (deploy/qos/gaitdds_profiles.xml)")->required();
+  app.add_option("--domain", r.domain_id, "DDS domain")->capture_default_str();
+  app.add_option("--speed", r.speed, "1 = real time, 4 = four times faster, 0 = as fast as the readers acknowledge")
       ->capture_default_str();
-  app.add_option("--device-id", device_id, "CSV only: publish as this device (default: the recording's)");
-  app.add_option("--wait-readers", wait_readers, "wait until this many gait/imu readers have matched")
+  app.add_option("--device-id", r.device_id, "CSV only: publish as this device (default: the recording's)");
+  app.add_option("--wait-readers", r.wait_readers, "wait until this many gait/imu readers have matched")
       ->capture_default_str();
-  app.add_option("--wait-readers-s", wait_readers_s, "give up waiting for readers after this long (exit 1)")
+  app.add_option("--wait-readers-s", r.wait_readers_s, "give up waiting for readers after this long (exit 1)")
       ->capture_default_str();
-  app.add_option("--linger-s", linger_s, "stay after the last sample so readers receive it")->capture_default_str();
+  app.add_option("--linger-s", r.linger_s, "stay after the last sample so readers receive it")->capture_default_str();
+}
+
+// False if fewer gait/imu readers than asked for matched in time (or a stop came first).
+bool wait_for_readers(const Request& request, InputWriters& writers, service::ShutdownSignal& shutdown) {
+  const auto wait_until = Clock::now() + std::chrono::duration<double>(request.wait_readers_s);
+  while (writers.imu.counters().matched_readers < request.wait_readers) {
+    if (Clock::now() > wait_until || shutdown.wait_for(std::chrono::milliseconds(20))) {
+      std::fprintf(stderr, "gait-replay: %d of %d gait/imu readers matched after %.0f s\n",
+                   writers.imu.counters().matched_readers.load(), request.wait_readers, request.wait_readers_s);
+      return false;
+    }
+  }
+  return true;
+}
+
+// Publishes every event on the recording's clock (or paced by acknowledgements); the exit code.
+int publish_all(const Request& request, tools::ReplaySource& source, InputWriters& writers,
+                service::ShutdownSignal& shutdown) {
+  std::printf("gait-replay: publishing %zu samples of %s at %s\n", source.events.size(), source.description.c_str(),
+              request.speed == 0.0 ? "full speed" : (std::to_string(request.speed) + "x").c_str());
+  std::fflush(stdout);
+  const auto start = Clock::now();
+  std::size_t published = 0;
+  std::size_t failed = 0;
+  for (tools::ReplayEvent& event : source.events) {
+    if (request.speed > 0.0) {
+      std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double>(event.time_s / request.speed)));
+    } else if (published % 8 == 0) {
+      writers.wait_for_readers(std::chrono::milliseconds(1000));
+    }
+    if (shutdown.requested()) {
+      break;
+    }
+    (writers.publish(event) ? published : failed) += 1;
+  }
+  writers.wait_for_readers(std::chrono::milliseconds(2000));
+  shutdown.wait_for(std::chrono::milliseconds(static_cast<long>(request.linger_s * 1000)));
+  const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+  std::printf("gait-replay: published %zu samples in %.2f s (%zu failed, %zu skipped in the recording)\n", published,
+              elapsed_s, failed, source.skipped);
+  return failed == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  service::ShutdownSignal shutdown;
+  CLI::App app{
+      "gait-replay: publishes a recording (labelled CSV or the recorder's MCAP) on gait/imu, gait/contact and\n"
+      "gait/mode_label with its original inter-sample timing, in real time, N times faster, or as fast as the\n"
+      "readers acknowledge."};
+  Request request;
+  add_options(app, request);
   CLI11_PARSE(app, argc, argv);
-  if (!(speed >= 0.0)) {
+  if (!(request.speed >= 0.0)) {
     std::fprintf(stderr, "gait-replay: --speed must be >= 0\n");
     return 2;
   }
 
   tools::ReplaySource source;
   try {
-    const bool mcap = std::filesystem::path(recording_path).extension() == ".mcap";
-    source = mcap ? tools::read_mcap_source(recording_path) : tools::read_csv_source(recording_path, device_id);
-    service::load_qos_profiles(profiles_file);
+    const bool mcap = std::filesystem::path(request.recording_path).extension() == ".mcap";
+    source = mcap ? tools::read_mcap_source(request.recording_path)
+                  : tools::read_csv_source(request.recording_path, request.device_id);
+    service::load_qos_profiles(request.profiles_file);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gait-replay: %s\n", e.what());
     return 2;
   }
   if (source.events.empty()) {
-    std::fprintf(stderr, "gait-replay: %s: nothing to publish\n", recording_path.c_str());
+    std::fprintf(stderr, "gait-replay: %s: nothing to publish\n", request.recording_path.c_str());
     return 2;
   }
-
   try {
-    service::DdsSession session({profiles_file, domain_id, "gaitdds_participant", "gaitdds gait-replay"});
+    service::DdsSession session(
+        {request.profiles_file, request.domain_id, "gaitdds_participant", "gaitdds gait-replay"});
     InputWriters writers(session);
-    const auto wait_until = Clock::now() + std::chrono::duration<double>(wait_readers_s);
-    while (writers.imu.counters().matched_readers < wait_readers) {
-      if (Clock::now() > wait_until || shutdown.wait_for(std::chrono::milliseconds(20))) {
-        std::fprintf(stderr, "gait-replay: %d of %d gait/imu readers matched after %.0f s\n",
-                     writers.imu.counters().matched_readers.load(), wait_readers, wait_readers_s);
-        return 1;
-      }
+    if (!wait_for_readers(request, writers, shutdown)) {
+      return 1;
     }
-    std::printf("gait-replay: publishing %zu samples of %s at %s\n", source.events.size(), source.description.c_str(),
-                speed == 0.0 ? "full speed" : (std::to_string(speed) + "x").c_str());
-    std::fflush(stdout);
-    const auto start = Clock::now();
-    std::size_t published = 0;
-    std::size_t failed = 0;
-    for (tools::ReplayEvent& event : source.events) {
-      if (speed > 0.0) {
-        std::this_thread::sleep_until(
-            start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(event.time_s / speed)));
-      } else if (published % 8 == 0) {
-        writers.wait_for_readers(std::chrono::milliseconds(1000));
-      }
-      if (shutdown.requested()) {
-        break;
-      }
-      (writers.publish(event) ? published : failed) += 1;
-    }
-    writers.wait_for_readers(std::chrono::milliseconds(2000));
-    shutdown.wait_for(std::chrono::milliseconds(static_cast<long>(linger_s * 1000)));
-    const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
-    std::printf("gait-replay: published %zu samples in %.2f s (%zu failed, %zu skipped in the recording)\n", published,
-                elapsed_s, failed, source.skipped);
-    return failed == 0 ? 0 : 1;
+    return publish_all(request, source, writers, shutdown);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gait-replay: %s\n", e.what());
     return 2;

@@ -110,70 +110,86 @@ std::vector<std::pair<std::string, formats::Recording>> simulate_legs(const sim:
   return {{leg_path("right"), std::move(right_recording)}, {leg_path("left"), std::move(left_recording)}};
 }
 
+// The command line; the texts are parsed into `scenario` by to_scenario().
+struct Request {
+  std::string out_path;
+  std::string sequence = "NW:3,LW:20,SA:15,LW:10,SD:15,LW:10,NW:3";
+  std::string misalignment = "0,0,0";
+  std::string acc_bias = "0,0,0";
+  std::string gyro_bias = "0,0,0";
+  double slope_deg = 30.0;
+  double acc_range_g = 16.0;
+  double gyro_range_dps = 2000.0;
+  double stance_asymmetry = 0.0;
+  sim::Scenario scenario;
+};
+
+void add_options(CLI::App& app, Request& r) {
+  sim::SubjectParameters& subject = r.scenario.subject;
+  sim::SensorParameters& sensor = r.scenario.sensor;
+  app.add_option("--out", r.out_path, "recording to write (CSV; its .yaml metadata goes beside it)")->required();
+  app.add_option("--sequence", r.sequence, "segments MODE:seconds[@slope_deg], MODE one of LW SA SD NW")
+      ->capture_default_str();
+  app.add_option("--slope-deg", r.slope_deg, "stair slope of SA/SD segments without their own")->capture_default_str();
+  app.add_option("--stride-s", subject.stride_s, "stride duration (0.6-2.0 s)")->capture_default_str();
+  app.add_option("--stance-fraction", subject.stance_fraction, "liftoff as a fraction of the stride")
+      ->capture_default_str();
+  app.add_option("--stride-length-m", subject.level_stride_length_m, "level-walking stride length")
+      ->capture_default_str();
+  app.add_option("--stair-going-m", subject.stair_going_m, "depth of one stair step")->capture_default_str();
+  app.add_option("--angle-scale", subject.angle_scale, "scales the shank-angle excursions")->capture_default_str();
+  app.add_option("--sensor-height-m", sensor.height_above_ankle_m, "sensor height above the ankle")
+      ->capture_default_str();
+  app.add_option("--misalignment-deg", r.misalignment, "sensor rotation about shank x,y,z")->capture_default_str();
+  app.add_option("--acc-bias-mps2", r.acc_bias, "constant accelerometer bias on sensor x,y,z")->capture_default_str();
+  app.add_option("--gyro-bias-radps", r.gyro_bias, "constant gyroscope bias on sensor x,y,z")->capture_default_str();
+  app.add_option("--shank-length-m", subject.shank_length_m, "knee to ankle")->capture_default_str();
+  app.add_option("--acc-noise-mps2", sensor.acc_noise_mps2, "accelerometer noise (std)")->capture_default_str();
+  app.add_option("--gyro-noise-radps", sensor.gyro_noise_radps, "gyroscope noise (std)")->capture_default_str();
+  app.add_option("--acc-range-g", r.acc_range_g, "accelerometer full scale")->capture_default_str();
+  app.add_option("--gyro-range-dps", r.gyro_range_dps, "gyroscope full scale")->capture_default_str();
+  app.add_option("--seed", r.scenario.seed, "noise seed")->capture_default_str();
+  app.add_option("--subject", r.scenario.subject_id, "subject id written to the metadata")->capture_default_str();
+  app.add_option("--side", r.scenario.side, "left, right, or both (writes <out>-right.csv and <out>-left.csv)")
+      ->capture_default_str();
+  app.add_option("--stance-asymmetry", r.stance_asymmetry,
+                 "with --side both: left minus right stance fraction (e.g. 0.04 for a prosthesis user)")
+      ->capture_default_str();
+}
+
+// Throws std::invalid_argument naming the option.
+void complete_scenario(Request& r) {
+  sim::Scenario& scenario = r.scenario;
+  scenario.segments = parse_sequence(r.sequence, r.slope_deg);
+  scenario.sensor.misalignment_deg = parse_triple("--misalignment-deg", r.misalignment);
+  scenario.sensor.acc_bias_mps2 = parse_triple("--acc-bias-mps2", r.acc_bias);
+  scenario.sensor.gyro_bias_radps = parse_triple("--gyro-bias-radps", r.gyro_bias);
+  scenario.sensor.acc_range_mps2 = r.acc_range_g * sim::kGravityMps2;
+  scenario.sensor.gyro_range_radps = r.gyro_range_dps * std::numbers::pi / 180.0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
       "gait-sim: simulates a shank IMU (and foot force sensors) with exact gait phase, slope and mode\n"
       "labels from a kinematic model of the shank, and writes it in the labelled recording format."};
-  std::string out_path;
-  std::string sequence = "NW:3,LW:20,SA:15,LW:10,SD:15,LW:10,NW:3";
-  std::string misalignment = "0,0,0";
-  double slope_deg = 30.0;
-  double acc_range_g = 16.0;
-  double gyro_range_dps = 2000.0;
-  sim::Scenario scenario;
-  app.add_option("--out", out_path, "recording to write (CSV; its .yaml metadata goes beside it)")->required();
-  app.add_option("--sequence", sequence, "segments MODE:seconds[@slope_deg], MODE one of LW SA SD NW")
-      ->capture_default_str();
-  app.add_option("--slope-deg", slope_deg, "stair slope of SA/SD segments without their own")->capture_default_str();
-  app.add_option("--stride-s", scenario.subject.stride_s, "stride duration (0.6-2.0 s)")->capture_default_str();
-  app.add_option("--stance-fraction", scenario.subject.stance_fraction, "liftoff as a fraction of the stride")
-      ->capture_default_str();
-  app.add_option("--stride-length-m", scenario.subject.level_stride_length_m, "level-walking stride length")
-      ->capture_default_str();
-  app.add_option("--stair-going-m", scenario.subject.stair_going_m, "depth of one stair step")->capture_default_str();
-  app.add_option("--angle-scale", scenario.subject.angle_scale, "scales the shank-angle excursions")
-      ->capture_default_str();
-  app.add_option("--sensor-height-m", scenario.sensor.height_above_ankle_m, "sensor height above the ankle")
-      ->capture_default_str();
-  app.add_option("--misalignment-deg", misalignment, "sensor rotation about shank x,y,z")->capture_default_str();
-  std::string acc_bias = "0,0,0";
-  std::string gyro_bias = "0,0,0";
-  app.add_option("--acc-bias-mps2", acc_bias, "constant accelerometer bias on sensor x,y,z")->capture_default_str();
-  app.add_option("--gyro-bias-radps", gyro_bias, "constant gyroscope bias on sensor x,y,z")->capture_default_str();
-  app.add_option("--shank-length-m", scenario.subject.shank_length_m, "knee to ankle")->capture_default_str();
-  app.add_option("--acc-noise-mps2", scenario.sensor.acc_noise_mps2, "accelerometer noise (std)")
-      ->capture_default_str();
-  app.add_option("--gyro-noise-radps", scenario.sensor.gyro_noise_radps, "gyroscope noise (std)")
-      ->capture_default_str();
-  app.add_option("--acc-range-g", acc_range_g, "accelerometer full scale")->capture_default_str();
-  app.add_option("--gyro-range-dps", gyro_range_dps, "gyroscope full scale")->capture_default_str();
-  app.add_option("--seed", scenario.seed, "noise seed")->capture_default_str();
-  app.add_option("--subject", scenario.subject_id, "subject id written to the metadata")->capture_default_str();
-  app.add_option("--side", scenario.side, "left, right, or both (writes <out>-right.csv and <out>-left.csv)")
-      ->capture_default_str();
-  double stance_asymmetry = 0.0;
-  app.add_option("--stance-asymmetry", stance_asymmetry,
-                 "with --side both: left minus right stance fraction (e.g. 0.04 for a prosthesis user)")
-      ->capture_default_str();
+  Request request;
+  add_options(app, request);
   CLI11_PARSE(app, argc, argv);
 
   try {
-    scenario.segments = parse_sequence(sequence, slope_deg);
-    scenario.sensor.misalignment_deg = parse_triple("--misalignment-deg", misalignment);
-    scenario.sensor.acc_bias_mps2 = parse_triple("--acc-bias-mps2", acc_bias);
-    scenario.sensor.gyro_bias_radps = parse_triple("--gyro-bias-radps", gyro_bias);
-    scenario.sensor.acc_range_mps2 = acc_range_g * sim::kGravityMps2;
-    scenario.sensor.gyro_range_radps = gyro_range_dps * std::numbers::pi / 180.0;
+    complete_scenario(request);
+    sim::Scenario& scenario = request.scenario;
     const bool both_legs = scenario.side == "both";
-    if (!both_legs && stance_asymmetry != 0.0) {
+    if (!both_legs && request.stance_asymmetry != 0.0) {
       throw std::invalid_argument("--stance-asymmetry: needs --side both");
     }
     if (both_legs) {
       scenario.side = "right";  // validated per leg below
     }
-    for (const auto& [path, recording] : simulate_legs(scenario, out_path, both_legs, stance_asymmetry)) {
+    for (const auto& [path, recording] :
+         simulate_legs(scenario, request.out_path, both_legs, request.stance_asymmetry)) {
       formats::write_recording(recording, path);
       std::printf("gait-sim: wrote %s: %zu samples (%.1f s) at %.0f Hz, %zu segments\n", path.c_str(), recording.size(),
                   static_cast<double>(recording.size()) / scenario.sample_rate_hz, scenario.sample_rate_hz,
