@@ -17,6 +17,7 @@ add_library(gaitdds_core
   src/nn/small_gemv.cpp
   src/nn/training_options.cpp
   src/online/device_pipeline.cpp
+  src/online/estimate_checks.cpp
   src/online/sequence_tracker.cpp
   src/online/standstill_detector.cpp
   src/signal/feature_config.cpp

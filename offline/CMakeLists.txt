@@ -4,6 +4,7 @@
 # formats (formats/: recordings, HuGaDB, IPOL, MCAP) and figures (plot/).
 # It builds on gaitdds_core; gaitdds_core never includes anything from here.
 add_library(gaitdds_offline
+  src/eval/estimate_check_rates.cpp
   src/eval/evaluate.cpp
   src/eval/scores.cpp
   src/eval/stride_curves.cpp

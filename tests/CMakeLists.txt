@@ -27,7 +27,9 @@ add_executable(gaitdds_core_tests
   unit/test_resample.cpp
   unit/test_hugadb_import.cpp
   unit/test_scores.cpp
-  unit/test_dataset.cpp)
+  unit/test_dataset.cpp
+  unit/test_atomic_file.cpp
+  unit/test_estimate_checks.cpp)
 target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::offline GTest::gtest_main)
 target_compile_definitions(gaitdds_core_tests PRIVATE GAITDDS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gaitdds_set_warnings(gaitdds_core_tests)
@@ -40,7 +42,7 @@ gtest_discover_tests(gaitdds_core_tests DISCOVERY_MODE PRE_TEST)
 
 # Generated topic types: CDR round trips and instance keys.
 add_executable(gaitdds_types_tests unit/test_topic_types.cpp)
-target_link_libraries(gaitdds_types_tests PRIVATE gaitdds::types GTest::gtest_main)
+target_link_libraries(gaitdds_types_tests PRIVATE gaitdds::types gaitdds::core GTest::gtest_main)
 gaitdds_set_warnings(gaitdds_types_tests)
 gtest_discover_tests(gaitdds_types_tests DISCOVERY_MODE PRE_TEST)
 

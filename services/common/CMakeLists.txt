@@ -6,6 +6,7 @@ add_library(gaitdds_service
   src/calibration_policy.cpp
   src/calibration_sync.cpp
   src/dds_session.cpp
+  src/estimate_vetting.cpp
   src/host_clock.cpp
   src/inference_config.cpp
   src/inference_engine.cpp

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     context.apply_common(config.common);
     if (!serial_device.empty()) {
       if (!config.serial) {
-        throw std::invalid_argument(context.config_path + ": link: --serial-device given, but the link is udp");
+        throw service::StartupError(context.config_path + ": link: --serial-device given, but the link is udp");
       }
       config.serial->device = serial_device;
     }

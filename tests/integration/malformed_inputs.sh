@@ -2,6 +2,7 @@
 # Every malformed input a service can meet at start-up (docs/services.md
 # lists these cases): each must exit 2 with exactly one error line that names
 # the file and, where there is one, the field. Prints the table of cases.
+# A broken calibration file is the exception: the service starts without it.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 55
 RECORDER=$BUILD_DIR/services/recorder/recorder
 cd "$WORK"
@@ -60,9 +61,28 @@ expect_refusal "$ESTIMATOR" "model file corrupted (one byte)" "corrupted.model: 
 edit estimator.yaml "s|^model: .*|model: $MODELS/classifier.model|"
 expect_refusal "$ESTIMATOR" "model of the wrong kind" "classifier.model: kind: the model is 'classifier'" \
   -c estimator-edited.yaml
+edit sensor_bridge.yaml 's|deadline_ms: [0-9]*|deadline_ms: 60000|'
+expect_refusal "$BRIDGE" "safety setting beyond its bound" "sensor_bridge-edited.yaml: downlink.deadline_ms: must be 1..50 ms, got 60000" \
+  -c sensor_bridge-edited.yaml
+
+# A calibration file the service cannot use is not a reason to stop: it is
+# kept aside, the devices calibrate online, and the status says so.
 echo "devices: [oops" > calibration-broken.yaml
-expect_refusal "$ESTIMATOR" "calibration file unreadable" "calibration-broken.yaml:2: not valid YAML" \
-  -c estimator.yaml --calibration-file "$WORK/calibration-broken.yaml"
+timeout 20 "$ESTIMATOR" -c estimator.yaml --calibration-file "$WORK/calibration-broken.yaml" > broken-calibration.txt 2>&1 &
+estimator=$!
+deadline=$((SECONDS + 15))
+until grep -q "calibration file refused: .*calibration-broken.yaml:2: not valid YAML.*calibrating online" \
+  broken-calibration.txt 2> /dev/null; do
+  [[ $SECONDS -lt $deadline ]] || fail "the estimator did not start on a broken calibration file: $(cat broken-calibration.txt)"
+  sleep 0.1
+done
+kill -TERM "$estimator"
+rc=0
+wait "$estimator" || rc=$?
+[[ $rc -eq 0 ]] || fail "the estimator on a broken calibration file exited $rc: $(cat broken-calibration.txt)"
+[[ ! -e calibration-broken.yaml ]] || fail "the broken calibration file is still in place"
+ls calibration-broken.yaml.refused-* > /dev/null 2>&1 || fail "the broken calibration file was not kept aside"
+echo "PASS: a broken calibration file is kept aside and the estimator calibrates online"
 
 echo "| service | malformed input | the one line it prints (exit 2) |"
 echo "|---|---|---|"

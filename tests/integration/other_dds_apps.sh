@@ -43,8 +43,8 @@ stop companion
 /usr/bin/python3 - "$WORK/downlink.csv" "$WORK/cyclone-phase.csv" "$WORK/cyclone-mode.csv" << 'PY' ||
 import csv, sys
 downlink = [r for r in csv.DictReader(open(sys.argv[1])) if r["valid"] == "1"]
-phase = {int(r["source_seq"]): r for r in csv.DictReader(open(sys.argv[2])) if r["status"] == "0"}
-mode = {int(r["source_seq"]): r for r in csv.DictReader(open(sys.argv[3])) if r["status"] == "0"}
+phase = {int(r["source_seq"]): r for r in csv.DictReader(open(sys.argv[2])) if r["valid"] == "1"}
+mode = {int(r["source_seq"]): r for r in csv.DictReader(open(sys.argv[3])) if r["valid"] == "1"}
 missing = differing = 0
 for r in downlink:
     seq = int(r["source_seq"])

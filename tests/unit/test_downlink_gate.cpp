@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <numbers>
+
 #include "gaitdds/sensor_bridge/downlink_gate.hpp"
 
 using namespace gaitdds::sensor_bridge;
@@ -18,10 +22,21 @@ class DownlinkGateTest : public ::testing::Test {
     t.invalid_repeat = std::chrono::milliseconds(5);
     return t;
   }
-  DownlinkGate gate_{3, timing(), 0};
+  DownlinkGate gate_{3, timing(), gaitdds::core::online::EstimateBounds{}, 0};
 
-  static PhasePart phase(std::uint32_t seq, bool valid = true) { return {seq, valid, 42.5F, 1.5F}; }
-  static ModePart mode(std::uint32_t seq, bool valid = true) { return {seq, valid, 1, {0.1F, 0.8F, 0.1F}}; }
+  // 42.5 % of the stride, with the phase vector that stands for it.
+  static PhasePart phase(std::uint32_t seq, bool valid = true) {
+    const double angle = 2.0 * std::numbers::pi * 0.425;
+    return {seq, valid, {42.5, std::cos(angle), std::sin(angle), 1.5}, 0};
+  }
+  static ModePart mode(std::uint32_t seq, bool valid = true) { return {seq, valid, {1, {0.1, 0.8, 0.1}}, 0}; }
+
+  // The frame for sample `seq` from these halves, both marked valid.
+  std::optional<EstimateMessage> answer(std::uint32_t seq, const PhasePart& p, const ModePart& m) {
+    gate_.sample_received(seq, static_cast<std::int64_t>(seq) * 5 * kMs, false);
+    (void)gate_.on_phase(p, static_cast<std::int64_t>(seq) * 5 * kMs + kMs);
+    return gate_.on_mode(m, static_cast<std::int64_t>(seq) * 5 * kMs + kMs);
+  }
 };
 
 }  // namespace
@@ -153,4 +168,67 @@ TEST_F(DownlinkGateTest, AfterAnMcuResetLowSequenceNumbersAreNewAgain) {
   const auto f = gate_.on_mode(mode(0), 3 * kMs);
   ASSERT_TRUE(f.has_value());
   EXPECT_EQ(f->valid, 1);
+}
+
+TEST_F(DownlinkGateTest, AValidClaimWithImplausibleValuesGoesDownInvalidNamingTheCheck) {
+  gate_.set_publishers_alive(true);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto reasons_of = [&](std::uint32_t seq, PhasePart p, ModePart m) {
+    p.source_seq = m.source_seq = seq;
+    const auto frame = answer(seq, p, m);
+    EXPECT_TRUE(frame.has_value());
+    EXPECT_EQ(frame->valid, 0) << "sample " << seq;
+    return frame->invalid_reasons;
+  };
+  PhasePart p = phase(0);
+  ModePart m = mode(0);
+  EXPECT_EQ(answer(1, phase(1), mode(1))->valid, 1) << "the plausible pair is valid";
+
+  p = phase(0);
+  p.values.slope_deg = nan;
+  EXPECT_EQ(reasons_of(2, p, m), kInvalidNotFinite);
+  p = phase(0);
+  p.values.phase_percent = 150.0;
+  EXPECT_EQ(reasons_of(3, p, m), kInvalidPhaseOutOfRange);
+  p = phase(0);
+  p.values.phase_percent = 10.0;  // not the vector's angle (42.5 %)
+  EXPECT_EQ(reasons_of(4, p, m), kInvalidPhaseOutOfRange);
+  p = phase(0);
+  p.values.phase_x *= 0.1;  // same angle, norm 0.1: the network does not know
+  p.values.phase_y *= 0.1;
+  EXPECT_EQ(reasons_of(5, p, m), kInvalidLowConfidence);
+  p = phase(0);
+  p.values.slope_deg = 80.0;
+  EXPECT_EQ(reasons_of(6, p, m), kInvalidSlopeOutOfRange);
+
+  p = phase(0);
+  m = mode(0);
+  m.values.mode = 7;
+  EXPECT_EQ(reasons_of(7, p, m), kInvalidModeOutOfRange);
+  m = mode(0);
+  m.values.probabilities = {0.2, 0.8, 0.2};  // sums to 1.2
+  EXPECT_EQ(reasons_of(8, p, m), kInvalidModeOutOfRange);
+  m = mode(0);
+  m.values.mode = 0;  // not the argmax
+  EXPECT_EQ(reasons_of(9, p, m), kInvalidModeOutOfRange);
+  m = mode(0);
+  m.values.probabilities = {0.3, 0.4, 0.3};
+  EXPECT_EQ(reasons_of(10, p, m), kInvalidLowConfidence);
+  m = mode(0);
+  m.values.probabilities = {nan, 0.8, 0.1};
+  EXPECT_EQ(reasons_of(11, p, m), kInvalidNotFinite);
+
+  EXPECT_EQ(gate_.invalid_by_reason()[7], 2U);   // kInvalidNotFinite = bit 7
+  EXPECT_EQ(gate_.invalid_by_reason()[11], 2U);  // kInvalidLowConfidence = bit 11
+}
+
+TEST_F(DownlinkGateTest, WhatAServiceFoundTravelsToTheMcuAndANotValidHalfIsNotCheckedAgain) {
+  gate_.set_publishers_alive(true);
+  PhasePart p = phase(1, false);
+  p.failed_checks = kInvalidLowConfidence;
+  p.values = {std::nan(""), std::nan(""), std::nan(""), std::nan("")};  // what an IMPLAUSIBLE estimate may carry
+  const auto frame = answer(1, p, mode(1));
+  ASSERT_TRUE(frame.has_value());
+  EXPECT_EQ(frame->valid, 0);
+  EXPECT_EQ(frame->invalid_reasons, kInvalidStatusNotValid | kInvalidLowConfidence);
 }

@@ -8,6 +8,7 @@
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/model/predictor.hpp"
 #include "gaitdds/offline/sim/scenarios.hpp"
+#include "gaitdds/service/inference_config.hpp"
 #include "gaitdds/service/inference_engine.hpp"
 
 using namespace gaitdds;
@@ -39,8 +40,8 @@ core::io::DeviceCalibration some_calibration() {
 }
 
 service::InferenceInput input_at(const offline::formats::Recording& r, std::size_t i) {
-  return {
-      "left_shank", static_cast<std::uint32_t>(i), {r.acc_mps2[i][1], r.acc_mps2[i][0], r.gyro_radps[i][2]}, false, 0};
+  return {"left_shank", static_cast<std::uint32_t>(i),
+          core::signal::SagittalSample::from_shank_frame(r.acc_mps2[i], r.gyro_radps[i]), false, 0};
 }
 
 }  // namespace
@@ -74,13 +75,43 @@ TEST(CalibrationPolicy, FileOnlineTopicAndRecalibrate) {
   EXPECT_EQ(CalibrationPolicy(config, features).start_for("right_shank").kind, DeviceStart::Kind::WaitForTopic);
 }
 
+// The files of `dir` whose name starts with `prefix`.
+std::vector<std::filesystem::path> files_starting(const std::filesystem::path& dir, const std::string& prefix) {
+  std::vector<std::filesystem::path> found;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().filename().string().rfind(prefix, 0) == 0) {
+      found.push_back(entry.path());
+    }
+  }
+  return found;
+}
+
+TEST(CalibrationPolicy, AnUnusableFileIsKeptAsideAndEveryDeviceCalibratesOnline) {
+  const auto dir = scratch_dir("policy_refused");
+  service::CalibrationPolicyConfig config{dir / "calibration.yaml", false, true, true, false};
+  CalibrationPolicy(config, core::signal::FeatureConfig{}).record_online_result("left_shank", some_calibration());
+  const auto size = std::filesystem::file_size(dir / "calibration.yaml");
+  std::filesystem::resize_file(dir / "calibration.yaml", size / 2);  // a power cut in an old, non-durable write
+
+  const CalibrationPolicy policy(config, core::signal::FeatureConfig{});
+  EXPECT_EQ(policy.start_for("left_shank").kind, DeviceStart::Kind::Online) << "online even with online: false";
+  EXPECT_NE(policy.refused_file().find("calibration.yaml"), std::string::npos) << policy.refused_file();
+  EXPECT_NE(policy.refused_file().find("calibrating online"), std::string::npos) << policy.refused_file();
+  EXPECT_FALSE(std::filesystem::exists(dir / "calibration.yaml"));
+  const auto kept = files_starting(dir, "calibration.yaml.refused-");
+  ASSERT_EQ(kept.size(), 1U) << "the bad file is kept, not deleted";
+  EXPECT_EQ(std::filesystem::file_size(kept[0]), size / 2);
+}
+
 TEST(CalibrationPolicy, RefusesAFileForOtherFeaturesAndNamesAFailedSave) {
   const auto dir = scratch_dir("policy_errors");
   service::CalibrationPolicyConfig config{dir / "calibration.yaml", true, true, true, false};
   CalibrationPolicy(config, core::signal::FeatureConfig{}).record_online_result("left_shank", some_calibration());
   core::signal::FeatureConfig other;
   other.lowpass_cutoff_hz = 10.0;
-  EXPECT_THROW(CalibrationPolicy(config, other), core::io::ConfigError);
+  const CalibrationPolicy refused(config, other);
+  EXPECT_NE(refused.refused_file().find("lowpass_cutoff_hz"), std::string::npos) << refused.refused_file();
+  EXPECT_EQ(refused.start_for("left_shank").kind, DeviceStart::Kind::Online);
 
   config.file = dir / "no-such-folder" / "calibration.yaml";
   CalibrationPolicy unsavable(config, core::signal::FeatureConfig{});
@@ -159,4 +190,52 @@ TEST(InferenceEngine, OnlineCalibrationCompletesSavesAndIsStamped) {
   ASSERT_TRUE(completed) << "a level walk of " << walk.size() << " samples must complete online calibration";
   EXPECT_EQ(completed->source, "online");
   EXPECT_EQ(core::io::load_calibration_file(dir / "calibration.yaml").devices.count("left_shank"), 1U);
+}
+
+namespace {
+
+service::InferenceServiceConfig config_for(const std::filesystem::path& model_path) {
+  service::InferenceServiceConfig config;
+  config.model_path = model_path;
+  return config;
+}
+
+std::string startup_error(const service::InferenceServiceConfig& config, core::model::ModelKind kind) {
+  try {
+    (void)service::load_checked_model(config, kind);
+  } catch (const service::StartupError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(ModelContract, AClassifierWithAnotherClassOrderIsRefusedNamingTheFile) {
+  const auto dir = scratch_dir("contract_order");
+  core::model::Model classifier =
+      core::model::load_model(std::filesystem::path(GAITDDS_MODELS_DIR) / "classifier.model");
+  EXPECT_EQ(startup_error(config_for(std::filesystem::path(GAITDDS_MODELS_DIR) / "classifier.model"),
+                          core::model::ModelKind::Classifier),
+            "");
+  classifier.output_names = {"SA", "LW", "SD"};
+  core::model::save_model(classifier, dir / "swapped.model");
+  EXPECT_EQ(
+      startup_error(config_for(dir / "swapped.model"), core::model::ModelKind::Classifier),
+      (dir / "swapped.model").string() + ": outputs: [SA, LW, SD], this service reads [LW, SA, SD] in this order");
+}
+
+TEST(ModelContract, AnEstimatorWithTwoOutputsIsRefused) {
+  const auto dir = scratch_dir("contract_count");
+  core::model::Model m = estimator_model();
+  core::nn::Architecture two = core::nn::Architecture::estimator();
+  two.layers.back().units = 2;
+  m.network = core::nn::Mlp<float>(two);
+  m.network.initialize_glorot_uniform(1);
+  m.output_names = {"phase_x", "phase_y"};
+  m.scaling = core::model::OutputScaling::identity(2);
+  core::model::save_model(m, dir / "two.model");
+  EXPECT_NE(startup_error(config_for(dir / "two.model"), core::model::ModelKind::Estimator)
+                .find("two.model: outputs: [phase_x, phase_y], this service reads [phase_x, phase_y, slope_deg]"),
+            std::string::npos);
 }

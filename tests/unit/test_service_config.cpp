@@ -72,7 +72,11 @@ TEST_F(ServiceConfigTest, BridgeConfigurationErrorsNameFileAndField) {
   expect_one_line_mentioning(bridge_error(*this, serial + "devices:\n  - {index: 0, device_id: a, acc_range_g: 0}\n"),
                              "devices[0].acc_range_g");
   expect_one_line_mentioning(bridge_error(*this, serial + kDevices + "downlink: {deadline_ms: -1}\n"),
-                             "downlink.deadline_ms: must be > 0 ms");
+                             "downlink.deadline_ms: must be 1..50 ms, got -1");
+  expect_one_line_mentioning(bridge_error(*this, serial + kDevices + "downlink: {max_age_ms: 60000}\n"),
+                             "downlink.max_age_ms: must be 1..50 ms, got 60000");
+  expect_one_line_mentioning(bridge_error(*this, serial + kDevices + "estimate_checks: {slope_limit_deg: 90}\n"),
+                             "estimate_checks.slope_limit_deg: must be in (0, 60]");
   expect_one_line_mentioning(bridge_error(*this, serial + kDevices + "downlnk: {}\n"), "downlnk: unknown field");
   expect_one_line_mentioning(bridge_error(*this, serial + kDevices + "dds: {domain_id: 500}\n"),
                              "dds.domain_id: must be 0..232");

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "gaitdds/core/online/estimate_checks.hpp"
+
 using namespace gaitdds::msg;
 using eprosima::fastrtps::rtps::InstanceHandle_t;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
@@ -176,6 +178,28 @@ TEST(TopicTypes, EnumeratorsHaveTheDocumentedWireValues) {
   EXPECT_EQ(static_cast<int>(LEVEL_WALKING), 0);
   EXPECT_EQ(static_cast<int>(STAIR_ASCENT), 1);
   EXPECT_EQ(static_cast<int>(STAIR_DESCENT), 2);
-  EXPECT_EQ(static_cast<int>(ESTIMATE_VALID), 0);
-  EXPECT_EQ(static_cast<int>(ESTIMATE_FAULT), 4);
+  EXPECT_EQ(IDL_VERSION, 2U);
+  EXPECT_EQ(static_cast<int>(ESTIMATE_UNKNOWN), 0);
+  EXPECT_EQ(static_cast<int>(ESTIMATE_FAULT), 1);
+  EXPECT_EQ(static_cast<int>(ESTIMATE_IMPLAUSIBLE), 5);
+  EXPECT_EQ(static_cast<int>(ESTIMATE_VALID), 6);
+  EXPECT_EQ(static_cast<int>(SERVICE_STATE_UNKNOWN), 0);
+  EXPECT_EQ(static_cast<int>(CALIBRATION_SOURCE_UNKNOWN), 0);
+}
+
+TEST(TopicTypes, ADefaultInitialisedMessageIsNeverValid) {
+  EXPECT_NE(GaitPhaseEstimate().status(), ESTIMATE_VALID);
+  EXPECT_NE(ModeEstimate().status(), ESTIMATE_VALID);
+  EXPECT_EQ(GaitPhaseEstimate().status(), ESTIMATE_UNKNOWN);
+  EXPECT_EQ(ServiceStatus().state(), SERVICE_STATE_UNKNOWN);
+  EXPECT_EQ(Calibration().source(), CALIBRATION_SOURCE_UNKNOWN);
+}
+
+TEST(TopicTypes, EstimateCheckBitsAreTheCoresAndTheDownlinks) {
+  namespace check = gaitdds::core::online::estimate_check;
+  EXPECT_EQ(ESTIMATE_CHECK_NOT_FINITE, check::kNotFinite);
+  EXPECT_EQ(ESTIMATE_CHECK_PHASE_RANGE, check::kPhaseOutOfRange);
+  EXPECT_EQ(ESTIMATE_CHECK_SLOPE_RANGE, check::kSlopeOutOfRange);
+  EXPECT_EQ(ESTIMATE_CHECK_MODE_RANGE, check::kModeOutOfRange);
+  EXPECT_EQ(ESTIMATE_CHECK_LOW_CONFIDENCE, check::kLowConfidence);
 }

@@ -1,6 +1,7 @@
 // gait-eval: scores trained models on labelled recordings with the paper's
 // protocol and prints them in the layout of its Table II (docs/training.md).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,12 +9,14 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "figure.hpp"
 #include "gaitdds/core/io/atomic_file.hpp"
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/util/memory.hpp"
+#include "gaitdds/offline/eval/estimate_check_rates.hpp"
 #include "gaitdds/offline/eval/evaluate.hpp"
 #include "gaitdds/offline/training/dataset.hpp"
 
@@ -211,6 +214,7 @@ struct Request {
   std::string normalization = "recording";
   std::string json_path;
   FigureRequest figure;
+  bool estimate_checks = false;
 };
 
 void add_options(CLI::App& app, Request& r) {
@@ -239,6 +243,9 @@ void add_options(CLI::App& app, Request& r) {
   app.add_option("--figure-recording", r.figure.recording_path, "recording to draw (default: the first test one)");
   app.add_option("--figure-from-s", r.figure.from_s, "start of the drawn stretch")->capture_default_str();
   app.add_option("--figure-to-s", r.figure.to_s, "end of the drawn stretch")->capture_default_str();
+  app.add_flag("--estimate-checks", r.estimate_checks,
+               "also count how often the services' plausibility checks (default bounds) would refuse the estimator's "
+               "and classifier's answers on the test recordings (docs/safety.md)");
 }
 
 // A request that cannot run: exit code 2.
@@ -325,6 +332,67 @@ void write_json(const Columns& columns, std::size_t margin_samples, const std::f
   });
 }
 
+void print_check_rates(const Request& request, const Models& models) {
+  std::vector<formats::Recording> recordings;
+  for (const std::string& path : request.test) {
+    recordings.push_back(formats::read_recording(path));
+  }
+  const model::Model& estimator = *models[kEstimator];
+  const model::Model& classifier = *models[kClassifier];
+  const auto estimator_stats =
+      normalizations(recordings, request.test, estimator, request.settings, request.settings.scope);
+  const auto classifier_stats =
+      normalizations(recordings, request.test, classifier, request.settings, request.settings.scope);
+  eval::CheckRates total;
+  for (std::size_t i = 0; i < recordings.size(); ++i) {
+    const eval::CheckRates rates =
+        eval::estimate_check_rates(estimator, classifier, recordings[i], estimator_stats[i], classifier_stats[i],
+                                   request.settings.margin_samples, online::EstimateBounds{});
+    total.steady.merge(rates.steady);
+    total.transitions.merge(rates.transitions);
+  }
+  const auto percent = [](std::size_t n, std::size_t of) {
+    return of == 0 ? std::string("-") : cell(static_cast<double>(n) / static_cast<double>(of), 100.0);
+  };
+  std::printf("\nPlausibility checks with the default bounds, Test (answers refused, %% of answers):\n");
+  std::printf("%-40s %12s %12s\n", "", "steady", "transitions");
+  for (std::size_t bit = 7; bit <= 11; ++bit) {
+    const std::string name = online::describe_failed_checks(static_cast<std::uint16_t>(1U << bit));
+    std::printf("%-40s %12s %12s\n", name.c_str(), percent(total.steady.by_bit[bit], total.steady.answers).c_str(),
+                percent(total.transitions.by_bit[bit], total.transitions.answers).c_str());
+  }
+  std::printf("%-40s %12s %12s\n", "any", percent(total.steady.refused, total.steady.answers).c_str(),
+              percent(total.transitions.refused, total.transitions.answers).c_str());
+  std::printf("%-40s %12zu %12zu\n", "answers", total.steady.answers, total.transitions.answers);
+  const auto quantile = [](std::vector<double> v, double q) {
+    if (v.empty()) {
+      return std::string("-");
+    }
+    std::sort(v.begin(), v.end());
+    return cell(v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))]);
+  };
+  for (const auto& [name, group] :
+       {std::pair{"passed", &eval::CheckCounts::passed}, std::pair{"refused", &eval::CheckCounts::refused_scores}}) {
+    const eval::Scores s = (total.steady.*group).scores();
+    const eval::Scores t = (total.transitions.*group).scores();
+    std::printf("%-40s %12s %12s\n", (std::string(name) + ": phase MAE in %").c_str(),
+                cell(s.phase_mae_percent).c_str(), cell(t.phase_mae_percent).c_str());
+    std::printf("%-40s %12s %12s\n", (std::string(name) + ": slope MAE in deg").c_str(), cell(s.slope_mae_deg).c_str(),
+                cell(t.slope_mae_deg).c_str());
+    std::printf("%-40s %12s %12s\n", (std::string(name) + ": mode accuracy in %").c_str(),
+                cell(s.accuracy, 100.0).c_str(), cell(t.accuracy, 100.0).c_str());
+  }
+  for (const auto& [name, steady, transitions] :
+       {std::tuple{"phase vector norm", &total.steady.phase_vector_norms, &total.transitions.phase_vector_norms},
+        std::tuple{"top mode probability", &total.steady.top_probabilities, &total.transitions.top_probabilities}}) {
+    for (const double q : {0.001, 0.01, 0.05, 0.5}) {
+      char label[64];
+      std::snprintf(label, sizeof label, "%s, %g %% quantile", name, 100.0 * q);
+      std::printf("%-40s %12s %12s\n", label, quantile(*steady, q).c_str(), quantile(*transitions, q).c_str());
+    }
+  }
+}
+
 int run(Request& request) {
   request.settings.normalization_margin_samples =
       request.normalization_margin.value_or(request.settings.margin_samples);
@@ -340,6 +408,12 @@ int run(Request& request) {
   load_models(request, models);
   const Columns columns = evaluate_all(request, models);
   print_report(columns, models, request.settings.margin_samples);
+  if (request.estimate_checks) {
+    if (!models[kEstimator] || !models[kClassifier]) {
+      throw UsageError("--estimate-checks needs --estimator and --classifier");
+    }
+    print_check_rates(request, models);
+  }
   if (!request.json_path.empty()) {
     write_json(columns, request.settings.margin_samples, request.json_path);
   }

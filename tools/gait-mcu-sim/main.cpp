@@ -33,11 +33,19 @@ using offline::formats::ModeLabel;
 const char* mode_name(std::uint8_t mode) { return mode == 0 ? "LW" : mode == 1 ? "SA" : mode == 2 ? "SD" : "?"; }
 
 std::string reasons_text(std::uint16_t reasons) {
-  static const std::pair<std::uint16_t, const char*> kNames[] = {
-      {mcu_link::kInvalidNoEstimateYet, "no estimate yet"},   {mcu_link::kInvalidEstimateLate, "late"},
-      {mcu_link::kInvalidEstimateTooOld, "too old"},          {mcu_link::kInvalidPublisherLost, "publisher lost"},
-      {mcu_link::kInvalidStatusNotValid, "status not valid"}, {mcu_link::kInvalidInputFault, "input fault"},
-      {mcu_link::kInvalidSuperseded, "superseded"},           {mcu_link::kInvalidWatchdog, "watchdog"}};
+  static const std::pair<std::uint16_t, const char*> kNames[] = {{mcu_link::kInvalidNoEstimateYet, "no estimate yet"},
+                                                                 {mcu_link::kInvalidEstimateLate, "late"},
+                                                                 {mcu_link::kInvalidEstimateTooOld, "too old"},
+                                                                 {mcu_link::kInvalidPublisherLost, "publisher lost"},
+                                                                 {mcu_link::kInvalidStatusNotValid, "status not valid"},
+                                                                 {mcu_link::kInvalidInputFault, "input fault"},
+                                                                 {mcu_link::kInvalidSuperseded, "superseded"},
+                                                                 {mcu_link::kInvalidNotFinite, "not finite"},
+                                                                 {mcu_link::kInvalidPhaseOutOfRange, "phase range"},
+                                                                 {mcu_link::kInvalidSlopeOutOfRange, "slope range"},
+                                                                 {mcu_link::kInvalidModeOutOfRange, "mode range"},
+                                                                 {mcu_link::kInvalidLowConfidence, "low confidence"},
+                                                                 {mcu_link::kInvalidWatchdog, "watchdog"}};
   std::string text;
   for (const auto& [bit, name] : kNames) {
     if ((reasons & bit) != 0) {

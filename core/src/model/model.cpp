@@ -5,6 +5,12 @@
 
 namespace gaitdds::core::model {
 
+const std::vector<std::string>& required_output_names(ModelKind kind) {
+  static const std::vector<std::string> kEstimator{"phase_x", "phase_y", "slope_deg"};
+  static const std::vector<std::string> kClassifier{"LW", "SA", "SD"};
+  return kind == ModelKind::Estimator ? kEstimator : kClassifier;
+}
+
 std::string to_string(ModelKind kind) { return kind == ModelKind::Estimator ? "estimator" : "classifier"; }
 
 ModelKind parse_model_kind(const std::string& text) {

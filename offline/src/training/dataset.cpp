@@ -213,11 +213,4 @@ training::Dataset make_dataset(model::ModelKind kind, const std::vector<Labelled
   return d;
 }
 
-std::vector<std::string> output_names(model::ModelKind kind) {
-  if (kind == model::ModelKind::Estimator) {
-    return {"phase_x", "phase_y", "slope_deg"};
-  }
-  return {"LW", "SA", "SD"};
-}
-
 }  // namespace gaitdds::offline::training

@@ -21,7 +21,7 @@ model::Model new_model(const TrainConfig& config, const Dataset& train) {
   model::Model model;
   model.kind = config.kind();
   model.features = config.features;
-  model.output_names = output_names(config.kind());
+  model.output_names = model::required_output_names(config.kind());
   model.scaling = config.kind() == model::ModelKind::Estimator ? model::OutputScaling::fit(train.targets, train.mask)
                                                                : model::OutputScaling::identity(3);
   model.network = nn::Mlp<float>(config.architecture());

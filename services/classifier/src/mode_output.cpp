@@ -17,4 +17,9 @@ void ModeOutput::fill(Message& message, std::span<const float> outputs) {
   message.mode(static_cast<msg::LocomotionMode>(best));
 }
 
+std::uint16_t ModeOutput::check(const Message& message, const core::online::EstimateBounds& bounds) {
+  const auto& p = message.probabilities();
+  return core::online::check_mode_estimate({static_cast<int>(message.mode()), {p[0], p[1], p[2]}}, bounds);
+}
+
 }  // namespace gaitdds::classifier

@@ -14,6 +14,9 @@ msg::Calibration to_message(const std::string& device_id, const core::io::Device
 }
 
 std::optional<core::io::DeviceCalibration> from_message(const msg::Calibration& message) {
+  if (message.source() != msg::CALIBRATION_ONLINE && message.source() != msg::CALIBRATION_FROM_FILE) {
+    return std::nullopt;  // a default-initialised or foreign message
+  }
   core::io::DeviceCalibration calibration;
   std::copy(message.feature_mean().begin(), message.feature_mean().end(), calibration.stats.mean.begin());
   std::copy(message.feature_std().begin(), message.feature_std().end(), calibration.stats.std.begin());

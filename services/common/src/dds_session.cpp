@@ -45,12 +45,12 @@ DdsSession::DdsSession(const DdsOptions& options) {
   }
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos);
   if (participant_ == nullptr) {
-    throw StartupError("cannot create a DDS participant on domain " + std::to_string(options.domain_id));
+    throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain_id));
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
-    throw StartupError("cannot create a DDS publisher/subscriber");
+    throw DdsError("cannot create a DDS publisher/subscriber");
   }
 }
 
@@ -66,11 +66,11 @@ DdsSession::~DdsSession() {
 fdds::Topic* DdsSession::create_topic(const std::string& name, fdds::TypeSupport& type) {
   if (type.register_type(participant_) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK &&
       participant_->find_type(type.get_type_name()).empty()) {
-    throw StartupError("cannot register DDS type " + type.get_type_name());
+    throw DdsError("cannot register DDS type " + type.get_type_name());
   }
   fdds::Topic* topic = participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   if (topic == nullptr) {
-    throw StartupError("cannot create DDS topic " + name);
+    throw DdsError("cannot create DDS topic " + name);
   }
   topics_.emplace(name, topic);
   return topic;

@@ -7,12 +7,13 @@ namespace gaitdds::service {
 InferenceServiceConfig load_inference_config(const std::filesystem::path& path) {
   const auto root = core::io::YamlConfigReader::load_file(path);
   std::set<std::string> known = common_config_fields();
-  known.insert({"model", "devices", "features", "calibration", "gaps", "standstill"});
+  known.insert({"model", "devices", "features", "calibration", "gaps", "standstill", "estimate_checks"});
   root.reject_unknown(known);
 
   InferenceServiceConfig config;
   config.common = read_common_config(root);
   config.model_path = root.path_field("model");
+  read_estimate_checks(root, config.estimate_bounds);
   if (root.has("devices")) {
     for (const auto& id : root.required<std::vector<std::string>>("devices")) {
       if (id.empty() || id.size() > 32) {
@@ -80,6 +81,18 @@ core::model::Model load_checked_model(const InferenceServiceConfig& config, core
   if (model.kind != expected_kind) {
     throw StartupError(config.model_path.string() + ": kind: the model is '" + core::model::to_string(model.kind) +
                        "', this service needs '" + core::model::to_string(expected_kind) + "'");
+  }
+  const std::vector<std::string>& required = core::model::required_output_names(expected_kind);
+  if (model.output_names != required) {
+    const auto list = [](const std::vector<std::string>& names) {
+      std::string text;
+      for (const auto& n : names) {
+        text += (text.empty() ? "" : ", ") + n;
+      }
+      return "[" + text + "]";
+    };
+    throw StartupError(config.model_path.string() + ": outputs: " + list(model.output_names) + ", this service reads " +
+                       list(required) + " in this order");
   }
   try {
     core::model::check_feature_compatibility(model, config.pipeline.features, config.model_path.string());

@@ -1,22 +1,8 @@
 #include "gaitdds/service/inference_service.hpp"
 
-namespace gaitdds::service {
+#include <spdlog/spdlog.h>
 
-msg::EstimateStatus to_estimate_status(core::online::Readiness readiness) {
-  switch (readiness) {
-    case core::online::Readiness::Valid:
-      return msg::ESTIMATE_VALID;
-    case core::online::Readiness::Calibrating:
-      return msg::ESTIMATE_CALIBRATING;
-    case core::online::Readiness::NotWalking:
-      return msg::ESTIMATE_NOT_WALKING;
-    case core::online::Readiness::InputGap:
-      return msg::ESTIMATE_INPUT_GAP;
-    case core::online::Readiness::Fault:
-      return msg::ESTIMATE_FAULT;
-  }
-  return msg::ESTIMATE_FAULT;
-}
+namespace gaitdds::service {
 
 InferenceInput to_inference_input(const msg::ImuSample& sample) {
   return {sample.device_id().to_string(), sample.seq(),
@@ -28,11 +14,15 @@ InferenceEngine make_inference_engine(const InferenceServiceConfig& config, core
   CalibrationPolicy calibration({config.calibration_file, config.online_calibration, config.publish_calibration,
                                  config.follow_calibration_topic, config.recalibrate},
                                 model.features);
+  if (!calibration.refused_file().empty()) {
+    spdlog::error("calibration file refused: {}", calibration.refused_file());
+  }
   return {{config.devices, config.pipeline}, std::move(model), std::move(calibration)};
 }
 
 StatusSnapshot inference_status(InferenceEngine& engine, std::uint64_t samples_in, const WriterCounters& estimates,
-                                std::uint64_t input_deadline_misses, LatencyWindow& latency) {
+                                std::uint64_t input_deadline_misses, LatencyWindow& latency,
+                                const EstimateVetting& vetting) {
   StatusSnapshot s;
   const LatencySummary summary = latency.take();
   const InferenceTotals totals = engine.totals();
@@ -43,12 +33,23 @@ StatusSnapshot inference_status(InferenceEngine& engine, std::uint64_t samples_i
   s.deadline_misses = input_deadline_misses + estimates.deadline_misses;
   s.latency_median_us = summary.median_us;
   s.latency_max_us = summary.max_us;
-  s.state = samples_in == 0                                   ? msg::SERVICE_STARTING
-            : (summary.count == 0 || engine.warnings().any()) ? msg::SERVICE_DEGRADED
-                                                              : msg::SERVICE_RUNNING;
+  const std::string& refused_calibration = engine.calibration().refused_file();
+  s.state = samples_in == 0                                                                   ? msg::SERVICE_STARTING
+            : (summary.count == 0 || engine.warnings().any() || !refused_calibration.empty()) ? msg::SERVICE_DEGRADED
+                                                                                              : msg::SERVICE_RUNNING;
+  s.refused_by_reason = vetting.refused_by_reason();
   const std::string warning = engine.warnings().take();
-  s.message = warning.empty() ? engine.device_summary() : warning;
+  s.message = !warning.empty()               ? warning
+              : !refused_calibration.empty() ? "calibration file refused: " + refused_calibration
+                                             : engine.device_summary();
   return s;
+}
+
+void warn_implausible(InferenceEngine& engine, RateLimitedLog& log, const std::string& device_id, std::uint32_t seq,
+                      std::uint16_t failed_checks) {
+  engine.warnings().warn(log, device_id + ": estimate for sample " + std::to_string(seq) + " failed its checks (" +
+                                  core::online::describe_failed_checks(failed_checks) +
+                                  "): sent as ESTIMATE_IMPLAUSIBLE");
 }
 
 }  // namespace gaitdds::service

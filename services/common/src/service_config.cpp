@@ -32,6 +32,27 @@ CommonServiceConfig read_common_config(const core::io::YamlConfigReader& root) {
   return config;
 }
 
+void read_estimate_checks(const core::io::YamlConfigReader& root, core::online::EstimateBounds& bounds) {
+  const auto section = root.optional_section("estimate_checks");
+  if (!section) {
+    return;
+  }
+  section->reject_unknown({"phase_vector_norm_min", "phase_vector_norm_max", "slope_limit_deg",
+                           "probability_sum_tolerance", "min_top_probability"});
+  section->optional("phase_vector_norm_min", bounds.phase_vector_norm_min);
+  section->optional("phase_vector_norm_max", bounds.phase_vector_norm_max);
+  section->optional("slope_limit_deg", bounds.slope_limit_deg);
+  section->optional("probability_sum_tolerance", bounds.probability_sum_tolerance);
+  section->optional("min_top_probability", bounds.min_top_probability);
+  try {
+    bounds.validate();
+  } catch (const std::invalid_argument& e) {
+    const std::string text = e.what();
+    const auto colon = text.find(':');
+    section->fail(text.substr(0, colon), text.substr(colon + 2));
+  }
+}
+
 void apply_log_level(const CommonServiceConfig& config) {
   spdlog::set_level(spdlog::level::from_str(config.log_level));
 }

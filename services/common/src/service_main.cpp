@@ -27,15 +27,21 @@ int ServiceMain::run(int argc, char** argv, const std::function<void(const Servi
   try {
     app_.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app_.exit(e);
+    return app_.exit(e) == 0 ? kExitClean : kExitStartupError;  // --help is not an error
   }
   spdlog::set_pattern("%Y-%m-%d %H:%M:%S.%e " + name_ + " %^%l%$: %v");
   try {
     body(ServiceContext{config_path_, shutdown_, dds_overrides_});
     spdlog::info("stopping on signal {}", shutdown_.signal_number());
-  } catch (const std::exception& e) {
+  } catch (const StartupError& e) {
     spdlog::error("{}", e.what());
     return kExitStartupError;
+  } catch (const core::io::ConfigError& e) {
+    spdlog::error("{}", e.what());
+    return kExitStartupError;
+  } catch (const std::exception& e) {
+    spdlog::error("runtime failure: {}", e.what());
+    return kExitRuntimeFailure;
   }
   return kExitClean;
 }

@@ -10,6 +10,8 @@ namespace {
 
 const char* state_name(msg::ServiceState state) {
   switch (state) {
+    case msg::SERVICE_STATE_UNKNOWN:
+      return "unknown";
     case msg::SERVICE_STARTING:
       return "starting";
     case msg::SERVICE_RUNNING:
@@ -96,6 +98,7 @@ void StatusReporter::publish(const StatusSnapshot& snapshot) {
   status.latency_max_us(snapshot.latency_max_us);
   status.model_id(model_id_);
   status.message(truncated(snapshot.message, 160));
+  status.refused_by_reason(snapshot.refused_by_reason);
   writer_.write(status);
 }
 

@@ -21,4 +21,9 @@ void PhaseOutput::fill(Message& message, std::span<const float> outputs) {
   message.slope_deg(outputs[2]);
 }
 
+std::uint16_t PhaseOutput::check(const Message& message, const core::online::EstimateBounds& bounds) {
+  return core::online::check_phase_estimate(
+      {message.phase_percent(), message.phase_x(), message.phase_y(), message.slope_deg()}, bounds);
+}
+
 }  // namespace gaitdds::estimator

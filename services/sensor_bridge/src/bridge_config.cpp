@@ -2,19 +2,29 @@
 
 #include <set>
 
+#include "gaitdds/mcu_link/udp_link.hpp"
+
 namespace gaitdds::sensor_bridge {
 namespace {
 
 using core::io::YamlConfigReader;
 
-std::chrono::milliseconds positive_ms(const YamlConfigReader& section, const std::string& field,
-                                      std::chrono::milliseconds fallback) {
+std::chrono::milliseconds ms_in_range(const YamlConfigReader& section, const std::string& field,
+                                      std::chrono::milliseconds fallback, std::chrono::milliseconds max) {
   int value = static_cast<int>(fallback.count());
   section.optional(field, value);
-  if (value <= 0) {
-    section.fail(field, "must be > 0 ms");
+  if (value <= 0 || value > max.count()) {
+    section.fail(field, "must be 1.." + std::to_string(max.count()) + " ms, got " + std::to_string(value));
   }
   return std::chrono::milliseconds(value);
+}
+
+void check_endpoint(const YamlConfigReader& section, const std::string& field, const std::string& text) {
+  try {
+    (void)mcu_link::UdpEndpoint::parse(text);
+  } catch (const mcu_link::LinkError& e) {
+    section.fail(field, e.what());
+  }
 }
 
 DeviceConfig read_device(const YamlConfigReader& d) {
@@ -77,7 +87,7 @@ const DeviceConfig* BridgeConfig::device_by_id(const std::string& id) const {
 BridgeConfig load_bridge_config(const std::filesystem::path& path) {
   const auto root = YamlConfigReader::load_file(path);
   std::set<std::string> known = service::common_config_fields();
-  known.insert({"link", "devices", "downlink"});
+  known.insert({"link", "devices", "downlink", "estimate_checks"});
   root.reject_unknown(known);
 
   BridgeConfig config;
@@ -95,6 +105,10 @@ BridgeConfig load_bridge_config(const std::filesystem::path& path) {
     udp->optional("listen", config.udp->listen);
     if (udp->has("mcu")) {
       config.udp->mcu = udp->required<std::string>("mcu");
+    }
+    check_endpoint(*udp, "listen", config.udp->listen);
+    if (config.udp->mcu) {
+      check_endpoint(*udp, "mcu", *config.udp->mcu);
     }
   }
   if (config.serial.has_value() == config.udp.has_value()) {
@@ -114,13 +128,16 @@ BridgeConfig load_bridge_config(const std::filesystem::path& path) {
     config.devices.push_back(std::move(device));
   }
 
+  service::read_estimate_checks(root, config.estimate_bounds);
   if (const auto downlink = root.optional_section("downlink")) {
     downlink->reject_unknown({"deadline_ms", "max_age_ms", "invalid_repeat_ms", "watchdog_period_ms"});
     DownlinkTiming& t = config.downlink;
-    t.deadline = positive_ms(*downlink, "deadline_ms", t.deadline);
-    t.max_age = positive_ms(*downlink, "max_age_ms", t.max_age);
-    t.invalid_repeat = positive_ms(*downlink, "invalid_repeat_ms", t.invalid_repeat);
-    t.watchdog_period = positive_ms(*downlink, "watchdog_period_ms", t.watchdog_period);
+    // Upper bounds in sample periods (5 ms): beyond them a stale estimate
+    // could be acted on for longer than a prosthesis controller tolerates.
+    t.deadline = ms_in_range(*downlink, "deadline_ms", t.deadline, kMaxDeadline);
+    t.max_age = ms_in_range(*downlink, "max_age_ms", t.max_age, kMaxAge);
+    t.invalid_repeat = ms_in_range(*downlink, "invalid_repeat_ms", t.invalid_repeat, kMaxInvalidRepeat);
+    t.watchdog_period = ms_in_range(*downlink, "watchdog_period_ms", t.watchdog_period, kMaxWatchdogPeriod);
     if (t.watchdog_period > t.deadline) {
       downlink->fail("watchdog_period_ms", "must not exceed deadline_ms");
     }

@@ -10,11 +10,13 @@ std::int64_t ns(std::chrono::milliseconds ms) { return std::chrono::nanoseconds(
 
 }  // namespace
 
-DownlinkGate::DownlinkGate(std::uint8_t device_index, const DownlinkTiming& timing, std::int64_t start_ns)
+DownlinkGate::DownlinkGate(std::uint8_t device_index, const DownlinkTiming& timing,
+                           const core::online::EstimateBounds& bounds, std::int64_t start_ns)
     : device_index_(device_index),
       deadline_ns_(ns(timing.deadline)),
       max_age_ns_(ns(timing.max_age)),
       invalid_repeat_ns_(ns(timing.invalid_repeat)),
+      bounds_(bounds),
       last_pair_ns_(start_ns) {}
 
 void DownlinkGate::restart_sequence() {
@@ -69,13 +71,16 @@ std::optional<mcu_link::EstimateMessage> DownlinkGate::try_pair(std::uint32_t se
   mcu_link::EstimateMessage out;
   out.device_index = device_index_;
   out.source_seq = seq;
-  out.phase_percent = phase.phase_percent;
-  out.slope_deg = phase.slope_deg;
-  out.mode = mode.mode;
-  out.mode_probabilities = mode.probabilities;
+  out.phase_percent = static_cast<float>(phase.values.phase_percent);
+  out.slope_deg = static_cast<float>(phase.values.slope_deg);
+  out.mode = static_cast<std::uint8_t>(std::clamp(mode.values.mode, 0, 255));
+  for (std::size_t i = 0; i < 3; ++i) {
+    out.mode_probabilities[i] = static_cast<float>(mode.values.probabilities[i]);
+  }
   if (!phase.valid || !mode.valid) {
     out.invalid_reasons |= mcu_link::kInvalidStatusNotValid;
   }
+  out.invalid_reasons |= value_checks(phase, mode);
   if (superseded) {
     out.invalid_reasons |= mcu_link::kInvalidSuperseded;
   }
@@ -96,12 +101,34 @@ std::optional<mcu_link::EstimateMessage> DownlinkGate::try_pair(std::uint32_t se
   }
   out.valid = out.invalid_reasons == 0 ? 1 : 0;
   if (out.valid == 0) {
-    last_invalid_ns_ = now_ns;
-    ++invalid_sent_;
+    count_invalid(out, now_ns);
   } else {
     ++valid_sent_;
   }
   return out;
+}
+
+// The services' own findings, and the same checks again for a half that
+// claims to be valid: a forged or corrupted "valid" must not reach the MCU.
+std::uint16_t DownlinkGate::value_checks(const PhasePart& phase, const ModePart& mode) const {
+  std::uint16_t failed = (phase.failed_checks | mode.failed_checks) & core::online::estimate_check::kAll;
+  if (phase.valid) {
+    failed |= core::online::check_phase_estimate(phase.values, bounds_);
+  }
+  if (mode.valid) {
+    failed |= core::online::check_mode_estimate(mode.values, bounds_);
+  }
+  return failed;
+}
+
+void DownlinkGate::count_invalid(const mcu_link::EstimateMessage& frame, std::int64_t now_ns) {
+  last_invalid_ns_ = now_ns;
+  ++invalid_sent_;
+  for (std::size_t bit = 0; bit < invalid_by_reason_.size(); ++bit) {
+    if ((frame.invalid_reasons & (1U << bit)) != 0) {
+      ++invalid_by_reason_[bit];
+    }
+  }
 }
 
 std::optional<mcu_link::EstimateMessage> DownlinkGate::on_tick(std::int64_t now_ns) {
@@ -121,8 +148,7 @@ std::optional<mcu_link::EstimateMessage> DownlinkGate::on_tick(std::int64_t now_
   if (!publishers_alive_) {
     out.invalid_reasons |= mcu_link::kInvalidPublisherLost;
   }
-  last_invalid_ns_ = now_ns;
-  ++invalid_sent_;
+  count_invalid(out, now_ns);
   return out;
 }
 

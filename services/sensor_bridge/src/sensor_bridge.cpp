@@ -60,7 +60,7 @@ std::map<std::uint8_t, SensorBridge::Device> SensorBridge::make_devices(const Br
   const std::int64_t now = monotonic_ns();
   std::map<std::uint8_t, Device> devices;
   for (const DeviceConfig& d : config.devices) {
-    Device device{&d, UplinkChecker(d), DownlinkGate(d.index, config.downlink, now)};
+    Device device{&d, UplinkChecker(d), DownlinkGate(d.index, config.downlink, config.estimate_bounds, now)};
     device.gate.set_publishers_alive(false);  // until DDS reports both estimate writers alive
     devices.emplace(d.index, std::move(device));
   }
@@ -242,9 +242,12 @@ void SensorBridge::on_phase(const msg::GaitPhaseEstimate& e) {
   {
     std::lock_guard lock(mutex_);
     if (Device* device = device_by_id(e.device_id().to_string())) {
-      out = device->gate.on_phase({e.source_seq(), e.status() == msg::ESTIMATE_VALID,
-                                   static_cast<float>(e.phase_percent()), static_cast<float>(e.slope_deg())},
+      out = device->gate.on_phase({e.source_seq(),
+                                   e.status() == msg::ESTIMATE_VALID,
+                                   {e.phase_percent(), e.phase_x(), e.phase_y(), e.slope_deg()},
+                                   e.failed_checks()},
                                   monotonic_ns());
+      warn_if_implausible(out);
     }
   }
   send(out);
@@ -258,12 +261,22 @@ void SensorBridge::on_mode(const msg::ModeEstimate& e) {
       const auto& p = e.probabilities();
       out = device->gate.on_mode({e.source_seq(),
                                   e.status() == msg::ESTIMATE_VALID,
-                                  static_cast<std::uint8_t>(e.mode()),
-                                  {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])}},
+                                  {static_cast<int>(e.mode()), {p[0], p[1], p[2]}},
+                                  e.failed_checks()},
                                  monotonic_ns());
+      warn_if_implausible(out);
     }
   }
   send(out);
+}
+
+void SensorBridge::warn_if_implausible(const std::optional<mcu_link::EstimateMessage>& frame) {
+  const std::uint16_t failed = frame ? frame->invalid_reasons & core::online::estimate_check::kAll : 0;
+  if (failed != 0) {
+    warnings_.warn(check_log_, "device index " + std::to_string(frame->device_index) + ": estimate for sample " +
+                                   std::to_string(frame->source_seq) +
+                                   " sent invalid: " + core::online::describe_failed_checks(failed));
+  }
 }
 
 void SensorBridge::on_liveliness(EstimateTopic topic, std::int32_t alive_count) {
@@ -335,6 +348,12 @@ service::StatusSnapshot SensorBridge::snapshot() {
   std::lock_guard lock(mutex_);
   const bool healthy = !warnings_.any() && phase_alive_ && mode_alive_ && round_trip.count > 0;
   s.state = counters_.imu_frames == 0 ? msg::SERVICE_STARTING : healthy ? msg::SERVICE_RUNNING : msg::SERVICE_DEGRADED;
+  for (const auto& [index, device] : devices_) {
+    const auto& by_reason = device.gate.invalid_by_reason();
+    for (std::size_t bit = 0; bit < by_reason.size(); ++bit) {
+      s.refused_by_reason[bit] += by_reason[bit];
+    }
+  }
   const std::string warning = warnings_.take();
   s.message = warning.empty() ? "downlink valid " + std::to_string(counters_.downlink_valid.load()) + ", invalid " +
                                     std::to_string(counters_.downlink_invalid.load())

@@ -49,15 +49,16 @@ typedef void (*WriteRow)(FILE* csv, const void* sample, TopicCount* count);
 
 static void write_phase(FILE* csv, const void* sample, TopicCount* count) {
   const gaitdds_msg_GaitPhaseEstimate* e = sample;
-  fprintf(csv, "%s,%" PRIu32 ",%d,%.9g,%.9g\n", e->device_id, e->source_seq, (int)e->status, e->phase_percent,
-          e->slope_deg);
+  fprintf(csv, "%s,%" PRIu32 ",%d,%d,%.9g,%.9g\n", e->device_id, e->source_seq, (int)e->status,
+          e->status == gaitdds_msg_ESTIMATE_VALID, e->phase_percent, e->slope_deg);
   count->valid += e->status == gaitdds_msg_ESTIMATE_VALID;
 }
 
 static void write_mode(FILE* csv, const void* sample, TopicCount* count) {
   const gaitdds_msg_ModeEstimate* e = sample;
-  fprintf(csv, "%s,%" PRIu32 ",%d,%d,%.9g,%.9g,%.9g\n", e->device_id, e->source_seq, (int)e->status, (int)e->mode,
-          e->probabilities[0], e->probabilities[1], e->probabilities[2]);
+  fprintf(csv, "%s,%" PRIu32 ",%d,%d,%d,%.9g,%.9g,%.9g\n", e->device_id, e->source_seq, (int)e->status,
+          e->status == gaitdds_msg_ESTIMATE_VALID, (int)e->mode, e->probabilities[0], e->probabilities[1],
+          e->probabilities[2]);
   count->valid += e->status == gaitdds_msg_ESTIMATE_VALID;
 }
 
@@ -94,8 +95,8 @@ int main(int argc, char** argv) {
     fprintf(stderr, "usage: gait_subscriber DOMAIN_ID(0-232) SECONDS(1-3600) PHASE_CSV MODE_CSV\n");
     return 2;
   }
-  FILE* phase_csv = open_csv(argv[3], "device_id,source_seq,status,phase_percent,slope_deg");
-  FILE* mode_csv = open_csv(argv[4], "device_id,source_seq,status,mode,p_level,p_ascent,p_descent");
+  FILE* phase_csv = open_csv(argv[3], "device_id,source_seq,status,valid,phase_percent,slope_deg");
+  FILE* mode_csv = open_csv(argv[4], "device_id,source_seq,status,valid,mode,p_level,p_ascent,p_descent");
   if (phase_csv == NULL || mode_csv == NULL) return 2;
 
   const dds_entity_t participant = dds_create_participant((dds_domainid_t)domain_id, NULL, NULL);

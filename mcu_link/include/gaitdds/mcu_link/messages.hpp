@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <variant>
 
+#include "gaitdds/core/online/estimate_checks.hpp"
+
 // The messages of the MCU link, exactly as docs/mcu-protocol.md specifies
 // them: raw sensor units up, estimates in real units down.
 namespace gaitdds::mcu_link {
@@ -61,8 +63,15 @@ inline constexpr std::uint16_t kInvalidPublisherLost = 0x0008;   // an estimatin
 inline constexpr std::uint16_t kInvalidStatusNotValid = 0x0010;  // the services themselves say not valid
 inline constexpr std::uint16_t kInvalidInputFault = 0x0020;      // the source sample was flagged by the bridge
 inline constexpr std::uint16_t kInvalidSuperseded = 0x0040;      // a newer sample was already answered
-inline constexpr std::uint16_t kInvalidWatchdog = 0x8000;        // not an answer to a new sample: the watchdog's
-                                                                 // repeat of "do not act" (source_seq = last answered)
+// The plausibility checks of an estimate (docs/safety.md), set by the
+// service that found it or by the bridge's own check of a "valid" estimate.
+inline constexpr std::uint16_t kInvalidNotFinite = core::online::estimate_check::kNotFinite;
+inline constexpr std::uint16_t kInvalidPhaseOutOfRange = core::online::estimate_check::kPhaseOutOfRange;
+inline constexpr std::uint16_t kInvalidSlopeOutOfRange = core::online::estimate_check::kSlopeOutOfRange;
+inline constexpr std::uint16_t kInvalidModeOutOfRange = core::online::estimate_check::kModeOutOfRange;
+inline constexpr std::uint16_t kInvalidLowConfidence = core::online::estimate_check::kLowConfidence;
+inline constexpr std::uint16_t kInvalidWatchdog = 0x8000;  // not an answer to a new sample: the watchdog's
+                                                           // repeat of "do not act" (source_seq = last answered)
 
 // Host → MCU: the newest estimate for one device, or the order not to use any.
 struct EstimateMessage {

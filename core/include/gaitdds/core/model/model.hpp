@@ -17,6 +17,10 @@ enum class ModelKind {
 };
 [[nodiscard]] std::string to_string(ModelKind kind);
 [[nodiscard]] ModelKind parse_model_kind(const std::string& text);
+// The outputs a model of `kind` must have, in this order: what the services
+// read them as (estimator: phase_x, phase_y, slope_deg; classifier: the
+// probabilities of LW, SA, SD, indexed like LocomotionMode).
+[[nodiscard]] const std::vector<std::string>& required_output_names(ModelKind kind);
 
 // Per-output z-scoring of the training targets, stored with the model and
 // undone at inference: y = y_net · std + mean. Identity for classifiers.

@@ -85,6 +85,4 @@ struct LabelledWindows {
 [[nodiscard]] training::Dataset make_dataset(model::ModelKind kind, const std::vector<LabelledWindows>& recordings,
                                              bool skip_near_mode_change, bool balance_modes = false);
 
-[[nodiscard]] std::vector<std::string> output_names(model::ModelKind kind);
-
 }  // namespace gaitdds::offline::training

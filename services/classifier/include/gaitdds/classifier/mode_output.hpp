@@ -5,13 +5,14 @@
 #include <span>
 
 #include "gaitdds/core/model/model.hpp"
+#include "gaitdds/core/online/estimate_checks.hpp"
 #include "gaitdds/service/topic_names.hpp"
 
 namespace gaitdds::classifier {
 
 // The classifier's network outputs (probabilities of LW, SA, SD) as a
 // gait/mode message: mode = argmax. Without outputs the probabilities are
-// NaN and the mode is level walking, and the status says not valid.
+// NaN (the mode field then says nothing) and the status says not valid.
 struct ModeOutput {
   using Message = msg::ModeEstimate;
   using PubSubType = msg::ModeEstimatePubSubType;
@@ -20,6 +21,8 @@ struct ModeOutput {
   static constexpr core::model::ModelKind kModelKind = core::model::ModelKind::Classifier;
 
   static void fill(Message& message, std::span<const float> outputs);
+  // The estimate_check bits the filled message fails.
+  [[nodiscard]] static std::uint16_t check(const Message& message, const core::online::EstimateBounds& bounds);
 };
 
 }  // namespace gaitdds::classifier

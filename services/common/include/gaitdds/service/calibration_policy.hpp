@@ -38,8 +38,10 @@ struct DeviceStart {
 
 class CalibrationPolicy {
  public:
-  // Reads the file if it exists. Throws core::io::ConfigError when it is
-  // broken or was computed for other features than `model_features`.
+  // Reads the file if it exists. A file that cannot be used (unreadable,
+  // malformed, or computed for other features than `model_features`) does
+  // not stop the service: it is renamed to <file>.refused-<UTC time>, every
+  // device calibrates online, and refused_file() says why.
   CalibrationPolicy(CalibrationPolicyConfig config, const core::signal::FeatureConfig& model_features);
 
   [[nodiscard]] DeviceStart start_for(const std::string& device_id) const;
@@ -54,10 +56,15 @@ class CalibrationPolicy {
   [[nodiscard]] bool publishes() const { return config_.publish; }
   [[nodiscard]] bool follows_topic() const { return config_.follow_topic; }
   [[nodiscard]] const std::optional<std::filesystem::path>& file() const { return config_.file; }
+  // Why the file was refused at start and where it was moved; empty if it was not.
+  [[nodiscard]] const std::string& refused_file() const { return refused_file_; }
 
  private:
+  void refuse_file(const std::string& reason, const core::signal::FeatureConfig& model_features);
+
   CalibrationPolicyConfig config_;
   core::io::CalibrationSet known_;
+  std::string refused_file_;
 };
 
 }  // namespace gaitdds::service

@@ -22,6 +22,13 @@ class StartupError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Fast DDS refused to create an entity the configuration is fine for (no
+// network yet, out of resources): a runtime failure, worth a restart.
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 struct DdsOptions {
   std::string profiles_file;  // Fast DDS XML; empty = FASTRTPS_DEFAULT_PROFILES_FILE or built-in defaults
   int domain_id = 0;

@@ -7,6 +7,7 @@
 
 #include "gaitdds/core/model/model.hpp"
 #include "gaitdds/core/online/device_pipeline.hpp"
+#include "gaitdds/core/online/estimate_checks.hpp"
 #include "gaitdds/service/service_config.hpp"
 
 namespace gaitdds::service {
@@ -18,6 +19,7 @@ struct InferenceServiceConfig {
   std::filesystem::path model_path;
   std::set<std::string> devices;  // empty: every device that publishes on gait/imu
   core::online::DevicePipelineConfig pipeline;
+  core::online::EstimateBounds estimate_bounds;  // what a VALID estimate must satisfy
 
   std::optional<std::filesystem::path> calibration_file;  // loaded at start; online results saved here
   bool online_calibration = true;                         // calibrate online when a device has no calibration

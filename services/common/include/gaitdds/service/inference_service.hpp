@@ -9,6 +9,7 @@
 
 #include "gaitdds/service/calibration_sync.hpp"
 #include "gaitdds/service/dds_session.hpp"
+#include "gaitdds/service/estimate_vetting.hpp"
 #include "gaitdds/service/host_clock.hpp"
 #include "gaitdds/service/inference_config.hpp"
 #include "gaitdds/service/inference_engine.hpp"
@@ -20,7 +21,6 @@
 
 namespace gaitdds::service {
 
-[[nodiscard]] msg::EstimateStatus to_estimate_status(core::online::Readiness readiness);
 // The sample's sagittal channels as the engine takes them (docs/topics.md).
 [[nodiscard]] InferenceInput to_inference_input(const msg::ImuSample& sample);
 // The engine the configuration asks for: its devices, pipeline and calibration.
@@ -28,24 +28,27 @@ namespace gaitdds::service {
 // gait/status of the estimator or the classifier; takes the latest warning.
 [[nodiscard]] StatusSnapshot inference_status(InferenceEngine& engine, std::uint64_t samples_in,
                                               const WriterCounters& estimates, std::uint64_t input_deadline_misses,
-                                              LatencyWindow& latency);
+                                              LatencyWindow& latency, const EstimateVetting& vetting);
+// A rate-limited warning naming the checks an estimate failed.
+void warn_implausible(InferenceEngine& engine, RateLimitedLog& log, const std::string& device_id, std::uint32_t seq,
+                      std::uint16_t failed_checks);
 
 // The fields every estimate carries about the sample it answers.
 template <typename Estimate>
-void stamp_source(Estimate& estimate, const msg::ImuSample& source, msg::EstimateStatus status) {
+void stamp_source(Estimate& estimate, const msg::ImuSample& source) {
   estimate.device_id(source.device_id());
   estimate.source_seq(source.seq());
   estimate.source_mcu_time_us(source.mcu_time_us());
   estimate.source_host_time_ns(source.host_time_ns());
-  estimate.status(status);
 }
 
 // The estimator and the classifier as DDS services: gait/imu in, one
 // estimate per sample out, calibrations in and out. The work itself is the
 // InferenceEngine's (no DDS); this shell converts messages and publishes.
-// `Output` says which message the network's outputs fill (PhaseOutput,
-// ModeOutput). Everything runs on the gait/imu reader's listener thread, so
-// an estimate is published in the same call that received its sample.
+// `Output` says which message the network's outputs fill and how the filled
+// message is checked (PhaseOutput, ModeOutput); the status is decided last,
+// from the engine's readiness and those checks (EstimateVetting). Everything runs on the gait/imu reader's listener
+// thread, so an estimate is published in the same call that received its sample.
 template <typename Output>
 class InferenceService {
  public:
@@ -53,6 +56,7 @@ class InferenceService {
 
   InferenceService(const InferenceServiceConfig& config, core::model::Model model)
       : engine_(make_inference_engine(config, std::move(model))),
+        vetting_(config.estimate_bounds),
         session_(named_participant(config.common.dds, Output::kServiceName)),
         estimate_writer_(session_, Output::kTopic, profiles::kEstimateWriter),
         calibration_writer_(session_, topics::kCalibration, profiles::kLatchedWriter),
@@ -84,7 +88,8 @@ class InferenceService {
 
   StatusSnapshot snapshot() {
     std::lock_guard lock(mutex_);
-    return inference_status(engine_, samples_in_, estimate_writer_.counters(), input_deadline_misses_, latency_);
+    return inference_status(engine_, samples_in_, estimate_writer_.counters(), input_deadline_misses_, latency_,
+                            vetting_);
   }
 
  private:
@@ -99,8 +104,14 @@ class InferenceService {
       return;
     }
     Estimate estimate;
-    stamp_source(estimate, sample, to_estimate_status(step.device.readiness));
+    stamp_source(estimate, sample);
     Output::fill(estimate, step.outputs);
+    const EstimateVerdict verdict = vetting_.judge(step.device.readiness, Output::check(estimate, vetting_.bounds()));
+    estimate.status(verdict.status);
+    estimate.failed_checks(verdict.failed_checks);
+    if (verdict.failed_checks != 0) {
+      warn_implausible(engine_, implausible_log_, input.device_id, sample.seq(), verdict.failed_checks);
+    }
     estimate.publish_host_time_ns(realtime_ns());
     estimate_writer_.write(estimate);
     latency_.add(static_cast<double>(monotonic_ns() - received_ns) / 1000.0);
@@ -130,9 +141,11 @@ class InferenceService {
     engine_.set_mode_label(label.device_id().to_string(), label.mode() == msg::LEVEL_WALKING);
   }
 
-  std::mutex mutex_;  // engine_
+  std::mutex mutex_;  // engine_, vetting_
   InferenceEngine engine_;
+  EstimateVetting vetting_;
   RateLimitedLog calibration_log_;
+  RateLimitedLog implausible_log_;
   std::atomic<std::uint64_t> samples_in_{0};
   std::atomic<std::uint64_t> input_deadline_misses_{0};
   LatencyWindow latency_;

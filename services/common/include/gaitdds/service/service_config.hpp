@@ -5,6 +5,7 @@
 #include <string>
 
 #include "gaitdds/core/io/yaml_config.hpp"
+#include "gaitdds/core/online/estimate_checks.hpp"
 #include "gaitdds/service/dds_session.hpp"
 
 namespace gaitdds::service {
@@ -23,6 +24,9 @@ struct CommonServiceConfig {
 [[nodiscard]] std::set<std::string> common_config_fields();
 // Throws core::io::ConfigError naming the file and field (an unknown log_level too).
 [[nodiscard]] CommonServiceConfig read_common_config(const core::io::YamlConfigReader& root);
+// The optional section `estimate_checks:` (docs/safety.md) into `bounds`;
+// throws core::io::ConfigError naming the file and the field out of bounds.
+void read_estimate_checks(const core::io::YamlConfigReader& root, core::online::EstimateBounds& bounds);
 // Applies the (already validated) log_level to spdlog.
 void apply_log_level(const CommonServiceConfig& config);
 

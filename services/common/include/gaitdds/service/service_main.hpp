@@ -12,8 +12,10 @@
 namespace gaitdds::service {
 
 // Exit codes of every service (docs/services.md#exit-codes).
-inline constexpr int kExitClean = 0;         // stopped by SIGINT/SIGTERM
-inline constexpr int kExitStartupError = 2;  // a configuration, model or calibration file was refused
+inline constexpr int kExitClean = 0;           // stopped by SIGINT/SIGTERM
+inline constexpr int kExitRuntimeFailure = 1;  // a fault at run time: the launcher and systemd restart the service
+inline constexpr int kExitStartupError = 2;    // the command line, a configuration, QoS or model file was refused:
+                                               // restarting cannot help, so nobody does
 
 // What a service's body gets from the skeleton.
 struct ServiceContext {

@@ -2,6 +2,7 @@
 
 #include <gaitdds/msg/gaitddsPubSubTypes.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -26,6 +27,7 @@ struct StatusSnapshot {
   double latency_median_us = 0.0;
   double latency_max_us = 0.0;
   std::string message;
+  std::array<std::uint64_t, 16> refused_by_reason{};  // index i: reason bit 1 << i
 };
 
 // Publishes gait/status (transient-local) once per period from a snapshot

@@ -5,6 +5,7 @@
 #include <span>
 
 #include "gaitdds/core/model/model.hpp"
+#include "gaitdds/core/online/estimate_checks.hpp"
 #include "gaitdds/service/topic_names.hpp"
 
 namespace gaitdds::estimator {
@@ -20,6 +21,8 @@ struct PhaseOutput {
   static constexpr core::model::ModelKind kModelKind = core::model::ModelKind::Estimator;
 
   static void fill(Message& message, std::span<const float> outputs);
+  // The estimate_check bits the filled message fails.
+  [[nodiscard]] static std::uint16_t check(const Message& message, const core::online::EstimateBounds& bounds);
 };
 
 }  // namespace gaitdds::estimator

@@ -31,6 +31,12 @@ struct UdpLinkConfig {
 };
 
 // When the downlink must stop saying "valid" (docs/services.md).
+// The largest values a configuration may set (docs/services.md#downlink).
+inline constexpr std::chrono::milliseconds kMaxDeadline{50};       // 10 samples
+inline constexpr std::chrono::milliseconds kMaxAge{50};            // 10 samples
+inline constexpr std::chrono::milliseconds kMaxInvalidRepeat{20};  // 4 samples
+inline constexpr std::chrono::milliseconds kMaxWatchdogPeriod{5};  // 1 sample
+
 struct DownlinkTiming {
   std::chrono::milliseconds deadline{10};        // no new estimate for this long → invalid
   std::chrono::milliseconds max_age{30};         // source sample older than this when the estimate arrives → invalid
@@ -44,6 +50,7 @@ struct BridgeConfig {
   std::optional<UdpLinkConfig> udp;
   std::vector<DeviceConfig> devices;
   DownlinkTiming downlink;
+  core::online::EstimateBounds estimate_bounds;  // the gate's own check of every estimate marked valid
 
   [[nodiscard]] const DeviceConfig* device_by_index(std::uint8_t index) const;
   [[nodiscard]] const DeviceConfig* device_by_id(const std::string& id) const;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "gaitdds/core/online/estimate_checks.hpp"
 #include "gaitdds/mcu_link/messages.hpp"
 #include "gaitdds/sensor_bridge/bridge_config.hpp"
 
@@ -13,15 +14,15 @@ namespace gaitdds::sensor_bridge {
 struct PhasePart {
   std::uint32_t source_seq = 0;
   bool valid = false;  // status ESTIMATE_VALID
-  float phase_percent = 0.0F;
-  float slope_deg = 0.0F;
+  core::online::PhaseEstimateValues values;
+  std::uint16_t failed_checks = 0;  // what the estimator's own checks found
 };
 // The classifier's answer for one sample.
 struct ModePart {
   std::uint32_t source_seq = 0;
   bool valid = false;
-  std::uint8_t mode = 0;
-  std::array<float, 3> probabilities{};
+  core::online::ModeEstimateValues values;
+  std::uint16_t failed_checks = 0;
 };
 
 // Decides, for one device, what goes down to the MCU and whether it may be
@@ -31,14 +32,16 @@ struct ModePart {
 //    have both arrived, in whichever order — exactly one frame per sample;
 //  * an answer completed after a newer sample's is never valid (superseded):
 //    the MCU must not step back to an older estimate;
-//  * it is valid only if both services said valid, its source sample is not
-//    older than max_age, both publishers are alive, and the bridge did not
-//    flag the source sample;
+//  * it is valid only if both services said valid, both halves pass the
+//    plausibility checks again here (the gate does not trust the wire), its
+//    source sample is not older than max_age, both publishers are alive, and
+//    the bridge did not flag the source sample;
 //  * if no pair arrives for longer than the deadline, or a publisher lost
 //    liveliness, an invalid frame goes down every invalid_repeat.
 class DownlinkGate {
  public:
-  DownlinkGate(std::uint8_t device_index, const DownlinkTiming& timing, std::int64_t start_ns);
+  DownlinkGate(std::uint8_t device_index, const DownlinkTiming& timing, const core::online::EstimateBounds& bounds,
+               std::int64_t start_ns);
 
   // The uplink sample `seq` arrived at `now_ns`; `input_fault` if the bridge flagged it.
   void sample_received(std::uint32_t seq, std::int64_t now_ns, bool input_fault);
@@ -53,6 +56,8 @@ class DownlinkGate {
 
   [[nodiscard]] std::uint64_t valid_sent() const { return valid_sent_; }
   [[nodiscard]] std::uint64_t invalid_sent() const { return invalid_sent_; }
+  // Invalid frames per reason: index i counts frames with bit 1 << i.
+  [[nodiscard]] const std::array<std::uint64_t, 16>& invalid_by_reason() const { return invalid_by_reason_; }
 
  private:
   struct Received {
@@ -71,6 +76,8 @@ class DownlinkGate {
     Pending pending;
   };
   std::optional<mcu_link::EstimateMessage> try_pair(std::uint32_t seq, std::int64_t now_ns);
+  [[nodiscard]] std::uint16_t value_checks(const PhasePart& phase, const ModePart& mode) const;
+  void count_invalid(const mcu_link::EstimateMessage& frame, std::int64_t now_ns);
   Pending& pending_for(std::uint32_t seq);
   [[nodiscard]] const Received* received(std::uint32_t seq) const;
 
@@ -79,6 +86,7 @@ class DownlinkGate {
 
   std::uint8_t device_index_;
   std::int64_t deadline_ns_, max_age_ns_, invalid_repeat_ns_;
+  core::online::EstimateBounds bounds_;
   std::array<Received, kHistory> received_{};
   std::array<PendingSlot, kPending> pending_{};
   std::optional<std::uint32_t> last_paired_seq_;
@@ -88,6 +96,7 @@ class DownlinkGate {
   bool publishers_alive_ = true;
   std::uint64_t valid_sent_ = 0;
   std::uint64_t invalid_sent_ = 0;
+  std::array<std::uint64_t, 16> invalid_by_reason_{};
 };
 
 }  // namespace gaitdds::sensor_bridge

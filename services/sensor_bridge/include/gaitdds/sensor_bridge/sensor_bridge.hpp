@@ -70,6 +70,8 @@ class SensorBridge {
   void handle(const mcu_link::EstimateMessage& m);
   void on_phase(const msg::GaitPhaseEstimate& estimate);
   void on_mode(const msg::ModeEstimate& estimate);
+  // Under mutex_: a rate-limited warning naming the checks an estimate failed.
+  void warn_if_implausible(const std::optional<mcu_link::EstimateMessage>& frame);
   enum class EstimateTopic { Phase, Mode };
   void on_liveliness(EstimateTopic topic, std::int32_t alive_count);
   void watchdog_loop();
@@ -89,7 +91,7 @@ class SensorBridge {
   bool phase_alive_ = false;
   bool mode_alive_ = false;
   service::ServiceWarnings warnings_;
-  service::RateLimitedLog decode_log_, sequence_log_, device_log_, value_log_;
+  service::RateLimitedLog decode_log_, sequence_log_, device_log_, value_log_, check_log_;
 
   service::DdsSession session_;
   service::TypedWriter<msg::ImuSample, msg::ImuSamplePubSubType> imu_writer_;
