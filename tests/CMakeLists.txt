@@ -94,7 +94,8 @@ gtest_discover_tests(gaitdds_mcu_link_tests DISCOVERY_MODE PRE_TEST)
 # files, QoS profiles (these do create a participant, on a private domain).
 add_executable(gaitdds_service_tests unit/test_downlink_gate.cpp unit/test_uplink_checker.cpp
                                      unit/test_inference_engine.cpp unit/test_service_config.cpp
-                                     unit/test_qos_profiles.cpp unit/test_recorder.cpp)
+                                     unit/test_qos_profiles.cpp unit/test_recorder.cpp
+                                     unit/test_estimate_path_property.cpp)
 target_link_libraries(gaitdds_service_tests PRIVATE gaitdds::sensor_bridge gaitdds::recorder GTest::gtest_main)
 target_compile_definitions(gaitdds_service_tests PRIVATE GAITDDS_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy"
                                                          GAITDDS_MODELS_DIR="${PROJECT_SOURCE_DIR}/models/sim")
@@ -116,7 +117,7 @@ add_executable(check_recording integration/check_recording.cpp)
 target_link_libraries(check_recording PRIVATE gaitdds::service gaitdds::offline CLI11::CLI11)
 gaitdds_set_warnings(check_recording)
 set(integration_tests streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link
-                      malformed_inputs online_calibration replay_record)
+                      malformed_inputs online_calibration replay_record sample_rate)
 # The deployment tests (launcher, network namespaces, discovery server, other
 # vendors' DDS) run the same service code as those above and add supervision,
 # the network and its timing: the sanitizer build, whose services run 2-3x

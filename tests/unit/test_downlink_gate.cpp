@@ -33,7 +33,7 @@ class DownlinkGateTest : public ::testing::Test {
 
   // The frame for sample `seq` from these halves, both marked valid.
   std::optional<EstimateMessage> answer(std::uint32_t seq, const PhasePart& p, const ModePart& m) {
-    gate_.sample_received(seq, static_cast<std::int64_t>(seq) * 5 * kMs, false);
+    gate_.sample_received(seq, static_cast<std::int64_t>(seq) * 5 * kMs, {});
     (void)gate_.on_phase(p, static_cast<std::int64_t>(seq) * 5 * kMs + kMs);
     return gate_.on_mode(m, static_cast<std::int64_t>(seq) * 5 * kMs + kMs);
   }
@@ -43,7 +43,7 @@ class DownlinkGateTest : public ::testing::Test {
 
 TEST_F(DownlinkGateTest, OneValidFrameOncePhaseAndModeOfTheSameSampleArrived) {
   gate_.set_publishers_alive(true);
-  gate_.sample_received(7, 100 * kMs, false);
+  gate_.sample_received(7, 100 * kMs, {});
   EXPECT_FALSE(gate_.on_phase(phase(7), 100 * kMs + 300'000).has_value());
   const auto frame = gate_.on_mode(mode(7), 100 * kMs + 400'000);
   ASSERT_TRUE(frame.has_value());
@@ -62,8 +62,8 @@ TEST_F(DownlinkGateTest, OneValidFrameOncePhaseAndModeOfTheSameSampleArrived) {
 
 TEST_F(DownlinkGateTest, HalvesArrivingInAnyOrderAreMatchedBySample) {
   gate_.set_publishers_alive(true);
-  gate_.sample_received(1, 0, false);
-  gate_.sample_received(2, 5 * kMs, false);
+  gate_.sample_received(1, 0, {});
+  gate_.sample_received(2, 5 * kMs, {});
   EXPECT_FALSE(gate_.on_phase(phase(1), kMs));
   EXPECT_FALSE(gate_.on_phase(phase(2), 6 * kMs));  // the classifier is one sample behind
   auto f = gate_.on_mode(mode(1), 6 * kMs);
@@ -78,8 +78,8 @@ TEST_F(DownlinkGateTest, HalvesArrivingInAnyOrderAreMatchedBySample) {
 
 TEST_F(DownlinkGateTest, AnAnswerCompletedAfterANewerOneIsSuperseded) {
   gate_.set_publishers_alive(true);
-  gate_.sample_received(1, 0, false);
-  gate_.sample_received(2, 5 * kMs, false);
+  gate_.sample_received(1, 0, {});
+  gate_.sample_received(2, 5 * kMs, {});
   gate_.on_phase(phase(1), 6 * kMs);
   gate_.on_phase(phase(2), 6 * kMs);
   ASSERT_EQ(gate_.on_mode(mode(2), 7 * kMs)->valid, 1);
@@ -92,27 +92,27 @@ TEST_F(DownlinkGateTest, AnAnswerCompletedAfterANewerOneIsSuperseded) {
 
 TEST_F(DownlinkGateTest, NotValidStatusStaleSampleLostPublisherAndFlaggedInputAreInvalid) {
   gate_.set_publishers_alive(true);
-  gate_.sample_received(1, 0, false);
+  gate_.sample_received(1, 0, {});
   gate_.on_phase(phase(1, false), kMs);
   auto f = gate_.on_mode(mode(1), kMs);
   ASSERT_TRUE(f);
   EXPECT_EQ(f->valid, 0);
   EXPECT_EQ(f->invalid_reasons, kInvalidStatusNotValid);
 
-  gate_.sample_received(2, 10 * kMs, false);
+  gate_.sample_received(2, 10 * kMs, {});
   gate_.on_phase(phase(2), 41 * kMs);
   f = gate_.on_mode(mode(2), 41 * kMs);  // 31 ms after its sample: older than max_age
   ASSERT_TRUE(f);
   EXPECT_EQ(f->invalid_reasons, kInvalidEstimateTooOld);
 
-  gate_.sample_received(3, 45 * kMs, true);
+  gate_.sample_received(3, 45 * kMs, {.input_fault = true});
   gate_.on_phase(phase(3), 46 * kMs);
   f = gate_.on_mode(mode(3), 46 * kMs);
   ASSERT_TRUE(f);
   EXPECT_EQ(f->invalid_reasons, kInvalidInputFault);
 
   gate_.set_publishers_alive(false);
-  gate_.sample_received(4, 50 * kMs, false);
+  gate_.sample_received(4, 50 * kMs, {});
   gate_.on_phase(phase(4), 51 * kMs);
   f = gate_.on_mode(mode(4), 51 * kMs);
   ASSERT_TRUE(f);
@@ -133,7 +133,7 @@ TEST_F(DownlinkGateTest, TheWatchdogSaysInvalidWhenEstimatesStopAndRepeatsIt) {
   EXPECT_EQ(f->valid, 0);
   EXPECT_EQ(f->invalid_reasons, kInvalidWatchdog | kInvalidNoEstimateYet);
 
-  gate_.sample_received(5, 20 * kMs, false);
+  gate_.sample_received(5, 20 * kMs, {});
   gate_.on_phase(phase(5), 20 * kMs);
   ASSERT_TRUE(gate_.on_mode(mode(5), 20 * kMs));
   EXPECT_FALSE(gate_.on_tick(25 * kMs));
@@ -148,7 +148,7 @@ TEST_F(DownlinkGateTest, TheWatchdogSaysInvalidWhenEstimatesStopAndRepeatsIt) {
 
 TEST_F(DownlinkGateTest, LostLivelinessIsReportedAtOnceEvenBeforeTheDeadline) {
   gate_.set_publishers_alive(true);
-  gate_.sample_received(1, 0, false);
+  gate_.sample_received(1, 0, {});
   gate_.on_phase(phase(1), 0);
   ASSERT_TRUE(gate_.on_mode(mode(1), 0));
   gate_.set_publishers_alive(false);
@@ -159,11 +159,11 @@ TEST_F(DownlinkGateTest, LostLivelinessIsReportedAtOnceEvenBeforeTheDeadline) {
 
 TEST_F(DownlinkGateTest, AfterAnMcuResetLowSequenceNumbersAreNewAgain) {
   gate_.set_publishers_alive(true);
-  gate_.sample_received(5000, 0, false);
+  gate_.sample_received(5000, 0, {});
   gate_.on_phase(phase(5000), kMs);
   ASSERT_EQ(gate_.on_mode(mode(5000), kMs)->valid, 1);
   gate_.restart_sequence();
-  gate_.sample_received(0, 2 * kMs, false);
+  gate_.sample_received(0, 2 * kMs, {});
   gate_.on_phase(phase(0), 3 * kMs);
   const auto f = gate_.on_mode(mode(0), 3 * kMs);
   ASSERT_TRUE(f.has_value());
@@ -231,4 +231,29 @@ TEST_F(DownlinkGateTest, WhatAServiceFoundTravelsToTheMcuAndANotValidHalfIsNotCh
   ASSERT_TRUE(frame.has_value());
   EXPECT_EQ(frame->valid, 0);
   EXPECT_EQ(frame->invalid_reasons, kInvalidStatusNotValid | kInvalidLowConfidence);
+}
+
+TEST_F(DownlinkGateTest, ASaturatedSampleInvalidatesTheAnswersWhoseWindowHoldsIt) {
+  gate_.set_publishers_alive(true);
+  const auto answer_with = [&](std::uint32_t seq, const SampleCondition& condition) {
+    gate_.sample_received(seq, static_cast<std::int64_t>(seq) * 5 * kMs, condition);
+    (void)gate_.on_phase(phase(seq), static_cast<std::int64_t>(seq) * 5 * kMs + kMs);
+    return gate_.on_mode(mode(seq), static_cast<std::int64_t>(seq) * 5 * kMs + kMs)->invalid_reasons;
+  };
+  EXPECT_EQ(answer_with(100, {}), 0);
+  EXPECT_EQ(answer_with(101, {.saturated = true}), kInvalidSaturated);
+  for (std::uint32_t seq = 102; seq < 161; ++seq) {
+    EXPECT_EQ(answer_with(seq, {}), kInvalidSaturated) << "sample 101 is in the 60-sample window of " << seq;
+  }
+  EXPECT_EQ(answer_with(161, {}), 0) << "the window of 161 starts at 102";
+}
+
+TEST_F(DownlinkGateTest, ASampleTakenAtAnotherRateThanTheModelsIsNeverValid) {
+  gate_.set_publishers_alive(true);
+  gate_.sample_received(5, 25 * kMs, {.rate_ok = false});
+  (void)gate_.on_phase(phase(5), 26 * kMs);
+  const auto frame = gate_.on_mode(mode(5), 26 * kMs);
+  ASSERT_TRUE(frame.has_value());
+  EXPECT_EQ(frame->valid, 0);
+  EXPECT_EQ(frame->invalid_reasons, kInvalidSampleRate);
 }

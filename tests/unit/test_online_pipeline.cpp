@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gaitdds/core/online/device_pipeline.hpp"
+#include "gaitdds/core/online/sample_rate_monitor.hpp"
 #include "gaitdds/offline/sim/scenarios.hpp"
 
 using namespace gaitdds::core;
@@ -293,4 +294,60 @@ TEST(DevicePipeline, ABridgedGapOfALinearSignalIsTheSignalItself) {
     EXPECT_NEAR(a[k], b[k], 1e-5F) << k;
   }
   EXPECT_EQ(gapped.counters().bridged_samples, 4U);
+}
+
+TEST(DevicePipeline, ASampleBeyondTheSensorsRangeOrFloatIsAFaultLikeNaN) {
+  const formats::Recording& walk = transitions_walk();
+  DevicePipelineConfig config;
+  DevicePipeline pipeline(config);
+  pipeline.set_calibration(plausible_stats());
+  std::uint32_t seq = 0;
+  for (; seq < 700; ++seq) {
+    (void)pipeline.step({seq, sample_at(walk, seq), false});
+  }
+  for (const signal::SagittalSample bad :
+       {signal::SagittalSample{1e39, 0.0, 0.0}, signal::SagittalSample{9.81, 0.0, 40.0},
+        signal::SagittalSample{9.81, -200.0, 0.0}}) {
+    const DeviceStepResult r = pipeline.step({seq++, bad, false});
+    EXPECT_EQ(r.readiness, Readiness::Fault);
+    EXPECT_FALSE(r.window_ready);
+  }
+  EXPECT_EQ(pipeline.counters().invalid_samples, 3U);
+  const DeviceStepResult next = pipeline.step({seq, sample_at(walk, seq), false});
+  EXPECT_EQ(next.readiness, Readiness::InputGap) << "the window restarts, as after NaN";
+  const signal::SagittalSample at_full_scale{config.input_limits.acc_limit_mps2, 0.0,
+                                             -config.input_limits.gyro_limit_radps};
+  EXPECT_NE(pipeline.step({seq + 1, at_full_scale, false}).readiness, Readiness::Fault) << "full scale is a value";
+}
+
+TEST(SampleRateMonitor, ValidOnlyWithinTwoPercentOfTheModelsRate) {
+  const auto fraction_ok = [](double rate_hz, double seconds) {
+    SampleRateMonitor monitor(200.0);
+    std::size_t ok = 0, n = 0;
+    for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(rate_hz * seconds); ++i) {
+      const auto t_us = static_cast<std::uint64_t>(std::llround(1e9 + i * 1e6 / rate_hz));
+      ok += monitor.add(i, t_us) ? 1U : 0U;
+      ++n;
+    }
+    return static_cast<double>(ok) / static_cast<double>(n);
+  };
+  EXPECT_GT(fraction_ok(200.0, 5.0), 0.89) << "valid once half a second is measured";
+  EXPECT_GT(fraction_ok(198.0, 5.0), 0.89);
+  EXPECT_GT(fraction_ok(202.0, 5.0), 0.89);
+  EXPECT_EQ(fraction_ok(190.0, 5.0), 0.0);
+  EXPECT_EQ(fraction_ok(400.0, 5.0), 0.0);
+  EXPECT_EQ(fraction_ok(100.0, 5.0), 0.0);
+}
+
+TEST(SampleRateMonitor, GapsDoNotBiasItAndAnMcuResetStartsAfresh) {
+  SampleRateMonitor monitor(200.0);
+  std::uint32_t seq = 4'294'967'000U;  // wraps during the test
+  std::uint64_t t_us = 5'000'000;
+  for (int i = 0; i < 400; ++i, seq += (i % 50 == 0 ? 5 : 1), t_us += (i % 50 == 0 ? 25'000 : 5'000)) {
+    (void)monitor.add(seq, t_us);
+  }
+  ASSERT_TRUE(monitor.rate_hz());
+  EXPECT_NEAR(*monitor.rate_hz(), 200.0, 0.5) << "lost samples are counted by seq";
+  EXPECT_FALSE(monitor.add(0, 1'000)) << "time went back: measured afresh";
+  EXPECT_FALSE(monitor.rate_hz());
 }

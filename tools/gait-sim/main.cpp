@@ -149,6 +149,9 @@ void add_options(CLI::App& app, Request& r) {
   app.add_option("--acc-range-g", r.acc_range_g, "accelerometer full scale")->capture_default_str();
   app.add_option("--gyro-range-dps", r.gyro_range_dps, "gyroscope full scale")->capture_default_str();
   app.add_option("--seed", r.scenario.seed, "noise seed")->capture_default_str();
+  app.add_option("--sample-rate-hz", r.scenario.sample_rate_hz, "IMU sample rate")
+      ->check(CLI::Range(20.0, 2000.0))
+      ->capture_default_str();
   app.add_option("--subject", r.scenario.subject_id, "subject id written to the metadata")->capture_default_str();
   app.add_option("--side", r.scenario.side, "left, right, or both (writes <out>-right.csv and <out>-left.csv)")
       ->capture_default_str();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace gaitdds::core::online {
 
@@ -82,6 +83,20 @@ void DevicePipeline::bridge_gap(const signal::SagittalSample& next, std::uint32_
   counters_.bridged_samples += missing;
 }
 
+bool InputLimits::contains(const signal::SagittalSample& sample) const {
+  return std::abs(sample.acc_long_mps2) <= acc_limit_mps2 && std::abs(sample.acc_ap_mps2) <= acc_limit_mps2 &&
+         std::abs(sample.gyro_ml_radps) <= gyro_limit_radps;
+}
+
+void InputLimits::validate() const {
+  if (!(acc_limit_mps2 > 0.0 && acc_limit_mps2 <= 64.0 * 9.80665)) {
+    throw std::invalid_argument("acc_limit_mps2: must be in (0, 64 g]");
+  }
+  if (!(gyro_limit_radps > 0.0 && gyro_limit_radps <= 100.0)) {
+    throw std::invalid_argument("gyro_limit_radps: must be in (0, 100]");
+  }
+}
+
 DeviceStepResult DevicePipeline::step(const DeviceInput& input) {
   ++counters_.samples;
   DeviceStepResult result;
@@ -92,7 +107,9 @@ DeviceStepResult DevicePipeline::step(const DeviceInput& input) {
     return result;
   }
   signal::SagittalSample sample = input.sample;
-  if (input.flagged_invalid) {
+  // Flagged, NaN, infinite or beyond the sensor's range: not a measurement.
+  // As NaN, the preprocessor rejects it and restarts its window.
+  if (input.flagged_invalid || !config_.input_limits.contains(sample)) {
     sample.gyro_ml_radps = std::numeric_limits<double>::quiet_NaN();
   }
   const bool usable = sample.is_finite();

@@ -7,7 +7,8 @@ namespace gaitdds::service {
 InferenceServiceConfig load_inference_config(const std::filesystem::path& path) {
   const auto root = core::io::YamlConfigReader::load_file(path);
   std::set<std::string> known = common_config_fields();
-  known.insert({"model", "devices", "features", "calibration", "gaps", "standstill", "estimate_checks"});
+  known.insert(
+      {"model", "devices", "features", "calibration", "gaps", "standstill", "estimate_checks", "input_limits"});
   root.reject_unknown(known);
 
   InferenceServiceConfig config;
@@ -55,6 +56,17 @@ InferenceServiceConfig load_inference_config(const std::filesystem::path& path) 
     section->optional("max_bridged_samples", config.pipeline.max_bridged_gap_samples);
     if (config.pipeline.max_bridged_gap_samples > 40) {
       section->fail("max_bridged_samples", "must be <= 40 (200 ms); longer gaps cannot be interpolated honestly");
+    }
+  }
+  if (const auto section = root.optional_section("input_limits")) {
+    core::online::InputLimits& limits = config.pipeline.input_limits;
+    section->reject_unknown({"acc_limit_mps2", "gyro_limit_radps"});
+    section->optional("acc_limit_mps2", limits.acc_limit_mps2);
+    section->optional("gyro_limit_radps", limits.gyro_limit_radps);
+    try {
+      limits.validate();
+    } catch (const std::invalid_argument& e) {
+      fail_field(*section, e);
     }
   }
   if (const auto section = root.optional_section("standstill")) {

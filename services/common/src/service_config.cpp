@@ -47,10 +47,17 @@ void read_estimate_checks(const core::io::YamlConfigReader& root, core::online::
   try {
     bounds.validate();
   } catch (const std::invalid_argument& e) {
-    const std::string text = e.what();
-    const auto colon = text.find(':');
-    section->fail(text.substr(0, colon), text.substr(colon + 2));
+    fail_field(*section, e);
   }
+}
+
+void fail_field(const core::io::YamlConfigReader& section, const std::invalid_argument& rule) {
+  const std::string text = rule.what();
+  const auto colon = text.find(": ");
+  if (colon == std::string::npos) {
+    section.fail("", text);
+  }
+  section.fail(text.substr(0, colon), text.substr(colon + 2));
 }
 
 void apply_log_level(const CommonServiceConfig& config) {

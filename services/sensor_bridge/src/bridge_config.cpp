@@ -130,7 +130,8 @@ BridgeConfig load_bridge_config(const std::filesystem::path& path) {
 
   service::read_estimate_checks(root, config.estimate_bounds);
   if (const auto downlink = root.optional_section("downlink")) {
-    downlink->reject_unknown({"deadline_ms", "max_age_ms", "invalid_repeat_ms", "watchdog_period_ms"});
+    downlink->reject_unknown(
+        {"deadline_ms", "max_age_ms", "invalid_repeat_ms", "watchdog_period_ms", "sample_rate_hz"});
     DownlinkTiming& t = config.downlink;
     // Upper bounds in sample periods (5 ms): beyond them a stale estimate
     // could be acted on for longer than a prosthesis controller tolerates.
@@ -138,6 +139,10 @@ BridgeConfig load_bridge_config(const std::filesystem::path& path) {
     t.max_age = ms_in_range(*downlink, "max_age_ms", t.max_age, kMaxAge);
     t.invalid_repeat = ms_in_range(*downlink, "invalid_repeat_ms", t.invalid_repeat, kMaxInvalidRepeat);
     t.watchdog_period = ms_in_range(*downlink, "watchdog_period_ms", t.watchdog_period, kMaxWatchdogPeriod);
+    downlink->optional("sample_rate_hz", t.sample_rate_hz);
+    if (!(t.sample_rate_hz >= 50.0 && t.sample_rate_hz <= 2000.0)) {
+      downlink->fail("sample_rate_hz", "must be 50..2000 Hz");
+    }
     if (t.watchdog_period > t.deadline) {
       downlink->fail("watchdog_period_ms", "must not exceed deadline_ms");
     }

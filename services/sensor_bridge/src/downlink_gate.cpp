@@ -11,12 +11,14 @@ std::int64_t ns(std::chrono::milliseconds ms) { return std::chrono::nanoseconds(
 }  // namespace
 
 DownlinkGate::DownlinkGate(std::uint8_t device_index, const DownlinkTiming& timing,
-                           const core::online::EstimateBounds& bounds, std::int64_t start_ns)
+                           const core::online::EstimateBounds& bounds, std::int64_t start_ns,
+                           std::size_t window_samples)
     : device_index_(device_index),
       deadline_ns_(ns(timing.deadline)),
       max_age_ns_(ns(timing.max_age)),
       invalid_repeat_ns_(ns(timing.invalid_repeat)),
       bounds_(bounds),
+      window_samples_(std::min(window_samples, kHistory)),
       last_pair_ns_(start_ns) {}
 
 void DownlinkGate::restart_sequence() {
@@ -25,8 +27,20 @@ void DownlinkGate::restart_sequence() {
   received_ = {};
 }
 
-void DownlinkGate::sample_received(std::uint32_t seq, std::int64_t now_ns, bool input_fault) {
-  received_[seq % kHistory] = {seq, now_ns, input_fault};
+void DownlinkGate::sample_received(std::uint32_t seq, std::int64_t now_ns, const SampleCondition& condition) {
+  received_[seq % kHistory] = {seq, now_ns, condition};
+}
+
+// A missing sample of the window cannot have been saturated: the window was
+// restarted or bridged by the services, which they report themselves.
+bool DownlinkGate::window_saturated(std::uint32_t seq) const {
+  for (std::size_t back = 0; back < window_samples_; ++back) {
+    const Received* r = received(seq - static_cast<std::uint32_t>(back));
+    if (r != nullptr && r->condition.saturated) {
+      return true;
+    }
+  }
+  return false;
 }
 
 const DownlinkGate::Received* DownlinkGate::received(std::uint32_t seq) const {
@@ -81,6 +95,9 @@ std::optional<mcu_link::EstimateMessage> DownlinkGate::try_pair(std::uint32_t se
     out.invalid_reasons |= mcu_link::kInvalidStatusNotValid;
   }
   out.invalid_reasons |= value_checks(phase, mode);
+  if (window_saturated(seq)) {
+    out.invalid_reasons |= mcu_link::kInvalidSaturated;
+  }
   if (superseded) {
     out.invalid_reasons |= mcu_link::kInvalidSuperseded;
   }
@@ -90,8 +107,11 @@ std::optional<mcu_link::EstimateMessage> DownlinkGate::try_pair(std::uint32_t se
   }
   if (source != nullptr) {
     out.age_us = static_cast<std::uint32_t>(std::clamp<std::int64_t>((now_ns - source->time_ns) / 1000, 0, UINT32_MAX));
-    if (source->input_fault) {
+    if (source->condition.input_fault) {
       out.invalid_reasons |= mcu_link::kInvalidInputFault;
+    }
+    if (!source->condition.rate_ok) {
+      out.invalid_reasons |= mcu_link::kInvalidSampleRate;
     }
   } else {
     out.age_us = UINT32_MAX;

@@ -60,7 +60,8 @@ std::map<std::uint8_t, SensorBridge::Device> SensorBridge::make_devices(const Br
   const std::int64_t now = monotonic_ns();
   std::map<std::uint8_t, Device> devices;
   for (const DeviceConfig& d : config.devices) {
-    Device device{&d, UplinkChecker(d), DownlinkGate(d.index, config.downlink, config.estimate_bounds, now)};
+    Device device{&d, UplinkChecker(d), DownlinkGate(d.index, config.downlink, config.estimate_bounds, now),
+                  core::online::SampleRateMonitor(config.downlink.sample_rate_hz)};
     device.gate.set_publishers_alive(false);  // until DDS reports both estimate writers alive
     devices.emplace(d.index, std::move(device));
   }
@@ -122,6 +123,20 @@ SensorBridge::Device* SensorBridge::device_by_id(const std::string& id) {
   return nullptr;
 }
 
+// A warning (rate-limited) while a device's measured rate is off; only once
+// it is known, so the first half second after a start stays quiet.
+void SensorBridge::report_rate(const Device& device, std::uint32_t seq, bool rate_ok) {
+  const std::optional<double> rate = device.rate.rate_hz();
+  if (rate_ok || !rate) {
+    return;
+  }
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "%s: the MCU samples at %.1f Hz (seq %u), the models need %.0f Hz ± 2 %%: downlink invalid",
+                device.config->device_id.c_str(), *rate, seq, device.rate.expected_hz());
+  warnings_.warn(rate_log_, text);
+}
+
 // Counters and (rate-limited) warnings for what the uplink check found.
 void SensorBridge::count_and_report(const Device& device, std::uint32_t seq, const CheckedImuSample& sample) {
   using Kind = core::online::SequenceStep::Kind;
@@ -171,7 +186,15 @@ void SensorBridge::handle(const mcu_link::ImuSampleMessage& m) {
       device->gate.restart_sequence();
     }
     count_and_report(*device, m.seq, *checked);
-    device->gate.sample_received(m.seq, now, (checked->flags & msg::SAMPLE_FLAG_VALUE_INVALID) != 0);
+    if (checked->step.kind == core::online::SequenceStep::Kind::Restart) {
+      device->rate.restart();
+    }
+    const bool rate_ok = device->rate.add(m.seq, m.mcu_time_us);
+    report_rate(*device, m.seq, rate_ok);
+    device->gate.sample_received(m.seq, now,
+                                 {.input_fault = (checked->flags & msg::SAMPLE_FLAG_VALUE_INVALID) != 0,
+                                  .saturated = checked->imu.acc_saturated || checked->imu.gyro_saturated,
+                                  .rate_ok = rate_ok});
     sample.device_id(device->config->device_id);
     sample.seq(m.seq);
     sample.mcu_time_us(m.mcu_time_us);

@@ -70,8 +70,10 @@ inline constexpr std::uint16_t kInvalidPhaseOutOfRange = core::online::estimate_
 inline constexpr std::uint16_t kInvalidSlopeOutOfRange = core::online::estimate_check::kSlopeOutOfRange;
 inline constexpr std::uint16_t kInvalidModeOutOfRange = core::online::estimate_check::kModeOutOfRange;
 inline constexpr std::uint16_t kInvalidLowConfidence = core::online::estimate_check::kLowConfidence;
-inline constexpr std::uint16_t kInvalidWatchdog = 0x8000;  // not an answer to a new sample: the watchdog's
-                                                           // repeat of "do not act" (source_seq = last answered)
+inline constexpr std::uint16_t kInvalidSampleRate = 0x1000;  // the MCU's rate is not the models' (or not known yet)
+inline constexpr std::uint16_t kInvalidSaturated = 0x2000;   // a sample in the answer's window was at full scale
+inline constexpr std::uint16_t kInvalidWatchdog = 0x8000;    // not an answer to a new sample: the watchdog's
+                                                             // repeat of "do not act" (source_seq = last answered)
 
 // Host → MCU: the newest estimate for one device, or the order not to use any.
 struct EstimateMessage {

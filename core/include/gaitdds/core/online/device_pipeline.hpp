@@ -23,8 +23,22 @@ enum class Readiness {
 };
 [[nodiscard]] const char* to_string(Readiness readiness);
 
+// The physical range of the sensor: a value beyond it (or beyond float, which
+// the network window is made of) cannot be a measurement. Defaults: the full
+// scale of the MCU protocol's int16 counts at the bridge's default ranges
+// (16 g, 2000 °/s).
+struct InputLimits {
+  double acc_limit_mps2 = 16.0 * 9.80665;
+  double gyro_limit_radps = 2000.0 * 3.14159265358979323846 / 180.0;
+
+  [[nodiscard]] bool contains(const signal::SagittalSample& sample) const;
+  // Throws std::invalid_argument naming the limit that is not sane.
+  void validate() const;
+};
+
 struct DevicePipelineConfig {
   signal::FeatureConfig features;
+  InputLimits input_limits;
   StandstillConfig standstill;
   // Gaps up to this many missing samples are bridged by linear interpolation
   // between the samples either side; longer ones restart the window.

@@ -47,8 +47,9 @@ void stamp_source(Estimate& estimate, const msg::ImuSample& source) {
 // InferenceEngine's (no DDS); this shell converts messages and publishes.
 // `Output` says which message the network's outputs fill and how the filled
 // message is checked (PhaseOutput, ModeOutput); the status is decided last,
-// from the engine's readiness and those checks (EstimateVetting). Everything runs on the gait/imu reader's listener
-// thread, so an estimate is published in the same call that received its sample.
+// from the engine's readiness and those checks (EstimateVetting).
+// Everything runs on the gait/imu reader's listener thread, so an estimate is
+// published in the same call that received its sample.
 template <typename Output>
 class InferenceService {
  public:
@@ -110,6 +111,7 @@ class InferenceService {
     estimate.status(verdict.status);
     estimate.failed_checks(verdict.failed_checks);
     if (verdict.failed_checks != 0) {
+      Output::fill(estimate, {});  // NaN, as for every other status that is not valid
       warn_implausible(engine_, implausible_log_, input.device_id, sample.seq(), verdict.failed_checks);
     }
     estimate.publish_host_time_ns(realtime_ns());

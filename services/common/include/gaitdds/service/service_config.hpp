@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <set>
+#include <stdexcept>
 #include <string>
 
 #include "gaitdds/core/io/yaml_config.hpp"
@@ -24,6 +25,9 @@ struct CommonServiceConfig {
 [[nodiscard]] std::set<std::string> common_config_fields();
 // Throws core::io::ConfigError naming the file and field (an unknown log_level too).
 [[nodiscard]] CommonServiceConfig read_common_config(const core::io::YamlConfigReader& root);
+// A validate() of a settings struct threw "<field>: <problem>": the same as
+// a ConfigError naming the file and <section>.<field>.
+[[noreturn]] void fail_field(const core::io::YamlConfigReader& section, const std::invalid_argument& rule);
 // The optional section `estimate_checks:` (docs/safety.md) into `bounds`;
 // throws core::io::ConfigError naming the file and the field out of bounds.
 void read_estimate_checks(const core::io::YamlConfigReader& root, core::online::EstimateBounds& bounds);

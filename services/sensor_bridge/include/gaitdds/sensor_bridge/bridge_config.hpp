@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitdds/core/paper_constants.hpp"
 #include "gaitdds/core/signal/mounting.hpp"
 #include "gaitdds/mcu_link/raw_units.hpp"
 #include "gaitdds/service/service_config.hpp"
@@ -42,6 +43,7 @@ struct DownlinkTiming {
   std::chrono::milliseconds max_age{30};         // source sample older than this when the estimate arrives → invalid
   std::chrono::milliseconds invalid_repeat{5};   // while invalid, repeat the invalid frame this often
   std::chrono::milliseconds watchdog_period{1};  // how often staleness is checked
+  double sample_rate_hz = core::paper::kSampleRateHz;  // the models' rate; the MCU's must be within 2 %
 };
 
 struct BridgeConfig {

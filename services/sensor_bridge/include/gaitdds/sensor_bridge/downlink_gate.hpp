@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "gaitdds/core/online/estimate_checks.hpp"
+#include "gaitdds/core/paper_constants.hpp"
 #include "gaitdds/mcu_link/messages.hpp"
 #include "gaitdds/sensor_bridge/bridge_config.hpp"
 
@@ -25,6 +26,13 @@ struct ModePart {
   std::uint16_t failed_checks = 0;
 };
 
+// What the bridge knows about one uplink sample when it arrives.
+struct SampleCondition {
+  bool input_fault = false;  // flagged invalid (MCU read error or a value out of range)
+  bool saturated = false;    // an accelerometer or gyroscope axis at full scale
+  bool rate_ok = true;       // the MCU's measured sample rate is the models'
+};
+
 // Decides, for one device, what goes down to the MCU and whether it may be
 // acted on. No DDS and no clock of its own: times are passed in (monotonic
 // ns), so every rule is testable. The rules (docs/services.md):
@@ -34,17 +42,19 @@ struct ModePart {
 //    the MCU must not step back to an older estimate;
 //  * it is valid only if both services said valid, both halves pass the
 //    plausibility checks again here (the gate does not trust the wire), its
-//    source sample is not older than max_age, both publishers are alive, and
-//    the bridge did not flag the source sample;
+//    source sample is not older than max_age, both publishers are alive, the
+//    bridge did not flag the source sample, the MCU's sample rate was the
+//    models' when it arrived, and no sample of its window (the last
+//    window_samples) was saturated;
 //  * if no pair arrives for longer than the deadline, or a publisher lost
 //    liveliness, an invalid frame goes down every invalid_repeat.
 class DownlinkGate {
  public:
   DownlinkGate(std::uint8_t device_index, const DownlinkTiming& timing, const core::online::EstimateBounds& bounds,
-               std::int64_t start_ns);
+               std::int64_t start_ns, std::size_t window_samples = core::paper::kWindowLengthSamples);
 
-  // The uplink sample `seq` arrived at `now_ns`; `input_fault` if the bridge flagged it.
-  void sample_received(std::uint32_t seq, std::int64_t now_ns, bool input_fault);
+  // The uplink sample `seq` arrived at `now_ns` in `condition`.
+  void sample_received(std::uint32_t seq, std::int64_t now_ns, const SampleCondition& condition);
   std::optional<mcu_link::EstimateMessage> on_phase(const PhasePart& phase, std::int64_t now_ns);
   std::optional<mcu_link::EstimateMessage> on_mode(const ModePart& mode, std::int64_t now_ns);
   void set_publishers_alive(bool alive) { publishers_alive_ = alive; }
@@ -63,7 +73,7 @@ class DownlinkGate {
   struct Received {
     std::uint32_t seq = 0;
     std::int64_t time_ns = -1;
-    bool input_fault = false;
+    SampleCondition condition;
   };
   // Both halves of one sample's answer while they are being collected.
   struct Pending {
@@ -77,6 +87,7 @@ class DownlinkGate {
   };
   std::optional<mcu_link::EstimateMessage> try_pair(std::uint32_t seq, std::int64_t now_ns);
   [[nodiscard]] std::uint16_t value_checks(const PhasePart& phase, const ModePart& mode) const;
+  [[nodiscard]] bool window_saturated(std::uint32_t seq) const;
   void count_invalid(const mcu_link::EstimateMessage& frame, std::int64_t now_ns);
   Pending& pending_for(std::uint32_t seq);
   [[nodiscard]] const Received* received(std::uint32_t seq) const;
@@ -87,6 +98,7 @@ class DownlinkGate {
   std::uint8_t device_index_;
   std::int64_t deadline_ns_, max_age_ns_, invalid_repeat_ns_;
   core::online::EstimateBounds bounds_;
+  std::size_t window_samples_;
   std::array<Received, kHistory> received_{};
   std::array<PendingSlot, kPending> pending_{};
   std::optional<std::uint32_t> last_paired_seq_;

@@ -9,6 +9,7 @@
 #include <string>
 #include <thread>
 
+#include "gaitdds/core/online/sample_rate_monitor.hpp"
 #include "gaitdds/mcu_link/byte_link.hpp"
 #include "gaitdds/mcu_link/frame_codec.hpp"
 #include "gaitdds/sensor_bridge/bridge_config.hpp"
@@ -60,6 +61,7 @@ class SensorBridge {
     const DeviceConfig* config = nullptr;
     UplinkChecker uplink;
     DownlinkGate gate;
+    core::online::SampleRateMonitor rate;
   };
 
   static std::map<std::uint8_t, Device> make_devices(const BridgeConfig& config);
@@ -72,6 +74,7 @@ class SensorBridge {
   void on_mode(const msg::ModeEstimate& estimate);
   // Under mutex_: a rate-limited warning naming the checks an estimate failed.
   void warn_if_implausible(const std::optional<mcu_link::EstimateMessage>& frame);
+  void report_rate(const Device& device, std::uint32_t seq, bool rate_ok);
   enum class EstimateTopic { Phase, Mode };
   void on_liveliness(EstimateTopic topic, std::int32_t alive_count);
   void watchdog_loop();
@@ -91,7 +94,7 @@ class SensorBridge {
   bool phase_alive_ = false;
   bool mode_alive_ = false;
   service::ServiceWarnings warnings_;
-  service::RateLimitedLog decode_log_, sequence_log_, device_log_, value_log_, check_log_;
+  service::RateLimitedLog decode_log_, sequence_log_, device_log_, value_log_, check_log_, rate_log_;
 
   service::DdsSession session_;
   service::TypedWriter<msg::ImuSample, msg::ImuSamplePubSubType> imu_writer_;
