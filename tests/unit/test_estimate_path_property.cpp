@@ -20,6 +20,7 @@
 #include "gaitdds/sensor_bridge/downlink_gate.hpp"
 #include "gaitdds/service/estimate_vetting.hpp"
 #include "gaitdds/service/inference_engine.hpp"
+#include "test_support.hpp"
 
 using namespace gaitdds;
 
@@ -29,15 +30,6 @@ constexpr std::int64_t kSampleNs = 5'000'000;
 
 core::model::Model shipped(const char* name) {
   return core::model::load_model(std::filesystem::path(GAITDDS_MODELS_DIR) / name);
-}
-
-core::io::DeviceCalibration calibration() {
-  core::io::DeviceCalibration c;
-  c.stats.mean = {9.81, 0.0, 0.0, 9.81, 0.0, 0.0};
-  c.stats.std = {3.0, 2.0, 2.5, 0.5, 0.4, 0.3};
-  c.stats.samples_used = 1000;
-  c.source = "online";
-  return c;
 }
 
 std::size_t property_cases() {
@@ -101,8 +93,8 @@ TEST(EstimatePathProperty, NoValidFrameCarriesAValueThatMustNotBeActedOn) {
     };
     service::InferenceEngine estimator({{}, {}}, estimator_model, policy(estimator_model));
     service::InferenceEngine classifier({{}, {}}, classifier_model, policy(classifier_model));
-    ASSERT_TRUE(estimator.adopt_published_calibration("d", calibration()));
-    ASSERT_TRUE(classifier.adopt_published_calibration("d", calibration()));
+    ASSERT_TRUE(estimator.adopt_published_calibration("d", test::plausible_device_calibration()));
+    ASSERT_TRUE(classifier.adopt_published_calibration("d", test::plausible_device_calibration()));
     service::EstimateVetting phase_vetting(bounds), mode_vetting(bounds);
     sensor_bridge::DownlinkGate gate(0, {}, bounds, 0);
     const int hostile_per_mille = std::array{0, 1, 5, 40}[c % 4];

@@ -10,6 +10,7 @@
 #include "gaitdds/offline/sim/scenarios.hpp"
 #include "gaitdds/service/inference_config.hpp"
 #include "gaitdds/service/inference_engine.hpp"
+#include "test_support.hpp"
 
 using namespace gaitdds;
 using core::online::Readiness;
@@ -30,15 +31,6 @@ core::model::Model estimator_model() {
   return core::model::load_model(std::filesystem::path(GAITDDS_MODELS_DIR) / "estimator.model");
 }
 
-core::io::DeviceCalibration some_calibration() {
-  core::io::DeviceCalibration c;
-  c.stats.mean = {9.81, 0.0, 0.0, 9.81, 0.0, 0.0};
-  c.stats.std = {3.0, 2.0, 2.5, 0.5, 0.4, 0.3};
-  c.stats.samples_used = 1000;
-  c.source = "online";
-  return c;
-}
-
 service::InferenceInput input_at(const offline::formats::Recording& r, std::size_t i) {
   return {"left_shank", static_cast<std::uint32_t>(i),
           core::signal::SagittalSample::from_shank_frame(r.acc_mps2[i], r.gyro_radps[i]), false, 0};
@@ -53,7 +45,7 @@ TEST(CalibrationPolicy, FileOnlineTopicAndRecalibrate) {
   {
     CalibrationPolicy empty(config, features);  // a missing file is fine
     EXPECT_EQ(empty.start_for("left_shank").kind, DeviceStart::Kind::Online);
-    empty.record_online_result("left_shank", some_calibration());
+    empty.record_online_result("left_shank", test::plausible_device_calibration());
   }
   ASSERT_TRUE(std::filesystem::exists(dir / "calibration.yaml"));
 
@@ -61,7 +53,7 @@ TEST(CalibrationPolicy, FileOnlineTopicAndRecalibrate) {
   const DeviceStart start = from_file.start_for("left_shank");
   EXPECT_EQ(start.kind, DeviceStart::Kind::FromFile);
   ASSERT_TRUE(start.calibration);
-  EXPECT_EQ(start.calibration->stats.std, some_calibration().stats.std);
+  EXPECT_EQ(start.calibration->stats.std, test::plausible_device_calibration().stats.std);
   EXPECT_EQ(from_file.to_publish_at_start().size(), 1U);
   EXPECT_EQ(from_file.start_for("right_shank").kind, DeviceStart::Kind::Online);
 
@@ -89,7 +81,8 @@ std::vector<std::filesystem::path> files_starting(const std::filesystem::path& d
 TEST(CalibrationPolicy, AnUnusableFileIsKeptAsideAndEveryDeviceCalibratesOnline) {
   const auto dir = scratch_dir("policy_refused");
   service::CalibrationPolicyConfig config{dir / "calibration.yaml", false, true, true, false};
-  CalibrationPolicy(config, core::signal::FeatureConfig{}).record_online_result("left_shank", some_calibration());
+  CalibrationPolicy(config, core::signal::FeatureConfig{})
+      .record_online_result("left_shank", test::plausible_device_calibration());
   const auto size = std::filesystem::file_size(dir / "calibration.yaml");
   std::filesystem::resize_file(dir / "calibration.yaml", size / 2);  // a power cut in an old, non-durable write
 
@@ -106,7 +99,8 @@ TEST(CalibrationPolicy, AnUnusableFileIsKeptAsideAndEveryDeviceCalibratesOnline)
 TEST(CalibrationPolicy, RefusesAFileForOtherFeaturesAndNamesAFailedSave) {
   const auto dir = scratch_dir("policy_errors");
   service::CalibrationPolicyConfig config{dir / "calibration.yaml", true, true, true, false};
-  CalibrationPolicy(config, core::signal::FeatureConfig{}).record_online_result("left_shank", some_calibration());
+  CalibrationPolicy(config, core::signal::FeatureConfig{})
+      .record_online_result("left_shank", test::plausible_device_calibration());
   core::signal::FeatureConfig other;
   other.lowpass_cutoff_hz = 10.0;
   const CalibrationPolicy refused(config, other);
@@ -116,7 +110,7 @@ TEST(CalibrationPolicy, RefusesAFileForOtherFeaturesAndNamesAFailedSave) {
   config.file = dir / "no-such-folder" / "calibration.yaml";
   CalibrationPolicy unsavable(config, core::signal::FeatureConfig{});
   try {
-    unsavable.record_online_result("left_shank", some_calibration());
+    unsavable.record_online_result("left_shank", test::plausible_device_calibration());
     FAIL() << "saving into a missing folder must fail";
   } catch (const core::io::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("no-such-folder"), std::string::npos) << e.what();
@@ -139,7 +133,7 @@ TEST(InferenceEngine, IgnoresDevicesNotConfiguredAndCountsThem) {
 TEST(InferenceEngine, AnswersAsThePipelineAndTheNetworkDoTogether) {
   const auto walk = offline::sim::GaitSimulator(offline::sim::named_scenario("demo", 5)).simulate();
   const core::model::Model model = estimator_model();
-  const core::io::DeviceCalibration calibration = some_calibration();
+  const core::io::DeviceCalibration calibration = test::plausible_device_calibration();
 
   InferenceEngine engine({{}, {}}, model, CalibrationPolicy({std::nullopt, false, true, true, false}, model.features));
   EXPECT_TRUE(engine.adopt_published_calibration("left_shank", calibration));
