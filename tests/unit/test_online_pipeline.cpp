@@ -343,7 +343,7 @@ TEST(SampleRateMonitor, GapsDoNotBiasItAndAnMcuResetStartsAfresh) {
   SampleRateMonitor monitor(200.0);
   std::uint32_t seq = 4'294'967'000U;  // wraps during the test
   std::uint64_t t_us = 5'000'000;
-  for (int i = 0; i < 400; ++i, seq += (i % 50 == 0 ? 5 : 1), t_us += (i % 50 == 0 ? 25'000 : 5'000)) {
+  for (int i = 0; i < 400; ++i, seq += (i % 50 == 0 ? 5U : 1U), t_us += (i % 50 == 0 ? 25'000U : 5'000U)) {
     (void)monitor.add(seq, t_us);
   }
   ASSERT_TRUE(monitor.rate_hz());
