@@ -22,7 +22,7 @@
 #include "gaitdds/core/io/calibration_file.hpp"
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/online/estimate_checks.hpp"
-#include "gaitdds/core/signal/gait_phase.hpp"
+#include "gaitdds/offline/eval/estimate_check_rates.hpp"
 #include "gaitdds/offline/eval/evaluate.hpp"
 #include "gaitdds/offline/formats/mcap.hpp"
 #include "gaitdds/offline/training/dataset.hpp"
@@ -138,30 +138,21 @@ int main(int argc, char** argv) {
     std::size_t missing_imu = 0, missing_estimates = 0, duplicated = 0, valid = 0, valid_without_reference = 0;
     std::size_t implausible = 0, checks_differ = 0;
     const core::online::EstimateBounds bounds;
-    // The checks the services apply, on the batch outputs of one column.
-    const auto batch_checks = [&](Eigen::Index c) {
-      const double x = batch_phase.outputs(0, c), y = batch_phase.outputs(1, c);
-      Eigen::Index best = 0;
-      batch_mode.outputs.col(c).maxCoeff(&best);
-      const auto pr = batch_mode.outputs.col(c);
-      return static_cast<std::uint16_t>(
-          core::online::check_phase_estimate(
-              {core::signal::vector_to_phase({x, y}), x, y, static_cast<double>(batch_phase.outputs(2, c))}, bounds) |
-          core::online::check_mode_estimate({static_cast<int>(best), {pr(0), pr(1), pr(2)}}, bounds));
+    // The batch answer of one column, as the services would send it. Both
+    // batches share the estimator's sample indices (same features).
+    const auto batch_answer = [&](Eigen::Index c) {
+      return offline::eval::batch_answer(batch_phase.outputs, c, batch_mode.outputs, c, bounds);
     };
     // gait-eval's steady-gait scores over the samples whose batch answers pass the checks.
     for (std::size_t c = 0; c < batch_phase.sample_indices.size(); ++c) {
       const std::size_t i = batch_phase.sample_indices[c];
-      const auto column = static_cast<Eigen::Index>(c);
-      if (near[i] || !offline::formats::is_gait_mode(walk.mode[i]) || batch_checks(column) != 0) {
+      const offline::eval::BatchAnswer a = batch_answer(static_cast<Eigen::Index>(c));
+      if (near[i] || !offline::formats::is_gait_mode(walk.mode[i]) || a.failed_checks != 0) {
         continue;
       }
-      const double x = batch_phase.outputs(0, column), y = batch_phase.outputs(1, column);
-      Eigen::Index best = 0;
-      batch_mode.outputs.col(column).maxCoeff(&best);
-      batch_steady.add_phase(walk.phase_percent[i], core::signal::vector_to_phase({x, y}));
-      batch_steady.add_slope(walk.slope_deg[i], batch_phase.outputs(2, column));
-      batch_steady.add_mode(static_cast<std::size_t>(walk.mode[i]), static_cast<std::size_t>(best));
+      batch_steady.add_phase(walk.phase_percent[i], a.phase.phase_percent);
+      batch_steady.add_slope(walk.slope_deg[i], a.phase.slope_deg);
+      batch_steady.add_mode(static_cast<std::size_t>(walk.mode[i]), static_cast<std::size_t>(a.mode.mode));
     }
     test::BatchComparison comparison;
     for (std::uint32_t seq = 0; seq < walk.size(); ++seq) {
@@ -178,10 +169,10 @@ int main(int argc, char** argv) {
       if (p.status() == msg::ESTIMATE_IMPLAUSIBLE || m.status() == msg::ESTIMATE_IMPLAUSIBLE) {
         ++implausible;
         const auto column = column_of_seq.find(seq);
-        checks_differ +=
-            column == column_of_seq.end() || batch_checks(column->second) != (p.failed_checks() | m.failed_checks())
-                ? 1U
-                : 0U;
+        checks_differ += column == column_of_seq.end() ||
+                                 batch_answer(column->second).failed_checks != (p.failed_checks() | m.failed_checks())
+                             ? 1U
+                             : 0U;
         continue;
       }
       if (p.status() != msg::ESTIMATE_VALID || m.status() != msg::ESTIMATE_VALID) {
@@ -203,8 +194,7 @@ int main(int argc, char** argv) {
       recorded_steady.add_mode(static_cast<std::size_t>(walk.mode[seq]), static_cast<std::size_t>(m.mode()));
     }
     const offline::eval::Scores recorded = recorded_steady.scores();
-    const offline::eval::Scores phase_eval = batch_steady.scores();
-    const offline::eval::Scores& mode_eval = phase_eval;
+    const offline::eval::Scores batch = batch_steady.scores();
 
     std::printf(
         "check_recording: %zu files (%zu closed properly), %zu undecodable; %zu samples replayed, %zu missing from "
@@ -216,8 +206,8 @@ int main(int argc, char** argv) {
         "  steady gait, from the recording: phase MAE %.4f %% (%zu), slope MAE %.4f° (%zu), accuracy %.4f %% (%zu)\n"
         "  steady gait, batch, checks passed: phase MAE %.4f %% (%zu), slope MAE %.4f° (%zu), accuracy %.4f %% (%zu)\n",
         recorded.phase_mae_percent, recorded.phase_samples, recorded.slope_mae_deg, recorded.slope_samples,
-        100 * recorded.accuracy, recorded.mode_samples, phase_eval.phase_mae_percent, phase_eval.phase_samples,
-        phase_eval.slope_mae_deg, phase_eval.slope_samples, 100 * mode_eval.accuracy, mode_eval.mode_samples);
+        100 * recorded.accuracy, recorded.mode_samples, batch.phase_mae_percent, batch.phase_samples,
+        batch.slope_mae_deg, batch.slope_samples, 100 * batch.accuracy, batch.mode_samples);
     bool ok = true;
     const auto require = [&](bool condition, const char* what) {
       if (!condition) {
@@ -234,11 +224,11 @@ int main(int argc, char** argv) {
     require(valid_without_reference == 0, "a valid estimate for a sample whose batch window is not ready");
     require(comparison.equal(), "recorded estimates differ from the offline batch pipeline");
     require(checks_differ == 0, "an implausible estimate failed other checks than its batch answer");
-    require(recorded.phase_samples == phase_eval.phase_samples && recorded.mode_samples == mode_eval.mode_samples,
+    require(recorded.phase_samples == batch.phase_samples && recorded.mode_samples == batch.mode_samples,
             "the services left steady-gait samples without a valid estimate whose batch answer passes the checks");
-    require(std::abs(recorded.phase_mae_percent - phase_eval.phase_mae_percent) < 1e-4 &&
-                std::abs(recorded.slope_mae_deg - phase_eval.slope_mae_deg) < 1e-4 &&
-                std::abs(recorded.accuracy - mode_eval.accuracy) < 1e-9,
+    require(std::abs(recorded.phase_mae_percent - batch.phase_mae_percent) < 1e-4 &&
+                std::abs(recorded.slope_mae_deg - batch.slope_mae_deg) < 1e-4 &&
+                std::abs(recorded.accuracy - batch.accuracy) < 1e-9,
             "metrics from the recording differ from the batch pipeline's");
     return ok ? 0 : 1;
   } catch (const std::exception& e) {

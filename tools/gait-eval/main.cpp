@@ -358,8 +358,9 @@ void print_check_rates(const Request& request, const Models& models) {
   std::printf("%-40s %12s %12s\n", "", "steady", "transitions");
   for (std::size_t bit = 7; bit <= 11; ++bit) {
     const std::string name = online::describe_failed_checks(static_cast<std::uint16_t>(1U << bit));
-    std::printf("%-40s %12s %12s\n", name.c_str(), percent(total.steady.by_bit[bit], total.steady.answers).c_str(),
-                percent(total.transitions.by_bit[bit], total.transitions.answers).c_str());
+    std::printf("%-40s %12s %12s\n", name.c_str(),
+                percent(total.steady.by_bit.counts()[bit], total.steady.answers).c_str(),
+                percent(total.transitions.by_bit.counts()[bit], total.transitions.answers).c_str());
   }
   std::printf("%-40s %12s %12s\n", "any", percent(total.steady.refused, total.steady.answers).c_str(),
               percent(total.transitions.refused, total.transitions.answers).c_str());

@@ -12,9 +12,7 @@ namespace gaitdds::offline::eval {
 void CheckCounts::merge(const CheckCounts& other) {
   answers += other.answers;
   refused += other.refused;
-  for (std::size_t i = 0; i < by_bit.size(); ++i) {
-    by_bit[i] += other.by_bit[i];
-  }
+  by_bit.merge(other.by_bit.counts());
   phase_vector_norms.insert(phase_vector_norms.end(), other.phase_vector_norms.begin(), other.phase_vector_norms.end());
   top_probabilities.insert(top_probabilities.end(), other.top_probabilities.begin(), other.top_probabilities.end());
   passed.merge(other.passed);
@@ -29,11 +27,7 @@ void count(CheckCounts& counts, std::uint16_t failed) {
     return;
   }
   ++counts.refused;
-  for (std::size_t bit = 0; bit < counts.by_bit.size(); ++bit) {
-    if ((failed & (1U << bit)) != 0) {
-      ++counts.by_bit[bit];
-    }
-  }
+  counts.by_bit.add(failed);
 }
 
 // Column of each sample index in a batch of predictions.
@@ -46,6 +40,21 @@ std::map<std::size_t, Eigen::Index> columns_by_sample(const RecordingPredictions
 }
 
 }  // namespace
+
+BatchAnswer batch_answer(const nn::MatrixX<float>& phase_outputs, Eigen::Index phase_column,
+                         const nn::MatrixX<float>& mode_outputs, Eigen::Index mode_column,
+                         const online::EstimateBounds& bounds) {
+  BatchAnswer a;
+  const double x = phase_outputs(0, phase_column), y = phase_outputs(1, phase_column);
+  a.phase = {signal::vector_to_phase({x, y}), x, y, static_cast<double>(phase_outputs(2, phase_column))};
+  Eigen::Index best = 0;
+  mode_outputs.col(mode_column).maxCoeff(&best);
+  const auto p = mode_outputs.col(mode_column);
+  a.mode = {static_cast<int>(best), {p(0), p(1), p(2)}};
+  a.failed_checks = static_cast<std::uint16_t>(online::check_phase_estimate(a.phase, bounds) |
+                                               online::check_mode_estimate(a.mode, bounds));
+  return a;
+}
 
 CheckRates estimate_check_rates(const model::Model& estimator, const model::Model& classifier,
                                 const formats::Recording& recording, const signal::NormalizationStats& estimator_stats,
@@ -62,26 +71,19 @@ CheckRates estimate_check_rates(const model::Model& estimator, const model::Mode
     if (m == mode_columns.end() || !formats::is_gait_mode(recording.mode[i])) {
       continue;
     }
-    const auto pc = static_cast<Eigen::Index>(c);
-    const double x = phase.outputs(0, pc), y = phase.outputs(1, pc);
-    const std::uint16_t phase_failed = online::check_phase_estimate(
-        {signal::vector_to_phase({x, y}), x, y, static_cast<double>(phase.outputs(2, pc))}, bounds);
-    Eigen::Index best = 0;
-    mode.outputs.col(m->second).maxCoeff(&best);
-    const auto p = mode.outputs.col(m->second);
-    const std::uint16_t mode_failed = online::check_mode_estimate({static_cast<int>(best), {p(0), p(1), p(2)}}, bounds);
+    const BatchAnswer a = batch_answer(phase.outputs, static_cast<Eigen::Index>(c), mode.outputs, m->second, bounds);
     CheckCounts& counts = near[i] ? rates.transitions : rates.steady;
-    count(counts, phase_failed | mode_failed);
-    counts.phase_vector_norms.push_back(std::hypot(x, y));
-    counts.top_probabilities.push_back(p(best));
-    ScoreAccumulator& scores = (phase_failed | mode_failed) == 0 ? counts.passed : counts.refused_scores;
+    count(counts, a.failed_checks);
+    counts.phase_vector_norms.push_back(std::hypot(a.phase.phase_x, a.phase.phase_y));
+    counts.top_probabilities.push_back(a.mode.probabilities[static_cast<std::size_t>(a.mode.mode)]);
+    ScoreAccumulator& scores = a.failed_checks == 0 ? counts.passed : counts.refused_scores;
     if (std::isfinite(recording.phase_percent[i])) {
-      scores.add_phase(recording.phase_percent[i], signal::vector_to_phase({x, y}));
+      scores.add_phase(recording.phase_percent[i], a.phase.phase_percent);
     }
     if (std::isfinite(recording.slope_deg[i])) {
-      scores.add_slope(recording.slope_deg[i], phase.outputs(2, pc));
+      scores.add_slope(recording.slope_deg[i], a.phase.slope_deg);
     }
-    scores.add_mode(static_cast<std::size_t>(recording.mode[i]), static_cast<std::size_t>(best));
+    scores.add_mode(static_cast<std::size_t>(recording.mode[i]), static_cast<std::size_t>(a.mode.mode));
   }
   return rates;
 }

@@ -26,11 +26,7 @@ EstimateVerdict EstimateVetting::judge(core::online::Readiness readiness, std::u
   if (failed_checks == 0) {
     return {msg::ESTIMATE_VALID, 0};
   }
-  for (std::size_t bit = 0; bit < refused_by_reason_.size(); ++bit) {
-    if ((failed_checks & (1U << bit)) != 0) {
-      ++refused_by_reason_[bit];
-    }
-  }
+  refused_by_reason_.add(failed_checks);
   return {msg::ESTIMATE_IMPLAUSIBLE, failed_checks};
 }
 

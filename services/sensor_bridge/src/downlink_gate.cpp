@@ -144,11 +144,7 @@ std::uint16_t DownlinkGate::value_checks(const PhasePart& phase, const ModePart&
 void DownlinkGate::count_invalid(const mcu_link::EstimateMessage& frame, std::int64_t now_ns) {
   last_invalid_ns_ = now_ns;
   ++invalid_sent_;
-  for (std::size_t bit = 0; bit < invalid_by_reason_.size(); ++bit) {
-    if ((frame.invalid_reasons & (1U << bit)) != 0) {
-      ++invalid_by_reason_[bit];
-    }
-  }
+  invalid_by_reason_.add(frame.invalid_reasons);
 }
 
 std::optional<mcu_link::EstimateMessage> DownlinkGate::on_tick(std::int64_t now_ns) {

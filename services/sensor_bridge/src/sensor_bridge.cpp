@@ -184,11 +184,9 @@ void SensorBridge::handle(const mcu_link::ImuSampleMessage& m) {
     }
     if (checked->step.kind == core::online::SequenceStep::Kind::Restart) {
       device->gate.restart_sequence();
-    }
-    count_and_report(*device, m.seq, *checked);
-    if (checked->step.kind == core::online::SequenceStep::Kind::Restart) {
       device->rate.restart();
     }
+    count_and_report(*device, m.seq, *checked);
     const bool rate_ok = device->rate.add(m.seq, m.mcu_time_us);
     report_rate(*device, m.seq, rate_ok);
     device->gate.sample_received(m.seq, now,
@@ -371,12 +369,11 @@ service::StatusSnapshot SensorBridge::snapshot() {
   std::lock_guard lock(mutex_);
   const bool healthy = !warnings_.any() && phase_alive_ && mode_alive_ && round_trip.count > 0;
   s.state = counters_.imu_frames == 0 ? msg::SERVICE_STARTING : healthy ? msg::SERVICE_RUNNING : msg::SERVICE_DEGRADED;
+  core::online::ReasonCounts invalid;
   for (const auto& [index, device] : devices_) {
-    const auto& by_reason = device.gate.invalid_by_reason();
-    for (std::size_t bit = 0; bit < by_reason.size(); ++bit) {
-      s.refused_by_reason[bit] += by_reason[bit];
-    }
+    invalid.merge(device.gate.invalid_by_reason());
   }
+  s.refused_by_reason = invalid.counts();
   const std::string warning = warnings_.take();
   s.message = warning.empty() ? "downlink valid " + std::to_string(counters_.downlink_valid.load()) + ", invalid " +
                                     std::to_string(counters_.downlink_invalid.load())

@@ -50,6 +50,27 @@ struct ModeEstimateValues {
   std::array<double, 3> probabilities{};
 };
 
+// How often each bit of a 16-bit reason mask was set: index i counts 1 << i.
+// The services' refused estimates, the gate's invalid frames and the
+// offline check rates all count with it.
+class ReasonCounts {
+ public:
+  void add(std::uint16_t bits) {
+    for (std::size_t bit = 0; bit < counts_.size(); ++bit) {
+      counts_[bit] += (bits >> bit) & 1U;
+    }
+  }
+  void merge(const std::array<std::uint64_t, 16>& other) {
+    for (std::size_t bit = 0; bit < counts_.size(); ++bit) {
+      counts_[bit] += other[bit];
+    }
+  }
+  [[nodiscard]] const std::array<std::uint64_t, 16>& counts() const { return counts_; }
+
+ private:
+  std::array<std::uint64_t, 16> counts_{};
+};
+
 // "not finite, low confidence": the checks named by `failed` bits.
 [[nodiscard]] std::string describe_failed_checks(std::uint16_t failed);
 

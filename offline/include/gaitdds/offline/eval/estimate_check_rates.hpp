@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gaitdds/core/model/model.hpp"
+#include "gaitdds/core/nn/mlp.hpp"
 #include "gaitdds/core/online/estimate_checks.hpp"
 #include "gaitdds/core/signal/normalization.hpp"
 #include "gaitdds/offline/eval/scores.hpp"
@@ -17,9 +18,9 @@ namespace gaitdds::offline::eval {
 // pair's answers on labelled walking: the figures the default bounds are
 // chosen by.
 struct CheckCounts {
-  std::size_t answers = 0;               // samples in a gait mode with both windows ready
-  std::size_t refused = 0;               // answers failing at least one check
-  std::array<std::size_t, 16> by_bit{};  // index i: answers failing check bit 1 << i
+  std::size_t answers = 0;      // samples in a gait mode with both windows ready
+  std::size_t refused = 0;      // answers failing at least one check
+  online::ReasonCounts by_bit;  // answers per failed check bit
   // Per answer, what the confidence check looks at.
   std::vector<double> phase_vector_norms;
   std::vector<double> top_probabilities;
@@ -30,6 +31,17 @@ struct CheckCounts {
 
   void merge(const CheckCounts& other);
 };
+
+// One sample's batch answer as the services would send it (phase from the
+// phase vector, mode = argmax), and the checks it fails.
+struct BatchAnswer {
+  online::PhaseEstimateValues phase;
+  online::ModeEstimateValues mode;
+  std::uint16_t failed_checks = 0;
+};
+[[nodiscard]] BatchAnswer batch_answer(const nn::MatrixX<float>& phase_outputs, Eigen::Index phase_column,
+                                       const nn::MatrixX<float>& mode_outputs, Eigen::Index mode_column,
+                                       const online::EstimateBounds& bounds);
 
 struct CheckRates {
   CheckCounts steady;       // more than the margin from a labelled mode change

@@ -28,11 +28,11 @@ class EstimateVetting {
 
   [[nodiscard]] const core::online::EstimateBounds& bounds() const { return bounds_; }
   // Index i counts estimates that failed check bit 1 << i.
-  [[nodiscard]] const std::array<std::uint64_t, 16>& refused_by_reason() const { return refused_by_reason_; }
+  [[nodiscard]] const std::array<std::uint64_t, 16>& refused_by_reason() const { return refused_by_reason_.counts(); }
 
  private:
   core::online::EstimateBounds bounds_;
-  std::array<std::uint64_t, 16> refused_by_reason_{};
+  core::online::ReasonCounts refused_by_reason_;
 };
 
 [[nodiscard]] msg::EstimateStatus to_estimate_status(core::online::Readiness readiness);

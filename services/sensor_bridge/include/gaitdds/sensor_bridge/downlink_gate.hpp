@@ -67,7 +67,7 @@ class DownlinkGate {
   [[nodiscard]] std::uint64_t valid_sent() const { return valid_sent_; }
   [[nodiscard]] std::uint64_t invalid_sent() const { return invalid_sent_; }
   // Invalid frames per reason: index i counts frames with bit 1 << i.
-  [[nodiscard]] const std::array<std::uint64_t, 16>& invalid_by_reason() const { return invalid_by_reason_; }
+  [[nodiscard]] const std::array<std::uint64_t, 16>& invalid_by_reason() const { return invalid_by_reason_.counts(); }
 
  private:
   struct Received {
@@ -108,7 +108,7 @@ class DownlinkGate {
   bool publishers_alive_ = true;
   std::uint64_t valid_sent_ = 0;
   std::uint64_t invalid_sent_ = 0;
-  std::array<std::uint64_t, 16> invalid_by_reason_{};
+  core::online::ReasonCounts invalid_by_reason_;
 };
 
 }  // namespace gaitdds::sensor_bridge
