@@ -57,7 +57,9 @@ class ReasonCounts {
  public:
   void add(std::uint16_t bits) {
     for (std::size_t bit = 0; bit < counts_.size(); ++bit) {
-      counts_[bit] += (bits >> bit) & 1U;
+      if ((bits & (1U << bit)) != 0) {
+        ++counts_[bit];
+      }
     }
   }
   void merge(const std::array<std::uint64_t, 16>& other) {
