@@ -4,6 +4,7 @@
 add_library(gaitdds_mcu_link
   src/cobs.cpp
   src/frame_codec.cpp
+  src/invalid_reasons.cpp
   src/serial_link.cpp
   src/udp_link.cpp
   src/pseudo_terminal.cpp
@@ -15,4 +16,4 @@ target_include_directories(gaitdds_mcu_link PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(gaitdds_mcu_link PUBLIC gaitdds::core)
 gaitdds_set_warnings(gaitdds_mcu_link)
-set_target_properties(gaitdds_mcu_link PROPERTIES UNITY_BUILD ON)  # six small files, one compiler run
+set_target_properties(gaitdds_mcu_link PROPERTIES UNITY_BUILD ON)  # seven small files, one compiler run

@@ -7,6 +7,7 @@ add_library(gaitdds_offline
   src/eval/estimate_check_rates.cpp
   src/eval/evaluate.cpp
   src/eval/scores.cpp
+  src/eval/standstill_timing.cpp
   src/eval/stride_curves.cpp
   src/formats/hugadb.cpp
   src/formats/ipol.cpp

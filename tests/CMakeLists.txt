@@ -95,7 +95,12 @@ gtest_discover_tests(gaitdds_mcu_link_tests DISCOVERY_MODE PRE_TEST)
 add_executable(gaitdds_service_tests unit/test_downlink_gate.cpp unit/test_uplink_checker.cpp
                                      unit/test_inference_engine.cpp unit/test_service_config.cpp
                                      unit/test_qos_profiles.cpp unit/test_recorder.cpp
-                                     unit/test_estimate_path_property.cpp)
+                                     unit/test_estimate_path_property.cpp
+                                     # the services' outputs, as they run in the estimator and the classifier
+                                     ${PROJECT_SOURCE_DIR}/services/estimator/src/phase_output.cpp
+                                     ${PROJECT_SOURCE_DIR}/services/classifier/src/mode_output.cpp)
+target_include_directories(gaitdds_service_tests PRIVATE ${PROJECT_SOURCE_DIR}/services/estimator/include
+                                                         ${PROJECT_SOURCE_DIR}/services/classifier/include)
 target_link_libraries(gaitdds_service_tests PRIVATE gaitdds::sensor_bridge gaitdds::recorder GTest::gtest_main)
 target_compile_definitions(gaitdds_service_tests PRIVATE GAITDDS_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy"
                                                          GAITDDS_MODELS_DIR="${PROJECT_SOURCE_DIR}/models/sim")

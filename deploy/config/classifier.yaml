@@ -15,6 +15,9 @@ calibration:
 gaps:
   max_bridged_samples: 4
 
-standstill:
-  gyro_threshold_radps: 0.6
-  quiet_duration_s: 0.6
+standstill:                # NOT_WALKING once the rate stays below the threshold for
+  gyro_threshold_radps: 0.6  # pause_factor x this walker's recent stance pauses,
+  min_quiet_s: 0.2           # but at least min_quiet_s
+  quiet_duration_s: 0.6      # and at most quiet_duration_s
+  pause_factor: 1.5
+  pause_memory_s: 4          # a pause is forgotten over this time

@@ -17,6 +17,7 @@
 #include "batch_comparison.hpp"
 #include "gaitdds/core/io/calibration_file.hpp"
 #include "gaitdds/core/model/model_file.hpp"
+#include "gaitdds/core/online/estimate_checks.hpp"
 #include "gaitdds/core/signal/gait_phase.hpp"
 #include "gaitdds/core/signal/preprocessor.hpp"
 #include "gaitdds/mcu_link/messages.hpp"
@@ -49,6 +50,7 @@ std::vector<std::vector<double>> read_csv(const std::string& path) {
 
 struct Answer {
   bool valid = false;
+  std::uint16_t invalid_reasons = 0;
   double phase = 0, slope = 0;
   int mode = 0;
   double p[3] = {0, 0, 0};
@@ -68,7 +70,9 @@ int main(int argc, char** argv) {
   app.add_option("--estimator", estimator_path)->required();
   app.add_option("--classifier", classifier_path)->required();
   app.add_option("--device-index", device_index);
-  app.add_option("--min-valid", min_valid, "fewest valid answers to accept");
+  app.add_option("--min-valid", min_valid,
+                 "fewest valid answers to accept (counting those refused for a mode/slope disagreement the batch "
+                 "answer has too)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -112,10 +116,14 @@ int main(int argc, char** argv) {
         continue;
       }
       answers[static_cast<std::uint32_t>(r[4])].push_back(
-          {r[2] == 1.0, r[5], r[6], static_cast<int>(r[7]), {r[8], r[9], r[10]}});
+          {r[2] == 1.0, static_cast<std::uint16_t>(r[3]), r[5], r[6], static_cast<int>(r[7]), {r[8], r[9], r[10]}});
     }
 
     std::size_t missing = 0, duplicated = 0, valid = 0, valid_without_reference = 0;
+    // Answers refused only because mode and slope disagree: each must
+    // disagree in the batch answer too.
+    std::size_t disagreeing = 0, disagreeing_unlike_batch = 0;
+    const core::online::EstimateBounds bounds;
     test::BatchComparison comparison;
     for (const std::uint32_t seq : seqs) {
       const auto found = answers.find(seq);
@@ -125,6 +133,20 @@ int main(int argc, char** argv) {
       }
       duplicated += found->second.size() - 1;
       const Answer& a = found->second.front();
+      if (a.invalid_reasons == mcu_link::kInvalidModeSlopeDisagree) {
+        ++disagreeing;
+        const auto column = column_of_seq.find(seq);
+        Eigen::Index batch_mode = 0;
+        if (column != column_of_seq.end()) {
+          probabilities.col(column->second).maxCoeff(&batch_mode);
+        }
+        disagreeing_unlike_batch +=
+            column == column_of_seq.end() ||
+                    core::online::mode_slope_disagreement(static_cast<int>(batch_mode), phase_slope(2, column->second),
+                                                          bounds) == core::online::ModeSlopeDisagreement::kNone
+                ? 1U
+                : 0U;
+      }
       if (!a.valid) {
         continue;
       }
@@ -137,9 +159,9 @@ int main(int argc, char** argv) {
       comparison.add(a.phase, a.slope, a.mode, {a.p[0], a.p[1], a.p[2]}, phase_slope, probabilities, column->second);
     }
     std::printf(
-        "check_downlink: %zu samples sent, %zu answered (%zu missing, %zu answered twice), %zu valid; valid vs batch: "
-        "%s\n",
-        seqs.size(), seqs.size() - missing, missing, duplicated, valid, comparison.describe().c_str());
+        "check_downlink: %zu samples sent, %zu answered (%zu missing, %zu answered twice), %zu valid, %zu refused "
+        "for a mode/slope disagreement; valid vs batch: %s\n",
+        seqs.size(), seqs.size() - missing, missing, duplicated, valid, disagreeing, comparison.describe().c_str());
     bool ok = true;
     const auto require = [&](bool condition, const char* what) {
       if (!condition) {
@@ -149,7 +171,8 @@ int main(int argc, char** argv) {
     };
     require(missing == 0, "a sent sample got no answer");
     require(duplicated == 0, "a sample got more than one answer");
-    require(valid >= min_valid, "too few valid answers");
+    require(valid + disagreeing >= min_valid, "too few valid answers");
+    require(disagreeing_unlike_batch == 0, "a mode/slope disagreement the batch answer does not have");
     require(valid_without_reference == 0, "a valid answer for a sample whose batch window is not ready");
     require(comparison.equal(), "the downlink differs from batch (1e-3 % / 1e-3° / 1e-4 or a mode)");
     return ok ? 0 : 1;

@@ -257,3 +257,23 @@ TEST_F(DownlinkGateTest, ASampleTakenAtAnotherRateThanTheModelsIsNeverValid) {
   EXPECT_EQ(frame->valid, 0);
   EXPECT_EQ(frame->invalid_reasons, kInvalidSampleRate);
 }
+
+TEST_F(DownlinkGateTest, ASlopeThatContradictsTheModeMakesTheFrameInvalid) {
+  gate_.set_publishers_alive(true);
+  const auto reasons_of = [&](std::uint32_t seq, int mode_index, double slope_deg) {
+    PhasePart p = phase(seq);
+    p.values.slope_deg = slope_deg;
+    ModePart m = mode(seq);
+    m.values.mode = mode_index;
+    m.values.probabilities = {0.1, 0.1, 0.1};
+    m.values.probabilities[static_cast<std::size_t>(mode_index)] = 0.8;
+    return answer(seq, p, m)->invalid_reasons;
+  };
+  EXPECT_EQ(reasons_of(1, 1, -4.0), 0) << "ascent, slightly negative: within the margin";
+  EXPECT_EQ(reasons_of(2, 1, -6.0), kInvalidModeSlopeDisagree);
+  EXPECT_EQ(reasons_of(3, 2, 6.0), kInvalidModeSlopeDisagree);
+  EXPECT_EQ(reasons_of(4, 2, -30.0), 0);
+  EXPECT_EQ(reasons_of(5, 0, 9.0), 0);
+  EXPECT_EQ(reasons_of(6, 0, -11.0), kInvalidModeSlopeDisagree);
+  EXPECT_EQ(gate_.invalid_by_reason()[14], 3U);  // kInvalidModeSlopeDisagree = bit 14
+}

@@ -52,7 +52,23 @@ TEST(EstimateChecks, BoundsThatAreNotSaneAreRefusedByName) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "slope_limit_deg: must be in (0, 60]");
   }
+  bounds = {};
+  bounds.level_walking_max_slope_deg = 0.0;
+  EXPECT_THROW(bounds.validate(), std::invalid_argument);
   EXPECT_NO_THROW(EstimateBounds{}.validate());
+}
+
+TEST(EstimateChecks, ASlopeAgainstTheModeIsADisagreementOfItsKind) {
+  const EstimateBounds bounds;  // 5° against the stairs' direction, 10° on level ground
+  constexpr int kLevel = 0, kAscent = 1, kDescent = 2;
+  EXPECT_EQ(mode_slope_disagreement(kAscent, 25.0, bounds), ModeSlopeDisagreement::kNone);
+  EXPECT_EQ(mode_slope_disagreement(kAscent, -5.0, bounds), ModeSlopeDisagreement::kNone);
+  EXPECT_EQ(mode_slope_disagreement(kAscent, -5.1, bounds), ModeSlopeDisagreement::kAscentWithDownSlope);
+  EXPECT_EQ(mode_slope_disagreement(kDescent, 5.1, bounds), ModeSlopeDisagreement::kDescentWithUpSlope);
+  EXPECT_EQ(mode_slope_disagreement(kDescent, -30.0, bounds), ModeSlopeDisagreement::kNone);
+  EXPECT_EQ(mode_slope_disagreement(kLevel, 10.0, bounds), ModeSlopeDisagreement::kNone);
+  EXPECT_EQ(mode_slope_disagreement(kLevel, -10.1, bounds), ModeSlopeDisagreement::kLevelWithSlope);
+  EXPECT_EQ(describe_failed_checks(estimate_check::kModeSlopeDisagree), "mode and slope disagree");
 }
 
 }  // namespace

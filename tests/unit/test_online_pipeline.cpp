@@ -70,8 +70,65 @@ TEST(StandstillDetector, StandingIsDetectedAndWalkingNever) {
   for (std::size_t i = 0; i < 600; ++i) {
     detected_in_first_3_s += detector.step(demo.gyro_radps[i][2]) ? 1U : 0U;
   }
-  // The demo starts with 3 s standing: detected after the 0.6 s quiet period.
-  EXPECT_GE(detected_in_first_3_s, 600U - 130U);
+  // The demo starts with 3 s standing: no walking seen yet, so detected
+  // after the shortest quiet stretch (0.2 s).
+  EXPECT_GE(detected_in_first_3_s, 600U - 45U);
+}
+
+// A synthetic walker: each stride a stance pause of `pause_s` at 0.1 rad/s,
+// then `swing_s` of swinging at 4 rad/s.
+std::size_t standing_samples_while_walking(StandstillDetector& detector, double swing_s, double pause_s, int strides) {
+  std::size_t standing = 0;
+  for (int s = 0; s < strides; ++s) {
+    for (int i = 0; i < static_cast<int>(pause_s * 200.0); ++i) {
+      standing += detector.step(0.1) ? 1U : 0U;
+    }
+    for (int i = 0; i < static_cast<int>(swing_s * 200.0); ++i) {
+      standing += detector.step(4.0) ? 1U : 0U;
+    }
+  }
+  return standing;
+}
+
+std::size_t samples_until_standing(StandstillDetector& detector) {
+  std::size_t n = 0;
+  while (!detector.step(0.05)) {
+    ++n;
+  }
+  return n + 1;
+}
+
+TEST(StandstillDetector, WaitsLongerThanThisWalkersOwnStancePausesButNeverLongerThanTheLimit) {
+  StandstillDetector brisk(StandstillConfig{}, 200.0);
+  EXPECT_EQ(standing_samples_while_walking(brisk, 0.8, 0.1, 20), 0U);
+  EXPECT_EQ(samples_until_standing(brisk), 40U) << "0.1 s pauses: 0.2 s (the shortest wait) after the last stride";
+
+  StandstillDetector slow(StandstillConfig{}, 200.0);
+  const std::size_t lost_while_learning = standing_samples_while_walking(slow, 1.2, 0.35, 1);
+  EXPECT_GT(lost_while_learning, 0U) << "the first long pause is longer than any seen before";
+  EXPECT_EQ(standing_samples_while_walking(slow, 1.2, 0.35, 20), 0U) << "then each pause is expected";
+  const std::size_t wait = samples_until_standing(slow);
+  EXPECT_GT(wait, 70U);
+  EXPECT_LE(wait, 120U) << "never longer than quiet_duration_s (0.6 s)";
+
+  StandstillDetector stood(StandstillConfig{}, 200.0);
+  (void)standing_samples_while_walking(stood, 0.8, 0.1, 5);
+  (void)standing_samples_while_walking(stood, 0.8, 3.0, 1);  // stood for 3 s: not a stance pause
+  EXPECT_EQ(samples_until_standing(stood), 40U);
+}
+
+TEST(StandstillDetector, SettingsThatAreNotSaneAreRefusedByName) {
+  StandstillConfig config;
+  config.min_quiet_s = 0.8;  // longer than quiet_duration_s
+  try {
+    config.validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "min_quiet_s: must be in (0, quiet_duration_s]");
+  }
+  config = {};
+  config.pause_factor = 0.5;
+  EXPECT_THROW(StandstillDetector(config, 200.0), std::invalid_argument);
 }
 
 TEST(DevicePipeline, WithoutGapsItProducesTheSameWindowsAsBatchPreprocessing) {

@@ -92,7 +92,7 @@ TEST_F(ServiceConfigTest, InferenceConfigurationErrorsNameFileAndField) {
   expect_one_line_mentioning(inference_error(*this, "model: m.model\ngaps: {max_bridged_samples: 100}\n"),
                              "gaps.max_bridged_samples");
   expect_one_line_mentioning(inference_error(*this, "model: m.model\nstandstill: {quiet_duration_s: 0}\n"),
-                             "standstill.quiet_duration_s: must be > 0");
+                             "standstill.quiet_duration_s: must be in (0, 5]");
   expect_one_line_mentioning(inference_error(*this, "model: m.model\nfeatures: {window_length_samples: 0}\n"),
                              "features");
   expect_one_line_mentioning(inference_error(*this, "model: m.model\nmodle: x\n"), "modle: unknown field");

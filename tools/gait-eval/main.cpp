@@ -18,6 +18,7 @@
 #include "gaitdds/core/util/memory.hpp"
 #include "gaitdds/offline/eval/estimate_check_rates.hpp"
 #include "gaitdds/offline/eval/evaluate.hpp"
+#include "gaitdds/offline/eval/standstill_timing.hpp"
 #include "gaitdds/offline/training/dataset.hpp"
 
 namespace {
@@ -215,6 +216,8 @@ struct Request {
   std::string json_path;
   FigureRequest figure;
   bool estimate_checks = false;
+  bool standstill = false;
+  online::StandstillConfig standstill_config;
 };
 
 void add_options(CLI::App& app, Request& r) {
@@ -246,6 +249,24 @@ void add_options(CLI::App& app, Request& r) {
   app.add_flag("--estimate-checks", r.estimate_checks,
                "also count how often the services' plausibility checks (default bounds) would refuse the estimator's "
                "and classifier's answers on the test recordings (docs/safety.md)");
+  app.add_flag("--standstill", r.standstill,
+               "also measure the standstill detector on the test recordings: how long after the leg comes to rest "
+               "walking answers still go down, and how many walking samples it calls standing (docs/safety.md)");
+  app.add_option("--standstill-threshold-radps", r.standstill_config.gyro_threshold_radps,
+                 "the detector's rate threshold for --standstill")
+      ->capture_default_str();
+  app.add_option("--standstill-quiet-s", r.standstill_config.quiet_duration_s,
+                 "the longest the rate must stay below it, for --standstill")
+      ->capture_default_str();
+  app.add_option("--standstill-min-quiet-s", r.standstill_config.min_quiet_s,
+                 "the shortest the rate must stay below it, for --standstill")
+      ->capture_default_str();
+  app.add_option("--standstill-pause-factor", r.standstill_config.pause_factor,
+                 "how much longer than the recent stance pauses, for --standstill")
+      ->capture_default_str();
+  app.add_option("--standstill-pause-memory-s", r.standstill_config.pause_memory_s,
+                 "how fast a stance pause is forgotten, for --standstill")
+      ->capture_default_str();
 }
 
 // A request that cannot run: exit code 2.
@@ -332,6 +353,36 @@ void write_json(const Columns& columns, std::size_t margin_samples, const std::f
   });
 }
 
+std::string percent(std::size_t n, std::size_t of) {
+  return of == 0 ? std::string("-") : cell(static_cast<double>(n) / static_cast<double>(of), 100.0);
+}
+
+void print_disagreements(const eval::CheckRates& total, const online::EstimateBounds& bounds) {
+  std::printf("\nMode and slope disagree (answers that pass every check, %% of them):\n");
+  const auto passed = [](const eval::CheckCounts& c) { return c.answers - c.refused; };
+  const std::pair<online::ModeSlopeDisagreement, const char*> kinds[] = {
+      {online::ModeSlopeDisagreement::kAscentWithDownSlope, "stair ascent, slope < -%g deg"},
+      {online::ModeSlopeDisagreement::kDescentWithUpSlope, "stair descent, slope > +%g deg"},
+      {online::ModeSlopeDisagreement::kLevelWithSlope, "level walking, |slope| > %g deg"}};
+  for (const auto& [kind, format] : kinds) {
+    const auto k = static_cast<std::size_t>(kind);
+    char name[64];
+    std::snprintf(name, sizeof name, format,
+                  kind == online::ModeSlopeDisagreement::kLevelWithSlope ? bounds.level_walking_max_slope_deg
+                                                                         : bounds.disagreement_slope_deg);
+    std::printf("%-40s %12s %12s\n", name, percent(total.steady.by_disagreement[k], passed(total.steady)).c_str(),
+                percent(total.transitions.by_disagreement[k], passed(total.transitions)).c_str());
+  }
+  const eval::Scores s = total.steady.disagreeing.scores();
+  const eval::Scores t = total.transitions.disagreeing.scores();
+  std::printf("%-40s %12s %12s\n", "disagreeing: mode accuracy in %", cell(s.accuracy, 100.0).c_str(),
+              cell(t.accuracy, 100.0).c_str());
+  std::printf("%-40s %12s %12s\n", "disagreeing: slope MAE in deg", cell(s.slope_mae_deg).c_str(),
+              cell(t.slope_mae_deg).c_str());
+  std::printf("%-40s %12s %12s\n", "disagreeing: phase MAE in %", cell(s.phase_mae_percent).c_str(),
+              cell(t.phase_mae_percent).c_str());
+}
+
 void print_check_rates(const Request& request, const Models& models) {
   std::vector<formats::Recording> recordings;
   for (const std::string& path : request.test) {
@@ -343,17 +394,15 @@ void print_check_rates(const Request& request, const Models& models) {
       normalizations(recordings, request.test, estimator, request.settings, request.settings.scope);
   const auto classifier_stats =
       normalizations(recordings, request.test, classifier, request.settings, request.settings.scope);
+  const online::EstimateBounds bounds;
   eval::CheckRates total;
   for (std::size_t i = 0; i < recordings.size(); ++i) {
     const eval::CheckRates rates =
         eval::estimate_check_rates(estimator, classifier, recordings[i], estimator_stats[i], classifier_stats[i],
-                                   request.settings.margin_samples, online::EstimateBounds{});
+                                   request.settings.margin_samples, bounds);
     total.steady.merge(rates.steady);
     total.transitions.merge(rates.transitions);
   }
-  const auto percent = [](std::size_t n, std::size_t of) {
-    return of == 0 ? std::string("-") : cell(static_cast<double>(n) / static_cast<double>(of), 100.0);
-  };
   std::printf("\nPlausibility checks with the default bounds, Test (answers refused, %% of answers):\n");
   std::printf("%-40s %12s %12s\n", "", "steady", "transitions");
   for (std::size_t bit = 7; bit <= 11; ++bit) {
@@ -383,6 +432,7 @@ void print_check_rates(const Request& request, const Models& models) {
     std::printf("%-40s %12s %12s\n", (std::string(name) + ": mode accuracy in %").c_str(),
                 cell(s.accuracy, 100.0).c_str(), cell(t.accuracy, 100.0).c_str());
   }
+  print_disagreements(total, bounds);
   for (const auto& [name, steady, transitions] :
        {std::tuple{"phase vector norm", &total.steady.phase_vector_norms, &total.transitions.phase_vector_norms},
         std::tuple{"top mode probability", &total.steady.top_probabilities, &total.transitions.top_probabilities}}) {
@@ -392,6 +442,37 @@ void print_check_rates(const Request& request, const Models& models) {
       std::printf("%-40s %12s %12s\n", label, quantile(*steady, q).c_str(), quantile(*transitions, q).c_str());
     }
   }
+}
+
+void print_standstill_timing(const Request& request) {
+  eval::StandstillTiming total;
+  for (const std::string& path : request.test) {
+    total.merge(eval::standstill_timing(formats::read_recording(path), request.standstill_config,
+                                        request.settings.margin_samples));
+  }
+  std::vector<double> lags = total.stop_lags_s;
+  std::sort(lags.begin(), lags.end());
+  const auto at = [&](double q) {
+    return lags.empty() ? std::string("-")
+                        : cell(lags[static_cast<std::size_t>(q * static_cast<double>(lags.size() - 1))]);
+  };
+  const online::StandstillConfig& c = request.standstill_config;
+  std::printf("\nStandstill detector (|rate| < %g rad/s for %g x the recent stance pauses, %g-%g s), Test:\n",
+              c.gyro_threshold_radps, c.pause_factor, c.min_quiet_s, c.quiet_duration_s);
+  std::printf("%-52s %zu (%zu never detected)\n", "stops (walking, then >= 1 s at rest)",
+              lags.size() + total.stops_never_detected, total.stops_never_detected);
+  std::printf("%-52s %s / %s / %s\n", "rest onset -> standing, s: median / 90 % / max", at(0.5).c_str(),
+              at(0.9).c_str(), at(1.0).c_str());
+  std::vector<double> runs = total.walking_quiet_runs_s;
+  std::sort(runs.begin(), runs.end());
+  const auto run_at = [&](double q) {
+    return runs.empty() ? std::string("-")
+                        : cell(runs[static_cast<std::size_t>(q * static_cast<double>(runs.size() - 1))]);
+  };
+  std::printf("%-52s %s / %s / %s (%zu runs)\n", "quiet runs in steady walking, s: 50 % / 99 % / max",
+              run_at(0.5).c_str(), run_at(0.99).c_str(), run_at(1.0).c_str(), runs.size());
+  std::printf("%-52s %zu of %zu (%s %%)\n", "steady walking samples called standing", total.walking_called_standing,
+              total.walking_samples, percent(total.walking_called_standing, total.walking_samples).c_str());
 }
 
 int run(Request& request) {
@@ -414,6 +495,9 @@ int run(Request& request) {
       throw UsageError("--estimate-checks needs --estimator and --classifier");
     }
     print_check_rates(request, models);
+  }
+  if (request.standstill) {
+    print_standstill_timing(request);
   }
   if (!request.json_path.empty()) {
     write_json(columns, request.settings.margin_samples, request.json_path);

@@ -32,29 +32,6 @@ using offline::formats::ModeLabel;
 
 const char* mode_name(std::uint8_t mode) { return mode == 0 ? "LW" : mode == 1 ? "SA" : mode == 2 ? "SD" : "?"; }
 
-std::string reasons_text(std::uint16_t reasons) {
-  static const std::pair<std::uint16_t, const char*> kNames[] = {{mcu_link::kInvalidNoEstimateYet, "no estimate yet"},
-                                                                 {mcu_link::kInvalidEstimateLate, "late"},
-                                                                 {mcu_link::kInvalidEstimateTooOld, "too old"},
-                                                                 {mcu_link::kInvalidPublisherLost, "publisher lost"},
-                                                                 {mcu_link::kInvalidStatusNotValid, "status not valid"},
-                                                                 {mcu_link::kInvalidInputFault, "input fault"},
-                                                                 {mcu_link::kInvalidSuperseded, "superseded"},
-                                                                 {mcu_link::kInvalidNotFinite, "not finite"},
-                                                                 {mcu_link::kInvalidPhaseOutOfRange, "phase range"},
-                                                                 {mcu_link::kInvalidSlopeOutOfRange, "slope range"},
-                                                                 {mcu_link::kInvalidModeOutOfRange, "mode range"},
-                                                                 {mcu_link::kInvalidLowConfidence, "low confidence"},
-                                                                 {mcu_link::kInvalidWatchdog, "watchdog"}};
-  std::string text;
-  for (const auto& [bit, name] : kNames) {
-    if ((reasons & bit) != 0) {
-      text += (text.empty() ? "" : ", ") + std::string(name);
-    }
-  }
-  return text;
-}
-
 offline::formats::Recording load_walk(const Options& o) {
   if (!o.recording_path.empty()) {
     return offline::formats::read_recording(o.recording_path);
@@ -85,7 +62,7 @@ void print_summary(const mcu_sim::DownlinkStats& s, const mcu_sim::UplinkStreame
               static_cast<unsigned long long>(s.watchdog_frames),
               static_cast<unsigned long long>(s.decoder.rejected_frames()));
   for (const auto& [bit, count] : s.invalid_reason_bits) {
-    std::printf("  invalid because %-17s %llu frames\n", (reasons_text(bit) + ":").c_str(),
+    std::printf("  invalid because %-25s %llu frames\n", (mcu_link::describe_invalid_reasons(bit) + ":").c_str(),
                 static_cast<unsigned long long>(count));
   }
   if (!ages.empty()) {
@@ -194,7 +171,7 @@ void print_progress(const offline::formats::Recording& walk, std::size_t i, cons
     std::printf("valid   %-2s %6.1f%% %+5.1f° (seq %u, age %u µs)\n", mode_name(d->mode), d->phase_percent,
                 d->slope_deg, d->source_seq, d->age_us);
   } else {
-    std::printf("INVALID (%s)\n", reasons_text(d->invalid_reasons).c_str());
+    std::printf("INVALID (%s)\n", mcu_link::describe_invalid_reasons(d->invalid_reasons).c_str());
   }
   std::fflush(stdout);
 }

@@ -37,6 +37,12 @@ void EstimateBounds::validate() const {
   if (!(min_top_probability > 1.0 / 3.0 && min_top_probability < 1.0)) {
     throw std::invalid_argument("min_top_probability: must be in (1/3, 1)");
   }
+  if (!(disagreement_slope_deg >= 0.0 && disagreement_slope_deg <= 30.0)) {
+    throw std::invalid_argument("disagreement_slope_deg: must be in [0, 30]");
+  }
+  if (!(level_walking_max_slope_deg > 0.0 && level_walking_max_slope_deg <= 30.0)) {
+    throw std::invalid_argument("level_walking_max_slope_deg: must be in (0, 30]");
+  }
 }
 
 std::string describe_failed_checks(std::uint16_t failed) {
@@ -45,7 +51,8 @@ std::string describe_failed_checks(std::uint16_t failed) {
       {estimate_check::kPhaseOutOfRange, "phase out of range"},
       {estimate_check::kSlopeOutOfRange, "slope out of range"},
       {estimate_check::kModeOutOfRange, "mode or probabilities out of range"},
-      {estimate_check::kLowConfidence, "low confidence"}};
+      {estimate_check::kLowConfidence, "low confidence"},
+      {estimate_check::kModeSlopeDisagree, "mode and slope disagree"}};
   std::string text;
   for (const auto& [bit, name] : kNames) {
     if ((failed & bit) != 0) {
@@ -89,6 +96,20 @@ std::uint16_t check_mode_estimate(const ModeEstimateValues& v, const EstimateBou
     return estimate_check::kModeOutOfRange;
   }
   return *top >= bounds.min_top_probability ? 0 : estimate_check::kLowConfidence;
+}
+
+ModeSlopeDisagreement mode_slope_disagreement(int mode, double slope_deg, const EstimateBounds& bounds) {
+  constexpr int kLevel = 0, kAscent = 1, kDescent = 2;
+  if (mode == kAscent && slope_deg < -bounds.disagreement_slope_deg) {
+    return ModeSlopeDisagreement::kAscentWithDownSlope;
+  }
+  if (mode == kDescent && slope_deg > bounds.disagreement_slope_deg) {
+    return ModeSlopeDisagreement::kDescentWithUpSlope;
+  }
+  if (mode == kLevel && std::abs(slope_deg) > bounds.level_walking_max_slope_deg) {
+    return ModeSlopeDisagreement::kLevelWithSlope;
+  }
+  return ModeSlopeDisagreement::kNone;
 }
 
 }  // namespace gaitdds::core::online

@@ -17,6 +17,10 @@ void CheckCounts::merge(const CheckCounts& other) {
   top_probabilities.insert(top_probabilities.end(), other.top_probabilities.begin(), other.top_probabilities.end());
   passed.merge(other.passed);
   refused_scores.merge(other.refused_scores);
+  for (std::size_t k = 0; k < by_disagreement.size(); ++k) {
+    by_disagreement[k] += other.by_disagreement[k];
+  }
+  disagreeing.merge(other.disagreeing);
 }
 
 namespace {
@@ -37,6 +41,16 @@ std::map<std::size_t, Eigen::Index> columns_by_sample(const RecordingPredictions
     columns.emplace(p.sample_indices[c], static_cast<Eigen::Index>(c));
   }
   return columns;
+}
+
+void add_scores(ScoreAccumulator& scores, const formats::Recording& recording, std::size_t i, const BatchAnswer& a) {
+  if (std::isfinite(recording.phase_percent[i])) {
+    scores.add_phase(recording.phase_percent[i], a.phase.phase_percent);
+  }
+  if (std::isfinite(recording.slope_deg[i])) {
+    scores.add_slope(recording.slope_deg[i], a.phase.slope_deg);
+  }
+  scores.add_mode(static_cast<std::size_t>(recording.mode[i]), static_cast<std::size_t>(a.mode.mode));
 }
 
 }  // namespace
@@ -76,14 +90,18 @@ CheckRates estimate_check_rates(const model::Model& estimator, const model::Mode
     count(counts, a.failed_checks);
     counts.phase_vector_norms.push_back(std::hypot(a.phase.phase_x, a.phase.phase_y));
     counts.top_probabilities.push_back(a.mode.probabilities[static_cast<std::size_t>(a.mode.mode)]);
-    ScoreAccumulator& scores = a.failed_checks == 0 ? counts.passed : counts.refused_scores;
-    if (std::isfinite(recording.phase_percent[i])) {
-      scores.add_phase(recording.phase_percent[i], a.phase.phase_percent);
+    std::vector<ScoreAccumulator*> scored{a.failed_checks == 0 ? &counts.passed : &counts.refused_scores};
+    if (a.failed_checks == 0) {
+      const online::ModeSlopeDisagreement kind =
+          online::mode_slope_disagreement(a.mode.mode, a.phase.slope_deg, bounds);
+      ++counts.by_disagreement[static_cast<std::size_t>(kind)];
+      if (kind != online::ModeSlopeDisagreement::kNone) {
+        scored.push_back(&counts.disagreeing);
+      }
     }
-    if (std::isfinite(recording.slope_deg[i])) {
-      scores.add_slope(recording.slope_deg[i], a.phase.slope_deg);
+    for (ScoreAccumulator* scores : scored) {
+      add_scores(*scores, recording, i, a);
     }
-    scores.add_mode(static_cast<std::size_t>(recording.mode[i]), static_cast<std::size_t>(a.mode.mode));
   }
   return rates;
 }

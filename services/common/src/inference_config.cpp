@@ -70,14 +70,18 @@ InferenceServiceConfig load_inference_config(const std::filesystem::path& path) 
     }
   }
   if (const auto section = root.optional_section("standstill")) {
-    section->reject_unknown({"gyro_threshold_radps", "quiet_duration_s"});
-    section->optional("gyro_threshold_radps", config.pipeline.standstill.gyro_threshold_radps);
-    section->optional("quiet_duration_s", config.pipeline.standstill.quiet_duration_s);
-    if (!(config.pipeline.standstill.gyro_threshold_radps > 0.0)) {
-      section->fail("gyro_threshold_radps", "must be > 0");
-    }
-    if (!(config.pipeline.standstill.quiet_duration_s > 0.0)) {
-      section->fail("quiet_duration_s", "must be > 0");
+    core::online::StandstillConfig& standstill = config.pipeline.standstill;
+    section->reject_unknown(
+        {"gyro_threshold_radps", "min_quiet_s", "quiet_duration_s", "pause_factor", "pause_memory_s"});
+    section->optional("gyro_threshold_radps", standstill.gyro_threshold_radps);
+    section->optional("min_quiet_s", standstill.min_quiet_s);
+    section->optional("quiet_duration_s", standstill.quiet_duration_s);
+    section->optional("pause_factor", standstill.pause_factor);
+    section->optional("pause_memory_s", standstill.pause_memory_s);
+    try {
+      standstill.validate();
+    } catch (const std::invalid_argument& e) {
+      fail_field(*section, e);
     }
   }
   return config;

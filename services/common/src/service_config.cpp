@@ -38,12 +38,15 @@ void read_estimate_checks(const core::io::YamlConfigReader& root, core::online::
     return;
   }
   section->reject_unknown({"phase_vector_norm_min", "phase_vector_norm_max", "slope_limit_deg",
-                           "probability_sum_tolerance", "min_top_probability"});
+                           "probability_sum_tolerance", "min_top_probability", "disagreement_slope_deg",
+                           "level_walking_max_slope_deg"});
   section->optional("phase_vector_norm_min", bounds.phase_vector_norm_min);
   section->optional("phase_vector_norm_max", bounds.phase_vector_norm_max);
   section->optional("slope_limit_deg", bounds.slope_limit_deg);
   section->optional("probability_sum_tolerance", bounds.probability_sum_tolerance);
   section->optional("min_top_probability", bounds.min_top_probability);
+  section->optional("disagreement_slope_deg", bounds.disagreement_slope_deg);
+  section->optional("level_walking_max_slope_deg", bounds.level_walking_max_slope_deg);
   try {
     bounds.validate();
   } catch (const std::invalid_argument& e) {

@@ -138,6 +138,12 @@ std::uint16_t DownlinkGate::value_checks(const PhasePart& phase, const ModePart&
   if (mode.valid) {
     failed |= core::online::check_mode_estimate(mode.values, bounds_);
   }
+  // One half is wrong when they disagree, and the MCU cannot know which.
+  if (phase.valid && mode.valid && failed == 0 &&
+      core::online::mode_slope_disagreement(mode.values.mode, phase.values.slope_deg, bounds_) !=
+          core::online::ModeSlopeDisagreement::kNone) {
+    failed |= core::online::estimate_check::kModeSlopeDisagree;
+  }
   return failed;
 }
 

@@ -6,6 +6,7 @@
 
 #include "gaitdds/mcu_link/serial_link.hpp"
 #include "gaitdds/mcu_link/udp_link.hpp"
+#include "gaitdds/sensor_bridge/estimate_parts.hpp"
 #include "gaitdds/service/host_clock.hpp"
 #include "gaitdds/service/topic_names.hpp"
 
@@ -263,11 +264,7 @@ void SensorBridge::on_phase(const msg::GaitPhaseEstimate& e) {
   {
     std::lock_guard lock(mutex_);
     if (Device* device = device_by_id(e.device_id().to_string())) {
-      out = device->gate.on_phase({e.source_seq(),
-                                   e.status() == msg::ESTIMATE_VALID,
-                                   {e.phase_percent(), e.phase_x(), e.phase_y(), e.slope_deg()},
-                                   e.failed_checks()},
-                                  monotonic_ns());
+      out = device->gate.on_phase(phase_part(e), monotonic_ns());
       warn_if_implausible(out);
     }
   }
@@ -279,12 +276,7 @@ void SensorBridge::on_mode(const msg::ModeEstimate& e) {
   {
     std::lock_guard lock(mutex_);
     if (Device* device = device_by_id(e.device_id().to_string())) {
-      const auto& p = e.probabilities();
-      out = device->gate.on_mode({e.source_seq(),
-                                  e.status() == msg::ESTIMATE_VALID,
-                                  {static_cast<int>(e.mode()), {p[0], p[1], p[2]}},
-                                  e.failed_checks()},
-                                 monotonic_ns());
+      out = device->gate.on_mode(mode_part(e), monotonic_ns());
       warn_if_implausible(out);
     }
   }

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <variant>
 
 #include "gaitdds/core/online/estimate_checks.hpp"
@@ -72,8 +73,13 @@ inline constexpr std::uint16_t kInvalidModeOutOfRange = core::online::estimate_c
 inline constexpr std::uint16_t kInvalidLowConfidence = core::online::estimate_check::kLowConfidence;
 inline constexpr std::uint16_t kInvalidSampleRate = 0x1000;  // the MCU's rate is not the models' (or not known yet)
 inline constexpr std::uint16_t kInvalidSaturated = 0x2000;   // a sample in the answer's window was at full scale
-inline constexpr std::uint16_t kInvalidWatchdog = 0x8000;    // not an answer to a new sample: the watchdog's
-                                                             // repeat of "do not act" (source_seq = last answered)
+inline constexpr std::uint16_t kInvalidModeSlopeDisagree = core::online::estimate_check::kModeSlopeDisagree;
+inline constexpr std::uint16_t kInvalidWatchdog = 0x8000;  // not an answer to a new sample: the watchdog's
+
+// "late, publisher lost": the names of the set bits of invalid_reasons, as
+// docs/mcu-protocol.md lists them.
+[[nodiscard]] std::string describe_invalid_reasons(std::uint16_t reasons);
+// repeat of "do not act" (source_seq = last answered)
 
 // Host → MCU: the newest estimate for one device, or the order not to use any.
 struct EstimateMessage {

@@ -20,6 +20,9 @@ inline constexpr std::uint16_t kLowConfidence = 0x0800;    // phase vector norm 
                                                            // top probability below the threshold
 inline constexpr std::uint16_t kAll =
     kNotFinite | kPhaseOutOfRange | kSlopeOutOfRange | kModeOutOfRange | kLowConfidence;
+// The slope's sign contradicts the mode (mode_slope_disagreement). Set by
+// the downlink gate, the only place that has both halves of an answer.
+inline constexpr std::uint16_t kModeSlopeDisagree = 0x4000;
 }  // namespace estimate_check
 
 // What a safe estimate must satisfy (docs/safety.md). The defaults hold
@@ -33,6 +36,11 @@ struct EstimateBounds {
   double slope_limit_deg = 50.0;            // steeper than any stair (building codes: at most 42°)
   double probability_sum_tolerance = 1e-3;  // |Σp − 1|
   double min_top_probability = 0.5;         // of three classes; 1/3 would be a guess
+  // Mode and slope disagree when stair ascent comes with a slope below
+  // −disagreement_slope_deg, descent with one above +disagreement_slope_deg,
+  // or level walking with |slope| above level_walking_max_slope_deg.
+  double disagreement_slope_deg = 5.0;
+  double level_walking_max_slope_deg = 10.0;
 
   // Throws std::invalid_argument naming the bound that is not sane.
   void validate() const;
@@ -79,5 +87,9 @@ class ReasonCounts {
 // The estimate_check bits the values fail; 0 when safe.
 [[nodiscard]] std::uint16_t check_phase_estimate(const PhaseEstimateValues& values, const EstimateBounds& bounds);
 [[nodiscard]] std::uint16_t check_mode_estimate(const ModeEstimateValues& values, const EstimateBounds& bounds);
+
+// How the estimator's slope contradicts the classifier's mode, if it does.
+enum class ModeSlopeDisagreement { kNone, kAscentWithDownSlope, kDescentWithUpSlope, kLevelWithSlope };
+[[nodiscard]] ModeSlopeDisagreement mode_slope_disagreement(int mode, double slope_deg, const EstimateBounds& bounds);
 
 }  // namespace gaitdds::core::online

@@ -28,6 +28,11 @@ struct CheckCounts {
   // through and for those they refuse: what refusing costs and saves.
   ScoreAccumulator passed;
   ScoreAccumulator refused_scores;
+  // Of the answers that pass, those whose slope contradicts their mode, by
+  // kind (indexed by online::ModeSlopeDisagreement; kNone counts the rest),
+  // and the errors of those that disagree.
+  std::array<std::size_t, 4> by_disagreement{};
+  ScoreAccumulator disagreeing;
 
   void merge(const CheckCounts& other);
 };

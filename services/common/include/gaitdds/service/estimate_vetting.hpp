@@ -7,6 +7,7 @@
 
 #include "gaitdds/core/online/device_pipeline.hpp"
 #include "gaitdds/core/online/estimate_checks.hpp"
+#include "gaitdds/service/inference_engine.hpp"
 
 namespace gaitdds::service {
 
@@ -36,5 +37,22 @@ class EstimateVetting {
 };
 
 [[nodiscard]] msg::EstimateStatus to_estimate_status(core::online::Readiness readiness);
+
+// The one way out of a service: fills the estimate from the engine's step
+// with `Output` (PhaseOutput, ModeOutput), checks the filled message, and
+// only then sets its status. A refused estimate carries NaN, like every
+// other estimate that is not valid.
+template <typename Output>
+EstimateVerdict fill_and_judge(typename Output::Message& estimate, const InferenceStep& step,
+                               EstimateVetting& vetting) {
+  Output::fill(estimate, step.outputs);
+  const EstimateVerdict verdict = vetting.judge(step.device.readiness, Output::check(estimate, vetting.bounds()));
+  estimate.status(verdict.status);
+  estimate.failed_checks(verdict.failed_checks);
+  if (verdict.failed_checks != 0) {
+    Output::fill(estimate, {});
+  }
+  return verdict;
+}
 
 }  // namespace gaitdds::service

@@ -106,12 +106,8 @@ class InferenceService {
     }
     Estimate estimate;
     stamp_source(estimate, sample);
-    Output::fill(estimate, step.outputs);
-    const EstimateVerdict verdict = vetting_.judge(step.device.readiness, Output::check(estimate, vetting_.bounds()));
-    estimate.status(verdict.status);
-    estimate.failed_checks(verdict.failed_checks);
+    const EstimateVerdict verdict = fill_and_judge<Output>(estimate, step, vetting_);
     if (verdict.failed_checks != 0) {
-      Output::fill(estimate, {});  // NaN, as for every other status that is not valid
       warn_implausible(engine_, implausible_log_, input.device_id, sample.seq(), verdict.failed_checks);
     }
     estimate.publish_host_time_ns(realtime_ns());

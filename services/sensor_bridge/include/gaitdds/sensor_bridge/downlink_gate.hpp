@@ -41,7 +41,8 @@ struct SampleCondition {
 //  * an answer completed after a newer sample's is never valid (superseded):
 //    the MCU must not step back to an older estimate;
 //  * it is valid only if both services said valid, both halves pass the
-//    plausibility checks again here (the gate does not trust the wire), its
+//    plausibility checks again here (the gate does not trust the wire), the
+//    slope does not contradict the mode (mode_slope_disagreement), its
 //    source sample is not older than max_age, both publishers are alive, the
 //    bridge did not flag the source sample, the MCU's sample rate was the
 //    models' when it arrived, and no sample of its window (the last
