@@ -55,11 +55,23 @@ if(NOT GAITDDS_SANITIZE)
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
   add_test(NAME repository.layers
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.sh ${PROJECT_SOURCE_DIR})
-  # The MCU frame decoder under libFuzzer (its own clang build with ASan and
-  # UBSan): the committed corpus, then 30 s of new inputs.
+  # Two libFuzzer targets, each its own clang build with ASan and UBSan: the
+  # MCU frame decoder, and the estimate path from IMU frames to the downlink
+  # (the models, the generated types and walk seeds from this build). Each
+  # runs its committed corpus, then 30 s of new inputs.
   add_test(NAME fuzz.mcu_frame_decoder
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${CMAKE_CURRENT_BINARY_DIR}/fuzz-work 30)
-  set_tests_properties(fuzz.mcu_frame_decoder PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh frame_decoder ${CMAKE_CURRENT_BINARY_DIR}/fuzz-work 30)
+  add_executable(make_estimate_path_seeds fuzz/make_estimate_path_seeds.cpp)
+  target_link_libraries(make_estimate_path_seeds PRIVATE gaitdds::offline gaitdds::mcu_link)
+  gaitdds_set_warnings(make_estimate_path_seeds)
+  add_test(NAME fuzz.estimate_path
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh estimate_path ${CMAKE_CURRENT_BINARY_DIR}/fuzz-estimate-path 30)
+  set_tests_properties(fuzz.estimate_path PROPERTIES ENVIRONMENT
+    "GAITDDS_BUILD_DIR=${PROJECT_BINARY_DIR};GAITDDS_SEED_TOOL=$<TARGET_FILE:make_estimate_path_seeds>")
+  # Never beside the timing-sensitive integration tests: the build and the
+  # fuzzing keep both cores busy.
+  set_tests_properties(fuzz.mcu_frame_decoder fuzz.estimate_path PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400
+                       RESOURCE_LOCK realtime_pipeline)
 endif()
 
 # Command-line tools, end to end (training, evaluation, bad configurations, Ctrl-C).

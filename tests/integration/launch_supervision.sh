@@ -8,8 +8,8 @@
 #    the deployment issue's 2 s are not met, docs/services.md);
 #  - recorder: its file is readable and ends at most 100 ms before the kill;
 #    the restarted recorder writes a new file.
-# SIGTERM to the launcher stops every service and exits 0; a role with a
-# broken configuration exits 2.
+# SIGTERM to the launcher stops every service and exits 0; a runtime failure
+# (exit 1, injected) is restarted; a role with a broken configuration exits 2.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 49
 LAUNCH=$SOURCE_DIR/deploy/launch.sh
 LOG=$WORK/launch/launch.log
@@ -85,6 +85,28 @@ awk -v l="$lost_ms" 'BEGIN { exit !(l <= 100) }' || fail "more than 100 ms lost 
 "$BUILD_DIR/tools/gait-export/gait-export" --summary "${files[1]}" | grep -q "gait/imu" ||
   fail "the restarted recorder wrote no samples"
 echo "PASS: the killed recorder's file is readable to ${lost_ms} ms before the kill; its successor writes a new file"
+
+# A runtime failure (exit 1) of each service, injected 3 s after each start:
+# restarted every time, never taken for a configuration error.
+GAITDDS_INJECT_RUNTIME_FAILURE_AFTER_S=3 "$LAUNCH" companion --config-dir "$WORK" --bin-dir "$BUILD_DIR" \
+  --log-dir "$WORK/failing" --calibration-file "$WORK/calibration.yaml" > "$WORK/failing.log" 2>&1 &
+launcher=$!
+PIDS+=("$launcher")
+sleep 9
+kill -TERM "$launcher"
+rc=0
+wait "$launcher" || rc=$?
+cat "$WORK/failing/launch.log"
+[[ $rc -eq 0 ]] || fail "the launcher exited $rc after SIGTERM (runtime failures)"
+for service in estimator classifier recorder; do
+  grep -q "$service died (exit 1); restart in 0.5 s" "$WORK/failing/launch.log" ||
+    fail "the $service's runtime failure was not restarted"
+  [[ $(grep -c "$service started" "$WORK/failing/launch.log") -ge 2 ]] || fail "the $service was not started again"
+  grep -q "runtime failure: injected by GAITDDS_INJECT_RUNTIME_FAILURE_AFTER_S" "$WORK/failing/$service.log" ||
+    fail "the $service did not log its runtime failure"
+done
+grep -q "refused to start" "$WORK/failing/launch.log" && fail "a runtime failure was taken for a configuration error"
+echo "PASS: runtime failures (exit 1) were restarted"
 
 mkdir -p "$WORK/broken"
 sed 's|^model: .*|model: /nonexistent/estimator.model|' "$WORK/estimator.yaml" > "$WORK/broken/estimator.yaml"

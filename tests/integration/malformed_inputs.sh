@@ -64,6 +64,13 @@ expect_refusal "$ESTIMATOR" "model of the wrong kind" "classifier.model: kind: t
 edit sensor_bridge.yaml 's|deadline_ms: [0-9]*|deadline_ms: 60000|'
 expect_refusal "$BRIDGE" "safety setting beyond its bound" "sensor_bridge-edited.yaml: downlink.deadline_ms: must be 1..50 ms, got 60000" \
   -c sensor_bridge-edited.yaml
+# The estimates' lifespan against max_age: 20 ms would drop answers the gate
+# (30 ms) still accepts.
+sed 's|<nanosec>50000000</nanosec></duration></lifespan>|<nanosec>20000000</nanosec></duration></lifespan>|' \
+  "$SOURCE_DIR/deploy/qos/gaitdds_profiles.xml" > short-lifespan.xml
+expect_refusal "$BRIDGE" "QoS lifespan shorter than max_age" \
+  "short-lifespan.xml: estimate_writer lifespan: 20 ms, must be between downlink.max_age_ms (30) and 50 ms" \
+  -c sensor_bridge.yaml --profiles-file "$WORK/short-lifespan.xml"
 
 # A calibration file the service cannot use is not a reason to stop: it is
 # kept aside, the devices calibrate online, and the status says so.

@@ -52,6 +52,8 @@ class EstimatePath {
     (void)gate_.on_phase(sensor_bridge::phase_part(phase), now_ns + 100'000);
     return gate_.on_mode(sensor_bridge::mode_part(mode), now_ns + 200'000);
   }
+  // The MCU counts afresh (the uplink checker saw a restart).
+  void restart_sequence() { gate_.restart_sequence(); }
 
  private:
   static service::CalibrationPolicy online_policy(const core::model::Model& m) {

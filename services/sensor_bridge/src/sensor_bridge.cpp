@@ -18,6 +18,42 @@ using service::realtime_ns;
 namespace topics = service::topics;
 namespace profiles = service::profiles;
 
+std::string lifespan_problem(const char* profile, const eprosima::fastrtps::Duration_t& lifespan,
+                             std::chrono::milliseconds max_age) {
+  if (lifespan == eprosima::fastrtps::c_TimeInfinite) {
+    return std::string(profile) + " lifespan: infinite, must be at most " + std::to_string(kMaxLifespan.count()) +
+           " ms";
+  }
+  const std::int64_t lifespan_ms = (lifespan.to_ns() + 500'000) / 1'000'000;
+  if (lifespan_ms < max_age.count() || lifespan_ms > kMaxLifespan.count()) {
+    return std::string(profile) + " lifespan: " + std::to_string(lifespan_ms) +
+           " ms, must be between downlink.max_age_ms (" + std::to_string(max_age.count()) + ") and " +
+           std::to_string(kMaxLifespan.count()) + " ms";
+  }
+  return {};
+}
+
+// Start-up check of the estimate profiles' lifespans against max_age.
+void check_estimate_lifespans(service::DdsSession& session, const std::string& profiles_file,
+                              std::chrono::milliseconds max_age) {
+  service::fdds::DataWriterQos writer;
+  service::fdds::DataReaderQos reader;
+  if (session.publisher().get_datawriter_qos_from_profile(profiles::kEstimateWriter, writer) !=
+          eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK ||
+      session.subscriber().get_datareader_qos_from_profile(profiles::kEstimateReader, reader) !=
+          eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    throw service::StartupError(profiles_file + ": no " + profiles::kEstimateWriter + " or " +
+                                profiles::kEstimateReader + " profile");
+  }
+  for (const std::string& problem :
+       {lifespan_problem(profiles::kEstimateWriter, writer.lifespan().duration, max_age),
+        lifespan_problem(profiles::kEstimateReader, reader.lifespan().duration, max_age)}) {
+    if (!problem.empty()) {
+      throw service::StartupError(profiles_file + ": " + problem);
+    }
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<mcu_link::ByteLink> open_link(const BridgeConfig& config) {
@@ -52,6 +88,9 @@ SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLi
            .on_liveliness_changed = [this](std::int32_t alive) { on_liveliness(EstimateTopic::Mode, alive); }}),
       status_(
           session_, "sensor_bridge", "", [this] { return snapshot(); }, config_.common.status_period) {
+  const std::string& profiles_file = config_.common.dds.profiles_file;
+  check_estimate_lifespans(session_, profiles_file.empty() ? "FASTRTPS_DEFAULT_PROFILES_FILE" : profiles_file,
+                           config_.downlink.max_age);
   watchdog_ = std::thread([this] { watchdog_loop(); });
 }
 

@@ -37,6 +37,11 @@ inline constexpr std::chrono::milliseconds kMaxDeadline{50};       // 10 samples
 inline constexpr std::chrono::milliseconds kMaxAge{50};            // 10 samples
 inline constexpr std::chrono::milliseconds kMaxInvalidRepeat{20};  // 4 samples
 inline constexpr std::chrono::milliseconds kMaxWatchdogPeriod{5};  // 1 sample
+// The estimates' QoS lifespan (estimate_writer and estimate_reader profiles)
+// must lie in [downlink.max_age_ms, kMaxLifespan]: shorter, DDS would drop
+// answers the gate still accepts; longer, other subscribers could read
+// estimates no controller should act on. Checked when the bridge starts.
+inline constexpr std::chrono::milliseconds kMaxLifespan{50};  // 10 samples
 
 struct DownlinkTiming {
   std::chrono::milliseconds deadline{10};        // no new estimate for this long → invalid
