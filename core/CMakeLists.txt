@@ -21,6 +21,7 @@ add_library(gaitdds_core
   src/online/sample_rate_monitor.cpp
   src/online/sequence_tracker.cpp
   src/online/standstill_detector.cpp
+  src/online/swing_direction_check.cpp
   src/signal/feature_config.cpp
   src/signal/feature_extractor.cpp
   src/signal/feature_window.cpp

@@ -161,11 +161,12 @@ TEST(DevicePipeline, ShortGapsAreBridgedAndLongGapsRestartTheWindow) {
   config.restart_settle_s = 0.0;  // the gap handling alone (settling: the next test)
   DevicePipeline pipeline(config);
   pipeline.set_calibration(plausible_stats());
-  for (std::uint32_t i = 0; i < 100; ++i) {
+  const std::uint32_t o = 400;  // 2 s in: the swing direction is known (its own test below)
+  for (std::uint32_t i = 0; i < o; ++i) {
     pipeline.step({i, sample_at(walk, i), false});
   }
   // Three samples lost: bridged, the window stays full.
-  DeviceStepResult r = pipeline.step({103, sample_at(walk, 103), false});
+  DeviceStepResult r = pipeline.step({o + 3, sample_at(walk, o + 3), false});
   EXPECT_EQ(r.missing_before, 3U);
   EXPECT_TRUE(r.gap_bridged);
   EXPECT_EQ(r.readiness, Readiness::Valid);
@@ -173,7 +174,7 @@ TEST(DevicePipeline, ShortGapsAreBridgedAndLongGapsRestartTheWindow) {
   // sample stay close to what the lost samples would have given.
   DevicePipeline reference(config);
   reference.set_calibration(plausible_stats());
-  for (std::uint32_t i = 0; i <= 103; ++i) {
+  for (std::uint32_t i = 0; i <= o + 3; ++i) {
     reference.step({i, sample_at(walk, i), false});
   }
   const auto bridged = window_of(pipeline);
@@ -187,14 +188,14 @@ TEST(DevicePipeline, ShortGapsAreBridgedAndLongGapsRestartTheWindow) {
     }
   }
   // Ten lost: the window restarts and refills.
-  r = pipeline.step({114, sample_at(walk, 114), false});
+  r = pipeline.step({o + 14, sample_at(walk, o + 14), false});
   EXPECT_EQ(r.missing_before, 10U);
   EXPECT_FALSE(r.gap_bridged);
   EXPECT_EQ(r.readiness, Readiness::InputGap);
-  for (std::uint32_t i = 115; i < 114 + 59; ++i) {
+  for (std::uint32_t i = o + 15; i < o + 14 + 59; ++i) {
     EXPECT_EQ(pipeline.step({i, sample_at(walk, i), false}).readiness, Readiness::InputGap) << i;
   }
-  EXPECT_EQ(pipeline.step({173, sample_at(walk, 173), false}).readiness, Readiness::Valid);
+  EXPECT_EQ(pipeline.step({o + 73, sample_at(walk, o + 73), false}).readiness, Readiness::Valid);
   EXPECT_EQ(pipeline.counters().gaps, 2U);
   EXPECT_EQ(pipeline.counters().missing_samples, 13U);
   EXPECT_EQ(pipeline.counters().bridged_samples, 3U);
@@ -239,6 +240,47 @@ TEST(DevicePipeline, AfterARestartMidWalkNothingIsValidUntilTheIntegratorsSettle
   }
   EXPECT_GT(first_walking_valid, 600U) << "3 s standing first";
   EXPECT_LT(first_walking_valid, 600U + 200U) << "then valid within a second of walking, not 3 s later";
+}
+
+// The walk as a sensor turned 180° about the shank's long axis sees it:
+// anterior and sagittal rate mirrored.
+signal::SagittalSample mirrored(const formats::Recording& walk, std::size_t i) {
+  signal::SagittalSample s = sample_at(walk, i);
+  s.acc_ap_mps2 = -s.acc_ap_mps2;
+  s.gyro_ml_radps = -s.gyro_ml_radps;
+  return s;
+}
+
+TEST(DevicePipeline, ASensorThatSeesTheSwingBackwardsIsAFaultAfterOneSecondOfMovement) {
+  const formats::Recording& walk = transitions_walk();
+  DevicePipeline upright(DevicePipelineConfig{});
+  DevicePipeline turned(DevicePipelineConfig{});
+  upright.set_calibration(plausible_stats());
+  turned.set_calibration(plausible_stats());
+  std::size_t upright_backwards = 0, turned_valid = 0, turned_backwards = 0;
+  for (std::uint32_t i = 0; i < walk.size(); ++i) {
+    upright_backwards += upright.step({i, sample_at(walk, i), false}).swinging_backwards ? 1U : 0U;
+    const DeviceStepResult r = turned.step({i, mirrored(walk, i), false});
+    turned_valid += r.readiness == Readiness::Valid ? 1U : 0U;
+    if (r.swinging_backwards) {
+      EXPECT_EQ(r.readiness, Readiness::Fault);
+      ++turned_backwards;
+    }
+  }
+  EXPECT_EQ(upright_backwards, 0U) << "level walking and stairs, all forward";
+  EXPECT_LT(turned_valid, 400U) << "valid at most in the first second of movement, before there is a verdict";
+  EXPECT_GT(turned_backwards, walk.size() - 1200U) << "a Fault from then on";
+}
+
+TEST(SwingDirectionCheck, SettingsThatAreNotSaneAreRefusedByName) {
+  SwingDirectionConfig config;
+  config.min_moving_s = 20.0;  // longer than its memory
+  try {
+    config.validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "min_moving_s: must be in (0, memory_s]");
+  }
 }
 
 TEST(DevicePipeline, InvalidAndDuplicateSamplesAreFaultsThatDoNotTouchTheState) {

@@ -473,6 +473,9 @@ void print_standstill_timing(const Request& request) {
               run_at(0.5).c_str(), run_at(0.99).c_str(), run_at(1.0).c_str(), runs.size());
   std::printf("%-52s %zu of %zu (%s %%)\n", "steady walking samples called standing", total.walking_called_standing,
               total.walking_samples, percent(total.walking_called_standing, total.walking_samples).c_str());
+  std::printf("%-52s %zu of %zu (%s %%)\n", "... taken for a backwards swing (mounting)",
+              total.walking_swinging_backwards, total.walking_samples,
+              percent(total.walking_swinging_backwards, total.walking_samples).c_str());
 }
 
 int run(Request& request) {

@@ -18,6 +18,7 @@
 #include "gaitdds/mcu_link/udp_link.hpp"
 #include "gaitdds/offline/eval/evaluate.hpp"
 #include "gaitdds/offline/eval/scores.hpp"
+#include "gaitdds/offline/eval/standstill_timing.hpp"
 #include "gaitdds/offline/formats/recording.hpp"
 #include "gaitdds/offline/sim/scenarios.hpp"
 #include "gaitdds/offline/training/dataset.hpp"
@@ -72,6 +73,24 @@ void print_summary(const mcu_sim::DownlinkStats& s, const mcu_sim::UplinkStreame
   }
 }
 
+// For each stop of the walk: how long after the leg came to rest (the end
+// of the last stride) answers still went down valid, i.e. walking.
+void print_stops(const mcu_sim::DownlinkStats& s, const offline::formats::Recording& walk, std::uint32_t first_seq) {
+  for (const offline::eval::Stop& stop : offline::eval::stops(walk)) {
+    std::optional<std::size_t> last_valid;
+    for (const auto& a : s.answers) {
+      const std::size_t i = a.source_seq - first_seq;
+      if (a.valid != 0 && i >= stop.rest_onset && i < stop.end) {
+        last_valid = std::max(last_valid.value_or(i), i);
+      }
+    }
+    const double rate_hz = walk.metadata.sample_rate_hz;
+    const double lag_ms = last_valid ? 1000.0 * static_cast<double>(*last_valid + 1 - stop.rest_onset) / rate_hz : 0.0;
+    std::printf("stop at t = %.2f s: walking answers went down until %.0f ms after the leg came to rest\n",
+                static_cast<double>(stop.rest_onset) / rate_hz, lag_ms);
+  }
+}
+
 // How the valid answers compare with the walk's labels (simulator truth or
 // a labelled recording): what a person wants to know after a run.
 void print_accuracy(const mcu_sim::DownlinkStats& s, const offline::formats::Recording& walk, std::uint32_t first_seq) {
@@ -120,6 +139,7 @@ void print_accuracy(const mcu_sim::DownlinkStats& s, const offline::formats::Rec
   };
   line("steady gait (> 1.29 s from a mode change):", steady.scores());
   line("all walking, transitions included:", all.scores());
+  print_stops(s, walk, first_seq);
 }
 
 void add_options(CLI::App& app, Options& o) {

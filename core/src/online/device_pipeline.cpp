@@ -26,11 +26,23 @@ DevicePipeline::DevicePipeline(const DevicePipelineConfig& config)
     : config_(config),
       preprocessor_(config.features),
       standstill_(config.standstill, config.features.sample_rate_hz),
+      swing_direction_(config.swing_direction, config.features.sample_rate_hz),
       online_samples_needed_(
           static_cast<std::size_t>(std::lround(config.online_calibration_walking_s * config.features.sample_rate_hz))),
       restart_settle_samples_(
           static_cast<std::size_t>(std::lround(config.restart_settle_s * config.features.sample_rate_hz))),
       unsettled_samples_left_(restart_settle_samples_) {}
+
+Readiness DevicePipeline::walking_readiness(DeviceStepResult& result) const {
+  // Unknown (the first second of movement after a start) counts as forward:
+  // refusing it would cost every start two strides for a check that a
+  // mounting passes once and keeps passing.
+  if (swing_direction_.verdict() != SwingDirectionCheck::Verdict::Backward) {
+    return Readiness::Valid;
+  }
+  result.swinging_backwards = true;
+  return Readiness::Fault;
+}
 
 void DevicePipeline::restart_window() {
   preprocessor_.reset();
@@ -135,6 +147,7 @@ DeviceStepResult DevicePipeline::step(const DeviceInput& input) {
   }
   const signal::PreprocessStatus status = feed(sample);
   const bool standing = standstill_.step(sample.gyro_ml_radps);
+  swing_direction_.step(sample.gyro_ml_radps);
   unsettled_samples_left_ = standing ? 0 : unsettled_samples_left_ - std::min<std::size_t>(unsettled_samples_left_, 1);
   accumulate_calibration(standing, result);
   if (status == signal::PreprocessStatus::Uncalibrated || online_) {
@@ -146,7 +159,7 @@ DeviceStepResult DevicePipeline::step(const DeviceInput& input) {
     result.readiness = Readiness::InputGap;
   } else {
     result.window_ready = true;
-    result.readiness = standing ? Readiness::NotWalking : Readiness::Valid;
+    result.readiness = standing ? Readiness::NotWalking : walking_readiness(result);
   }
   return result;
 }

@@ -12,13 +12,13 @@ namespace {
 // standing sway stays far below it, every stride's swing far above.
 constexpr double kRestRateRadps = 0.6;
 
-// A stretch labelled not walking that follows walking.
-struct Stop {
-  std::size_t begin = 0, end = 0;  // [begin, end)
+struct Stretch {
+  std::size_t begin = 0, end = 0;
 };
 
-std::vector<Stop> stops_after_walking(const std::vector<formats::ModeLabel>& mode, std::size_t min_samples) {
-  std::vector<Stop> stops;
+// Stretches labelled not walking that follow walking.
+std::vector<Stretch> not_walking_after_walking(const std::vector<formats::ModeLabel>& mode, std::size_t min_samples) {
+  std::vector<Stretch> found;
   for (std::size_t i = 1; i < mode.size(); ++i) {
     if (mode[i] != formats::ModeLabel::NotWalking || !formats::is_gait_mode(mode[i - 1])) {
       continue;
@@ -28,15 +28,15 @@ std::vector<Stop> stops_after_walking(const std::vector<formats::ModeLabel>& mod
       ++end;
     }
     if (end - i >= min_samples) {
-      stops.push_back({i, end});
+      found.push_back({i, end});
     }
   }
-  return stops;
+  return found;
 }
 
 // The first sample of the stop after which the rate stays below the
 // threshold for `quiet_samples`; none if the leg never rests that long.
-std::optional<std::size_t> rest_onset(const formats::Recording& r, const Stop& stop, double threshold_radps,
+std::optional<std::size_t> rest_onset(const formats::Recording& r, const Stretch& stop, double threshold_radps,
                                       std::size_t quiet_samples) {
   std::size_t quiet = 0;
   for (std::size_t i = stop.begin; i < stop.end; ++i) {
@@ -50,11 +50,23 @@ std::optional<std::size_t> rest_onset(const formats::Recording& r, const Stop& s
 
 }  // namespace
 
+std::vector<Stop> stops(const formats::Recording& recording) {
+  const auto one_second = static_cast<std::size_t>(std::lround(recording.metadata.sample_rate_hz));
+  std::vector<Stop> found;
+  for (const Stretch& stretch : not_walking_after_walking(recording.mode, one_second)) {
+    if (const std::optional<std::size_t> rest = rest_onset(recording, stretch, kRestRateRadps, one_second)) {
+      found.push_back({stretch.begin, stretch.end, *rest});
+    }
+  }
+  return found;
+}
+
 void StandstillTiming::merge(const StandstillTiming& other) {
   stop_lags_s.insert(stop_lags_s.end(), other.stop_lags_s.begin(), other.stop_lags_s.end());
   stops_never_detected += other.stops_never_detected;
   walking_samples += other.walking_samples;
   walking_called_standing += other.walking_called_standing;
+  walking_swinging_backwards += other.walking_swinging_backwards;
   walking_quiet_runs_s.insert(walking_quiet_runs_s.end(), other.walking_quiet_runs_s.begin(),
                               other.walking_quiet_runs_s.end());
 }
@@ -63,9 +75,12 @@ StandstillTiming standstill_timing(const formats::Recording& recording, const on
                                    std::size_t margin_samples) {
   const double rate_hz = recording.metadata.sample_rate_hz;
   online::StandstillDetector detector(config, rate_hz);
-  std::vector<bool> standing(recording.size());
+  online::SwingDirectionCheck swing({}, rate_hz);
+  std::vector<bool> standing(recording.size()), backwards(recording.size());
   for (std::size_t i = 0; i < recording.size(); ++i) {
     standing[i] = detector.step(recording.gyro_radps[i][2]);
+    swing.step(recording.gyro_radps[i][2]);
+    backwards[i] = swing.verdict() == online::SwingDirectionCheck::Verdict::Backward;
   }
   StandstillTiming timing;
   const std::vector<bool> near = training::near_mode_change(recording.mode, margin_samples);
@@ -75,6 +90,7 @@ StandstillTiming standstill_timing(const formats::Recording& recording, const on
     if (steady_walking) {
       ++timing.walking_samples;
       timing.walking_called_standing += standing[i] ? 1U : 0U;
+      timing.walking_swinging_backwards += backwards[i] ? 1U : 0U;
     }
     const bool quiet = std::abs(recording.gyro_radps[i][2]) < config.gyro_threshold_radps;
     if (steady_walking && quiet) {
@@ -86,12 +102,7 @@ StandstillTiming standstill_timing(const formats::Recording& recording, const on
       quiet_run = 0;
     }
   }
-  const auto one_second = static_cast<std::size_t>(std::lround(rate_hz));
-  for (const Stop& stop : stops_after_walking(recording.mode, one_second)) {
-    const std::optional<std::size_t> rest = rest_onset(recording, stop, kRestRateRadps, one_second);
-    if (!rest) {
-      continue;
-    }
+  for (const Stop& stop : stops(recording)) {
     std::size_t detected = stop.begin;
     while (detected < stop.end && !standing[detected]) {
       ++detected;
@@ -99,7 +110,7 @@ StandstillTiming standstill_timing(const formats::Recording& recording, const on
     if (detected == stop.end) {
       ++timing.stops_never_detected;
     } else {
-      timing.stop_lags_s.push_back((static_cast<double>(detected) - static_cast<double>(*rest)) / rate_hz);
+      timing.stop_lags_s.push_back((static_cast<double>(detected) - static_cast<double>(stop.rest_onset)) / rate_hz);
     }
   }
   return timing;

@@ -81,7 +81,11 @@ void InferenceEngine::report_input_problems(const InferenceInput& input, const c
                                  " samples missing before seq " + std::to_string(input.seq) +
                                  (result.gap_bridged ? " (bridged)" : " (window restarts)"));
   }
-  if (result.readiness == Readiness::Fault) {
+  if (result.swinging_backwards) {
+    warnings_.warn(fault_log_, input.device_id +
+                                   ": the shank swings backwards: the sensor is not mounted as the bridge's "
+                                   "devices[].mounting says (estimates invalid)");
+  } else if (result.readiness == Readiness::Fault) {
     warnings_.warn(fault_log_, input.device_id + ": sample seq " + std::to_string(input.seq) +
                                    " not used (invalid value, duplicate or out of order)");
   }

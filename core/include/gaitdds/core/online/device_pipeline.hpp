@@ -7,6 +7,7 @@
 
 #include "gaitdds/core/online/sequence_tracker.hpp"
 #include "gaitdds/core/online/standstill_detector.hpp"
+#include "gaitdds/core/online/swing_direction_check.hpp"
 #include "gaitdds/core/paper_constants.hpp"
 #include "gaitdds/core/signal/normalization.hpp"
 #include "gaitdds/core/signal/preprocessor.hpp"
@@ -40,6 +41,7 @@ struct DevicePipelineConfig {
   signal::FeatureConfig features;
   InputLimits input_limits;
   StandstillConfig standstill;
+  SwingDirectionConfig swing_direction;
   // Gaps up to this many missing samples are bridged by linear interpolation
   // between the samples either side; longer ones restart the window.
   std::uint32_t max_bridged_gap_samples = 4;
@@ -69,6 +71,7 @@ struct DeviceStepResult {
   std::uint32_t missing_before = 0;    // samples lost just before this one
   bool gap_bridged = false;            // ... and bridged by interpolation
   bool calibration_completed = false;  // online calibration finished with this sample
+  bool swinging_backwards = false;     // Fault because the sensor sees the swing backwards (mounting)
 };
 
 struct DeviceCounters {
@@ -111,11 +114,14 @@ class DevicePipeline {
   void bridge_gap(const signal::SagittalSample& next, std::uint32_t missing);
   void accumulate_calibration(bool standing, DeviceStepResult& result);
   void restart_window();
+  // Valid, unless the sensor sees the swing backwards.
+  Readiness walking_readiness(DeviceStepResult& result) const;
 
   DevicePipelineConfig config_;
   signal::Preprocessor preprocessor_;
   SequenceTracker sequence_;
   StandstillDetector standstill_;
+  SwingDirectionCheck swing_direction_;
   std::optional<signal::SagittalSample> last_sample_;
   std::optional<signal::NormalizationStats> calibration_;
   std::optional<signal::NormalizationAccumulator> online_;
