@@ -353,6 +353,15 @@ void write_json(const Columns& columns, std::size_t margin_samples, const std::f
   });
 }
 
+// The q-quantile of the values as a table cell ("-" when there are none).
+std::string quantile_cell(std::vector<double> values, double q) {
+  if (values.empty()) {
+    return "-";
+  }
+  std::sort(values.begin(), values.end());
+  return cell(values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1))]);
+}
+
 std::string percent(std::size_t n, std::size_t of) {
   return of == 0 ? std::string("-") : cell(static_cast<double>(n) / static_cast<double>(of), 100.0);
 }
@@ -414,13 +423,6 @@ void print_check_rates(const Request& request, const Models& models) {
   std::printf("%-40s %12s %12s\n", "any", percent(total.steady.refused, total.steady.answers).c_str(),
               percent(total.transitions.refused, total.transitions.answers).c_str());
   std::printf("%-40s %12zu %12zu\n", "answers", total.steady.answers, total.transitions.answers);
-  const auto quantile = [](std::vector<double> v, double q) {
-    if (v.empty()) {
-      return std::string("-");
-    }
-    std::sort(v.begin(), v.end());
-    return cell(v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))]);
-  };
   for (const auto& [name, group] :
        {std::pair{"passed", &eval::CheckCounts::passed}, std::pair{"refused", &eval::CheckCounts::refused_scores}}) {
     const eval::Scores s = (total.steady.*group).scores();
@@ -439,7 +441,8 @@ void print_check_rates(const Request& request, const Models& models) {
     for (const double q : {0.001, 0.01, 0.05, 0.5}) {
       char label[64];
       std::snprintf(label, sizeof label, "%s, %g %% quantile", name, 100.0 * q);
-      std::printf("%-40s %12s %12s\n", label, quantile(*steady, q).c_str(), quantile(*transitions, q).c_str());
+      std::printf("%-40s %12s %12s\n", label, quantile_cell(*steady, q).c_str(),
+                  quantile_cell(*transitions, q).c_str());
     }
   }
 }
@@ -450,27 +453,18 @@ void print_standstill_timing(const Request& request) {
     total.merge(eval::standstill_timing(formats::read_recording(path), request.standstill_config,
                                         request.settings.margin_samples));
   }
-  std::vector<double> lags = total.stop_lags_s;
-  std::sort(lags.begin(), lags.end());
-  const auto at = [&](double q) {
-    return lags.empty() ? std::string("-")
-                        : cell(lags[static_cast<std::size_t>(q * static_cast<double>(lags.size() - 1))]);
-  };
   const online::StandstillConfig& c = request.standstill_config;
   std::printf("\nStandstill detector (|rate| < %g rad/s for %g x the recent stance pauses, %g-%g s), Test:\n",
               c.gyro_threshold_radps, c.pause_factor, c.min_quiet_s, c.quiet_duration_s);
+  const std::vector<double>& lags = total.stop_lags_s;
   std::printf("%-52s %zu (%zu never detected)\n", "stops (walking, then >= 1 s at rest)",
               lags.size() + total.stops_never_detected, total.stops_never_detected);
-  std::printf("%-52s %s / %s / %s\n", "rest onset -> standing, s: median / 90 % / max", at(0.5).c_str(),
-              at(0.9).c_str(), at(1.0).c_str());
-  std::vector<double> runs = total.walking_quiet_runs_s;
-  std::sort(runs.begin(), runs.end());
-  const auto run_at = [&](double q) {
-    return runs.empty() ? std::string("-")
-                        : cell(runs[static_cast<std::size_t>(q * static_cast<double>(runs.size() - 1))]);
-  };
+  std::printf("%-52s %s / %s / %s\n", "rest onset -> standing, s: median / 90 % / max",
+              quantile_cell(lags, 0.5).c_str(), quantile_cell(lags, 0.9).c_str(), quantile_cell(lags, 1.0).c_str());
+  const std::vector<double>& runs = total.walking_quiet_runs_s;
   std::printf("%-52s %s / %s / %s (%zu runs)\n", "quiet runs in steady walking, s: 50 % / 99 % / max",
-              run_at(0.5).c_str(), run_at(0.99).c_str(), run_at(1.0).c_str(), runs.size());
+              quantile_cell(runs, 0.5).c_str(), quantile_cell(runs, 0.99).c_str(), quantile_cell(runs, 1.0).c_str(),
+              runs.size());
   std::printf("%-52s %zu of %zu (%s %%)\n", "steady walking samples called standing", total.walking_called_standing,
               total.walking_samples, percent(total.walking_called_standing, total.walking_samples).c_str());
   std::printf("%-52s %zu of %zu (%s %%)\n", "... taken for a backwards swing (mounting)",

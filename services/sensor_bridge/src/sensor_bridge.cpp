@@ -3,6 +3,8 @@
 #include <spdlog/spdlog.h>
 
 #include <array>
+#include <optional>
+#include <string>
 
 #include "gaitdds/mcu_link/serial_link.hpp"
 #include "gaitdds/mcu_link/udp_link.hpp"
@@ -18,8 +20,9 @@ using service::realtime_ns;
 namespace topics = service::topics;
 namespace profiles = service::profiles;
 
-std::string lifespan_problem(const char* profile, const eprosima::fastrtps::Duration_t& lifespan,
-                             std::chrono::milliseconds max_age) {
+// What is wrong with a profile's lifespan for the gate's max_age, if anything.
+std::optional<std::string> lifespan_problem(const char* profile, const eprosima::fastrtps::Duration_t& lifespan,
+                                            std::chrono::milliseconds max_age) {
   if (lifespan == eprosima::fastrtps::c_TimeInfinite) {
     return std::string(profile) + " lifespan: infinite, must be at most " + std::to_string(kMaxLifespan.count()) +
            " ms";
@@ -30,7 +33,7 @@ std::string lifespan_problem(const char* profile, const eprosima::fastrtps::Dura
            " ms, must be between downlink.max_age_ms (" + std::to_string(max_age.count()) + ") and " +
            std::to_string(kMaxLifespan.count()) + " ms";
   }
-  return {};
+  return std::nullopt;
 }
 
 // Start-up check of the estimate profiles' lifespans against max_age.
@@ -45,11 +48,11 @@ void check_estimate_lifespans(service::DdsSession& session, const std::string& p
     throw service::StartupError(profiles_file + ": no " + profiles::kEstimateWriter + " or " +
                                 profiles::kEstimateReader + " profile");
   }
-  for (const std::string& problem :
+  for (const std::optional<std::string>& problem :
        {lifespan_problem(profiles::kEstimateWriter, writer.lifespan().duration, max_age),
         lifespan_problem(profiles::kEstimateReader, reader.lifespan().duration, max_age)}) {
-    if (!problem.empty()) {
-      throw service::StartupError(profiles_file + ": " + problem);
+    if (problem) {
+      throw service::StartupError(profiles_file + ": " + *problem);
     }
   }
 }
