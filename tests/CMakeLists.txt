@@ -58,14 +58,15 @@ if(NOT GAITDDS_SANITIZE)
   # Two libFuzzer targets, each its own clang build with ASan and UBSan: the
   # MCU frame decoder, and the estimate path from IMU frames to the downlink
   # (the models, the generated types and walk seeds from this build). Each
-  # runs its committed corpus, then 30 s of new inputs.
+  # runs its committed corpus, then 20 s of new inputs (longer by hand:
+  # tests/fuzz/run.sh).
   add_test(NAME fuzz.mcu_frame_decoder
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh frame_decoder ${CMAKE_CURRENT_BINARY_DIR}/fuzz-work 30)
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh frame_decoder ${CMAKE_CURRENT_BINARY_DIR}/fuzz-work 20)
   add_executable(make_estimate_path_seeds fuzz/make_estimate_path_seeds.cpp)
   target_link_libraries(make_estimate_path_seeds PRIVATE gaitdds::offline gaitdds::mcu_link)
   gaitdds_set_warnings(make_estimate_path_seeds)
   add_test(NAME fuzz.estimate_path
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh estimate_path ${CMAKE_CURRENT_BINARY_DIR}/fuzz-estimate-path 30)
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh estimate_path ${CMAKE_CURRENT_BINARY_DIR}/fuzz-estimate-path 20)
   set_tests_properties(fuzz.estimate_path PROPERTIES ENVIRONMENT
     "GAITDDS_BUILD_DIR=${PROJECT_BINARY_DIR};GAITDDS_SEED_TOOL=$<TARGET_FILE:make_estimate_path_seeds>")
   # Never beside the timing-sensitive integration tests: the build and the

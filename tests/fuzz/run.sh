@@ -53,18 +53,20 @@ case $target in
     exit 2
     ;;
 esac
-# Each source on its own, two at a time: the Eigen-heavy ones take a while.
-# A source that does not compile shows up in build.log when linking fails.
-for source in "${sources[@]}"; do
-  "$clang" -std=c++20 -g -O1 -fsanitize=fuzzer-no-link "${sanitize[@]}" "${includes[@]}" -c "$source" \
-    -o "$work/obj/$(basename "$source").o" 2>> "$work/build.log" &
-  if (($(jobs -rp | wc -l) >= 2)); then
-    wait -n || true
-  fi
+# Two unity translation units, one per core: Eigen and the Fast DDS headers
+# are parsed twice instead of once per source. A source that does not
+# compile shows up in build.log when linking fails.
+half=$(((${#sources[@]} + 1) / 2))
+for part in 0 1; do
+  for source in "${sources[@]:part*half:half}"; do
+    echo "#include \"$source\""
+  done > "$work/obj/unity-$part.cpp"
+  "$clang" -std=c++20 -g -O1 -fsanitize=fuzzer-no-link "${sanitize[@]}" "${includes[@]}" -c "$work/obj/unity-$part.cpp" \
+    -o "$work/obj/unity-$part.o" 2>> "$work/build.log" &
 done
 wait || true
 if ! "$clang" -std=c++20 -g -O1 -fsanitize=fuzzer "${sanitize[@]}" "${includes[@]}" \
-  "$src/tests/fuzz/${target}_fuzz.cpp" "$work"/obj/*.o "${libs[@]}" -o "$work/fuzz" 2>> "$work/build.log"; then
+  "$src/tests/fuzz/${target}_fuzz.cpp" "$work"/obj/unity-*.o "${libs[@]}" -o "$work/fuzz" 2>> "$work/build.log"; then
   if grep -q "libclang_rt.fuzzer\|cannot find -l" "$work/build.log"; then
     skip_without_tool "libFuzzer runtime missing (apt install libclang-rt-14-dev)"
   fi
