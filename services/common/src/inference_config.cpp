@@ -63,11 +63,7 @@ InferenceServiceConfig load_inference_config(const std::filesystem::path& path) 
     section->reject_unknown({"acc_limit_mps2", "gyro_limit_radps"});
     section->optional("acc_limit_mps2", limits.acc_limit_mps2);
     section->optional("gyro_limit_radps", limits.gyro_limit_radps);
-    try {
-      limits.validate();
-    } catch (const std::invalid_argument& e) {
-      fail_field(*section, e);
-    }
+    validate_section(*section, limits);
   }
   if (const auto section = root.optional_section("standstill")) {
     core::online::StandstillConfig& standstill = config.pipeline.standstill;
@@ -78,11 +74,7 @@ InferenceServiceConfig load_inference_config(const std::filesystem::path& path) 
     section->optional("quiet_duration_s", standstill.quiet_duration_s);
     section->optional("pause_factor", standstill.pause_factor);
     section->optional("pause_memory_s", standstill.pause_memory_s);
-    try {
-      standstill.validate();
-    } catch (const std::invalid_argument& e) {
-      fail_field(*section, e);
-    }
+    validate_section(*section, standstill);
   }
   return config;
 }

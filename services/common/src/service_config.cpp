@@ -47,11 +47,7 @@ void read_estimate_checks(const core::io::YamlConfigReader& root, core::online::
   section->optional("min_top_probability", bounds.min_top_probability);
   section->optional("disagreement_slope_deg", bounds.disagreement_slope_deg);
   section->optional("level_walking_max_slope_deg", bounds.level_walking_max_slope_deg);
-  try {
-    bounds.validate();
-  } catch (const std::invalid_argument& e) {
-    fail_field(*section, e);
-  }
+  validate_section(*section, bounds);
 }
 
 void fail_field(const core::io::YamlConfigReader& section, const std::invalid_argument& rule) {

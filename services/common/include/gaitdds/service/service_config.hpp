@@ -28,6 +28,17 @@ struct CommonServiceConfig {
 // A validate() of a settings struct threw "<field>: <problem>": the same as
 // a ConfigError naming the file and <section>.<field>.
 [[noreturn]] void fail_field(const core::io::YamlConfigReader& section, const std::invalid_argument& rule);
+
+// Runs the settings' own validate() on what `section` set; a rule they break
+// becomes the one-line error naming the file and field (fail_field).
+template <typename Settings>
+void validate_section(const core::io::YamlConfigReader& section, const Settings& settings) {
+  try {
+    settings.validate();
+  } catch (const std::invalid_argument& e) {
+    fail_field(section, e);
+  }
+}
 // The optional section `estimate_checks:` (docs/safety.md) into `bounds`;
 // throws core::io::ConfigError naming the file and the field out of bounds.
 void read_estimate_checks(const core::io::YamlConfigReader& root, core::online::EstimateBounds& bounds);
