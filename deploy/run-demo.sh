@@ -5,18 +5,35 @@
 # prints what it receives next to the simulator's truth; the recorder writes
 # every topic to an MCAP file that opens in Foxglove.
 #
-#   deploy/run-demo.sh [BUILD_DIR]      (default: build/release)
+#   deploy/run-demo.sh [BUILD_DIR] [--insecure]     (default: build/release)
+#
+# The services run with DDS Security (docs/security.md): throwaway identities
+# for this run are made first, in the run's folder. --insecure runs them
+# without, as during development.
 #
 # The estimator calibrates online from the subject's first 10 s of level
 # walking, as on a fitted prosthesis; everything before that is "invalid".
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/.." && pwd)
-BUILD_DIR=$(cd "${1:-$SOURCE_DIR/build/release}" && pwd)
+secure=true
+build_dir=$SOURCE_DIR/build/release
+for arg in "$@"; do
+  case $arg in
+    --insecure) secure=false ;;
+    *) build_dir=$arg ;;
+  esac
+done
+BUILD_DIR=$(cd "$build_dir" && pwd)
 RUN=$(mktemp -d /tmp/gaitdds-demo.XXXXXX)
 DOMAIN_ID=${GAITDDS_DEMO_DOMAIN:-17}
 
 "$SOURCE_DIR/deploy/copy-configs.sh" "$RUN" "$DOMAIN_ID"
 sed -i "s|online_walking_s: 20|online_walking_s: 10|" "$RUN/estimator.yaml"
+security=()
+if $secure; then
+  "$SOURCE_DIR/deploy/security/make-identities.sh" "$RUN/identities" --days 1 > "$RUN/identities.log"
+  security=(--security-dir "$RUN/identities" --participant-profile gaitdds_participant_secure)
+fi
 
 pids=()
 cleanup() {
@@ -24,19 +41,25 @@ cleanup() {
   wait 2>/dev/null || true
 }
 trap cleanup EXIT
-"$BUILD_DIR/services/estimator/estimator" -c "$RUN/estimator.yaml" --calibration-file "$RUN/calibration.yaml" \
+"$BUILD_DIR/services/estimator/estimator" -c "$RUN/estimator.yaml" "${security[@]}" --calibration-file "$RUN/calibration.yaml" \
   > "$RUN/estimator.log" 2>&1 &
 pids+=($!)
-"$BUILD_DIR/services/classifier/classifier" -c "$RUN/classifier.yaml" > "$RUN/classifier.log" 2>&1 &
+"$BUILD_DIR/services/classifier/classifier" -c "$RUN/classifier.yaml" "${security[@]}" > "$RUN/classifier.log" 2>&1 &
 pids+=($!)
-"$BUILD_DIR/services/sensor_bridge/sensor_bridge" -c "$RUN/sensor_bridge.yaml" --serial-device "$RUN/mcu" \
+"$BUILD_DIR/services/sensor_bridge/sensor_bridge" -c "$RUN/sensor_bridge.yaml" "${security[@]}" --serial-device "$RUN/mcu" \
   > "$RUN/sensor_bridge.log" 2>&1 &
 pids+=($!)
-"$BUILD_DIR/services/recorder/recorder" -c "$RUN/recorder.yaml" > "$RUN/recorder.log" 2>&1 &
+"$BUILD_DIR/services/recorder/recorder" -c "$RUN/recorder.yaml" "${security[@]}" > "$RUN/recorder.log" 2>&1 &
 pids+=($!)
 
 echo "gaitdds demo: estimator, classifier, sensor_bridge and recorder running as separate processes on DDS domain"
 echo "$DOMAIN_ID (logs in $RUN); gait-mcu-sim plays the MCU on a pseudo-terminal at 200 Hz."
+if $secure; then
+  echo "DDS Security on: each service authenticates with its own identity (made for this run in $RUN/identities),"
+  echo "may publish only its own topics, and every sample is encrypted (docs/security.md)."
+else
+  echo "DDS Security OFF (--insecure): any program on this network could read and forge the gait data."
+fi
 echo
 "$BUILD_DIR/tools/gait-mcu-sim/gait-mcu-sim" --pty "$RUN/mcu" --scenario demo --start-delay-s 1.5 --print-every-s 2 \
   --downlink-log "$RUN/downlink.csv"

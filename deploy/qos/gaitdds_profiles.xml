@@ -35,6 +35,30 @@
       </rtps>
     </participant>
 
+    <!-- The default participant with DDS Security (docs/security.md): authentication
+         with PKI-DH, access control from signed governance and permissions, AES-GCM-GMAC
+         encryption. The services add the six files of their role from dds.security_dir
+         (or - -security-dir; deploy/launch.sh - -secure DIR). -->
+    <participant profile_name="gaitdds_participant_secure">
+      <rtps>
+        <propertiesPolicy>
+          <properties>
+            <property><name>dds.sec.auth.plugin</name><value>builtin.PKI-DH</value></property>
+            <property><name>dds.sec.access.plugin</name><value>builtin.Access-Permissions</value></property>
+            <property><name>dds.sec.crypto.plugin</name><value>builtin.AES-GCM-GMAC</value></property>
+          </properties>
+        </propertiesPolicy>
+        <userTransports><transport_id>gaitdds_udp</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>1</sec><nanosec>0</nanosec></leaseDuration>
+            <leaseAnnouncement><sec>0</sec><nanosec>250000000</nanosec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
     <!-- The same participant for networks without multicast: it discovers the others
          through a Fast DDS discovery server (fast-discovery-server -i 0, whose GUID prefix
          is the one below) at this address and port. deploy/launch.sh - -discovery-server

@@ -2,9 +2,11 @@
 # QoS profiles, typed readers/writers that always carry a listener, the 1 Hz
 # status topic, signal handling and the common YAML configuration.
 find_package(spdlog REQUIRED)
+find_package(OpenSSL REQUIRED)
 add_library(gaitdds_service
   src/calibration_policy.cpp
   src/calibration_sync.cpp
+  src/dds_security.cpp
   src/dds_session.cpp
   src/estimate_vetting.cpp
   src/host_clock.cpp
@@ -19,7 +21,8 @@ add_library(gaitdds_service
   src/status_reporter.cpp)
 add_library(gaitdds::service ALIAS gaitdds_service)
 target_include_directories(gaitdds_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(gaitdds_service PUBLIC gaitdds::core gaitdds::types fastrtps spdlog::spdlog CLI11::CLI11)
+target_link_libraries(gaitdds_service PUBLIC gaitdds::core gaitdds::types fastrtps spdlog::spdlog CLI11::CLI11
+  PRIVATE OpenSSL::Crypto)
 gaitdds_set_warnings(gaitdds_service)
 # One compiler run per batch instead of one per file: each would parse the
 # Fast DDS API, spdlog and yaml-cpp again.

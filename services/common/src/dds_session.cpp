@@ -1,9 +1,12 @@
 #include "gaitdds/service/dds_session.hpp"
 
+#include "gaitdds/service/dds_security.hpp"
 #include "gaitdds/service/host_clock.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+#include <spdlog/spdlog.h>
 
 #include <filesystem>
 
@@ -11,8 +14,38 @@ namespace gaitdds::service {
 
 DdsOptions named_participant(DdsOptions options, const std::string& service_name) {
   options.participant_name = "gaitdds " + service_name + "@" + host_name();
+  options.security_role = service_name;
   return options;
 }
+
+namespace {
+
+// The secure profile and the security folder go together: either alone is a
+// configuration mistake, and running insecure is said at every start.
+void configure_security(const DdsOptions& options, fdds::DomainParticipantQos& qos) {
+  const bool secure_profile = has_security_plugins(qos);
+  if (options.security_dir.empty()) {
+    if (secure_profile) {
+      throw StartupError("dds.participant_profile: '" + options.participant_profile +
+                         "' is a DDS Security profile: set dds.security_dir (or --security-dir)");
+    }
+    spdlog::warn(
+        "DDS Security is OFF: any program on this network can read every gait sample and estimate "
+        "and publish estimates that reach the prosthesis (development only; docs/security.md)");
+    return;
+  }
+  if (!secure_profile) {
+    throw StartupError("dds.security_dir is set but participant profile '" + options.participant_profile +
+                       "' loads no DDS Security plugins: use gaitdds_participant_secure (docs/security.md)");
+  }
+  const SecurityFiles files = SecurityFiles::in(options.security_dir, options.security_role);
+  check_security_files(files);
+  add_security_files(qos, files);
+  spdlog::info("DDS Security on: identity {}, permissions {}", files.identity_certificate.string(),
+               files.permissions.string());
+}
+
+}  // namespace
 
 void load_qos_profiles(const std::string& profiles_file) {
   if (!std::filesystem::is_regular_file(profiles_file)) {
@@ -43,7 +76,12 @@ DdsSession::DdsSession(const DdsOptions& options) {
   if (!options.participant_name.empty()) {
     qos.name(options.participant_name);
   }
+  configure_security(options, qos);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos);
+  if (participant_ == nullptr && !options.security_dir.empty()) {
+    throw StartupError(options.security_dir + ": Fast DDS refused the DDS Security files of role '" +
+                       options.security_role + "' (see the Fast DDS log line above)");
+  }
   if (participant_ == nullptr) {
     throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain_id));
   }

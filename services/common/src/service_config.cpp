@@ -9,7 +9,7 @@ std::set<std::string> common_config_fields() { return {"dds", "log_level", "stat
 CommonServiceConfig read_common_config(const core::io::YamlConfigReader& root) {
   CommonServiceConfig config;
   if (const auto dds = root.optional_section("dds")) {
-    dds->reject_unknown({"profiles_file", "domain_id", "participant_profile"});
+    dds->reject_unknown({"profiles_file", "domain_id", "participant_profile", "security_dir"});
     if (dds->has("profiles_file")) {
       config.dds.profiles_file = dds->path_field("profiles_file").string();
     }
@@ -18,6 +18,9 @@ CommonServiceConfig read_common_config(const core::io::YamlConfigReader& root) {
       dds->fail("domain_id", "must be 0..232");
     }
     dds->optional("participant_profile", config.dds.participant_profile);
+    if (dds->has("security_dir")) {
+      config.dds.security_dir = dds->path_field("security_dir").string();
+    }
   }
   root.optional("log_level", config.log_level);
   if (spdlog::level::from_str(config.log_level) == spdlog::level::off && config.log_level != "off") {

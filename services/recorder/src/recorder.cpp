@@ -87,7 +87,9 @@ struct Recorder::Subscriptions {
 };
 
 Recorder::Recorder(const RecorderConfig& config)
-    : config_(config), session_(config.common.dds), files_(config.files, recorded_topics(), msg::kIdlText) {
+    : config_(config),
+      session_(service::named_participant(config.common.dds, "recorder")),
+      files_(config.files, recorded_topics(), msg::kIdlText) {
   subscriptions_ = std::make_unique<Subscriptions>(session_, files_);
 }
 

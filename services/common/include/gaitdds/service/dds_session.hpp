@@ -34,6 +34,10 @@ struct DdsOptions {
   int domain_id = 0;
   std::string participant_profile = "gaitdds_participant";
   std::string participant_name;  // shown by discovery tools, e.g. "gaitdds estimator@host"
+  // DDS Security (docs/security.md): the folder of make-identities.sh and the
+  // role whose identity to use; empty = no security, which is logged loudly.
+  std::string security_dir;
+  std::string security_role;
 };
 
 // Loads a profiles file into the process-wide Fast DDS factory; throws
@@ -42,12 +46,14 @@ struct DdsOptions {
 void load_qos_profiles(const std::string& profiles_file);
 
 // `options` with the participant named "gaitdds <service>@<host>", as
-// discovery tools show it.
+// discovery tools show it, and the service's security role.
 [[nodiscard]] DdsOptions named_participant(DdsOptions options, const std::string& service_name);
 
 // One DomainParticipant with one publisher and one subscriber, and the
-// topics the service uses. Writers and readers are created from named XML
-// profiles: QoS live in deploy/qos, never in code.
+// topics the service uses. With a security folder the participant profile
+// must be a secure one (its plugins in the XML, the files from the folder,
+// checked first); without, a warning says that anyone can read and forge. Writers and readers are created from named
+// XML profiles: QoS live in deploy/qos, never in code.
 class DdsSession {
  public:
   explicit DdsSession(const DdsOptions& options);

@@ -3,6 +3,7 @@
 #include <gaitdds/msg/gaitddsPubSubTypes.h>
 
 #include <atomic>
+#include <memory>
 #include <mutex>
 #include <span>
 #include <string>
@@ -60,7 +61,10 @@ class InferenceService {
         vetting_(config.estimate_bounds),
         session_(named_participant(config.common.dds, Output::kServiceName)),
         estimate_writer_(session_, Output::kTopic, profiles::kEstimateWriter),
-        calibration_writer_(session_, topics::kCalibration, profiles::kLatchedWriter),
+        calibration_writer_(
+            engine_.calibration().publishes()
+                ? std::make_unique<CalibrationWriter>(session_, topics::kCalibration, profiles::kLatchedWriter)
+                : nullptr),
         imu_reader_(session_, topics::kImu, profiles::kImuReader,
                     {.on_sample = [this](const msg::ImuSample& s, const fdds::SampleInfo&) { on_imu(s); },
                      .on_deadline_missed = [this](const fdds::InstanceHandle_t&) { ++input_deadline_misses_; },
@@ -77,8 +81,10 @@ class InferenceService {
         status_(
             session_, Output::kServiceName, engine_.model().model_id, [this] { return snapshot(); },
             config.common.status_period) {
-    for (const auto& [id, calibration] : engine_.calibration().to_publish_at_start()) {
-      calibration_writer_.write(to_message(id, calibration));
+    if (calibration_writer_) {
+      for (const auto& [id, calibration] : engine_.calibration().to_publish_at_start()) {
+        calibration_writer_->write(to_message(id, calibration));
+      }
     }
   }
 
@@ -113,14 +119,14 @@ class InferenceService {
     estimate.publish_host_time_ns(realtime_ns());
     estimate_writer_.write(estimate);
     latency_.add(static_cast<double>(monotonic_ns() - received_ns) / 1000.0);
-    if (step.completed_calibration && engine_.calibration().publishes()) {
-      calibration_writer_.write(to_message(input.device_id, *step.completed_calibration));
+    if (step.completed_calibration && calibration_writer_) {
+      calibration_writer_->write(to_message(input.device_id, *step.completed_calibration));
     }
   }
 
   void on_calibration(const msg::Calibration& message, const fdds::SampleInfo& info) {
     if (!engine_.calibration().follows_topic() ||
-        info.sample_identity.writer_guid() == calibration_writer_.writer().guid()) {
+        (calibration_writer_ && info.sample_identity.writer_guid() == calibration_writer_->writer().guid())) {
       return;  // not followed, or our own
     }
     const std::optional<core::io::DeviceCalibration> calibration = from_message(message);
@@ -150,7 +156,10 @@ class InferenceService {
 
   DdsSession session_;
   TypedWriter<Estimate, typename Output::PubSubType> estimate_writer_;
-  TypedWriter<msg::Calibration, msg::CalibrationPubSubType> calibration_writer_;
+  // Only a service that publishes calibrations has a writer: the classifier's
+  // DDS Security permissions do not allow one.
+  using CalibrationWriter = TypedWriter<msg::Calibration, msg::CalibrationPubSubType>;
+  std::unique_ptr<CalibrationWriter> calibration_writer_;
   TypedReader<msg::ImuSample, msg::ImuSamplePubSubType> imu_reader_;
   TypedReader<msg::Calibration, msg::CalibrationPubSubType> calibration_reader_;
   TypedReader<msg::ModeLabel, msg::ModeLabelPubSubType> mode_label_reader_;
