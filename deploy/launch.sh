@@ -29,6 +29,11 @@
 #   --profiles-file FILE      the profiles file whose discovery-client profile to use
 #                             (default: deploy/qos/gaitdds_profiles.xml)
 #   --run-discovery-server    also run that server here (fast-discovery-server, supervised)
+#   --secure DIR              DDS Security with the identities in DIR (deploy/security/
+#                             make-identities.sh; docs/security.md): every service
+#                             authenticates, may publish only its own topics, and all
+#                             gait data is encrypted. Without it the services run open
+#                             (development only) and each says so at start
 #   --max-backoff-s S         longest wait before a restart (default 8)
 #   --realtime-priority P     run the services under SCHED_FIFO at priority P (1-99; needs
 #                             root or CAP_SYS_NICE): on a loaded computer it is what keeps
@@ -64,6 +69,7 @@ calibration_file=
 discovery_server=
 profiles_file=$SOURCE_DIR/deploy/qos/gaitdds_profiles.xml
 run_discovery_server=false
+security_dir=
 max_backoff_s=8
 realtime=()
 while [[ $# -gt 0 ]]; do
@@ -76,6 +82,7 @@ while [[ $# -gt 0 ]]; do
     --discovery-server) discovery_server=${2:?--discovery-server needs ADDR:PORT}; shift 2 ;;
     --profiles-file) profiles_file=${2:?--profiles-file needs a file}; shift 2 ;;
     --run-discovery-server) run_discovery_server=true; shift ;;
+    --secure) security_dir=${2:?--secure needs the folder of make-identities.sh}; shift 2 ;;
     --max-backoff-s) max_backoff_s=${2:?--max-backoff-s needs seconds}; shift 2 ;;
     --realtime-priority) realtime=(chrt -f "${2:?--realtime-priority needs a priority}"); shift 2 ;;
     -h | --help) usage ;;
@@ -125,6 +132,19 @@ if [[ -n $discovery_server ]]; then
   sed -e "\|$client|,\|</participant>|{s|<address>[^<]*</address>|<address>$server_address</address>|;
           s|<port>[^<]*</port>|<port>$server_port</port>|}" "$profiles_file" > "$run_dir/profiles.xml"
   dds_args=(--profiles-file "$run_dir/profiles.xml" --participant-profile gaitdds_participant_discovery_client)
+fi
+
+if [[ -n $security_dir ]]; then
+  [[ -z $discovery_server ]] || die "--secure with --discovery-server is not supported (docs/security.md)"
+  for service in "${services[@]}"; do
+    [[ -f $security_dir/$service/identity.pem ]] ||
+      die "$security_dir/$service/identity.pem: no identity for $service (deploy/security/make-identities.sh)"
+  done
+  security_dir=$(cd "$security_dir" && pwd)
+  dds_args+=(--security-dir "$security_dir" --participant-profile gaitdds_participant_secure)
+  say "DDS Security on: identities from $security_dir"
+else
+  say "DDS Security OFF: any program on this network can read and forge gait data (use --secure DIR)"
 fi
 
 if command -v fastdds > /dev/null; then

@@ -105,7 +105,7 @@ gtest_discover_tests(gaitdds_mcu_link_tests DISCOVERY_MODE PRE_TEST)
 
 # The services' logic that needs no running peer: downlink rules, configuration
 # files, QoS profiles (these do create a participant, on a private domain).
-add_executable(gaitdds_service_tests unit/test_downlink_gate.cpp unit/test_uplink_checker.cpp
+add_executable(gaitdds_service_tests unit/test_downlink_gate.cpp unit/test_estimate_writers.cpp unit/test_uplink_checker.cpp
                                      unit/test_inference_engine.cpp unit/test_service_config.cpp
                                      unit/test_qos_profiles.cpp unit/test_recorder.cpp
                                      unit/test_estimate_path_property.cpp
@@ -131,17 +131,21 @@ endif()
 add_executable(check_downlink integration/check_downlink.cpp)
 target_link_libraries(check_downlink PRIVATE gaitdds::sensor_bridge gaitdds::offline CLI11::CLI11)
 gaitdds_set_warnings(check_downlink)
+add_executable(forger integration/forger.cpp)
+target_link_libraries(forger PRIVATE gaitdds::service CLI11::CLI11)
+gaitdds_set_warnings(forger)
 add_executable(check_recording integration/check_recording.cpp)
 target_link_libraries(check_recording PRIVATE gaitdds::service gaitdds::offline CLI11::CLI11)
 gaitdds_set_warnings(check_recording)
 set(integration_tests streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link
-                      malformed_inputs online_calibration replay_record sample_rate)
+                      malformed_inputs online_calibration replay_record sample_rate security_identities)
 # The deployment tests (launcher, network namespaces, discovery server, other
-# vendors' DDS) run the same service code as those above and add supervision,
+# vendors' DDS, attackers on the network) run the same service code as those above and add supervision,
 # the network and its timing: the sanitizer build, whose services run 2-3x
 # slower, leaves them out (it would test the VM's timing, not more code).
 if(NOT GAITDDS_SANITIZE)
-  list(APPEND integration_tests launch_supervision link_cut discovery_server other_dds_apps)
+  list(APPEND integration_tests launch_supervision link_cut discovery_server other_dds_apps security_forgery
+                                bridge_second_line)
 endif()
 foreach(test ${integration_tests})
   add_test(NAME integration.${test}

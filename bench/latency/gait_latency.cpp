@@ -48,11 +48,18 @@ constexpr const char* kDeviceId = "right_shank";     // the services' default de
 struct DdsArgs {
   std::string profiles_file;
   int domain_id = 0;
+  std::string security_dir;  // DDS Security: each part uses the identity of the service it stands for
 };
 
-service::DdsSession make_session(const DdsArgs& args, const std::string& role) {
+service::DdsSession make_session(const DdsArgs& args, const std::string& part, const std::string& security_role) {
   service::load_qos_profiles(args.profiles_file);
-  return service::DdsSession({args.profiles_file, args.domain_id, "gaitdds_participant", "gait-latency " + role});
+  const bool secure = !args.security_dir.empty();
+  return service::DdsSession({.profiles_file = args.profiles_file,
+                              .domain_id = args.domain_id,
+                              .participant_profile = secure ? "gaitdds_participant_secure" : "gaitdds_participant",
+                              .participant_name = "gait-latency " + part,
+                              .security_dir = args.security_dir,
+                              .security_role = security_role});
 }
 
 void wait_for_match(const service::WriterCounters& counters, service::ShutdownSignal& shutdown) {
@@ -63,7 +70,8 @@ void wait_for_match(const service::WriterCounters& counters, service::ShutdownSi
 // Answers every gait/imu sample at once with an Estimate on `topic`.
 template <typename Estimate, typename PubSubType>
 int run_echo(const DdsArgs& args, const char* topic, service::ShutdownSignal& shutdown) {
-  service::DdsSession session = make_session(args, std::string("echo ") + topic);
+  service::DdsSession session = make_session(args, std::string("echo ") + topic,
+                                             std::string(topic) == topics::kPhase ? "estimator" : "classifier");
   service::TypedWriter<Estimate, PubSubType> writer(session, topic, profiles::kEstimateWriter);
   Estimate answer;
   service::TypedReader<msg::ImuSample, msg::ImuSamplePubSubType> imu_reader(
@@ -75,7 +83,7 @@ int run_echo(const DdsArgs& args, const char* topic, service::ShutdownSignal& sh
              writer.write(answer);
            },
        .on_deadline_missed = {},
-       .on_liveliness_changed = {}});
+       .on_writer_change = {}});
   std::printf("gait-latency echo: answering gait/imu on %s\n", topic);
   std::fflush(stdout);
   while (!shutdown.wait_for(std::chrono::milliseconds(200))) {
@@ -120,7 +128,7 @@ class RoundTrips {
 };
 
 int run_ping(const DdsArgs& args, double seconds, service::ShutdownSignal& shutdown) {
-  service::DdsSession session = make_session(args, "ping");
+  service::DdsSession session = make_session(args, "ping", "sensor_bridge");
   const auto samples = static_cast<std::size_t>(seconds * 200.0);
   RoundTrips trips(samples);
   service::TypedWriter<msg::ImuSample, msg::ImuSamplePubSubType> imu_writer(session, topics::kImu,
@@ -130,13 +138,13 @@ int run_ping(const DdsArgs& args, double seconds, service::ShutdownSignal& shutd
       {.on_sample = [&](const msg::GaitPhaseEstimate& e,
                         const fdds::SampleInfo&) { trips.answered(e.source_seq(), 1, monotonic_ns()); },
        .on_deadline_missed = {},
-       .on_liveliness_changed = {}});
+       .on_writer_change = {}});
   service::TypedReader<msg::ModeEstimate, msg::ModeEstimatePubSubType> mode_reader(
       session, topics::kMode, profiles::kEstimateReader,
       {.on_sample = [&](const msg::ModeEstimate& e,
                         const fdds::SampleInfo&) { trips.answered(e.source_seq(), 2, monotonic_ns()); },
        .on_deadline_missed = {},
-       .on_liveliness_changed = {}});
+       .on_writer_change = {}});
   wait_for_match(imu_writer.counters(), shutdown);
   while (phase_reader.counters().matched_writers.load() == 0 || mode_reader.counters().matched_writers.load() == 0) {
     if (shutdown.wait_for(std::chrono::milliseconds(50))) return 1;
@@ -160,7 +168,7 @@ int run_ping(const DdsArgs& args, double seconds, service::ShutdownSignal& shutd
 }
 
 int run_status(const DdsArgs& args, double seconds, service::ShutdownSignal& shutdown) {
-  service::DdsSession session = make_session(args, "status");
+  service::DdsSession session = make_session(args, "status", "listener");
   std::mutex mutex;
   std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> misses;  // service → first, last
   service::TypedReader<msg::ServiceStatus, msg::ServiceStatusPubSubType> status_reader(
@@ -173,7 +181,7 @@ int run_status(const DdsArgs& args, double seconds, service::ShutdownSignal& shu
              it->second.second = s.deadline_misses();
            },
        .on_deadline_missed = {},
-       .on_liveliness_changed = {}});
+       .on_writer_change = {}});
   shutdown.wait_for(std::chrono::milliseconds(static_cast<long>(seconds * 1000.0)));
   std::lock_guard lock(mutex);
   for (const auto& [name, counts] : misses) {
@@ -193,6 +201,7 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   app.add_option("--domain", args.domain_id, "DDS domain")->check(CLI::Range(0, 232));
+  app.add_option("--security-dir", args.security_dir, "DDS Security identities (deploy/security/make-identities.sh)");
   std::string reply;
   double seconds = 60.0;
   auto* echo = app.add_subcommand("echo", "answer gait/imu at once, like the estimator or the classifier");

@@ -71,18 +71,38 @@ command -v openssl > /dev/null || die "openssl not found (apt-get install openss
 umask 077
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
-if [[ $(stat -c %A "$out") =~ ^d.......r ]]; then
+if [[ $(stat -c %A "$out") =~ ^d......r ]]; then  # "drwxr-xr-x": others may read
   die "$out is readable by every user of this computer: chmod o-rwx it first (the keys would be too)"
 fi
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# openssl req/x509 take a validity in days from now; an expired certificate
-# (for the tests of refusal) is made with explicit dates instead.
+# Identity certificates are issued with `openssl ca`, which also takes
+# explicit dates (for the expired certificates of the refusal tests).
+cat > "$work/ca.cnf" <<EOF
+[ ca ]
+default_ca = identity_ca
+[ identity_ca ]
+database = $work/index.txt
+new_certs_dir = $work
+serial = $work/serial
+default_md = sha256
+policy = any_name
+unique_subject = no
+x509_extensions = identity
+[ any_name ]
+organizationName = optional
+commonName = supplied
+[ identity ]
+basicConstraints = CA:false
+keyUsage = critical,digitalSignature,keyAgreement
+EOF
+: > "$work/index.txt"
+openssl rand -hex 16 > "$work/serial"
 validity_args() {
   if $expired; then
-    echo "-not_before $(date -u -d '3 days ago' +%Y%m%d%H%M%SZ) -not_after $(date -u -d '1 day ago' +%Y%m%d%H%M%SZ)"
+    echo "-startdate $(date -u -d '3 days ago' +%Y%m%d%H%M%SZ) -enddate $(date -u -d '1 day ago' +%Y%m%d%H%M%SZ)"
   else
     echo "-days $days"
   fi
@@ -122,10 +142,9 @@ make_identity() {  # ROLE
     new_key "$dir/identity.key"
     openssl req -new -key "$dir/identity.key" -subj "/O=gaitdds/CN=gaitdds $role" -out "$work/$role.csr"
     # shellcheck disable=SC2046  # validity_args are two or four words
-    openssl x509 -req -in "$work/$role.csr" -CA "$out/identity_ca.pem" -CAkey "$out/identity_ca.key" \
-      -CAcreateserial -CAserial "$work/serial" -sha256 $(validity_args) \
-      -extfile <(echo "basicConstraints=CA:false"; echo "keyUsage=critical,digitalSignature,keyAgreement") \
-      -out "$dir/identity.pem" 2> /dev/null
+    openssl ca -batch -notext -config "$work/ca.cnf" -cert "$out/identity_ca.pem" -keyfile "$out/identity_ca.key" \
+      -in "$work/$role.csr" $(validity_args) -out "$dir/identity.pem" 2> "$work/ca.log" ||
+      die "openssl ca could not issue the $role certificate: $(tail -n 1 "$work/ca.log")"
     echo "make-identities: $dir/identity.pem (valid until $(openssl x509 -in "$dir/identity.pem" -noout -enddate | cut -d= -f2))"
   fi
   if [[ ! -f $dir/permissions.p7s ]] || $force; then

@@ -9,7 +9,7 @@ std::string describe_invalid_reasons(std::uint16_t reasons) {
       {kInvalidNoEstimateYet, "no estimate yet"},
       {kInvalidEstimateLate, "late"},
       {kInvalidEstimateTooOld, "too old"},
-      {kInvalidPublisherLost, "publisher lost"},
+      {kInvalidPublisherUntrusted, "publisher lost or duplicated"},
       {kInvalidStatusNotValid, "status not valid"},
       {kInvalidInputFault, "input fault"},
       {kInvalidSuperseded, "superseded"},

@@ -95,8 +95,18 @@ ReadResult UdpLink::read(std::span<std::uint8_t> buffer, std::chrono::millisecon
   if (!peer_configured_) {
     std::lock_guard lock(peer_mutex_);
     peer_ = sender;
+  } else if (sender.sin_addr.s_addr != peer_->sin_addr.s_addr || sender.sin_port != peer_->sin_port) {
+    last_foreign_ = sender;
+    ++foreign_datagrams_;
+    return {0, true};
   }
   return {static_cast<std::size_t>(n), true};
+}
+
+std::string UdpLink::last_foreign_sender() const {
+  char address[INET_ADDRSTRLEN] = "";
+  ::inet_ntop(AF_INET, &last_foreign_.sin_addr, address, sizeof address);
+  return std::string(address) + ":" + std::to_string(ntohs(last_foreign_.sin_port));
 }
 
 WriteResult UdpLink::write(std::span<const std::uint8_t> bytes) {

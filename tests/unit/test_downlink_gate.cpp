@@ -116,12 +116,40 @@ TEST_F(DownlinkGateTest, NotValidStatusStaleSampleLostPublisherAndFlaggedInputAr
   gate_.on_phase(phase(4), 51 * kMs);
   f = gate_.on_mode(mode(4), 51 * kMs);
   ASSERT_TRUE(f);
-  EXPECT_EQ(f->invalid_reasons, kInvalidPublisherLost);
+  EXPECT_EQ(f->invalid_reasons, kInvalidPublisherUntrusted);
 
-  gate_.on_phase(phase(99), 52 * kMs);  // a sample the bridge never received
-  f = gate_.on_mode(mode(99), 52 * kMs);
+  gate_.set_publishers_alive(true);
+  gate_.set_publisher_alarm(true);  // a second writer for this device
+  gate_.sample_received(5, 55 * kMs, {});
+  gate_.on_phase(phase(5), 56 * kMs);
+  f = gate_.on_mode(mode(5), 56 * kMs);
   ASSERT_TRUE(f);
-  EXPECT_NE(f->invalid_reasons & kInvalidEstimateTooOld, 0);
+  EXPECT_EQ(f->invalid_reasons, kInvalidPublisherUntrusted);
+}
+
+TEST_F(DownlinkGateTest, AnEstimateForASampleNeverReceivedIsDroppedAndChangesNothing) {
+  gate_.set_publishers_alive(true);
+  ASSERT_TRUE(answer(10, phase(10), mode(10)));
+  // A forged pair one million samples ahead: no frame, counted...
+  EXPECT_FALSE(gate_.on_phase(phase(1'000'010), 51 * kMs).has_value());
+  EXPECT_FALSE(gate_.on_mode(mode(1'000'010), 51 * kMs).has_value());
+  EXPECT_EQ(gate_.unknown_sample_estimates(), 2U);
+  // ...and the real answers that follow are neither superseded nor disturbed.
+  for (std::uint32_t seq = 11; seq < 50; ++seq) {
+    const auto f = answer(seq, phase(seq), mode(seq));
+    ASSERT_TRUE(f);
+    EXPECT_EQ(f->valid, 1) << "seq " << seq << ": " << describe_invalid_reasons(f->invalid_reasons);
+  }
+  EXPECT_EQ(gate_.invalid_sent(), 0U);
+}
+
+TEST_F(DownlinkGateTest, ThePublisherAlarmMakesTheWatchdogSayInvalidAtOnce) {
+  gate_.set_publishers_alive(true);
+  ASSERT_TRUE(answer(1, phase(1), mode(1)));
+  gate_.set_publisher_alarm(true);
+  const auto f = gate_.on_tick(6 * kMs);  // before the deadline
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->invalid_reasons, kInvalidWatchdog | kInvalidPublisherUntrusted);
 }
 
 TEST_F(DownlinkGateTest, TheWatchdogSaysInvalidWhenEstimatesStopAndRepeatsIt) {
@@ -154,7 +182,7 @@ TEST_F(DownlinkGateTest, LostLivelinessIsReportedAtOnceEvenBeforeTheDeadline) {
   gate_.set_publishers_alive(false);
   const auto f = gate_.on_tick(kMs);
   ASSERT_TRUE(f);
-  EXPECT_EQ(f->invalid_reasons, kInvalidWatchdog | kInvalidPublisherLost);
+  EXPECT_EQ(f->invalid_reasons, kInvalidWatchdog | kInvalidPublisherUntrusted);
 }
 
 TEST_F(DownlinkGateTest, AfterAnMcuResetLowSequenceNumbersAreNewAgain) {

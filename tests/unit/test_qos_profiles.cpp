@@ -33,7 +33,13 @@ fdds::DataReaderQos reader_qos(fdds::Subscriber& subscriber, const char* profile
 
 class QosProfiles : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { session_ = new DdsSession(DdsOptions{kProfiles, 77, "gaitdds_participant", "test"}); }
+  static void SetUpTestSuite() {
+    DdsOptions options;
+    options.profiles_file = kProfiles;
+    options.domain_id = 77;
+    options.participant_name = "test";
+    session_ = new DdsSession(options);
+  }
   static void TearDownTestSuite() {
     delete session_;
     session_ = nullptr;

@@ -63,7 +63,7 @@ void print_summary(const mcu_sim::DownlinkStats& s, const mcu_sim::UplinkStreame
               static_cast<unsigned long long>(s.watchdog_frames),
               static_cast<unsigned long long>(s.decoder.rejected_frames()));
   for (const auto& [bit, count] : s.invalid_reason_bits) {
-    std::printf("  invalid because %-25s %llu frames\n", (mcu_link::describe_invalid_reasons(bit) + ":").c_str(),
+    std::printf("  invalid because %-31s %llu frames\n", (mcu_link::describe_invalid_reasons(bit) + ":").c_str(),
                 static_cast<unsigned long long>(count));
   }
   if (!ages.empty()) {

@@ -66,6 +66,7 @@ struct Request {
   int wait_readers = 0;
   double wait_readers_s = 30.0;
   double linger_s = 0.5;
+  std::string security_dir;
 };
 
 void add_options(CLI::App& app, Request& r) {
@@ -79,6 +80,8 @@ void add_options(CLI::App& app, Request& r) {
       ->capture_default_str();
   app.add_option("--wait-readers-s", r.wait_readers_s, "give up waiting for readers after this long (exit 1)")
       ->capture_default_str();
+  app.add_option("--security-dir", r.security_dir,
+                 "DDS Security: publish with the sensor_bridge identity of this folder (docs/security.md)");
   app.add_option("--linger-s", r.linger_s, "stay after the last sample so readers receive it")->capture_default_str();
 }
 
@@ -155,8 +158,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    // The replay publishes what the bridge publishes, so with security it is the bridge.
     service::DdsSession session(
-        {request.profiles_file, request.domain_id, "gaitdds_participant", "gaitdds gait-replay"});
+        {.profiles_file = request.profiles_file,
+         .domain_id = request.domain_id,
+         .participant_profile = request.security_dir.empty() ? "gaitdds_participant" : "gaitdds_participant_secure",
+         .participant_name = "gaitdds gait-replay",
+         .security_dir = request.security_dir,
+         .security_role = "sensor_bridge"});
     InputWriters writers(session);
     if (!wait_for_readers(request, writers, shutdown)) {
       return 1;

@@ -8,6 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cstdio>
 #include <filesystem>
 
 namespace gaitdds::service {
@@ -46,6 +47,14 @@ void configure_security(const DdsOptions& options, fdds::DomainParticipantQos& q
 }
 
 }  // namespace
+
+std::string guid_text(const fdds::InstanceHandle_t& handle) {
+  const std::uint8_t* b = handle.value;
+  char text[64];
+  std::snprintf(text, sizeof text, "%02x.%02x.%02x.%02x.%02x.%02x.%02x.%02x.%02x.%02x.%02x.%02x|%x.%x.%x.%x", b[0],
+                b[1], b[2], b[3], b[4], b[5], b[6], b[7], b[8], b[9], b[10], b[11], b[12], b[13], b[14], b[15]);
+  return text;
+}
 
 void load_qos_profiles(const std::string& profiles_file) {
   if (!std::filesystem::is_regular_file(profiles_file)) {

@@ -56,12 +56,27 @@ DownlinkGate::Pending& DownlinkGate::pending_for(std::uint32_t seq) {
   return slot.pending;
 }
 
+// Counts an estimate for a sample the bridge never received (or forgot).
+bool DownlinkGate::answers_received_sample(std::uint32_t seq) {
+  if (received(seq) != nullptr) {
+    return true;
+  }
+  ++unknown_sample_estimates_;
+  return false;
+}
+
 std::optional<mcu_link::EstimateMessage> DownlinkGate::on_phase(const PhasePart& phase, std::int64_t now_ns) {
+  if (!answers_received_sample(phase.source_seq)) {
+    return std::nullopt;
+  }
   pending_for(phase.source_seq).phase = phase;
   return try_pair(phase.source_seq, now_ns);
 }
 
 std::optional<mcu_link::EstimateMessage> DownlinkGate::on_mode(const ModePart& mode, std::int64_t now_ns) {
+  if (!answers_received_sample(mode.source_seq)) {
+    return std::nullopt;
+  }
   pending_for(mode.source_seq).mode = mode;
   return try_pair(mode.source_seq, now_ns);
 }
@@ -116,8 +131,8 @@ std::optional<mcu_link::EstimateMessage> DownlinkGate::try_pair(std::uint32_t se
   } else {
     out.age_us = UINT32_MAX;
   }
-  if (!publishers_alive_) {
-    out.invalid_reasons |= mcu_link::kInvalidPublisherLost;
+  if (!publishers_trusted()) {
+    out.invalid_reasons |= mcu_link::kInvalidPublisherUntrusted;
   }
   out.valid = out.invalid_reasons == 0 ? 1 : 0;
   if (out.valid == 0) {
@@ -155,7 +170,7 @@ void DownlinkGate::count_invalid(const mcu_link::EstimateMessage& frame, std::in
 
 std::optional<mcu_link::EstimateMessage> DownlinkGate::on_tick(std::int64_t now_ns) {
   const bool late = now_ns - last_pair_ns_ > deadline_ns_;
-  if ((!late && publishers_alive_) || now_ns - last_invalid_ns_ < invalid_repeat_ns_) {
+  if ((!late && publishers_trusted()) || now_ns - last_invalid_ns_ < invalid_repeat_ns_) {
     return std::nullopt;
   }
   mcu_link::EstimateMessage out;
@@ -167,8 +182,8 @@ std::optional<mcu_link::EstimateMessage> DownlinkGate::on_tick(std::int64_t now_
   if (late) {
     out.invalid_reasons |= ever_paired_ ? mcu_link::kInvalidEstimateLate : mcu_link::kInvalidNoEstimateYet;
   }
-  if (!publishers_alive_) {
-    out.invalid_reasons |= mcu_link::kInvalidPublisherLost;
+  if (!publishers_trusted()) {
+    out.invalid_reasons |= mcu_link::kInvalidPublisherUntrusted;
   }
   count_invalid(out, now_ns);
   return out;

@@ -57,6 +57,13 @@ void check_estimate_lifespans(service::DdsSession& session, const std::string& p
   }
 }
 
+WriterId writer_id(const service::fdds::InstanceHandle_t& handle) {
+  WriterId id{};
+  const std::uint8_t* bytes = handle.value;
+  std::copy(bytes, bytes + id.size(), id.begin());
+  return id;
+}
+
 }  // namespace
 
 std::unique_ptr<mcu_link::ByteLink> open_link(const BridgeConfig& config) {
@@ -81,14 +88,14 @@ SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLi
       label_writer_(session_, topics::kModeLabel, profiles::kLabelWriter),
       phase_reader_(
           session_, topics::kPhase, profiles::kEstimateReader,
-          {.on_sample = [this](const msg::GaitPhaseEstimate& e, const service::fdds::SampleInfo&) { on_phase(e); },
+          {.on_sample = [this](const msg::GaitPhaseEstimate& e, const service::fdds::SampleInfo& i) { on_phase(e, i); },
            .on_deadline_missed = {},
-           .on_liveliness_changed = [this](std::int32_t alive) { on_liveliness(EstimateTopic::Phase, alive); }}),
+           .on_writer_change = [this](const service::WriterChange& c) { on_writer_change(EstimateTopic::Phase, c); }}),
       mode_reader_(
           session_, topics::kMode, profiles::kEstimateReader,
-          {.on_sample = [this](const msg::ModeEstimate& e, const service::fdds::SampleInfo&) { on_mode(e); },
+          {.on_sample = [this](const msg::ModeEstimate& e, const service::fdds::SampleInfo& i) { on_mode(e, i); },
            .on_deadline_missed = {},
-           .on_liveliness_changed = [this](std::int32_t alive) { on_liveliness(EstimateTopic::Mode, alive); }}),
+           .on_writer_change = [this](const service::WriterChange& c) { on_writer_change(EstimateTopic::Mode, c); }}),
       status_(
           session_, "sensor_bridge", "", [this] { return snapshot(); }, config_.common.status_period) {
   const std::string& profiles_file = config_.common.dds.profiles_file;
@@ -105,7 +112,7 @@ std::map<std::uint8_t, SensorBridge::Device> SensorBridge::make_devices(const Br
   for (const DeviceConfig& d : config.devices) {
     Device device{&d, UplinkChecker(d), DownlinkGate(d.index, config.downlink, config.estimate_bounds, now),
                   core::online::SampleRateMonitor(config.downlink.sample_rate_hz)};
-    device.gate.set_publishers_alive(false);  // until DDS reports both estimate writers alive
+    device.gate.set_publishers_alive(false);  // until both estimate writers are followed
     devices.emplace(d.index, std::move(device));
   }
   return devices;
@@ -119,9 +126,15 @@ SensorBridge::~SensorBridge() {
 
 void SensorBridge::run(service::ShutdownSignal& stop) {
   spdlog::info("link: {}", link_->describe());
+  if (config_.udp && !config_.udp->mcu) {
+    spdlog::warn(
+        "link.udp.mcu is not set: datagrams from any sender are taken for the MCU's (development only; "
+        "docs/security.md)");
+  }
   std::array<std::uint8_t, 4096> buffer{};
   bool was_up = false;
   std::uint64_t rejected_before = 0;
+  std::uint64_t foreign_before = 0;
   while (!stop.requested()) {
     const mcu_link::ReadResult result = link_->read(buffer, std::chrono::milliseconds(100));
     if (result.link_up != was_up) {
@@ -132,6 +145,13 @@ void SensorBridge::run(service::ShutdownSignal& stop) {
         std::lock_guard lock(mutex_);
         warnings_.warn_now("link down: " + link_->describe() + "; reconnecting");
       }
+    }
+    if (link_->foreign_datagrams() != foreign_before) {
+      foreign_before = link_->foreign_datagrams();
+      std::lock_guard lock(mutex_);
+      warnings_.warn(foreign_log_, "datagram from " + link_->last_foreign_sender() +
+                                       ", which is not the MCU (link.udp.mcu): dropped (" +
+                                       std::to_string(foreign_before) + " so far)");
     }
     decoder_.feed(std::span<const std::uint8_t>(buffer.data(), result.bytes));
     if (decoder_.counters().rejected_frames() != rejected_before) {
@@ -301,11 +321,12 @@ void SensorBridge::handle(const mcu_link::EstimateMessage&) {
   warnings_.warn(value_log_, "the MCU sent a downlink (estimate) message upstream: dropped");
 }
 
-void SensorBridge::on_phase(const msg::GaitPhaseEstimate& e) {
+void SensorBridge::on_phase(const msg::GaitPhaseEstimate& e, const service::fdds::SampleInfo& info) {
   std::optional<mcu_link::EstimateMessage> out;
   {
     std::lock_guard lock(mutex_);
-    if (Device* device = device_by_id(e.device_id().to_string())) {
+    Device* device = device_by_id(e.device_id().to_string());
+    if (device != nullptr && from_followed_writer(EstimateTopic::Phase, device->config->device_id, info)) {
       out = device->gate.on_phase(phase_part(e), monotonic_ns());
       warn_if_implausible(out);
     }
@@ -313,11 +334,12 @@ void SensorBridge::on_phase(const msg::GaitPhaseEstimate& e) {
   send(out);
 }
 
-void SensorBridge::on_mode(const msg::ModeEstimate& e) {
+void SensorBridge::on_mode(const msg::ModeEstimate& e, const service::fdds::SampleInfo& info) {
   std::optional<mcu_link::EstimateMessage> out;
   {
     std::lock_guard lock(mutex_);
-    if (Device* device = device_by_id(e.device_id().to_string())) {
+    Device* device = device_by_id(e.device_id().to_string());
+    if (device != nullptr && from_followed_writer(EstimateTopic::Mode, device->config->device_id, info)) {
       out = device->gate.on_mode(mode_part(e), monotonic_ns());
       warn_if_implausible(out);
     }
@@ -334,17 +356,74 @@ void SensorBridge::warn_if_implausible(const std::optional<mcu_link::EstimateMes
   }
 }
 
-void SensorBridge::on_liveliness(EstimateTopic topic, std::int32_t alive_count) {
-  const char* topic_name = topic == EstimateTopic::Phase ? topics::kPhase : topics::kMode;
-  std::lock_guard lock(mutex_);
-  (topic == EstimateTopic::Phase ? phase_alive_ : mode_alive_) = alive_count > 0;
-  if (alive_count == 0) {
-    warnings_.warn_now(std::string("lost the ") + topic_name + " publisher: downlink invalid until it is back");
-  } else {
-    spdlog::info("{} publisher alive", topic_name);
+const char* SensorBridge::topic_name(EstimateTopic topic) {
+  return topic == EstimateTopic::Phase ? topics::kPhase : topics::kMode;
+}
+
+bool SensorBridge::from_followed_writer(EstimateTopic topic, const std::string& device_id,
+                                        const service::fdds::SampleInfo& info) {
+  const EstimateWriters::Sample sample = writers_of(topic).on_sample(device_id, writer_id(info.publication_handle));
+  if (sample == EstimateWriters::Sample::kFollowed) {
+    return true;
   }
+  update_publisher_state();
+  if (sample == EstimateWriters::Sample::kAdopted) {
+    spdlog::info("{}: following the {} publisher {}", device_id, topic_name(topic),
+                 service::guid_text(info.publication_handle));
+    return true;
+  }
+  warnings_.warn(intruder_log_, std::string("ALARM: a second publisher on ") + topic_name(topic) + " for " + device_id +
+                                    " (" + service::guid_text(info.publication_handle) +
+                                    "): its estimates are dropped and the downlink is invalid while both are alive");
+  return false;
+}
+
+void SensorBridge::on_writer_change(EstimateTopic topic, const service::WriterChange& change) {
+  using Kind = service::WriterChange::Kind;
+  std::lock_guard lock(mutex_);
+  EstimateWriters& writers = writers_of(topic);
+  const WriterId id = writer_id(change.writer);
+  std::vector<std::string> followed_before;
+  for (const auto& [index, device] : devices_) {
+    if (writers.followed_alive(device.config->device_id)) {
+      followed_before.push_back(device.config->device_id);
+    }
+  }
+  switch (change.kind) {
+    case Kind::kMatched:
+      writers.matched(id);
+      break;
+    case Kind::kUnmatched:
+      writers.unmatched(id);
+      break;
+    case Kind::kAlive:
+      writers.liveliness_regained(id);
+      break;
+    case Kind::kNotAlive:
+      writers.liveliness_lost(id);
+      break;
+  }
+  for (const std::string& device_id : followed_before) {
+    if (!writers.followed_alive(device_id)) {
+      warnings_.warn_now(device_id + ": lost the " + topic_name(topic) +
+                         " publisher: downlink invalid until it or its successor is back");
+    }
+  }
+  update_publisher_state();
+}
+
+bool SensorBridge::followed_alive(const std::string& device_id) const {
+  return phase_writers_.followed_alive(device_id) && mode_writers_.followed_alive(device_id);
+}
+
+bool SensorBridge::intruded(const std::string& device_id) const {
+  return phase_writers_.intruded(device_id) || mode_writers_.intruded(device_id);
+}
+
+void SensorBridge::update_publisher_state() {
   for (auto& [index, device] : devices_) {
-    device.gate.set_publishers_alive(phase_alive_ && mode_alive_);
+    device.gate.set_publishers_alive(followed_alive(device.config->device_id));
+    device.gate.set_publisher_alarm(intruded(device.config->device_id));
   }
 }
 
@@ -393,15 +472,23 @@ service::StatusSnapshot SensorBridge::snapshot() {
   const mcu_link::DecoderCounters decoded = decoder_.counters();
   s.samples_in = counters_.imu_frames;
   s.samples_out = counters_.imu_published;
+  std::lock_guard lock(mutex_);
+  std::uint64_t unknown_sample_estimates = 0;
+  bool publishers_trusted = true;
+  for (const auto& [index, device] : devices_) {
+    unknown_sample_estimates += device.gate.unknown_sample_estimates();
+    const std::string& id = device.config->device_id;
+    publishers_trusted = publishers_trusted && followed_alive(id) && !intruded(id);
+  }
   s.samples_rejected = decoded.rejected_frames() + counters_.unknown_device_frames + counters_.duplicate_samples +
-                       counters_.invalid_values;
+                       counters_.invalid_values + unknown_sample_estimates + phase_writers_.intruder_samples() +
+                       mode_writers_.intruder_samples() + link_->foreign_datagrams();
   s.sequence_gaps = counters_.sequence_gaps;
   s.deadline_misses = phase_reader_.counters().deadline_misses + mode_reader_.counters().deadline_misses;
   const service::LatencySummary round_trip = round_trip_.take();
   s.latency_median_us = round_trip.median_us;
   s.latency_max_us = round_trip.max_us;
-  std::lock_guard lock(mutex_);
-  const bool healthy = !warnings_.any() && phase_alive_ && mode_alive_ && round_trip.count > 0;
+  const bool healthy = !warnings_.any() && publishers_trusted && round_trip.count > 0;
   s.state = counters_.imu_frames == 0 ? msg::SERVICE_STARTING : healthy ? msg::SERVICE_RUNNING : msg::SERVICE_DEGRADED;
   core::online::ReasonCounts invalid;
   for (const auto& [index, device] : devices_) {

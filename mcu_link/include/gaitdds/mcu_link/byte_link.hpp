@@ -43,6 +43,10 @@ class ByteLink {
   [[nodiscard]] virtual std::uint64_t reconnects() const = 0;
   // "serial /dev/ttyACM0 @ 921600" / "udp 0.0.0.0:5600 → 127.0.0.1:5601"
   [[nodiscard]] virtual std::string describe() const = 0;
+  // Datagrams dropped because they came from another sender than the MCU
+  // (a link that has senders), and the last such sender, "ADDR:PORT".
+  [[nodiscard]] virtual std::uint64_t foreign_datagrams() const { return 0; }
+  [[nodiscard]] virtual std::string last_foreign_sender() const { return {}; }
 };
 
 }  // namespace gaitdds::mcu_link

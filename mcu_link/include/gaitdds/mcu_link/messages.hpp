@@ -60,7 +60,8 @@ struct ModeButtonMessage {
 inline constexpr std::uint16_t kInvalidNoEstimateYet = 0x0001;   // nothing received since start
 inline constexpr std::uint16_t kInvalidEstimateLate = 0x0002;    // no new estimate within the deadline
 inline constexpr std::uint16_t kInvalidEstimateTooOld = 0x0004;  // its source sample is older than the lifespan
-inline constexpr std::uint16_t kInvalidPublisherLost = 0x0008;   // an estimating service lost liveliness
+inline constexpr std::uint16_t kInvalidPublisherUntrusted =
+    0x0008;  // an estimating service lost liveliness, or a second writer publishes
 inline constexpr std::uint16_t kInvalidStatusNotValid = 0x0010;  // the services themselves say not valid
 inline constexpr std::uint16_t kInvalidInputFault = 0x0020;      // the source sample was flagged by the bridge
 inline constexpr std::uint16_t kInvalidSuperseded = 0x0040;      // a newer sample was already answered

@@ -40,6 +40,9 @@ struct DdsOptions {
   std::string security_role;
 };
 
+// A writer's or reader's GUID as Fast DDS tools print it ("01.0f.…|0.0.1.3").
+[[nodiscard]] std::string guid_text(const fdds::InstanceHandle_t& handle);
+
 // Loads a profiles file into the process-wide Fast DDS factory; throws
 // StartupError naming the file when Fast DDS rejects it (Fast DDS itself
 // only logs the problem).

@@ -68,16 +68,16 @@ class InferenceService {
         imu_reader_(session_, topics::kImu, profiles::kImuReader,
                     {.on_sample = [this](const msg::ImuSample& s, const fdds::SampleInfo&) { on_imu(s); },
                      .on_deadline_missed = [this](const fdds::InstanceHandle_t&) { ++input_deadline_misses_; },
-                     .on_liveliness_changed = {}}),
+                     .on_writer_change = {}}),
         calibration_reader_(
             session_, topics::kCalibration, profiles::kLatchedReader,
             {.on_sample = [this](const msg::Calibration& c, const fdds::SampleInfo& info) { on_calibration(c, info); },
              .on_deadline_missed = {},
-             .on_liveliness_changed = {}}),
+             .on_writer_change = {}}),
         mode_label_reader_(session_, topics::kModeLabel, profiles::kLabelReader,
                            {.on_sample = [this](const msg::ModeLabel& l, const fdds::SampleInfo&) { on_label(l); },
                             .on_deadline_missed = {},
-                            .on_liveliness_changed = {}}),
+                            .on_writer_change = {}}),
         status_(
             session_, Output::kServiceName, engine_.model().model_id, [this] { return snapshot(); },
             config.common.status_period) {

@@ -23,14 +23,21 @@ struct ReaderCounters {
   std::atomic<std::uint64_t> incompatible_qos{0};
 };
 
+// A writer of the reader's topic appeared, went, or lost or regained its
+// liveliness.
+struct WriterChange {
+  enum class Kind { kMatched, kUnmatched, kAlive, kNotAlive };
+  Kind kind;
+  fdds::InstanceHandle_t writer;
+};
+
 // What the owner of a reader wants to hear. All callbacks run on the
 // reader's Fast DDS listener thread; unset ones are skipped.
 template <typename T>
 struct ReaderCallbacks {
   std::function<void(const T&, const fdds::SampleInfo&)> on_sample;
   std::function<void(const fdds::InstanceHandle_t&)> on_deadline_missed;
-  // alive_count = writers currently alive; called when a writer is lost or regained.
-  std::function<void(std::int32_t alive_count)> on_liveliness_changed;
+  std::function<void(const WriterChange&)> on_writer_change;
 };
 
 // A DataReader for one topic type, created from an XML profile, that hands
@@ -44,8 +51,9 @@ class TypedReader {
     reader_ = session.subscriber().create_datareader_with_profile(session.topic<PubSubType>(topic_name), profile,
                                                                   &listener_, fdds::StatusMask::all());
     if (reader_ == nullptr) {
-      throw StartupError("cannot create the " + topic_name + " reader from QoS profile '" + profile +
-                         "' (is deploy/qos/gaitdds_profiles.xml loaded?)");
+      throw StartupError(
+          "cannot create the " + topic_name + " reader from QoS profile '" + profile +
+          "' (is deploy/qos/gaitdds_profiles.xml loaded? with DDS Security: do the permissions allow it?)");
     }
   }
   ~TypedReader() {
@@ -75,6 +83,10 @@ class TypedReader {
     }
     void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) override {
       owner_.counters_.matched_writers = status.current_count;
+      if (status.current_count_change != 0) {
+        owner_.tell(status.current_count_change > 0 ? WriterChange::Kind::kMatched : WriterChange::Kind::kUnmatched,
+                    status.last_publication_handle);
+      }
     }
     void on_requested_deadline_missed(fdds::DataReader*, const fdds::RequestedDeadlineMissedStatus& status) override {
       ++owner_.counters_.deadline_misses;
@@ -84,8 +96,10 @@ class TypedReader {
     }
     void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) override {
       owner_.counters_.alive_writers = status.alive_count;
-      if (owner_.callbacks_.on_liveliness_changed) {
-        owner_.callbacks_.on_liveliness_changed(status.alive_count);
+      if (status.alive_count_change > 0) {
+        owner_.tell(WriterChange::Kind::kAlive, status.last_publication_handle);
+      } else if (status.not_alive_count_change > 0) {
+        owner_.tell(WriterChange::Kind::kNotAlive, status.last_publication_handle);
       }
     }
     void on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& status) override {
@@ -101,6 +115,12 @@ class TypedReader {
    private:
     TypedReader& owner_;
   };
+
+  void tell(WriterChange::Kind kind, const fdds::InstanceHandle_t& writer) {
+    if (callbacks_.on_writer_change) {
+      callbacks_.on_writer_change(WriterChange{kind, writer});
+    }
+  }
 
   DdsSession& session_;
   Listener listener_;

@@ -52,8 +52,9 @@ class TypedWriter {
     writer_ = session.publisher().create_datawriter_with_profile(session.topic<PubSubType>(topic_name), profile,
                                                                  &listener_, fdds::StatusMask::all());
     if (writer_ == nullptr) {
-      throw StartupError("cannot create the " + topic_name + " writer from QoS profile '" + profile +
-                         "' (is deploy/qos/gaitdds_profiles.xml loaded?)");
+      throw StartupError(
+          "cannot create the " + topic_name + " writer from QoS profile '" + profile +
+          "' (is deploy/qos/gaitdds_profiles.xml loaded? with DDS Security: do the permissions allow it?)");
     }
   }
   ~TypedWriter() { session_.publisher().delete_datawriter(writer_); }

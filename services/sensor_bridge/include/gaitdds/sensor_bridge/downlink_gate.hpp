@@ -38,17 +38,20 @@ struct SampleCondition {
 // ns), so every rule is testable. The rules (docs/services.md):
 //  * an estimate goes down when the phase and the mode for the same sample
 //    have both arrived, in whichever order — exactly one frame per sample;
+//  * an estimate for a sample the bridge did not receive from the MCU (in
+//    the last kHistory samples) is counted and dropped: it changes nothing;
 //  * an answer completed after a newer sample's is never valid (superseded):
 //    the MCU must not step back to an older estimate;
 //  * it is valid only if both services said valid, both halves pass the
 //    plausibility checks again here (the gate does not trust the wire), the
 //    slope does not contradict the mode (mode_slope_disagreement), its
-//    source sample is not older than max_age, both publishers are alive, the
+//    source sample is not older than max_age, both followed publishers are
+//    alive and no second publisher writes for this device, the
 //    bridge did not flag the source sample, the MCU's sample rate was the
 //    models' when it arrived, and no sample of its window (the last
 //    window_samples) was saturated;
-//  * if no pair arrives for longer than the deadline, or a publisher lost
-//    liveliness, an invalid frame goes down every invalid_repeat.
+//  * if no pair arrives for longer than the deadline, or a publisher is lost
+//    or duplicated, an invalid frame goes down every invalid_repeat.
 class DownlinkGate {
  public:
   DownlinkGate(std::uint8_t device_index, const DownlinkTiming& timing, const core::online::EstimateBounds& bounds,
@@ -59,6 +62,8 @@ class DownlinkGate {
   std::optional<mcu_link::EstimateMessage> on_phase(const PhasePart& phase, std::int64_t now_ns);
   std::optional<mcu_link::EstimateMessage> on_mode(const ModePart& mode, std::int64_t now_ns);
   void set_publishers_alive(bool alive) { publishers_alive_ = alive; }
+  // Another writer publishes estimates for this device (EstimateWriters).
+  void set_publisher_alarm(bool alarm) { publisher_alarm_ = alarm; }
   // The MCU started counting afresh (reset): older sequence numbers no
   // longer supersede new ones.
   void restart_sequence();
@@ -67,6 +72,8 @@ class DownlinkGate {
 
   [[nodiscard]] std::uint64_t valid_sent() const { return valid_sent_; }
   [[nodiscard]] std::uint64_t invalid_sent() const { return invalid_sent_; }
+  // Estimates dropped because the bridge never received their source sample.
+  [[nodiscard]] std::uint64_t unknown_sample_estimates() const { return unknown_sample_estimates_; }
   // Invalid frames per reason: index i counts frames with bit 1 << i.
   [[nodiscard]] const std::array<std::uint64_t, 16>& invalid_by_reason() const { return invalid_by_reason_.counts(); }
 
@@ -92,6 +99,8 @@ class DownlinkGate {
   void count_invalid(const mcu_link::EstimateMessage& frame, std::int64_t now_ns);
   Pending& pending_for(std::uint32_t seq);
   [[nodiscard]] const Received* received(std::uint32_t seq) const;
+  [[nodiscard]] bool answers_received_sample(std::uint32_t seq);
+  [[nodiscard]] bool publishers_trusted() const { return publishers_alive_ && !publisher_alarm_; }
 
   static constexpr std::size_t kHistory = 1024;  // 5 s at 200 Hz
   static constexpr std::size_t kPending = 32;    // how far the two services may drift apart (160 ms)
@@ -107,6 +116,8 @@ class DownlinkGate {
   std::int64_t last_invalid_ns_ = INT64_MIN / 2;
   bool ever_paired_ = false;
   bool publishers_alive_ = true;
+  bool publisher_alarm_ = false;
+  std::uint64_t unknown_sample_estimates_ = 0;
   std::uint64_t valid_sent_ = 0;
   std::uint64_t invalid_sent_ = 0;
   core::online::ReasonCounts invalid_by_reason_;

@@ -14,6 +14,7 @@
 #include "gaitdds/mcu_link/frame_codec.hpp"
 #include "gaitdds/sensor_bridge/bridge_config.hpp"
 #include "gaitdds/sensor_bridge/downlink_gate.hpp"
+#include "gaitdds/sensor_bridge/estimate_writers.hpp"
 #include "gaitdds/sensor_bridge/uplink_checker.hpp"
 #include "gaitdds/service/latency_window.hpp"
 #include "gaitdds/service/service_warnings.hpp"
@@ -70,13 +71,24 @@ class SensorBridge {
   void handle(const mcu_link::FootForceMessage& m);
   void handle(const mcu_link::ModeButtonMessage& m);
   void handle(const mcu_link::EstimateMessage& m);
-  void on_phase(const msg::GaitPhaseEstimate& estimate);
-  void on_mode(const msg::ModeEstimate& estimate);
+  void on_phase(const msg::GaitPhaseEstimate& estimate, const service::fdds::SampleInfo& info);
+  void on_mode(const msg::ModeEstimate& estimate, const service::fdds::SampleInfo& info);
   // Under mutex_: a rate-limited warning naming the checks an estimate failed.
   void warn_if_implausible(const std::optional<mcu_link::EstimateMessage>& frame);
   void report_rate(const Device& device, std::uint32_t seq, bool rate_ok);
   enum class EstimateTopic { Phase, Mode };
-  void on_liveliness(EstimateTopic topic, std::int32_t alive_count);
+  static const char* topic_name(EstimateTopic topic);
+  EstimateWriters& writers_of(EstimateTopic topic) {
+    return topic == EstimateTopic::Phase ? phase_writers_ : mode_writers_;
+  }
+  // Under mutex_: whether a sample from `info`'s writer may reach the gate.
+  bool from_followed_writer(EstimateTopic topic, const std::string& device_id, const service::fdds::SampleInfo& info);
+  void on_writer_change(EstimateTopic topic, const service::WriterChange& change);
+  // Under mutex_: both followed writers of the device alive / a second writer of either alive.
+  [[nodiscard]] bool followed_alive(const std::string& device_id) const;
+  [[nodiscard]] bool intruded(const std::string& device_id) const;
+  // Under mutex_: each gate told whether its device's publishers are trusted.
+  void update_publisher_state();
   void watchdog_loop();
   void send(const std::optional<mcu_link::EstimateMessage>& message);
   Device* device_by_index(std::uint8_t index);
@@ -91,10 +103,11 @@ class SensorBridge {
 
   std::mutex mutex_;  // devices_ (gates), liveliness, warnings_
   std::map<std::uint8_t, Device> devices_;
-  bool phase_alive_ = false;
-  bool mode_alive_ = false;
+  EstimateWriters phase_writers_;
+  EstimateWriters mode_writers_;
   service::ServiceWarnings warnings_;
-  service::RateLimitedLog decode_log_, sequence_log_, device_log_, value_log_, check_log_, rate_log_;
+  service::RateLimitedLog decode_log_, sequence_log_, device_log_, value_log_, check_log_, rate_log_, intruder_log_,
+      foreign_log_;
 
   service::DdsSession session_;
   service::TypedWriter<msg::ImuSample, msg::ImuSamplePubSubType> imu_writer_;

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+
+namespace gaitdds::sensor_bridge {
+
+// A DDS writer's 16-byte GUID (Fast DDS's publication handle).
+using WriterId = std::array<std::uint8_t, 16>;
+
+// What the bridge trusts on one estimate topic (gait/phase or gait/mode),
+// per device: the writer it follows, and whether another writer is
+// publishing for the same device — which, security or not, is never how
+// gaitdds runs (one estimator, one classifier per device), so it is an
+// alarm: a forger, a misconfigured second service, or a bug. No DDS: the
+// reader's events and samples are passed in.
+//
+// The followed writer is the first that writes for a device; another one is
+// adopted only once the followed writer is gone (unmatched or its liveliness
+// lost), as after a restart. Without DDS Security a forger that appears
+// after the real service died cannot be told from its restart: that is what
+// the security layer is for (docs/security.md).
+class EstimateWriters {
+ public:
+  void matched(const WriterId& writer);
+  void unmatched(const WriterId& writer);
+  void liveliness_lost(const WriterId& writer);
+  void liveliness_regained(const WriterId& writer);
+
+  enum class Sample { kFollowed, kAdopted, kIntruder };
+  // A sample for `device` from `writer`: only kFollowed and kAdopted ones
+  // may reach the downlink gate.
+  Sample on_sample(const std::string& device, const WriterId& writer);
+
+  // The followed writer of `device` is alive (false before any sample).
+  [[nodiscard]] bool followed_alive(const std::string& device) const;
+  // Another alive writer published for `device` while its followed one is alive.
+  [[nodiscard]] bool intruded(const std::string& device) const;
+  [[nodiscard]] std::uint64_t intruder_samples() const { return intruder_samples_; }
+
+ private:
+  [[nodiscard]] bool alive(const WriterId& writer) const;
+  struct PerDevice {
+    std::optional<WriterId> followed;
+    std::set<WriterId> intruders;
+  };
+  std::set<WriterId> matched_;
+  std::set<WriterId> not_alive_;
+  std::map<std::string, PerDevice> devices_;
+  std::uint64_t intruder_samples_ = 0;
+};
+
+}  // namespace gaitdds::sensor_bridge
