@@ -37,8 +37,10 @@ using SignedDocument = std::unique_ptr<PKCS7, Deleter<PKCS7_free>>;
 }
 
 Bio open_file(const fs::path& file) {
-  if (!fs::is_regular_file(file)) {
-    refuse(file, "DDS Security file not found (deploy/security/make-identities.sh makes it)");
+  std::error_code error;
+  if (!fs::is_regular_file(file, error)) {
+    refuse(file, error ? "cannot be read by this user: " + error.message()
+                       : "DDS Security file not found (deploy/security/make-identities.sh makes it)");
   }
   Bio bio(BIO_new_file(file.c_str(), "rb"));
   if (!bio) {
