@@ -2,7 +2,7 @@
 # End-to-end latency and memory of the live pipeline, against a bare Fast DDS
 # round trip measured in the same run (docs: README "End-to-end latency").
 #
-#   bench/latency/run.sh [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--work DIR]
+#   bench/latency/run.sh [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--secure [--protection KIND]] [--work DIR]
 #
 # 1. Reference: gait-latency ping (the bridge's part) publishes gait/imu at
 #    200 Hz; two gait-latency echo processes (the estimator's and the
@@ -19,7 +19,11 @@
 # --two-hosts puts the bridge side (ping, bridge, MCUs) and the companion side
 # (echoes, estimator, classifier, recorder) in two network namespaces joined by
 # a veth pair (needs root). --realtime-priority runs every process of both
-# parts under SCHED_FIFO at priority P (chrt; needs root). Prints one table;
+# parts under SCHED_FIFO at priority P (chrt; needs root). --secure measures
+# 1.-2. twice in the same run, open and then with DDS Security (identities
+# made in --work with the governance of --protection KIND, default payload;
+# each process with the identity of the service it is or stands for), and
+# prints both and their ratios. Prints one table per mode;
 # the raw logs stay in --work.
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/../.." && pwd)
@@ -28,14 +32,18 @@ SECONDS_TO_RUN=60
 TWO_HOSTS=0
 REALTIME=()
 WORK=/tmp/gaitdds-latency
+MODES=(open)
+PROTECTION=payload
 while [[ $# -gt 0 ]]; do
   case $1 in
     --build-dir) BUILD_DIR=$(cd "$2" && pwd); shift 2 ;;
     --seconds) SECONDS_TO_RUN=$2; shift 2 ;;
     --two-hosts) TWO_HOSTS=1; shift ;;
     --realtime-priority) REALTIME=(chrt -f "$2"); shift 2 ;;
+    --secure) MODES=(open secure); shift ;;
+    --protection) PROTECTION=$2; shift 2 ;;
     --work) WORK=$2; shift 2 ;;
-    *) echo "usage: $0 [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--work DIR]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--secure [--protection KIND]] [--work DIR]" >&2; exit 2 ;;
   esac
 done
 [[ $SECONDS_TO_RUN =~ ^[0-9]+$ && $SECONDS_TO_RUN -ge 10 ]] || { echo "run.sh: --seconds must be an integer >= 10" >&2; exit 2; }
@@ -44,7 +52,7 @@ for program in "$LATENCY" "$BUILD_DIR/bench/bench_inference" "$BUILD_DIR/service
   [[ -x $program ]] || { echo "run.sh: $program not built (cmake --build $BUILD_DIR)" >&2; exit 2; }
 done
 rm -rf "$WORK"
-mkdir -p "$WORK"
+mkdir -p -m 700 "$WORK"
 DOMAIN=71
 PROFILES=$SOURCE_DIR/deploy/qos/gaitdds_profiles.xml
 "$SOURCE_DIR/deploy/copy-configs.sh" "$WORK" "$DOMAIN"
@@ -83,18 +91,6 @@ wait_for_log() {  # NAME TEXT
 }
 stop() { kill -TERM "${!1}" 2> /dev/null || true; wait "${!1}" 2> /dev/null || true; }
 
-echo "== reference: bare Fast DDS round trip, ${SECONDS_TO_RUN} s at 200 Hz"
-start echo_phase companion "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" echo --reply phase
-start echo_mode companion "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" echo --reply mode
-wait_for_log echo_phase answering
-wait_for_log echo_mode answering
-"${bridge_side[@]}" "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" ping --seconds "$SECONDS_TO_RUN" \
-  > "$WORK/ping.log" 2>&1 || { cat "$WORK/ping.log"; exit 1; }
-stop PID_echo_phase
-stop PID_echo_mode
-reference=$(grep '^reference:' "$WORK/ping.log")
-
-echo "== pipeline: two devices, ${SECONDS_TO_RUN} s of walking at 200 Hz each"
 walk_s=$((SECONDS_TO_RUN + 6))
 "$BUILD_DIR/tools/gait-sim/gait-sim" --out "$WORK/walk.csv" --seed 11 --stride-s 1.08 \
   --sequence "NW:2,LW:$((walk_s / 3)),SA:$((walk_s / 6)),LW:$((walk_s / 6)),SD:$((walk_s / 6)),LW:$((walk_s / 6))" > /dev/null
@@ -122,67 +118,124 @@ for device in 0 1; do
     "$device" "$name" >> "$WORK/sensor_bridge.yaml"
 done
 sed -n '/^downlink:/,$p' "$SOURCE_DIR/deploy/config/sensor_bridge.yaml" >> "$WORK/sensor_bridge.yaml"
-start estimator companion "$BUILD_DIR/services/estimator/estimator" -c "$WORK/estimator.yaml" \
-  --calibration-file "$WORK/calibration.yaml"
-start classifier companion "$BUILD_DIR/services/classifier/classifier" -c "$WORK/classifier.yaml"
-start recorder companion "$BUILD_DIR/services/recorder/recorder" -c "$WORK/recorder.yaml"
-start bridge bridge "$BUILD_DIR/services/sensor_bridge/sensor_bridge" -c "$WORK/sensor_bridge.yaml"
-for service in estimator classifier recorder; do wait_for_log "$service" "running"; done
-wait_for_log bridge "link"
-start_delay_s=3
-for device in 0 1; do
-  start "mcu$device" bridge "$BUILD_DIR/tools/gait-mcu-sim/gait-mcu-sim" --udp-bridge "$bridge_address:5600" \
-    --recording "$WORK/walk.csv" --device-index "$device" --start-delay-s "$start_delay_s" --linger-s 0.5 \
-    --print-every-s 0 --uplink-log "$WORK/uplink$device.csv" --downlink-log "$WORK/downlink$device.csv"
-done
-# The walking window: from 4 s into the walk (standing, window filling) for S s.
-sleep $((start_delay_s + 4))
-start status bridge "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" status --seconds "$SECONDS_TO_RUN"
-wait "$PID_status" || true
-rss=""
-for service in bridge estimator classifier recorder; do
-  pid_var=PID_$service
-  # The service's own process (the launcher of `ip netns exec` execs it).
-  rss+="$service $(awk '/^VmRSS:/ { printf "%.1f MiB (%d kB)", $2 / 1024, $2 }' "/proc/${!pid_var}/status" 2> /dev/null ||
-    echo "unknown (exited)"); "
-done
-wait "$PID_mcu0" "$PID_mcu1" || true
-for service in bridge estimator classifier recorder; do stop "PID_$service"; done
+if [[ ${#MODES[@]} -gt 1 ]]; then
+  "$SOURCE_DIR/deploy/security/make-identities.sh" "$WORK/identities" --days 1 --protection "$PROTECTION" \
+    > "$WORK/identities.log"
+fi
 
-# Per-sample median (the benchmark's median_us counter) of the median repetition.
+# compute_us: per-sample median (the benchmark's median_us counter) of the median repetition.
 compute_us=$("$BUILD_DIR/bench/bench_inference" --benchmark_filter='BM_FeaturesAndBothNetworksPerSample$' \
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true 2> /dev/null |
   awk '$1 ~ /_median$/ { for (i = 1; i <= NF; i++) if (sub(/^median_us=/, "", $i)) print $i }')
 
-# Answers of both devices in the walking window: S s from 4 s into the walk.
-window_start_ns=$(awk -F, 'NR == 2 { printf "%.0f", $1 + 4e9 }' "$WORK/downlink0.csv")
-window_end_ns=$(awk -v from="$window_start_ns" -v s="$SECONDS_TO_RUN" 'BEGIN { printf "%.0f", from + s * 1e9 }')
-awk -F, -v from="$window_start_ns" -v to="$window_end_ns" 'FNR > 1 && $1 >= from && $1 < to && $3 == 1 { print $12 }' \
-  "$WORK/downlink0.csv" "$WORK/downlink1.csv" | sort -n > "$WORK/pipeline-age-us.txt"
-invalid=$(awk -F, -v from="$window_start_ns" -v to="$window_end_ns" 'FNR > 1 && $1 >= from && $1 < to && $3 != 1 { n++ } END { print n + 0 }' \
-  "$WORK/downlink0.csv" "$WORK/downlink1.csv")
-pipeline=$(awk -v invalid="$invalid" '{ v[NR] = $1 }
-  function at(q) { i = int(NR * q); if (i < NR * q) i++; return v[i < 1 ? 1 : i] }
-  END { printf "%d valid answers, median %d us, p99 %d us, p99.9 %d us, max %d us; invalid answers %d",
-          NR, at(0.5), at(0.99), at(0.999), v[NR], invalid }' "$WORK/pipeline-age-us.txt")
-# The simulated MCUs are processes on the same VM: when one of them is
-# descheduled, samples stop and every deadline downstream trips, correctly.
-mcu_stalls=$(awk -F, -v from="$window_start_ns" -v to="$window_end_ns" 'FNR == 1 { prev = 0 }
-  FNR > 1 && $10 >= from && $10 < to { if (prev > 0 && $10 - prev > 10e6) { n++ } if (prev > 0 && $10 - prev > worst) worst = $10 - prev; prev = $10 }
-  END { printf "%d sends more than 10 ms after the previous one (longest %.1f ms)", n, worst / 1e6 }' \
-  "$WORK/uplink0.csv" "$WORK/uplink1.csv")
-misses=$(grep '^deadline misses:' "$WORK/status.log" | sed 's/^deadline misses: //' | paste -sd, - | sed 's/,/, /g')
+# measure MODE: 1. and 2. of the header, open or secure; prints its table.
+measure() {
+  local mode=$1
+  local security=() latency_security=()
+  if [[ $mode == secure ]]; then
+    security=(--security-dir "$WORK/identities" --participant-profile gaitdds_participant_secure)
+    latency_security=(--security-dir "$WORK/identities")
+  fi
+  echo "== $mode: reference, bare Fast DDS round trip, ${SECONDS_TO_RUN} s at 200 Hz"
+  start echo_phase companion "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" "${latency_security[@]}" echo --reply phase
+  start echo_mode companion "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" "${latency_security[@]}" echo --reply mode
+  wait_for_log echo_phase answering
+  wait_for_log echo_mode answering
+  "${bridge_side[@]}" "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" "${latency_security[@]}" ping \
+    --seconds "$SECONDS_TO_RUN" > "$WORK/ping.log" 2>&1 || { cat "$WORK/ping.log"; exit 1; }
+  stop PID_echo_phase
+  stop PID_echo_mode
+  local reference
+  reference=$(grep '^reference:' "$WORK/ping.log")
 
-echo
-echo "setup: $([[ $TWO_HOSTS -eq 1 ]] && echo 'two network namespaces (veth)' || echo 'one host (loopback)'), $(nproc) cores, scheduling: ${REALTIME[*]:-default}"
-echo "bare Fast DDS two-hop $reference"
-echo "pipeline: $pipeline"
-echo "compute per sample (features + both networks): ${compute_us} us"
-echo "deadline misses in the ${SECONDS_TO_RUN} s window: $misses"
-echo "simulated MCUs in the window: $mcu_stalls"
-echo "resident memory after ${SECONDS_TO_RUN} s: $rss"
-awk -v ref="$reference" -v pipe="$pipeline" -v c="$compute_us" 'BEGIN {
-  match(ref, /median [0-9]+/); r = substr(ref, RSTART + 7, RLENGTH - 7)
-  match(pipe, /median [0-9]+/); p = substr(pipe, RSTART + 7, RLENGTH - 7)
-  printf "median ratio: pipeline / (bare two-hop + compute) = %d / (%d + %.1f) = %.2f (target <= 1.5)\n", p, r, c, p / (r + c)
-}'
+  echo "== $mode: pipeline, two devices, ${SECONDS_TO_RUN} s of walking at 200 Hz each"
+  start estimator companion "$BUILD_DIR/services/estimator/estimator" -c "$WORK/estimator.yaml" \
+    --calibration-file "$WORK/calibration.yaml" "${security[@]}"
+  start classifier companion "$BUILD_DIR/services/classifier/classifier" -c "$WORK/classifier.yaml" "${security[@]}"
+  start recorder companion "$BUILD_DIR/services/recorder/recorder" -c "$WORK/recorder.yaml" "${security[@]}"
+  start bridge bridge "$BUILD_DIR/services/sensor_bridge/sensor_bridge" -c "$WORK/sensor_bridge.yaml" "${security[@]}"
+  for service in estimator classifier recorder; do wait_for_log "$service" "running"; done
+  wait_for_log bridge "link"
+  start_delay_s=3
+  for device in 0 1; do
+    start "mcu$device" bridge "$BUILD_DIR/tools/gait-mcu-sim/gait-mcu-sim" --udp-bridge "$bridge_address:5600" \
+      --recording "$WORK/walk.csv" --device-index "$device" --start-delay-s "$start_delay_s" --linger-s 0.5 \
+      --print-every-s 0 --uplink-log "$WORK/uplink$device.csv" --downlink-log "$WORK/downlink$device.csv"
+  done
+  # The walking window: from 4 s into the walk (standing, window filling) for S s.
+  sleep $((start_delay_s + 4))
+  start status bridge "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" "${latency_security[@]}" status \
+    --seconds "$SECONDS_TO_RUN"
+  wait "$PID_status" || true
+  local rss="" cpu=""
+  for service in bridge estimator classifier recorder; do
+    pid_var=PID_$service
+    # The service's own process (the launcher of `ip netns exec` execs it).
+    rss+="$service $(awk '/^VmRSS:/ { printf "%.1f MiB (%d kB)", $2 / 1024, $2 }' "/proc/${!pid_var}/status" 2> /dev/null ||
+      echo "unknown (exited)"); "
+  done
+  for service in bridge estimator classifier recorder; do
+    pid_var=PID_$service
+    # CPU time since the service started (utime + stime, clock ticks) over its run.
+    cpu+="$service $(awk -v hz="$(getconf CLK_TCK)" '{ printf "%.1f s", ($14 + $15) / hz }' "/proc/${!pid_var}/stat" 2> /dev/null ||
+      echo "unknown"); "
+  done
+  wait "$PID_mcu0" "$PID_mcu1" || true
+  for service in bridge estimator classifier recorder; do stop "PID_$service"; done
+
+  # Answers of both devices in the walking window: S s from 4 s into the walk.
+  window_start_ns=$(awk -F, 'NR == 2 { printf "%.0f", $1 + 4e9 }' "$WORK/downlink0.csv")
+  window_end_ns=$(awk -v from="$window_start_ns" -v s="$SECONDS_TO_RUN" 'BEGIN { printf "%.0f", from + s * 1e9 }')
+  awk -F, -v from="$window_start_ns" -v to="$window_end_ns" 'FNR > 1 && $1 >= from && $1 < to && $3 == 1 { print $12 }' \
+    "$WORK/downlink0.csv" "$WORK/downlink1.csv" | sort -n > "$WORK/pipeline-age-us.txt"
+  invalid=$(awk -F, -v from="$window_start_ns" -v to="$window_end_ns" 'FNR > 1 && $1 >= from && $1 < to && $3 != 1 { n++ } END { print n + 0 }' \
+    "$WORK/downlink0.csv" "$WORK/downlink1.csv")
+  pipeline=$(awk -v invalid="$invalid" '{ v[NR] = $1 }
+    function at(q) { i = int(NR * q); if (i < NR * q) i++; return v[i < 1 ? 1 : i] }
+    END { printf "%d valid answers, median %d us, p99 %d us, p99.9 %d us, max %d us; invalid answers %d",
+            NR, at(0.5), at(0.99), at(0.999), v[NR], invalid }' "$WORK/pipeline-age-us.txt")
+  # The simulated MCUs are processes on the same VM: when one of them is
+  # descheduled, samples stop and every deadline downstream trips, correctly.
+  mcu_stalls=$(awk -F, -v from="$window_start_ns" -v to="$window_end_ns" 'FNR == 1 { prev = 0 }
+    FNR > 1 && $10 >= from && $10 < to { if (prev > 0 && $10 - prev > 10e6) { n++ } if (prev > 0 && $10 - prev > worst) worst = $10 - prev; prev = $10 }
+    END { printf "%d sends more than 10 ms after the previous one (longest %.1f ms)", n, worst / 1e6 }' \
+    "$WORK/uplink0.csv" "$WORK/uplink1.csv")
+  misses=$(grep '^deadline misses:' "$WORK/status.log" | sed 's/^deadline misses: //' | paste -sd, - | sed 's/,/, /g')
+
+  echo
+  echo "== $mode"
+  echo "setup: $([[ $TWO_HOSTS -eq 1 ]] && echo 'two network namespaces (veth)' || echo 'one host (loopback)'), $(nproc) cores, scheduling: ${REALTIME[*]:-default}"
+  echo "bare Fast DDS two-hop $reference"
+  echo "pipeline: $pipeline"
+  echo "compute per sample (features + both networks): ${compute_us} us"
+  echo "deadline misses in the ${SECONDS_TO_RUN} s window: $misses"
+  echo "simulated MCUs in the window: $mcu_stalls"
+  echo "resident memory after ${SECONDS_TO_RUN} s: $rss"
+  echo "CPU time of each service over its run: $cpu"
+  awk -v ref="$reference" -v pipe="$pipeline" -v c="$compute_us" 'BEGIN {
+    match(ref, /median [0-9]+/); r = substr(ref, RSTART + 7, RLENGTH - 7)
+    match(pipe, /median [0-9]+/); p = substr(pipe, RSTART + 7, RLENGTH - 7)
+    printf "median ratio: pipeline / (bare two-hop + compute) = %d / (%d + %.1f) = %.2f (target <= 1.5)\n", p, r, c, p / (r + c)
+  }'
+  printf '%s\n' "$reference" > "$WORK/$mode-reference.txt"
+  printf '%s\n' "$pipeline" > "$WORK/$mode-pipeline.txt"
+}
+
+for mode in "${MODES[@]}"; do
+  measure "$mode"
+done
+if [[ ${#MODES[@]} -gt 1 ]]; then
+  echo
+  awk '
+    function field(text, name) { if (match(text, name " [0-9]+")) return substr(text, RSTART + length(name) + 1, RLENGTH - length(name) - 1); return 0 }
+    FNR == 1 { line[FILENAME] = $0 }
+    END {
+      for (f in line) { split(f, parts, "/"); key = parts[length(parts)]; text[key] = line[f] }
+      printf "secure / open, bare two-hop: median %.2f, p99 %.2f\n",
+        field(text["secure-reference.txt"], "median") / field(text["open-reference.txt"], "median"),
+        field(text["secure-reference.txt"], "p99") / field(text["open-reference.txt"], "p99")
+      printf "secure / open, pipeline:     median %.2f, p99 %.2f\n",
+        field(text["secure-pipeline.txt"], "median") / field(text["open-pipeline.txt"], "median"),
+        field(text["secure-pipeline.txt"], "p99") / field(text["open-pipeline.txt"], "p99")
+    }' "$WORK"/{open,secure}-{reference,pipeline}.txt
+fi

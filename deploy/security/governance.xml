@@ -6,8 +6,9 @@
 
   Only authenticated participants with permissions signed by this deployment's
   permissions CA may join any gaitdds domain (0-232); discovery, liveliness and
-  every gait topic's data are encrypted and authenticated. The protection kinds
-  were chosen by measurement (docs/security.md, "What it costs").
+  every gait topic's data are encrypted and authenticated. The @..@ protection
+  kinds come from make-identities.sh - -protection, chosen by measurement
+  (docs/security.md, "What it costs").
 -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">

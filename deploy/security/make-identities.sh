@@ -20,10 +20,11 @@
 # Options:
 #   --days N           validity of new certificates and permissions (default 365)
 #   --roles "A B ..."  the roles to make (default: all five)
-#   --protection KIND  governance protection: 'payload' (default: discovery,
-#                      liveliness and every topic's data encrypted and
-#                      authenticated) or 'rtps' (also every RTPS message);
-#                      docs/security.md measures both
+#   --protection KIND  governance protection (docs/security.md measures them):
+#                      'payload-sign' (default: discovery, liveliness and
+#                      every topic's data encrypted, every submessage
+#                      signed), 'payload' (submessages encrypted too) or
+#                      'rtps' (also every whole RTPS message encrypted)
 #   --force            make new CAs, keys and certificates, replacing the old ones
 #   --expired          (tests only) certificates that expired yesterday
 set -euo pipefail
@@ -43,7 +44,7 @@ out=$1
 shift
 days=365
 roles=(sensor_bridge estimator classifier recorder listener)
-protection=payload
+protection=payload-sign
 force=false
 expired=false
 while [[ $# -gt 0 ]]; do
@@ -61,10 +62,12 @@ done
 for role in "${roles[@]}"; do
   [[ -f $SECURITY_DIR/permissions/$role.xml ]] || die "--roles: no permissions template for '$role' in $SECURITY_DIR/permissions"
 done
+metadata_kind=ENCRYPT
 case $protection in
   payload) rtps_kind=NONE ;;
+  payload-sign) rtps_kind=NONE metadata_kind=SIGN ;;
   rtps) rtps_kind=ENCRYPT ;;
-  *) die "--protection must be payload or rtps, got '$protection'" ;;
+  *) die "--protection must be payload, payload-sign or rtps, got '$protection'" ;;
 esac
 command -v openssl > /dev/null || die "openssl not found (apt-get install openssl)"
 
@@ -165,7 +168,7 @@ make_identity() {  # ROLE
 make_ca identity_ca "/O=gaitdds/CN=gaitdds identity CA"
 make_ca permissions_ca "/O=gaitdds/CN=gaitdds permissions CA"
 if [[ ! -f $out/governance.p7s ]] || $force; then
-  sed -e "s|@RTPS_PROTECTION@|$rtps_kind|" -e "s|@METADATA_PROTECTION@|ENCRYPT|" -e "s|@DATA_PROTECTION@|ENCRYPT|" \
+  sed -e "s|@RTPS_PROTECTION@|$rtps_kind|" -e "s|@METADATA_PROTECTION@|$metadata_kind|" -e "s|@DATA_PROTECTION@|ENCRYPT|" \
     "$SECURITY_DIR/governance.xml" > "$out/governance.xml"
   sign_document "$out/governance.xml" "$out/governance.p7s"
   echo "make-identities: $out/governance.p7s ($protection protection)"
