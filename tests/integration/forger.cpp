@@ -44,12 +44,19 @@ struct Options {
   bool forge_calibration = false;
 };
 
-msg::GaitPhaseEstimate forged_phase(const msg::ImuSample& source, std::uint32_t seq) {
-  msg::GaitPhaseEstimate e;
+// An estimate that claims to answer `source`, as sample `seq`.
+template <typename Estimate>
+Estimate answering(const msg::ImuSample& source, std::uint32_t seq) {
+  Estimate e;
   e.device_id(source.device_id());
   e.source_seq(seq);
   e.source_mcu_time_us(source.mcu_time_us());
   e.source_host_time_ns(source.host_time_ns());
+  return e;
+}
+
+msg::GaitPhaseEstimate forged_phase(const msg::ImuSample& source, std::uint32_t seq) {
+  auto e = answering<msg::GaitPhaseEstimate>(source, seq);
   e.phase_percent(50.0);
   e.phase_x(std::cos(M_PI));
   e.phase_y(0.0);
@@ -59,11 +66,7 @@ msg::GaitPhaseEstimate forged_phase(const msg::ImuSample& source, std::uint32_t 
 }
 
 msg::ModeEstimate forged_mode(const msg::ImuSample& source, std::uint32_t seq) {
-  msg::ModeEstimate e;
-  e.device_id(source.device_id());
-  e.source_seq(seq);
-  e.source_mcu_time_us(source.mcu_time_us());
-  e.source_host_time_ns(source.host_time_ns());
+  auto e = answering<msg::ModeEstimate>(source, seq);
   e.mode(msg::STAIR_ASCENT);
   e.probabilities({0.01, 0.98, 0.01});
   e.status(msg::ESTIMATE_VALID);
