@@ -17,7 +17,8 @@ start_services
 start mcu "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1.5 --linger-s 0.5 \
   --print-every-s 4 --downlink-log "$WORK/downlink.csv"
 sleep 7.5  # 6 s into the walk: calibrated, valid
-"$FORGER" --domain "$DOMAIN_ID" --profiles-file "$PROFILES" --publish phase --duration-s 2 > "$WORK/forger-second.log" 2>&1 ||
+"$FORGER" --domain "$DOMAIN_ID" --profiles-file "$PROFILES" --publish phase --wait-for-readers 1 --duration-s 2 \
+  > "$WORK/forger-second.log" 2>&1 ||
   fail "the forger failed"
 sleep 1
 kill -9 "$PID_estimator" "$PID_classifier"

@@ -42,6 +42,7 @@ struct Options {
   std::uint32_t seq_offset = 0;
   bool once = false;
   bool forge_calibration = false;
+  int wait_for_readers = 0;
 };
 
 // An estimate that claims to answer `source`, as sample `seq`.
@@ -111,6 +112,15 @@ class Forger {
              .on_deadline_missed = {},
              .on_writer_change = {}}) {}
 
+  // True once every estimate writer has matched `others` readers besides
+  // the forger's own (so that the first forgery reaches its target).
+  [[nodiscard]] bool matched(int others) const {
+    const int own_phase_reader = 1;
+    return (!phase_writer_ || phase_writer_->counters().matched_readers.load() >= others + own_phase_reader) &&
+           (!mode_writer_ || mode_writer_->counters().matched_readers.load() >= others);
+  }
+  void start_answering() { answering_ = true; }
+
   void report() const {
     std::printf("forger: first forged estimate at %lld ns (monotonic)\n",
                 static_cast<long long>(first_write_ns_.load()));
@@ -145,7 +155,7 @@ class Forger {
   void on_imu(const msg::ImuSample& sample) {
     ++imu_read_;
     std::lock_guard lock(mutex_);
-    if (options_.once && answered_) {
+    if (!answering_ || (options_.once && answered_)) {
       return;
     }
     if (!answered_) {
@@ -173,6 +183,7 @@ class Forger {
   std::unique_ptr<ModeWriter> mode_writer_;
   std::unique_ptr<CalibrationWriter> calibration_writer_;
   std::mutex mutex_;
+  std::atomic<bool> answering_{false};
   bool answered_ = false;
   std::atomic<std::int64_t> first_write_ns_{-1};
   bool calibration_sent_ = false;
@@ -196,12 +207,22 @@ int main(int argc, char** argv) {
   app.add_option("--seq-offset", options.seq_offset, "added to each answered sample's seq");
   app.add_flag("--once", options.once, "answer only the first sample");
   app.add_flag("--forge-calibration", options.forge_calibration, "also publish one bogus gait/calibration");
+  app.add_option("--wait-for-readers", options.wait_for_readers,
+                 "answer only once each estimate writer matched this many other readers (+100 ms)");
   CLI11_PARSE(app, argc, argv);
   try {
     Forger forger(options);
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(options.duration_s);
+    std::optional<std::chrono::steady_clock::time_point> matched_at;
     while (std::chrono::steady_clock::now() < end) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (!matched_at && forger.matched(options.wait_for_readers)) {
+        matched_at = std::chrono::steady_clock::now();
+      }
+      // The readers' side of the match may come a little later than ours.
+      if (matched_at && std::chrono::steady_clock::now() - *matched_at >= std::chrono::milliseconds(100)) {
+        forger.start_answering();
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     forger.report();
   } catch (const std::exception& e) {
