@@ -107,6 +107,7 @@ gtest_discover_tests(gaitdds_mcu_link_tests DISCOVERY_MODE PRE_TEST)
 # files, QoS profiles (these do create a participant, on a private domain).
 add_executable(gaitdds_service_tests unit/test_downlink_gate.cpp unit/test_estimate_writers.cpp unit/test_uplink_checker.cpp
                                      unit/test_inference_engine.cpp unit/test_service_config.cpp
+                                     unit/test_participant_directory.cpp
                                      unit/test_qos_profiles.cpp unit/test_recorder.cpp
                                      unit/test_estimate_path_property.cpp
                                      # the services' outputs, as they run in the estimator and the classifier
@@ -145,7 +146,7 @@ set(integration_tests streaming_equals_batch estimator_restart bridge_faults ser
 # slower, leaves them out (it would test the VM's timing, not more code).
 if(NOT GAITDDS_SANITIZE)
   list(APPEND integration_tests launch_supervision link_cut discovery_server other_dds_apps security_forgery
-                                bridge_second_line security_capture)
+                                bridge_second_line security_capture security_interop)
 endif()
 foreach(test ${integration_tests})
   add_test(NAME integration.${test}

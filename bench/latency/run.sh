@@ -21,7 +21,7 @@
 # a veth pair (needs root). --realtime-priority runs every process of both
 # parts under SCHED_FIFO at priority P (chrt; needs root). --secure measures
 # 1.-2. twice in the same run, open and then with DDS Security (identities
-# made in --work with the governance of --protection KIND, default payload;
+# made in --work with the governance of --protection KIND, default payload-origin;
 # each process with the identity of the service it is or stands for), and
 # prints both and their ratios. Prints one table per mode;
 # the raw logs stay in --work.
@@ -33,7 +33,7 @@ TWO_HOSTS=0
 REALTIME=()
 WORK=/tmp/gaitdds-latency
 MODES=(open)
-PROTECTION=payload
+PROTECTION=payload-origin
 while [[ $# -gt 0 ]]; do
   case $1 in
     --build-dir) BUILD_DIR=$(cd "$2" && pwd); shift 2 ;;

@@ -11,6 +11,7 @@ calibration:
   online: false            # the estimator calibrates; the classifier uses what it publishes
   publish: false
   follow_topic: true
+  follow_from: estimator   # gait/calibration of other services' participants is refused and counted
 
 gaps:
   max_bridged_samples: 4

@@ -14,6 +14,7 @@ calibration:
   online_walking_s: 20
   publish: true            # the estimator owns calibration: it publishes on gait/calibration
   follow_topic: true
+  follow_from: estimator   # gait/calibration of other services' participants is refused and counted
 
 gaps:
   max_bridged_samples: 4   # ≤ 20 ms missing: interpolate; longer: restart the window

@@ -5,8 +5,9 @@
   signed copy.
 
   Only authenticated participants with permissions signed by this deployment's
-  permissions CA may join any gaitdds domain (0-232); discovery, liveliness and
-  every gait topic's data are encrypted and authenticated. The @..@ protection
+  permissions CA may join any gaitdds domain (0-230: Cyclone DDS refuses a
+  governance naming a higher id); discovery, liveliness and every gait
+  topic's data are encrypted and authenticated. The @..@ protection
   kinds come from make-identities.sh - -protection, chosen by measurement
   (docs/security.md, "What it costs").
 -->
@@ -15,7 +16,7 @@
   <domain_access_rules>
     <domain_rule>
       <domains>
-        <id_range><min>0</min><max>232</max></id_range>
+        <id_range><min>0</min><max>230</max></id_range>
       </domains>
       <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
       <enable_join_access_control>true</enable_join_access_control>

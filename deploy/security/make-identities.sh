@@ -21,9 +21,11 @@
 #   --days N           validity of new certificates and permissions (default 365)
 #   --roles "A B ..."  the roles to make (default: all five)
 #   --protection KIND  governance protection (docs/security.md measures them):
-#                      'payload-sign' (default: discovery, liveliness and
+#                      'payload-origin' (default: discovery, liveliness and
 #                      every topic's data encrypted, every submessage
-#                      signed), 'payload' (submessages encrypted too) or
+#                      signed with one MAC per reader, so that no reader can
+#                      sign as the writer), 'payload-sign' (one MAC for all
+#                      readers), 'payload' (submessages encrypted too) or
 #                      'rtps' (also every whole RTPS message encrypted)
 #   --force            make new CAs, keys and certificates, replacing the old ones
 #   --expired          (tests only) certificates that expired yesterday
@@ -44,14 +46,14 @@ out=$1
 shift
 days=365
 roles=(sensor_bridge estimator classifier recorder listener)
-protection=payload-sign
+protection=payload-origin
 force=false
 expired=false
 while [[ $# -gt 0 ]]; do
   case $1 in
     --days) days=${2:?--days needs a number}; shift 2 ;;
     --roles) read -ra roles <<< "${2:?--roles needs a list}"; shift 2 ;;
-    --protection) protection=${2:?--protection needs payload or rtps}; shift 2 ;;
+    --protection) protection=${2:?--protection needs a kind (see --help)}; shift 2 ;;
     --force) force=true; shift ;;
     --expired) expired=true; shift ;;
     -h | --help) usage ;;
@@ -66,8 +68,9 @@ metadata_kind=ENCRYPT
 case $protection in
   payload) rtps_kind=NONE ;;
   payload-sign) rtps_kind=NONE metadata_kind=SIGN ;;
+  payload-origin) rtps_kind=NONE metadata_kind=SIGN_WITH_ORIGIN_AUTHENTICATION ;;
   rtps) rtps_kind=ENCRYPT ;;
-  *) die "--protection must be payload, payload-sign or rtps, got '$protection'" ;;
+  *) die "--protection must be payload-sign, payload-origin, payload or rtps, got '$protection'" ;;
 esac
 command -v openssl > /dev/null || die "openssl not found (apt-get install openssl)"
 

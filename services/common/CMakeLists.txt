@@ -8,6 +8,7 @@ add_library(gaitdds_service
   src/calibration_sync.cpp
   src/dds_security.cpp
   src/dds_session.cpp
+  src/participant_directory.cpp
   src/estimate_vetting.cpp
   src/host_clock.cpp
   src/inference_config.cpp

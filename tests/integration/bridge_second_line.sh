@@ -4,7 +4,11 @@
 #  1. a second writer on gait/phase for the device (tests/integration/forger)
 #     makes the downlink invalid with "publisher lost or duplicated" within
 #     two sample periods, and valid again once it is gone;
-#  2. with the estimator and classifier killed, a forged pair for a sample
+#  2. the same forger's gait/calibration (statistics that would wreck every
+#     estimate) is refused by the estimator and the classifier: it does not
+#     come from a participant of the calibration source (calibration.
+#     follow_from: estimator);
+#  3. with the estimator and classifier killed, a forged pair for a sample
 #     one million ahead of the MCU's is dropped (the bridge never received
 #     that sample): the restarted services' answers are valid, not
 #     "superseded".
@@ -17,11 +21,16 @@ start_services
 start mcu "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1.5 --linger-s 0.5 \
   --print-every-s 4 --downlink-log "$WORK/downlink.csv"
 sleep 7.5  # 6 s into the walk: calibrated, valid
-"$FORGER" --domain "$DOMAIN_ID" --profiles-file "$PROFILES" --publish phase --wait-for-readers 1 --duration-s 2 \
-  > "$WORK/forger-second.log" 2>&1 ||
+"$FORGER" --domain "$DOMAIN_ID" --profiles-file "$PROFILES" --publish phase --forge-calibration \
+  --wait-for-readers 1 --duration-s 2 > "$WORK/forger-second.log" 2>&1 ||
   fail "the forger failed"
 sleep 1
 kill -9 "$PID_estimator" "$PID_classifier"
+for service in estimator classifier; do
+  grep -q "refused a gait/calibration from 'forger'" "$WORK/$service.log" ||
+    fail "the $service did not refuse the forged gait/calibration"
+done
+echo "forged gait/calibration: $(grep -m 1 "refused a gait/calibration" "$WORK/classifier.log" | sed 's/.*warning: //')"
 sleep 0.5
 "$FORGER" --domain "$DOMAIN_ID" --profiles-file "$PROFILES" --once --seq-offset 1000000 --duration-s 1 \
   > "$WORK/forger-ahead.log" 2>&1 || fail "the forger failed"

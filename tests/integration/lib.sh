@@ -145,3 +145,16 @@ use_two_hosts() {
   two_hosts_up "gaitdds-$1-$$"
   LAUNCH=$SOURCE_DIR/deploy/launch.sh
 }
+
+# Counting a gait-mcu-sim downlink log (DOWNLINK_CSV) in the security tests.
+# forged_valid: valid frames carrying the forgers' values (phase 50 %, slope +30°).
+forged_valid() {
+  awk -F, 'NR > 1 && $3 == 1 && $7 > 29.9 && $7 < 30.1 && $6 > 49.9 && $6 < 50.1 { n++ } END { print n + 0 }' "$1"
+}
+# untrusted_frames: frames with the "publisher lost or duplicated" bit.
+untrusted_frames() {
+  awk -F, 'NR > 1 && int($4 / 8) % 2 == 1 { n++ } END { print n + 0 }' "$1"
+}
+valid_frames() {
+  awk -F, 'NR > 1 && $3 == 1 { n++ } END { print n + 0 }' "$1"
+}

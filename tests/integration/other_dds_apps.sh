@@ -39,27 +39,8 @@ cat "$WORK/cyclone.log" "$WORK/listener.log"
 stop bridge
 stop companion
 
-# Every valid downlink answer (source_seq) against what Cyclone received.
-/usr/bin/python3 - "$WORK/downlink.csv" "$WORK/cyclone-phase.csv" "$WORK/cyclone-mode.csv" << 'PY' ||
-import csv, sys
-downlink = [r for r in csv.DictReader(open(sys.argv[1])) if r["valid"] == "1"]
-phase = {int(r["source_seq"]): r for r in csv.DictReader(open(sys.argv[2])) if r["valid"] == "1"}
-mode = {int(r["source_seq"]): r for r in csv.DictReader(open(sys.argv[3])) if r["valid"] == "1"}
-missing = differing = 0
-for r in downlink:
-    seq = int(r["source_seq"])
-    if seq not in phase or seq not in mode:
-        missing += 1
-        continue
-    p, m = phase[seq], mode[seq]
-    if (abs(float(p["phase_percent"]) - float(r["phase_percent"])) > 1e-3
-            or abs(float(p["slope_deg"]) - float(r["slope_deg"])) > 1e-3 or int(m["mode"]) != int(r["mode"])):
-        differing += 1
-print(f"valid answers at the MCU: {len(downlink)}; at the Cyclone DDS subscriber: missing {missing}, "
-      f"different {differing}")
-sys.exit(0 if downlink and missing == 0 and differing == 0 else 1)
-PY
-  fail "the Cyclone DDS subscriber did not receive what the bridge did"
+/usr/bin/python3 "$SOURCE_DIR/tests/integration/cyclone_received.py" "$WORK/downlink.csv" \
+  "$WORK/cyclone-phase.csv" "$WORK/cyclone-mode.csv" || fail "the Cyclone DDS subscriber did not receive what the bridge did"
 listener_valid=$(sed -n 's/^gait_listener: gait\/phase [0-9]* samples (\([0-9]*\) valid).*/\1/p' "$WORK/listener.log")
 [[ ${listener_valid:-0} -gt 1000 ]] || fail "gait_listener received only ${listener_valid:-0} valid gait/phase samples"
 echo "PASSED"

@@ -16,18 +16,6 @@ chmod 700 "$WORK"
 "$SOURCE_DIR/deploy/security/make-identities.sh" "$WORK/identities" --days 1 > "$WORK/identities.log" ||
   fail "make-identities.sh failed"
 
-# forged_valid DOWNLINK_CSV: valid frames that carry the forger's values.
-forged_valid() {
-  awk -F, 'NR > 1 && $3 == 1 && $7 > 29.9 && $7 < 30.1 && $6 > 49.9 && $6 < 50.1 { n++ } END { print n + 0 }' "$1"
-}
-# untrusted_frames DOWNLINK_CSV: frames with the "publisher lost or duplicated" bit.
-untrusted_frames() {
-  awk -F, 'NR > 1 && int($4 / 8) % 2 == 1 { n++ } END { print n + 0 }' "$1"
-}
-valid_frames() {
-  awk -F, 'NR > 1 && $3 == 1 { n++ } END { print n + 0 }' "$1"
-}
-
 run_walk() {  # NAME [service args...]: the pipeline and the forger over one walk
   local name=$1
   shift

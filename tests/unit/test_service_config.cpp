@@ -52,6 +52,7 @@ TEST_F(ServiceConfigTest, TheShippedConfigurationsLoad) {
   const auto classifier = service::load_inference_config(deploy / "config/classifier.yaml");
   EXPECT_FALSE(classifier.online_calibration);
   EXPECT_TRUE(classifier.follow_calibration_topic);
+  EXPECT_EQ(classifier.calibration_source_service, "estimator");
 }
 
 TEST_F(ServiceConfigTest, BridgeConfigurationErrorsNameFileAndField) {
@@ -89,6 +90,8 @@ TEST_F(ServiceConfigTest, InferenceConfigurationErrorsNameFileAndField) {
   expect_one_line_mentioning(inference_error(*this, "log_level: info\n"), "model: missing");
   expect_one_line_mentioning(inference_error(*this, "model: m.model\ncalibration: {online_walking_s: 1}\n"),
                              "calibration.online_walking_s: must be at least 2 s");
+  expect_one_line_mentioning(inference_error(*this, "model: m.model\ncalibration: {follow_from: ''}\n"),
+                             "calibration.follow_from: must name the service");
   expect_one_line_mentioning(inference_error(*this, "model: m.model\ngaps: {max_bridged_samples: 100}\n"),
                              "gaps.max_bridged_samples");
   expect_one_line_mentioning(inference_error(*this, "model: m.model\nstandstill: {quiet_duration_s: 0}\n"),

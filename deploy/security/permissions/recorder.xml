@@ -9,7 +9,7 @@
       <subject_name>@SUBJECT@</subject_name>
       <validity><not_before>@NOT_BEFORE@</not_before><not_after>@NOT_AFTER@</not_after></validity>
       <allow_rule>
-        <domains><id_range><min>0</min><max>232</max></id_range></domains>
+        <domains><id_range><min>0</min><max>230</max></id_range></domains>
         <publish><topics>
           <topic>gait/status</topic>
         </topics></publish>

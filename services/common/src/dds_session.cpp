@@ -86,7 +86,9 @@ DdsSession::DdsSession(const DdsOptions& options) {
     qos.name(options.participant_name);
   }
   configure_security(options, qos);
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos);
+  // Discovery callbacks only: every entity has its own listener.
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos, &directory_,
+                                             fdds::StatusMask::none());
   if (participant_ == nullptr && !options.security_dir.empty()) {
     throw StartupError(options.security_dir + ": Fast DDS refused the DDS Security files of role '" +
                        options.security_role + "' (see the Fast DDS log line above)");

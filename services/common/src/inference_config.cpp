@@ -39,7 +39,7 @@ InferenceServiceConfig load_inference_config(const std::filesystem::path& path) 
     }
   }
   if (const auto section = root.optional_section("calibration")) {
-    section->reject_unknown({"file", "online", "online_walking_s", "publish", "follow_topic"});
+    section->reject_unknown({"file", "online", "online_walking_s", "publish", "follow_topic", "follow_from"});
     if (section->has("file")) {
       config.calibration_file = section->path_field("file");
     }
@@ -50,6 +50,10 @@ InferenceServiceConfig load_inference_config(const std::filesystem::path& path) 
     }
     section->optional("publish", config.publish_calibration);
     section->optional("follow_topic", config.follow_calibration_topic);
+    section->optional("follow_from", config.calibration_source_service);
+    if (config.calibration_source_service.empty()) {
+      section->fail("follow_from", "must name the service whose gait/calibration is followed (e.g. estimator)");
+    }
   }
   if (const auto section = root.optional_section("gaps")) {
     section->reject_unknown({"max_bridged_samples"});

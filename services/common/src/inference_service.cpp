@@ -45,6 +45,13 @@ StatusSnapshot inference_status(InferenceEngine& engine, std::uint64_t samples_i
   return s;
 }
 
+std::string refused_calibration_warning(const std::string& device_id, const std::optional<std::string>& sender,
+                                        const std::string& source_service, std::uint64_t refused) {
+  return device_id + ": refused a gait/calibration from " + (sender ? "'" + *sender + "'" : "an unknown participant") +
+         ", not the calibration source 'gaitdds " + source_service + "@…' (calibration.follow_from; " +
+         std::to_string(refused) + " refused so far)";
+}
+
 void warn_implausible(InferenceEngine& engine, RateLimitedLog& log, const std::string& device_id, std::uint32_t seq,
                       std::uint16_t failed_checks) {
   engine.warnings().warn(log, device_id + ": estimate for sample " + std::to_string(seq) + " failed its checks (" +

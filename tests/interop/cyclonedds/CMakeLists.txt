@@ -8,5 +8,10 @@ add_executable(cyclone_gait_subscriber gait_subscriber.c)
 target_link_libraries(cyclone_gait_subscriber PRIVATE gaitdds_cyclone_types CycloneDDS::ddsc)
 set_target_properties(cyclone_gait_subscriber PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON OUTPUT_NAME gait_subscriber)
 target_compile_options(cyclone_gait_subscriber PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Werror)
+# An attacker without credentials, for the DDS Security tests.
+add_executable(cyclone_gait_forger gait_forger.c)
+target_link_libraries(cyclone_gait_forger PRIVATE gaitdds_cyclone_types CycloneDDS::ddsc)
+set_target_properties(cyclone_gait_forger PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON OUTPUT_NAME gait_forger)
+target_compile_options(cyclone_gait_forger PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Werror)
 # Generated code is not ours to fix: no warnings for it.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/gaitdds.c PROPERTIES COMPILE_OPTIONS -w)

@@ -8,8 +8,11 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
+
+#include "gaitdds/service/participant_directory.hpp"
 
 namespace gaitdds::service {
 
@@ -78,10 +81,15 @@ class DdsSession {
   [[nodiscard]] fdds::DomainParticipant& participant() { return *participant_; }
   [[nodiscard]] fdds::Publisher& publisher() { return *publisher_; }
   [[nodiscard]] fdds::Subscriber& subscriber() { return *subscriber_; }
+  // The name of the participant an endpoint (e.g. a sample's writer) belongs to.
+  [[nodiscard]] std::optional<std::string> participant_name_of(const eprosima::fastrtps::rtps::GUID_t& endpoint) const {
+    return directory_.name_of(endpoint);
+  }
 
  private:
   fdds::Topic* create_topic(const std::string& name, fdds::TypeSupport& type);
 
+  ParticipantDirectory directory_;  // outlives participant_, whose listener it is
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;

@@ -25,6 +25,7 @@ struct InferenceServiceConfig {
   bool online_calibration = true;                         // calibrate online when a device has no calibration
   bool publish_calibration = true;                        // put our calibrations on gait/calibration
   bool follow_calibration_topic = true;                   // use calibrations other services publish
+  std::string calibration_source_service = "estimator";   // ... but only those of this service's participants
   bool recalibrate = false;  // ignore the file and calibrate online (command line --recalibrate)
 };
 

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -15,6 +16,7 @@
 #include "gaitdds/service/inference_config.hpp"
 #include "gaitdds/service/inference_engine.hpp"
 #include "gaitdds/service/latency_window.hpp"
+#include "gaitdds/service/participant_directory.hpp"
 #include "gaitdds/service/status_reporter.hpp"
 #include "gaitdds/service/topic_names.hpp"
 #include "gaitdds/service/typed_reader.hpp"
@@ -30,6 +32,10 @@ namespace gaitdds::service {
 [[nodiscard]] StatusSnapshot inference_status(InferenceEngine& engine, std::uint64_t samples_in,
                                               const WriterCounters& estimates, std::uint64_t input_deadline_misses,
                                               LatencyWindow& latency, const EstimateVetting& vetting);
+// Why a gait/calibration from a participant other than the source service was refused.
+[[nodiscard]] std::string refused_calibration_warning(const std::string& device_id,
+                                                      const std::optional<std::string>& sender,
+                                                      const std::string& source_service, std::uint64_t refused);
 // A rate-limited warning naming the checks an estimate failed.
 void warn_implausible(InferenceEngine& engine, RateLimitedLog& log, const std::string& device_id, std::uint32_t seq,
                       std::uint16_t failed_checks);
@@ -59,6 +65,7 @@ class InferenceService {
   InferenceService(const InferenceServiceConfig& config, core::model::Model model)
       : engine_(make_inference_engine(config, std::move(model))),
         vetting_(config.estimate_bounds),
+        calibration_source_(config.calibration_source_service),
         session_(named_participant(config.common.dds, Output::kServiceName)),
         estimate_writer_(session_, Output::kTopic, profiles::kEstimateWriter),
         calibration_writer_(
@@ -95,8 +102,10 @@ class InferenceService {
 
   StatusSnapshot snapshot() {
     std::lock_guard lock(mutex_);
-    return inference_status(engine_, samples_in_, estimate_writer_.counters(), input_deadline_misses_, latency_,
-                            vetting_);
+    StatusSnapshot status =
+        inference_status(engine_, samples_in_, estimate_writer_.counters(), input_deadline_misses_, latency_, vetting_);
+    status.samples_rejected += calibrations_refused_;
+    return status;
   }
 
  private:
@@ -130,7 +139,15 @@ class InferenceService {
       return;  // not followed, or our own
     }
     const std::optional<core::io::DeviceCalibration> calibration = from_message(message);
+    const std::optional<std::string> sender = session_.participant_name_of(info.sample_identity.writer_guid());
     std::lock_guard lock(mutex_);
+    if (!sender || !is_participant_of_service(*sender, calibration_source_)) {
+      ++calibrations_refused_;
+      engine_.warnings().warn(calibration_log_,
+                              refused_calibration_warning(message.device_id().to_string(), sender, calibration_source_,
+                                                          calibrations_refused_));
+      return;
+    }
     if (!calibration) {
       engine_.warnings().warn(
           calibration_log_,
@@ -153,6 +170,8 @@ class InferenceService {
   std::atomic<std::uint64_t> samples_in_{0};
   std::atomic<std::uint64_t> input_deadline_misses_{0};
   LatencyWindow latency_;
+  std::string calibration_source_;          // the service whose gait/calibration is followed
+  std::uint64_t calibrations_refused_ = 0;  // from anyone else
 
   DdsSession session_;
   TypedWriter<Estimate, typename Output::PubSubType> estimate_writer_;
