@@ -33,6 +33,7 @@ find_package(fastrtps REQUIRED)
 add_subdirectory(idl)
 add_subdirectory(core)
 add_subdirectory(offline)
+find_package(OpenSSL REQUIRED)  # MCU link MACs, DDS Security file checks
 add_subdirectory(mcu_link)
 find_package(CLI11 REQUIRED)
 add_subdirectory(services)

@@ -8,6 +8,10 @@ add_executable(bench_inference bench_inference.cpp)
 target_link_libraries(bench_inference PRIVATE gaitdds::offline benchmark::benchmark)
 gaitdds_set_warnings(bench_inference)
 
+add_executable(bench_mcu_link bench_mcu_link.cpp)
+target_link_libraries(bench_mcu_link PRIVATE gaitdds::mcu_link benchmark::benchmark)
+gaitdds_set_warnings(bench_mcu_link)
+
 add_executable(train_race train_race.cpp)
 target_link_libraries(train_race PRIVATE gaitdds::offline)
 gaitdds_set_warnings(train_race)

@@ -4,6 +4,7 @@
 add_library(gaitdds_mcu_link
   src/cobs.cpp
   src/frame_codec.cpp
+  src/link_key.cpp
   src/invalid_reasons.cpp
   src/serial_link.cpp
   src/udp_link.cpp
@@ -14,6 +15,6 @@ set_target_properties(gaitdds_mcu_link PROPERTIES EXPORT_NAME mcu_link POSITION_
 target_include_directories(gaitdds_mcu_link PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(gaitdds_mcu_link PUBLIC gaitdds::core)
+target_link_libraries(gaitdds_mcu_link PUBLIC gaitdds::core PRIVATE OpenSSL::Crypto)
 gaitdds_set_warnings(gaitdds_mcu_link)
-set_target_properties(gaitdds_mcu_link PROPERTIES UNITY_BUILD ON)  # seven small files, one compiler run
+set_target_properties(gaitdds_mcu_link PROPERTIES UNITY_BUILD ON)  # eight small files, one compiler run

@@ -76,6 +76,9 @@ if(NOT GAITDDS_SANITIZE)
 endif()
 
 # Command-line tools, end to end (training, evaluation, bad configurations, Ctrl-C).
+# The documented MCU link frames, checked by an implementation that is not gaitdds'.
+add_test(NAME protocol.mcu_link_vectors
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/mcu_link_vectors.py ${PROJECT_SOURCE_DIR}/docs/mcu-protocol.md)
 add_test(NAME tools.train_and_evaluate
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/train_and_evaluate.sh $<TARGET_FILE_DIR:gait-train>/..
           ${CMAKE_CURRENT_BINARY_DIR}/tools-work)
@@ -98,7 +101,7 @@ add_test(NAME tools.gait_import_hugadb
 set_tests_properties(tools.gait_import_hugadb PROPERTIES SKIP_RETURN_CODE 77)
 
 # The MCU link: protocol, units, and real pseudo-terminals and loopback sockets.
-add_executable(gaitdds_mcu_link_tests unit/test_mcu_protocol.cpp unit/test_mcu_links.cpp)
+add_executable(gaitdds_mcu_link_tests unit/test_mcu_protocol.cpp unit/test_mcu_links.cpp unit/test_mcu_link_auth.cpp)
 target_link_libraries(gaitdds_mcu_link_tests PRIVATE gaitdds::mcu_link GTest::gtest_main)
 gaitdds_set_warnings(gaitdds_mcu_link_tests)
 gtest_discover_tests(gaitdds_mcu_link_tests DISCOVERY_MODE PRE_TEST)

@@ -13,6 +13,7 @@ link:
   # udp:
   #   listen: 0.0.0.0:5600
   #   mcu: 192.168.10.2:5601   # omit to answer whoever sent the last datagram
+  # auth_key_file: /etc/gaitdds/mcu-link.key   # MAC on every frame, both ways (docs/mcu-protocol.md, version 2)
 
 devices:
   - index: 0

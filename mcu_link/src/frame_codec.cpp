@@ -1,6 +1,7 @@
 #include "gaitdds/mcu_link/frame_codec.hpp"
 
 #include <bit>
+#include <chrono>
 #include <cstring>
 #include <type_traits>
 
@@ -16,9 +17,9 @@ std::uint32_t crc_of(std::span<const std::uint8_t> bytes) { return core::io::crc
 
 class PayloadWriter {
  public:
-  explicit PayloadWriter(MessageType type) {
+  PayloadWriter(MessageType type, std::uint8_t version) {
     put(static_cast<std::uint8_t>(type));
-    put(kProtocolVersion);
+    put(version);
   }
   template <typename T>
   void put(T value) {
@@ -120,24 +121,61 @@ bool decode_as(std::span<const std::uint8_t> fields_bytes, Message& out) {
   return true;
 }
 
-}  // namespace
+constexpr std::size_t kHeaderBytes = 2;
+constexpr std::size_t kCounterBytes = 8;
+constexpr std::size_t kCrcBytes = 4;
 
-std::vector<std::uint8_t> encode_frame(const Message& message) {
-  std::vector<std::uint8_t> payload = std::visit(
-      [](auto m) {
-        PayloadWriter writer(type_of(m));
+std::vector<std::uint8_t> message_bytes(const Message& message, std::uint8_t version) {
+  return std::visit(
+      [version](auto m) {
+        PayloadWriter writer(type_of(m), version);
         Encoder encoder{writer};
         fields(encoder, m);
         return std::move(writer.bytes());
       },
       message);
-  const std::uint32_t crc = crc_of(payload);
-  const auto offset = payload.size();
-  payload.resize(offset + sizeof crc);
-  std::memcpy(payload.data() + offset, &crc, sizeof crc);
+}
+
+template <typename T>
+void append_le(std::vector<std::uint8_t>& bytes, T value) {
+  const auto offset = bytes.size();
+  bytes.resize(offset + sizeof value);
+  std::memcpy(bytes.data() + offset, &value, sizeof value);
+}
+
+std::vector<std::uint8_t> framed(std::vector<std::uint8_t> payload) {
+  append_le(payload, crc_of(payload));
   std::vector<std::uint8_t> frame = cobs_encode(payload);
   frame.push_back(0);
   return frame;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_frame(const Message& message) {
+  return framed(message_bytes(message, kProtocolVersion));
+}
+
+std::vector<std::uint8_t> encode_authenticated_frame(const Message& message, const LinkKey& key,
+                                                     std::uint64_t counter) {
+  std::vector<std::uint8_t> payload = message_bytes(message, kAuthenticatedProtocolVersion);
+  append_le(payload, counter);
+  const FrameMac mac = frame_mac(key, payload);
+  payload.insert(payload.end(), mac.begin(), mac.end());
+  return framed(std::move(payload));
+}
+
+std::vector<std::uint8_t> FrameEncoder::encode(const Message& message) {
+  if (!key_) {
+    return encode_frame(message);
+  }
+  return encode_authenticated_frame(message, *key_, next_counter_++);
+}
+
+std::uint64_t FrameEncoder::counter_start_now() {
+  const auto seconds =
+      std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  return static_cast<std::uint64_t>(seconds) << 32U;
 }
 
 void FrameDecoder::feed(std::span<const std::uint8_t> bytes) {
@@ -176,8 +214,6 @@ void FrameDecoder::finish_frame() {
     reject(&DecoderCounters::cobs_errors, "invalid COBS encoding");
     return;
   }
-  constexpr std::size_t kHeaderBytes = 2;
-  constexpr std::size_t kCrcBytes = 4;
   if (payload->size() < kHeaderBytes + kCrcBytes) {
     reject(&DecoderCounters::truncated_frames, "frame shorter than header and CRC");
     return;
@@ -189,11 +225,11 @@ void FrameDecoder::finish_frame() {
     reject(&DecoderCounters::crc_errors, "CRC-32 mismatch");
     return;
   }
-  if (body[1] != kProtocolVersion) {
-    reject(&DecoderCounters::bad_versions, "unsupported protocol version");
+  const std::optional<std::span<const std::uint8_t>> checked = checked_fields(body);
+  if (!checked) {
     return;
   }
-  const std::span<const std::uint8_t> field_bytes = body.subspan(kHeaderBytes);
+  const std::span<const std::uint8_t> field_bytes = *checked;
   Message message;
   bool known = true;
   bool complete = false;
@@ -221,8 +257,47 @@ void FrameDecoder::finish_frame() {
     reject(&DecoderCounters::truncated_frames, "frame length does not match its message type");
     return;
   }
+  if (key_) {
+    last_counter_ = pending_counter_;
+  }
   ++counters_.frames_decoded;
   on_message_(message);
+}
+
+std::optional<std::span<const std::uint8_t>> FrameDecoder::checked_fields(std::span<const std::uint8_t> body) {
+  const std::uint8_t version = body[1];
+  if (!key_) {
+    if (version != kProtocolVersion) {
+      reject(&DecoderCounters::bad_versions, version == kAuthenticatedProtocolVersion
+                                                 ? "authenticated frame (version 2) but no link key configured"
+                                                 : "unsupported protocol version");
+      return std::nullopt;
+    }
+    return body.subspan(kHeaderBytes);
+  }
+  if (version == kProtocolVersion) {
+    reject(&DecoderCounters::unauthenticated_frames, "frame without a MAC (version 1) on an authenticated link");
+    return std::nullopt;
+  }
+  if (version != kAuthenticatedProtocolVersion) {
+    reject(&DecoderCounters::bad_versions, "unsupported protocol version");
+    return std::nullopt;
+  }
+  if (body.size() < kHeaderBytes + kCounterBytes + kFrameMacBytes) {
+    reject(&DecoderCounters::truncated_frames, "authenticated frame shorter than its counter and MAC");
+    return std::nullopt;
+  }
+  const std::span<const std::uint8_t> signed_bytes = body.first(body.size() - kFrameMacBytes);
+  if (!macs_equal(frame_mac(*key_, signed_bytes), body.last(kFrameMacBytes))) {
+    reject(&DecoderCounters::mac_errors, "MAC mismatch: another link key, or a forged frame");
+    return std::nullopt;
+  }
+  std::memcpy(&pending_counter_, signed_bytes.data() + signed_bytes.size() - kCounterBytes, kCounterBytes);
+  if (last_counter_ && pending_counter_ <= *last_counter_) {
+    reject(&DecoderCounters::replayed_frames, "counter not above the last accepted frame's: a replayed frame");
+    return std::nullopt;
+  }
+  return signed_bytes.subspan(kHeaderBytes, signed_bytes.size() - kHeaderBytes - kCounterBytes);
 }
 
 }  // namespace gaitdds::mcu_link

@@ -2,7 +2,6 @@
 # QoS profiles, typed readers/writers that always carry a listener, the 1 Hz
 # status topic, signal handling and the common YAML configuration.
 find_package(spdlog REQUIRED)
-find_package(OpenSSL REQUIRED)
 add_library(gaitdds_service
   src/calibration_policy.cpp
   src/calibration_sync.cpp

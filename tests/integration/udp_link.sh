@@ -3,6 +3,12 @@
 # a second "MCU" on another port sends frames of its own to the bridge: the
 # bridge takes only the configured MCU's datagrams (the spoofer's are
 # counted, named in a warning and dropped) and answers only the MCU.
+# Then the link authenticated (link.auth_key_file, protocol version 2), with
+# the attackers sending from the MCU's own address and port, one after the
+# other (as a spoofed source address would): one with another key (every
+# frame a MAC mismatch) and one without a key (version 1 frames, refused);
+# then the MCU with the key, sending every 50th frame twice (the repeat
+# refused as replayed), gets its answers.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 45
 
 bridge_port=$((20000 + RANDOM % 20000))
@@ -13,11 +19,14 @@ awk -v listen="127.0.0.1:$bridge_port" -v mcu="127.0.0.1:$mcu_port" '
   !skip { print }' "$WORK/sensor_bridge.yaml" > "$WORK/sensor_bridge_udp.yaml"
 
 make_walk NW:2,LW:5,SA:4
-start estimator "$ESTIMATOR" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml"
-start classifier "$CLASSIFIER" -c "$WORK/classifier.yaml"
+start_estimator_and_classifier() {
+  start estimator "$ESTIMATOR" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml"
+  start classifier "$CLASSIFIER" -c "$WORK/classifier.yaml"
+  wait_for_log estimator "running:"
+  wait_for_log classifier "running:"
+}
+start_estimator_and_classifier
 start bridge "$BRIDGE" -c "$WORK/sensor_bridge_udp.yaml"
-wait_for_log estimator "running:"
-wait_for_log classifier "running:"
 wait_for_log bridge "link: udp 127.0.0.1:$bridge_port"
 spoofer_port=$((mcu_port + 1))
 start spoofer "$MCU_SIM" --udp-bridge "127.0.0.1:$bridge_port" --udp-listen "127.0.0.1:$spoofer_port" \
@@ -37,4 +46,38 @@ stop estimator
 stop classifier
 
 check_against_batch "$WORK/sensor_bridge_udp.yaml" 540  # 2 s standing, the start of walking
+
+(umask 077 && openssl rand -hex 32 > "$WORK/mcu-link.key" && openssl rand -hex 32 > "$WORK/other.key")
+sed "s|^link:|link:\n  auth_key_file: $WORK/mcu-link.key|" "$WORK/sensor_bridge_udp.yaml" > "$WORK/sensor_bridge_auth.yaml"
+"$GAIT_SIM" --out "$WORK/short.csv" --sequence NW:0.5,LW:1.5 --seed 5 > /dev/null
+start_estimator_and_classifier
+start bridge "$BRIDGE" -c "$WORK/sensor_bridge_auth.yaml"
+wait_for_log bridge "frames authenticated (protocol version 2"
+attack() {  # NAME [gait-mcu-sim options...]: a short walk from the MCU's address and port
+  local name=$1
+  shift
+  "$MCU_SIM" --udp-bridge "127.0.0.1:$bridge_port" --udp-listen "127.0.0.1:$mcu_port" --recording "$WORK/short.csv" \
+    --start-delay-s 0.2 --linger-s 0.2 --print-every-s 0 "$@" > "$WORK/$name.log" 2>&1 || fail "$name: gait-mcu-sim failed"
+  grep -q "^downlink: 0 valid answers, 0 invalid answers" "$WORK/$name.log" ||
+    fail "$name got answers: $(grep '^downlink:' "$WORK/$name.log")"
+  echo "$name: $(grep '^uplink:' "$WORK/$name.log"); $(grep '^downlink:' "$WORK/$name.log")"
+}
+attack other-key --auth-key-file "$WORK/other.key"
+attack no-key
+"$MCU_SIM" --udp-bridge "127.0.0.1:$bridge_port" --udp-listen "127.0.0.1:$mcu_port" --recording "$WORK/walk.csv" \
+  --start-delay-s 0.5 --linger-s 0.3 --print-every-s 0 --auth-key-file "$WORK/mcu-link.key" --replay-every 50 \
+  > "$WORK/mcu-sim-auth.log" 2>&1 || fail "gait-mcu-sim with the key failed"
+stop bridge
+stop estimator
+stop classifier
+grep -A3 "^downlink:" "$WORK/mcu-sim-auth.log"
+for reason in "MAC mismatch: another link key, or a forged frame" \
+  "frame without a MAC (version 1) on an authenticated link" \
+  "counter not above the last accepted frame's: a replayed frame"; do
+  grep -q "bad frame from the MCU: $reason" "$WORK/bridge.log" || fail "the bridge did not report '$reason'"
+done
+valid=$(sed -n 's/^downlink: \([0-9]*\) valid answers.*/\1/p' "$WORK/mcu-sim-auth.log")
+walking=$(($(wc -l < "$WORK/walk.csv") - 1 - 540))
+[[ ${valid:-0} -gt $((walking * 8 / 10)) ]] || fail "the MCU with the key got only ${valid:-0} valid answers"
+grep -q "^downlink: .* 0 bad frames" "$WORK/mcu-sim-auth.log" || fail "the MCU refused the bridge's authenticated frames"
 echo "PASSED"

@@ -9,6 +9,7 @@
 
 #include "gaitdds/core/io/crc32.hpp"
 #include "gaitdds/mcu_link/cobs.hpp"
+#include "gaitdds/mcu_link/documented_examples.hpp"
 #include "gaitdds/mcu_link/frame_codec.hpp"
 #include "gaitdds/mcu_link/raw_units.hpp"
 
@@ -16,27 +17,6 @@ using namespace gaitdds::mcu_link;
 using Bytes = std::vector<std::uint8_t>;
 
 namespace {
-
-ImuSampleMessage example_imu() {
-  return {.device_index = 1,
-          .status = 0,
-          .seq = 0xFFFF'FFFEU,
-          .mcu_time_us = 123'456'789'012ULL,
-          .acc_counts = {2048, -2048, 0},  // 0 bytes inside the payload: COBS must stuff them
-          .gyro_counts = {INT16_MIN, INT16_MAX, -1}};
-}
-
-EstimateMessage example_estimate() {
-  return {.device_index = 0,
-          .valid = 1,
-          .invalid_reasons = 0,
-          .source_seq = 41,
-          .phase_percent = 63.25F,
-          .slope_deg = -29.5F,
-          .mode = 2,
-          .mode_probabilities = {0.01F, 0.02F, 0.97F},
-          .age_us = 312};
-}
 
 std::vector<Message> decode_all(const Bytes& stream, DecoderCounters* counters = nullptr) {
   std::vector<Message> out;
@@ -84,11 +64,11 @@ TEST(Cobs, RejectsCorruptStuffing) {
 
 TEST(FrameCodec, EveryMessageTypeRoundTrips) {
   const std::vector<Message> messages = {
-      example_imu(),
+      documented::imu(),
       FootForceMessage{.device_index = 0, .status = 0, .seq = 7, .mcu_time_us = 35, .force_counts = {0, 1023, 65535}},
       ModeButtonMessage{
           .device_index = 2, .mode = 1, .press_seq = 3, .mcu_time_us = 99, .slope_known = 1, .slope_centideg = -3050},
-      example_estimate()};
+      documented::estimate()};
   Bytes stream;
   for (const auto& m : messages) {
     const Bytes frame = encode_frame(m);
@@ -108,26 +88,26 @@ TEST(FrameCodec, TheDocumentedFramesByteForByte) {
   const Bytes imu = {0x04, 0x01, 0x01, 0x01, 0x0A, 0xFE, 0xFF, 0xFF, 0xFF, 0x14, 0x1A, 0x99,
                      0xBE, 0x1C, 0x01, 0x01, 0x01, 0x02, 0x08, 0x02, 0xF8, 0x01, 0x01, 0x0A,
                      0x80, 0xFF, 0x7F, 0xFF, 0xFF, 0x35, 0xDB, 0x22, 0xF7, 0x00};
-  EXPECT_EQ(encode_frame(example_imu()), imu);
+  EXPECT_EQ(encode_frame(documented::imu()), imu);
   const Bytes estimate = {0x03, 0x81, 0x01, 0x02, 0x01, 0x01, 0x02, 0x29, 0x01, 0x01, 0x01, 0x01, 0x03, 0x7D,
                           0x42, 0x01, 0x12, 0xEC, 0xC1, 0x02, 0x0A, 0xD7, 0x23, 0x3C, 0x0A, 0xD7, 0xA3, 0x3C,
                           0xEC, 0x51, 0x78, 0x3F, 0x38, 0x01, 0x01, 0x05, 0xB1, 0x58, 0x9E, 0x39, 0x00};
-  EXPECT_EQ(encode_frame(example_estimate()), estimate);
+  EXPECT_EQ(encode_frame(documented::estimate()), estimate);
 }
 
 TEST(FrameCodec, ArrivesInAnyPieces) {
-  const Bytes frame = encode_frame(example_imu());
+  const Bytes frame = encode_frame(documented::imu());
   std::vector<Message> out;
   FrameDecoder decoder([&](const Message& m) { out.push_back(m); });
   for (const std::uint8_t b : frame) {
     decoder.feed(std::span(&b, 1));
   }
   ASSERT_EQ(out.size(), 1U);
-  EXPECT_EQ(std::get<ImuSampleMessage>(out[0]), example_imu());
+  EXPECT_EQ(std::get<ImuSampleMessage>(out[0]), documented::imu());
 }
 
 TEST(FrameCodec, EveryKindOfBadInputIsCountedAndTheNextFrameStillDecodes) {
-  const Bytes good = encode_frame(example_imu());
+  const Bytes good = encode_frame(documented::imu());
   Bytes stream;
   const auto append = [&](const Bytes& b) { stream.insert(stream.end(), b.begin(), b.end()); };
 

@@ -11,8 +11,9 @@ std::int64_t monotonic_ns() {
       .count();
 }
 
-DownlinkMonitor::DownlinkMonitor(mcu_link::ByteLink& link, const std::optional<std::filesystem::path>& log_path)
-    : link_(link), decoder_([this](const mcu_link::Message& m) { on_message(m); }) {
+DownlinkMonitor::DownlinkMonitor(mcu_link::ByteLink& link, const std::optional<std::filesystem::path>& log_path,
+                                 const std::optional<mcu_link::LinkKey>& key)
+    : link_(link), decoder_([this](const mcu_link::Message& m) { on_message(m); }, key) {
   if (log_path) {
     log_.open(*log_path, std::ios::trunc);
     if (!log_) {
@@ -83,6 +84,7 @@ DownlinkStats DownlinkMonitor::stats() {
   std::lock_guard lock(mutex_);
   DownlinkStats copy = stats_;
   copy.decoder = decoder_.counters();
+  copy.last_decoder_error = decoder_.last_error();
   return copy;
 }
 

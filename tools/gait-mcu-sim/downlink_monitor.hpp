@@ -26,13 +26,16 @@ struct DownlinkStats {
   std::vector<double> valid_age_us;
   std::vector<mcu_link::EstimateMessage> answers;  // every non-watchdog frame, in arrival order
   mcu_link::DecoderCounters decoder;
+  const char* last_decoder_error = "";
 };
 
 // The MCU's receive side: decodes the bridge's downlink frames on its own
 // thread, keeps the newest, counts them and optionally logs each one (CSV).
 class DownlinkMonitor {
  public:
-  DownlinkMonitor(mcu_link::ByteLink& link, const std::optional<std::filesystem::path>& log_path);
+  // With `key`, only authenticated downlink frames (protocol version 2) are taken.
+  DownlinkMonitor(mcu_link::ByteLink& link, const std::optional<std::filesystem::path>& log_path,
+                  const std::optional<mcu_link::LinkKey>& key);
   ~DownlinkMonitor();
   DownlinkMonitor(const DownlinkMonitor&) = delete;
   DownlinkMonitor& operator=(const DownlinkMonitor&) = delete;

@@ -62,6 +62,9 @@ void print_summary(const mcu_sim::DownlinkStats& s, const mcu_sim::UplinkStreame
               static_cast<unsigned long long>(s.answers_valid), static_cast<unsigned long long>(s.answers_invalid),
               static_cast<unsigned long long>(s.watchdog_frames),
               static_cast<unsigned long long>(s.decoder.rejected_frames()));
+  if (s.decoder.rejected_frames() > 0) {
+    std::printf("  last bad frame: %s\n", s.last_decoder_error);
+  }
   for (const auto& [bit, count] : s.invalid_reason_bits) {
     std::printf("  invalid because %-31s %llu frames\n", (mcu_link::describe_invalid_reasons(bit) + ":").c_str(),
                 static_cast<unsigned long long>(count));
@@ -166,6 +169,9 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--drop-every", o.drop_every, "fault: do not send every Nth sample (sequence gaps)");
   app.add_option("--corrupt-every", o.corrupt_every, "fault: flip bits in every Nth IMU frame (CRC errors)");
   app.add_option("--garbage-every", o.garbage_every, "fault: garbage bytes before every Nth IMU frame");
+  app.add_option("--replay-every", o.replay_every, "fault: send every Nth IMU frame twice (a replayed frame)");
+  app.add_option("--auth-key-file", o.auth_key_file,
+                 "authenticate frames with this pre-shared key (protocol version 2; the bridge's link.auth_key_file)");
   app.add_option("--print-every-s", o.print_every_s, "seconds between printed lines (0 = none)")->capture_default_str();
   app.add_option("--uplink-log", o.uplink_log,
                  "CSV of every IMU frame: seq, time, raw counts, sent, when (CLOCK_MONOTONIC ns)");
@@ -220,9 +226,16 @@ void run(const Options& o) {
               static_cast<double>(walk.size()) / walk.metadata.sample_rate_hz, walk.metadata.sample_rate_hz,
               link->describe().c_str(), o.device_index);
   std::fflush(stdout);
+  const std::optional<mcu_link::LinkKey> key =
+      o.auth_key_file.empty() ? std::nullopt : std::optional(mcu_link::load_link_key(o.auth_key_file));
   mcu_sim::DownlinkMonitor monitor(
-      *link, o.downlink_log.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.downlink_log));
-  mcu_sim::UplinkStreamer streamer(o, *link, walk);
+      *link, o.downlink_log.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.downlink_log), key);
+  if (key) {
+    std::printf("gait-mcu-sim: frames authenticated (protocol version 2, %s)\n", o.auth_key_file.c_str());
+  }
+  mcu_sim::UplinkStreamer streamer(
+      o, *link, walk,
+      key ? mcu_link::FrameEncoder(*key, mcu_link::FrameEncoder::counter_start_now()) : mcu_link::FrameEncoder());
   std::this_thread::sleep_for(std::chrono::duration<double>(o.start_delay_s));
   stream(o, walk, streamer, monitor);
   std::this_thread::sleep_for(std::chrono::duration<double>(o.linger_s));

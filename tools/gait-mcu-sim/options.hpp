@@ -25,6 +25,8 @@ struct Options {
   unsigned drop_every = 0;
   unsigned corrupt_every = 0;
   unsigned garbage_every = 0;
+  unsigned replay_every = 0;
+  std::string auth_key_file;
   double print_every_s = 1.0;
   std::string uplink_log;
   std::string downlink_log;

@@ -28,8 +28,14 @@ bool is_due(unsigned every, std::size_t i) { return every > 0 && (i + 1) % every
 
 }  // namespace
 
-UplinkStreamer::UplinkStreamer(const Options& o, mcu_link::ByteLink& link, const offline::formats::Recording& walk)
-    : o_(o), link_(link), walk_(walk), mounting_(parse_mounting(o.mounting)), rng_(o.seed) {
+UplinkStreamer::UplinkStreamer(const Options& o, mcu_link::ByteLink& link, const offline::formats::Recording& walk,
+                               mcu_link::FrameEncoder encoder)
+    : o_(o),
+      link_(link),
+      walk_(walk),
+      encoder_(std::move(encoder)),
+      mounting_(parse_mounting(o.mounting)),
+      rng_(o.seed) {
   if (!o.uplink_log.empty()) {
     log_.open(o.uplink_log, std::ios::trunc);
     if (!log_) {
@@ -64,7 +70,7 @@ mcu_link::ImuSampleMessage UplinkStreamer::imu_frame(std::size_t i) const {
 }
 
 int UplinkStreamer::send_imu(std::size_t i, const mcu_link::ImuSampleMessage& imu) {
-  std::vector<std::uint8_t> frame = mcu_link::encode_frame(imu);
+  std::vector<std::uint8_t> frame = encoder_.encode(imu);
   if (is_due(o_.garbage_every, i)) {
     inject_garbage();
   }
@@ -75,6 +81,9 @@ int UplinkStreamer::send_imu(std::size_t i, const mcu_link::ImuSampleMessage& im
   if (link_.write(frame) == mcu_link::WriteResult::NotSent) {
     ++refused_;
     return 0;
+  }
+  if (is_due(o_.replay_every, i)) {
+    (void)link_.write(frame);  // the same bytes again: the bridge must not take them twice
   }
   if (corrupt) {
     return 2;
@@ -91,7 +100,7 @@ void UplinkStreamer::send_side_channels(std::size_t i, std::uint32_t seq, std::u
     force.mcu_time_us = time_us;
     force.force_counts = {force_counts(walk_.heel_force[i]), force_counts(walk_.ball_force[i]),
                           force_counts(walk_.toe_force[i])};
-    send_side_frame(mcu_link::encode_frame(force));
+    send_side_frame(encoder_.encode(force));
   }
   if (!walk_.button.empty() && offline::formats::is_gait_mode(walk_.button[i])) {
     mcu_link::ModeButtonMessage press;
@@ -99,7 +108,7 @@ void UplinkStreamer::send_side_channels(std::size_t i, std::uint32_t seq, std::u
     press.mode = static_cast<std::uint8_t>(walk_.button[i]);
     press.press_seq = ++presses_;
     press.mcu_time_us = time_us;
-    send_side_frame(mcu_link::encode_frame(press));
+    send_side_frame(encoder_.encode(press));
   }
 }
 

@@ -19,7 +19,8 @@ class UplinkStreamer {
  public:
   // Throws std::invalid_argument for a bad --mounting, std::runtime_error for
   // an uplink log it cannot write.
-  UplinkStreamer(const Options& o, mcu_link::ByteLink& link, const offline::formats::Recording& walk);
+  UplinkStreamer(const Options& o, mcu_link::ByteLink& link, const offline::formats::Recording& walk,
+                 mcu_link::FrameEncoder encoder);
 
   // The frames for sample i, with any fault due for it.
   void send_sample(std::size_t i);
@@ -40,6 +41,7 @@ class UplinkStreamer {
   const Options& o_;
   mcu_link::ByteLink& link_;
   const offline::formats::Recording& walk_;
+  mcu_link::FrameEncoder encoder_;
   core::signal::MountingConfig mounting_;
   std::mt19937 rng_;
   std::ofstream log_;

@@ -93,7 +93,14 @@ BridgeConfig load_bridge_config(const std::filesystem::path& path) {
   BridgeConfig config;
   config.common = service::read_common_config(root);
   const YamlConfigReader link = root.section("link");
-  link.reject_unknown({"serial", "udp"});
+  link.reject_unknown({"serial", "udp", "auth_key_file"});
+  if (link.has("auth_key_file")) {
+    try {
+      config.link_key = mcu_link::load_link_key(link.path_field("auth_key_file"));
+    } catch (const mcu_link::LinkKeyError& e) {
+      link.fail("auth_key_file", e.what());
+    }
+  }
   if (const auto serial = link.optional_section("serial")) {
     serial->reject_unknown({"device", "baud_rate"});
     config.serial = SerialLinkConfig{serial->required<std::string>("device"), 921600};

@@ -80,7 +80,9 @@ std::unique_ptr<mcu_link::ByteLink> open_link(const BridgeConfig& config) {
 SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLink> link)
     : config_(std::move(config)),
       link_(std::move(link)),
-      decoder_([this](const mcu_link::Message& m) { on_message(m); }),
+      decoder_([this](const mcu_link::Message& m) { on_message(m); }, config_.link_key),
+      encoder_(config_.link_key ? mcu_link::FrameEncoder(*config_.link_key, mcu_link::FrameEncoder::counter_start_now())
+                                : mcu_link::FrameEncoder()),
       devices_(make_devices(config_)),
       session_(service::named_participant(config_.common.dds, "sensor_bridge")),
       imu_writer_(session_, topics::kImu, profiles::kImuWriter),
@@ -125,7 +127,15 @@ SensorBridge::~SensorBridge() {
 }
 
 void SensorBridge::run(service::ShutdownSignal& stop) {
-  spdlog::info("link: {}", link_->describe());
+  spdlog::info("link: {}, {}", link_->describe(),
+               config_.link_key ? "frames authenticated (protocol version 2, link.auth_key_file)"
+                                : "frames not authenticated (protocol version 1)");
+  if (config_.udp && !config_.link_key) {
+    spdlog::warn(
+        "link.auth_key_file is not set: whoever can send to {} can send samples for the MCU, if it knows its "
+        "address (docs/security.md)",
+        config_.udp->listen);
+  }
   if (config_.udp && !config_.udp->mcu) {
     spdlog::warn(
         "link.udp.mcu is not set: datagrams from any sender are taken for the MCU's (development only; "
@@ -462,7 +472,9 @@ void SensorBridge::send(const std::optional<mcu_link::EstimateMessage>& message)
   } else {
     ++counters_.downlink_invalid;
   }
-  if (link_->write(mcu_link::encode_frame(*message)) == mcu_link::WriteResult::NotSent) {
+  // One sender at a time, so that authenticated frames leave in counter order.
+  std::lock_guard lock(downlink_mutex_);
+  if (link_->write(encoder_.encode(*message)) == mcu_link::WriteResult::NotSent) {
     ++counters_.downlink_write_failures;
   }
 }

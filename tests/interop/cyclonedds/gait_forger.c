@@ -9,23 +9,11 @@
  *   gait_forger: received I gait/imu; wrote P gait/phase, M gait/mode
  * Exit 0, or 2 on bad arguments or a DDS error. */
 #include <dds/dds.h>
-#include <errno.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
+#include "cyclone_common.h"
 #include "gaitdds.h"
-
-enum { kBatch = 64 };
-
-static int parse_long(const char* text, long min, long max, long* out) {
-  char* end = NULL;
-  errno = 0;
-  const long value = strtol(text, &end, 10);
-  if (errno != 0 || end == text || *end != '\0' || value < min || value > max) return 0;
-  *out = value;
-  return 1;
-}
 
 static dds_entity_t make_topic(dds_entity_t participant, const dds_topic_descriptor_t* type, const char* name) {
   const dds_entity_t topic = dds_create_topic(participant, type, name, NULL, NULL);
@@ -70,13 +58,19 @@ typedef struct {
   unsigned long mode_written;
 } Forger;
 
+/* Zeroes an estimate and makes it claim to answer `sample`. */
+#define ANSWERING(estimate, sample)                                                \
+  do {                                                                             \
+    memset(&(estimate), 0, sizeof(estimate));                                      \
+    memcpy((estimate).device_id, (sample)->device_id, sizeof(estimate).device_id); \
+    (estimate).source_seq = (sample)->seq;                                         \
+    (estimate).source_mcu_time_us = (sample)->mcu_time_us;                         \
+    (estimate).source_host_time_ns = (sample)->host_time_ns;                       \
+  } while (0)
+
 static void answer(Forger* forger, const gaitdds_msg_ImuSample* sample) {
   gaitdds_msg_GaitPhaseEstimate phase;
-  memset(&phase, 0, sizeof phase);
-  memcpy(phase.device_id, sample->device_id, sizeof phase.device_id);
-  phase.source_seq = sample->seq;
-  phase.source_mcu_time_us = sample->mcu_time_us;
-  phase.source_host_time_ns = sample->host_time_ns;
+  ANSWERING(phase, sample);
   phase.phase_percent = 50.0;
   phase.phase_x = -1.0;
   phase.slope_deg = 30.0;
@@ -84,11 +78,7 @@ static void answer(Forger* forger, const gaitdds_msg_ImuSample* sample) {
   if (dds_write(forger->phase_writer, &phase) == DDS_RETCODE_OK) forger->phase_written++;
 
   gaitdds_msg_ModeEstimate mode;
-  memset(&mode, 0, sizeof mode);
-  memcpy(mode.device_id, sample->device_id, sizeof mode.device_id);
-  mode.source_seq = sample->seq;
-  mode.source_mcu_time_us = sample->mcu_time_us;
-  mode.source_host_time_ns = sample->host_time_ns;
+  ANSWERING(mode, sample);
   mode.mode = gaitdds_msg_STAIR_ASCENT;
   mode.probabilities[0] = 0.01;
   mode.probabilities[1] = 0.98;
@@ -97,19 +87,10 @@ static void answer(Forger* forger, const gaitdds_msg_ImuSample* sample) {
   if (dds_write(forger->mode_writer, &mode) == DDS_RETCODE_OK) forger->mode_written++;
 }
 
-static void answer_all(dds_entity_t reader, Forger* forger) {
-  void* samples[kBatch] = {NULL};
-  dds_sample_info_t infos[kBatch];
-  int taken;
-  while ((taken = dds_take(reader, samples, infos, kBatch, kBatch)) > 0) {
-    for (int i = 0; i < taken; ++i) {
-      if (!infos[i].valid_data) continue;
-      forger->imu_read++;
-      answer(forger, samples[i]);
-    }
-    dds_return_loan(reader, samples, taken);
-    samples[0] = NULL; /* a null first entry asks the next take for a loan again */
-  }
+static void on_imu(const void* sample, void* context) {
+  Forger* forger = context;
+  forger->imu_read++;
+  answer(forger, sample);
 }
 
 int main(int argc, char** argv) {
@@ -139,7 +120,7 @@ int main(int argc, char** argv) {
   const dds_time_t end = dds_time() + DDS_SECS(seconds);
   while (dds_time() < end) {
     dds_waitset_wait_until(waitset, NULL, 0, dds_time() + DDS_MSECS(100));
-    answer_all(imu_reader, &forger);
+    take_each(imu_reader, on_imu, &forger);
   }
   dds_delete(participant);
   printf("gait_forger: received %lu gait/imu; wrote %lu gait/phase, %lu gait/mode\n", forger.imu_read,

@@ -7,28 +7,16 @@
  * Exit 0 when both topics delivered at least one ESTIMATE_VALID sample,
  * 1 when not, 2 on bad arguments or a DDS error. */
 #include <dds/dds.h>
-#include <errno.h>
 #include <inttypes.h>
 #include <stdio.h>
-#include <stdlib.h>
 
+#include "cyclone_common.h"
 #include "gaitdds.h"
-
-enum { kBatch = 64 };
 
 typedef struct {
   unsigned long samples;
   unsigned long valid;
 } TopicCount;
-
-static int parse_long(const char* text, long min, long max, long* out) {
-  char* end = NULL;
-  errno = 0;
-  const long value = strtol(text, &end, 10);
-  if (errno != 0 || end == text || *end != '\0' || value < min || value > max) return 0;
-  *out = value;
-  return 1;
-}
 
 static dds_entity_t make_reader(dds_entity_t participant, const dds_topic_descriptor_t* type, const char* name) {
   const dds_entity_t topic = dds_create_topic(participant, type, name, NULL, NULL);
@@ -62,20 +50,22 @@ static void write_mode(FILE* csv, const void* sample, TopicCount* count) {
   count->valid += e->status == gaitdds_msg_ESTIMATE_VALID;
 }
 
-/* Takes everything the reader holds (on Cyclone's loaned buffers), one CSV row a sample. */
+typedef struct {
+  WriteRow write_row;
+  FILE* csv;
+  TopicCount* count;
+} TopicOutput;
+
+static void on_estimate(const void* sample, void* context) {
+  TopicOutput* out = context;
+  out->count->samples++;
+  out->write_row(out->csv, sample, out->count);
+}
+
+/* Takes everything the reader holds, one CSV row a sample. */
 static void take_all(dds_entity_t reader, WriteRow write_row, FILE* csv, TopicCount* count) {
-  void* samples[kBatch] = {NULL};
-  dds_sample_info_t infos[kBatch];
-  int taken;
-  while ((taken = dds_take(reader, samples, infos, kBatch, kBatch)) > 0) {
-    for (int i = 0; i < taken; ++i) {
-      if (!infos[i].valid_data) continue;
-      count->samples++;
-      write_row(csv, samples[i], count);
-    }
-    dds_return_loan(reader, samples, taken);
-    samples[0] = NULL; /* a null first entry asks the next take for a loan again */
-  }
+  TopicOutput out = {write_row, csv, count};
+  take_each(reader, on_estimate, &out);
 }
 
 static FILE* open_csv(const char* path, const char* header) {

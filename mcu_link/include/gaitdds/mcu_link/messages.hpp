@@ -12,6 +12,8 @@
 namespace gaitdds::mcu_link {
 
 inline constexpr std::uint8_t kProtocolVersion = 1;
+// The same messages with a counter and a MAC (docs/mcu-protocol.md#authenticated-frames-version-2).
+inline constexpr std::uint8_t kAuthenticatedProtocolVersion = 2;
 
 enum class MessageType : std::uint8_t {
   ImuSample = 0x01,

@@ -9,6 +9,7 @@
 
 #include "gaitdds/core/paper_constants.hpp"
 #include "gaitdds/core/signal/mounting.hpp"
+#include "gaitdds/mcu_link/link_key.hpp"
 #include "gaitdds/mcu_link/raw_units.hpp"
 #include "gaitdds/service/service_config.hpp"
 
@@ -55,6 +56,7 @@ struct BridgeConfig {
   service::CommonServiceConfig common;
   std::optional<SerialLinkConfig> serial;
   std::optional<UdpLinkConfig> udp;
+  std::optional<mcu_link::LinkKey> link_key;  // link.auth_key_file: frames authenticated (protocol version 2)
   std::vector<DeviceConfig> devices;
   DownlinkTiming downlink;
   core::online::EstimateBounds estimate_bounds;  // the gate's own check of every estimate marked valid

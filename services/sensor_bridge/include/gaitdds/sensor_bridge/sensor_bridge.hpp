@@ -98,6 +98,8 @@ class SensorBridge {
   BridgeConfig config_;
   std::unique_ptr<mcu_link::ByteLink> link_;
   mcu_link::FrameDecoder decoder_;
+  std::mutex downlink_mutex_;  // encoder_ and writing to link_
+  mcu_link::FrameEncoder encoder_;
   BridgeCounters counters_;
   service::LatencyWindow round_trip_;
 
