@@ -4,7 +4,9 @@
 #      consumer test and the clang-format check.
 #   2. AddressSanitizer + UndefinedBehaviorSanitizer build: the same unit tests,
 #      at -O1 with line tables only (-g1): what ASan recommends, and it keeps
-#      the suite's compile time in bounds on 2 cores.
+#      the suite's compile time in bounds on 2 cores. Benchmarks, examples
+#      and the Cyclone DDS programs, which no test of this build runs, are
+#      not built.
 # Tests that need ../shared/data skip with a message when it is absent.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -42,4 +44,4 @@ run_suite release -DCMAKE_BUILD_TYPE=Release
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:new_delete_type_mismatch=0 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   run_suite asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
-  -DGAITDDS_SANITIZE=ON -DGAITDDS_BUILD_BENCHMARKS=OFF
+  -DGAITDDS_SANITIZE=ON -DGAITDDS_BUILD_BENCHMARKS=OFF -DGAITDDS_BUILD_EXAMPLES=OFF

@@ -124,10 +124,11 @@ target_compile_definitions(gaitdds_service_tests PRIVATE GAITDDS_DEPLOY_DIR="${P
 gaitdds_set_warnings(gaitdds_service_tests)
 gtest_discover_tests(gaitdds_service_tests DISCOVERY_MODE PRE_TEST)
 
-# Another vendor's DDS reading gaitdds' topics (integration.other_dds_apps);
-# without cyclonedds-dev that test skips.
+# Another vendor's DDS reading gaitdds' topics (integration.other_dds_apps,
+# integration.security_interop); without cyclonedds-dev those tests skip. The
+# sanitizer build, which leaves both tests out, does not build it.
 find_package(CycloneDDS QUIET)
-if(CycloneDDS_FOUND)
+if(CycloneDDS_FOUND AND NOT GAITDDS_SANITIZE)
   add_subdirectory(interop/cyclonedds)
 endif()
 

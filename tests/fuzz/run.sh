@@ -28,13 +28,15 @@ includes=(-I "$src/mcu_link/include" -I "$src/core/include")
 libs=()
 case $target in
   frame_decoder)
-    sources=("$src/mcu_link/src/frame_codec.cpp" "$src/mcu_link/src/cobs.cpp" "$src/core/src/io/crc32.cpp")
+    sources=("$src/mcu_link/src/frame_codec.cpp" "$src/mcu_link/src/cobs.cpp" "$src/mcu_link/src/link_key.cpp"
+      "$src/core/src/io/crc32.cpp")
+    libs=(-lcrypto)
     max_len=512
     ;;
   estimate_path)
     build=${GAITDDS_BUILD_DIR:?GAITDDS_BUILD_DIR: the build tree with the generated types}
     sources=("$src"/core/src/*/*.cpp "$build/idl/include/gaitdds/msg/gaitdds.cxx")
-    for f in mcu_link/src/{frame_codec,cobs,raw_units,invalid_reasons}.cpp \
+    for f in mcu_link/src/{frame_codec,cobs,link_key,raw_units,invalid_reasons}.cpp \
       services/common/src/{calibration_policy,estimate_vetting,inference_engine,service_warnings}.cpp \
       services/sensor_bridge/src/{downlink_gate,uplink_checker}.cpp \
       services/estimator/src/phase_output.cpp services/classifier/src/mode_output.cpp; do
@@ -45,7 +47,7 @@ case $target in
     done
     includes+=(-I "$build/idl/include" -isystem /usr/include/eigen3 -DEIGEN_MAX_ALIGN_BYTES=64
       -DGAITDDS_MODELS_DIR="\"$src/models/sim\"" -march=native -Wno-psabi)
-    libs=(-lyaml-cpp -lspdlog -lfmt -lfastcdr -lfastrtps)
+    libs=(-lyaml-cpp -lspdlog -lfmt -lfastcdr -lfastrtps -lcrypto)
     max_len=16000  # 1000 samples, 5 s
     ;;
   *)
@@ -75,7 +77,8 @@ if ! "$clang" -std=c++20 -g -O1 -fsanitize=fuzzer "${sanitize[@]}" "${includes[@
 fi
 case $target in
   frame_decoder)
-    "$clang" -std=c++20 -O1 "${includes[@]}" "$src/tests/fuzz/make_seeds.cpp" "${sources[@]}" -o "$work/make_seeds"
+    "$clang" -std=c++20 -O1 "${includes[@]}" "$src/tests/fuzz/make_seeds.cpp" "${sources[@]}" "${libs[@]}" \
+      -o "$work/make_seeds"
     "$work/make_seeds" "$work/new"
     ;;
   estimate_path)

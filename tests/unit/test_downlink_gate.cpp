@@ -174,6 +174,17 @@ TEST_F(DownlinkGateTest, TheWatchdogSaysInvalidWhenEstimatesStopAndRepeatsIt) {
   EXPECT_TRUE(gate_.on_tick(35 * kMs + 1));
 }
 
+TEST_F(DownlinkGateTest, BeforeTheFirstEstimateNoPublisherIsCalledLost) {
+  EXPECT_FALSE(gate_.on_tick(9 * kMs));  // nobody followed yet, and not late yet
+  auto f = gate_.on_tick(11 * kMs);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->invalid_reasons, kInvalidWatchdog | kInvalidNoEstimateYet);
+  gate_.set_publisher_alarm(true);
+  f = gate_.on_tick(17 * kMs);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->invalid_reasons, kInvalidWatchdog | kInvalidNoEstimateYet | kInvalidPublisherUntrusted);
+}
+
 TEST_F(DownlinkGateTest, LostLivelinessIsReportedAtOnceEvenBeforeTheDeadline) {
   gate_.set_publishers_alive(true);
   gate_.sample_received(1, 0, {});

@@ -170,7 +170,7 @@ void DownlinkGate::count_invalid(const mcu_link::EstimateMessage& frame, std::in
 
 std::optional<mcu_link::EstimateMessage> DownlinkGate::on_tick(std::int64_t now_ns) {
   const bool late = now_ns - last_pair_ns_ > deadline_ns_;
-  if ((!late && publishers_trusted()) || now_ns - last_invalid_ns_ < invalid_repeat_ns_) {
+  if ((!late && !publisher_fault()) || now_ns - last_invalid_ns_ < invalid_repeat_ns_) {
     return std::nullopt;
   }
   mcu_link::EstimateMessage out;
@@ -182,7 +182,7 @@ std::optional<mcu_link::EstimateMessage> DownlinkGate::on_tick(std::int64_t now_
   if (late) {
     out.invalid_reasons |= ever_paired_ ? mcu_link::kInvalidEstimateLate : mcu_link::kInvalidNoEstimateYet;
   }
-  if (!publishers_trusted()) {
+  if (publisher_fault()) {
     out.invalid_reasons |= mcu_link::kInvalidPublisherUntrusted;
   }
   count_invalid(out, now_ns);

@@ -101,6 +101,10 @@ class DownlinkGate {
   [[nodiscard]] const Received* received(std::uint32_t seq) const;
   [[nodiscard]] bool answers_received_sample(std::uint32_t seq);
   [[nodiscard]] bool publishers_trusted() const { return publishers_alive_ && !publisher_alarm_; }
+  // What the watchdog reports: before the first estimate no publisher is
+  // followed yet, which is "no estimate yet", not a lost publisher; an alarm
+  // counts at any time.
+  [[nodiscard]] bool publisher_fault() const { return publisher_alarm_ || (!publishers_alive_ && ever_paired_); }
 
   static constexpr std::size_t kHistory = 1024;  // 5 s at 200 Hz
   static constexpr std::size_t kPending = 32;    // how far the two services may drift apart (160 ms)
