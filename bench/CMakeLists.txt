@@ -18,5 +18,5 @@ gaitdds_set_warnings(train_race)
 
 # End-to-end latency (bench/latency/run.sh): its bare Fast DDS reference.
 add_executable(gait-latency latency/gait_latency.cpp)
-target_link_libraries(gait-latency PRIVATE gaitdds::service CLI11::CLI11)
+target_link_libraries(gait-latency PRIVATE gaitdds::service gaitdds::tools_cli)
 gaitdds_set_warnings(gait-latency)

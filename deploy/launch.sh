@@ -41,9 +41,15 @@
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/.." && pwd)
 
+# usage [EXIT_CODE]: the header above; on stdout for --help (exit 0), on stderr otherwise.
 usage() {
-  sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//' >&2
-  exit 2
+  local code=${1:-2}
+  if [[ $code -eq 0 ]]; then
+    sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'
+  else
+    sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//' >&2
+  fi
+  exit "$code"
 }
 die() {
   echo "launch: $*" >&2
@@ -57,7 +63,7 @@ case $role in
   bridge) services=(sensor_bridge) ;;
   companion) services=(estimator classifier recorder) ;;
   all) services=(estimator classifier recorder sensor_bridge) ;;
-  -h | --help) usage ;;
+  -h | --help) usage 0 ;;
   *) die "role must be bridge, companion or all, got '$role'" ;;
 esac
 
@@ -85,7 +91,7 @@ while [[ $# -gt 0 ]]; do
     --secure) security_dir=${2:?--secure needs the folder of make-identities.sh}; shift 2 ;;
     --max-backoff-s) max_backoff_s=${2:?--max-backoff-s needs seconds}; shift 2 ;;
     --realtime-priority) realtime=(chrt -f "${2:?--realtime-priority needs a priority}"); shift 2 ;;
-    -h | --help) usage ;;
+    -h | --help) usage 0 ;;
     *) die "unknown option '$1' (--help lists them)" ;;
   esac
 done
@@ -97,6 +103,8 @@ binary_of() {  # SERVICE → path of its executable
     echo "$bin_dir/$1"
   elif [[ -x $SOURCE_DIR/build/release/services/$1/$1 ]]; then
     echo "$SOURCE_DIR/build/release/services/$1/$1"
+  elif [[ -x $SOURCE_DIR/../../bin/$1 ]]; then
+    echo "$(cd "$SOURCE_DIR/../../bin" && pwd)/$1"  # an installed copy: PREFIX/share/gaitdds/deploy/launch.sh
   else
     command -v "$1" || die "$1 not found: build the project or give --bin-dir"
   fi
@@ -178,7 +186,8 @@ supervise() {
       return 0
     fi
     if [[ $rc -eq 2 ]]; then
-      say "$name refused to start (exit 2, bad configuration; see $log_dir/$name.log): not restarted"
+      say "$name refused to start (exit 2, bad configuration): $(grep -v '^\s*$' "$log_dir/$name.log" | tail -n 1)"
+      say "$name: not restarted (its log: $log_dir/$name.log)"
       return 2
     fi
     if ((SECONDS - started >= 30)); then

@@ -5,7 +5,12 @@
 # prints what it receives next to the simulator's truth; the recorder writes
 # every topic to an MCAP file that opens in Foxglove.
 #
-#   deploy/run-demo.sh [BUILD_DIR] [--insecure]     (default: build/release)
+#   deploy/run-demo.sh [BUILD_DIR] [--insecure] [--estimator-model FILE] [--classifier-model FILE]
+#
+#   BUILD_DIR                default build/release
+#   --insecure               without DDS Security
+#   --estimator-model FILE   your own models instead of models/sim/ (gait-train)
+#   --classifier-model FILE
 #
 # The services run with DDS Security (docs/security.md): throwaway identities
 # for this run are made first, in the run's folder. --insecure runs them
@@ -17,17 +22,32 @@ set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/.." && pwd)
 secure=true
 build_dir=$SOURCE_DIR/build/release
-for arg in "$@"; do
-  case $arg in
-    --insecure) secure=false ;;
-    *) build_dir=$arg ;;
+model_args=()
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --insecure) secure=false; shift ;;
+    --estimator-model | --classifier-model)
+      [[ -n ${2:-} ]] || { echo "run-demo.sh: $1 needs a model file" >&2; exit 2; }
+      model_args+=("$1" "$2")
+      shift 2
+      ;;
+    -h | --help)
+      sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'
+      exit 0
+      ;;
+    -*)
+      echo "run-demo.sh: unknown option '$1' (--help lists them)" >&2
+      exit 2
+      ;;
+    *) build_dir=$1; shift ;;
   esac
 done
+[[ -d $build_dir ]] || { echo "run-demo.sh: $build_dir: no such build folder (build first, or give BUILD_DIR)" >&2; exit 2; }
 BUILD_DIR=$(cd "$build_dir" && pwd)
 RUN=$(mktemp -d /tmp/gaitdds-demo.XXXXXX)
 DOMAIN_ID=${GAITDDS_DEMO_DOMAIN:-17}
 
-"$SOURCE_DIR/deploy/copy-configs.sh" "$RUN" "$DOMAIN_ID"
+"$SOURCE_DIR/deploy/copy-configs.sh" "$RUN" "$DOMAIN_ID" "${model_args[@]}"
 sed -i "s|online_walking_s: 20|online_walking_s: 10|" "$RUN/estimator.yaml"
 security=()
 if $secure; then

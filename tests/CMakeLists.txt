@@ -134,13 +134,13 @@ endif()
 
 # Separate processes over a pseudo-terminal and DDS (each test on its own domain).
 add_executable(check_downlink integration/check_downlink.cpp)
-target_link_libraries(check_downlink PRIVATE gaitdds::sensor_bridge gaitdds::offline CLI11::CLI11)
+target_link_libraries(check_downlink PRIVATE gaitdds::sensor_bridge gaitdds::offline gaitdds::tools_cli)
 gaitdds_set_warnings(check_downlink)
 add_executable(forger integration/forger.cpp)
-target_link_libraries(forger PRIVATE gaitdds::service CLI11::CLI11)
+target_link_libraries(forger PRIVATE gaitdds::service gaitdds::tools_cli)
 gaitdds_set_warnings(forger)
 add_executable(check_recording integration/check_recording.cpp)
-target_link_libraries(check_recording PRIVATE gaitdds::service gaitdds::offline CLI11::CLI11)
+target_link_libraries(check_recording PRIVATE gaitdds::service gaitdds::offline gaitdds::tools_cli)
 gaitdds_set_warnings(check_recording)
 set(integration_tests streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link
                       malformed_inputs online_calibration replay_record sample_rate security_identities)
@@ -157,6 +157,9 @@ foreach(test ${integration_tests})
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/${test}.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${test})
   set_tests_properties(integration.${test} PROPERTIES TIMEOUT 180 RESOURCE_LOCK realtime_pipeline
                        SKIP_RETURN_CODE 77)
+  if(GAITDDS_SANITIZE)  # the scripts may lighten their load for the slower services
+    set_tests_properties(integration.${test} PROPERTIES ENVIRONMENT GAITDDS_SANITIZED=1)
+  endif()
 endforeach()
 # Foxglove's own readers on what replay_record recorded (needs its files).
 set_tests_properties(integration.replay_record PROPERTIES FIXTURES_SETUP gaitdds_recording)

@@ -1,5 +1,12 @@
 find_package(CLI11 REQUIRED)
 
+# The command line every program shares: exit code 2 on a mistake, 0 after
+# --help (gaitdds/tools/command_line.hpp); tests and benchmarks use it too.
+add_library(gaitdds_tools_cli INTERFACE)
+add_library(gaitdds::tools_cli ALIAS gaitdds_tools_cli)
+target_include_directories(gaitdds_tools_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
+target_link_libraries(gaitdds_tools_cli INTERFACE CLI11::CLI11)
+
 # What more than one tool shares and no library owns (tools/common/include).
 add_library(gaitdds_tools_common INTERFACE)
 target_include_directories(gaitdds_tools_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common/include)

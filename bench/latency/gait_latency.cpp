@@ -16,6 +16,7 @@
 #include <gaitdds/msg/gaitddsPubSubTypes.h>
 
 #include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -23,6 +24,7 @@
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -33,6 +35,7 @@
 #include "gaitdds/service/topic_names.hpp"
 #include "gaitdds/service/typed_reader.hpp"
 #include "gaitdds/service/typed_writer.hpp"
+#include "gaitdds/tools/command_line.hpp"
 
 namespace {
 
@@ -211,7 +214,9 @@ int main(int argc, char** argv) {
   auto* status = app.add_subcommand("status", "count the services' deadline misses on gait/status");
   status->add_option("--seconds", seconds, "how long")->check(CLI::Range(1.0, 3600.0));
   app.require_subcommand(1);
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
   try {
     if (echo->parsed() && reply == "phase") {
       return run_echo<msg::GaitPhaseEstimate, msg::GaitPhaseEstimatePubSubType>(args, topics::kPhase, shutdown);

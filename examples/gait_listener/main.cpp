@@ -134,10 +134,19 @@ fdds::DataReader* subscribe(fdds::DomainParticipant& participant, fdds::Subscrib
 
 }  // namespace
 
+constexpr const char* kUsage =
+    "usage: gait_listener [--domain 0-232] [--seconds S] [--print-every N]\n"
+    "  reads gait/phase and gait/mode of a gaitdds deployment on DOMAIN (default 0; the demo runs on 17),\n"
+    "  prints every Nth sample (default 200) and, after S seconds (default: until Ctrl-C), what arrived\n";
+
 int main(int argc, char** argv) {
   Options options;
+  if (argc == 2 && (std::string_view(argv[1]) == "--help" || std::string_view(argv[1]) == "-h")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
   if (!parse_options(argc, argv, options)) {
-    std::fprintf(stderr, "usage: gait_listener [--domain 0-232] [--seconds S] [--print-every N]\n");
+    std::fputs(kUsage, stderr);
     return 2;
   }
   std::signal(SIGINT, [](int) { stop_requested = true; });

@@ -16,7 +16,7 @@ source "$(dirname "$0")/lib.sh" "$1" "$2" 63
 FORGER=$BUILD_DIR/tests/forger
 PROFILES=$SOURCE_DIR/deploy/qos/gaitdds_profiles.xml
 
-make_walk NW:2,LW:22
+make_walk NW:2,LW:18
 start_services
 start mcu "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1.5 --linger-s 0.5 \
   --print-every-s 4 --downlink-log "$WORK/downlink.csv"

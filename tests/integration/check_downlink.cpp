@@ -6,6 +6,8 @@
 // answer matches; 1 otherwise, with the reason on stderr.
 #include <CLI/CLI.hpp>
 
+#include <optional>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -23,6 +25,7 @@
 #include "gaitdds/mcu_link/messages.hpp"
 #include "gaitdds/mcu_link/raw_units.hpp"
 #include "gaitdds/sensor_bridge/bridge_config.hpp"
+#include "gaitdds/tools/command_line.hpp"
 
 namespace {
 
@@ -73,7 +76,9 @@ int main(int argc, char** argv) {
   app.add_option("--min-valid", min_valid,
                  "fewest valid answers to accept (counting those refused for a mode/slope disagreement the batch "
                  "answer has too)");
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
 
   try {
     const auto config = sensor_bridge::load_bridge_config(bridge_config);

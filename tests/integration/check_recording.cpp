@@ -9,12 +9,14 @@
 #include <gaitdds/msg/gaitddsPubSubTypes.h>
 
 #include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,7 @@
 #include "gaitdds/offline/training/dataset.hpp"
 #include "gaitdds/service/cdr_codec.hpp"
 #include "gaitdds/service/topic_names.hpp"
+#include "gaitdds/tools/command_line.hpp"
 
 namespace {
 
@@ -108,7 +111,9 @@ int main(int argc, char** argv) {
   app.add_option("--classifier", classifier_path)->required();
   app.add_option("--min-valid", min_valid, "fewest valid phase estimates to accept");
   app.add_option("--dump-csv", dump_path, "write the decoded estimates as CSV");
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
 
   try {
     const offline::formats::Recording walk = offline::formats::read_recording(walk_path);

@@ -25,6 +25,7 @@
 #include "gaitdds/service/topic_names.hpp"
 #include "gaitdds/service/typed_reader.hpp"
 #include "gaitdds/service/typed_writer.hpp"
+#include "gaitdds/tools/command_line.hpp"
 
 namespace {
 
@@ -209,7 +210,9 @@ int main(int argc, char** argv) {
   app.add_flag("--forge-calibration", options.forge_calibration, "also publish one bogus gait/calibration");
   app.add_option("--wait-for-readers", options.wait_for_readers,
                  "answer only once each estimate writer matched this many other readers (+100 ms)");
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
   try {
     Forger forger(options);
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(options.duration_s);

@@ -115,7 +115,8 @@ rc=0
 timeout 30 "$LAUNCH" companion --config-dir "$WORK/broken" --bin-dir "$BUILD_DIR" --log-dir "$WORK/broken-logs" \
   > "$WORK/broken.log" 2>&1 || rc=$?
 [[ $rc -eq 2 ]] || fail "a broken configuration: launcher exit $rc, expected 2"
-grep -q "estimator refused to start (exit 2" "$WORK/broken-logs/launch.log" || fail "the refusal is not logged"
+grep -q "estimator refused to start (exit 2.*/nonexistent/estimator.model" "$WORK/broken-logs/launch.log" ||
+  fail "the refusal and its reason are not in the launcher's log: $(grep refused "$WORK/broken-logs/launch.log")"
 grep -q "/nonexistent/estimator.model" "$WORK/broken-logs/estimator.log" || fail "the estimator did not name the model"
 echo "PASS: a broken configuration stops the role with exit 2, naming the file"
 echo "PASSED"

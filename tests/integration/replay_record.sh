@@ -83,7 +83,7 @@ expect_exit2() {  # TEXT COMMAND...
 }
 expect_exit2 "walk.csv: not an MCAP file (bad magic)" "$EXPORT" "$WORK/walk.csv" --summary
 expect_exit2 "--side: must be left or right, got 'up'" "$EXPORT" "$recording" --out "$WORK/x.csv" --side up
-expect_exit2 "absent.yaml: cannot open recording metadata" "$REPLAY" "$WORK/absent.csv" --qos-file "$QOS"
+expect_exit2 "absent.csv: recording not found" "$REPLAY" "$WORK/absent.csv" --qos-file "$QOS"
 expect_exit2 "--speed must be >= 0" "$REPLAY" "$WORK/walk.csv" --qos-file "$QOS" --speed -1
 cp "$recording" "$WORK/corrupt.mcap"
 # One byte of a message in a chunk in the middle of the file (device ids only occur in messages).

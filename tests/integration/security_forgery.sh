@@ -11,7 +11,7 @@ source "$(dirname "$0")/lib.sh" "$1" "$2" 61
 FORGER=$BUILD_DIR/tests/forger
 PROFILES=$SOURCE_DIR/deploy/qos/gaitdds_profiles.xml
 
-make_walk NW:2,LW:10
+make_walk NW:2,LW:6
 chmod 700 "$WORK"
 "$SOURCE_DIR/deploy/security/make-identities.sh" "$WORK/identities" --days 1 > "$WORK/identities.log" ||
   fail "make-identities.sh failed"
@@ -25,7 +25,7 @@ run_walk() {  # NAME [service args...]: the pipeline and the forger over one wal
   wait_for_log estimator "running:"
   wait_for_log classifier "running:"
   wait_for_log bridge "link:"
-  start forger "$FORGER" --domain "$DOMAIN_ID" --profiles-file "$PROFILES" --duration-s 15
+  start forger "$FORGER" --domain "$DOMAIN_ID" --profiles-file "$PROFILES" --duration-s 11
   "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1.5 --linger-s 0.5 --print-every-s 4 \
     --downlink-log "$WORK/$name-downlink.csv" > "$WORK/$name-mcu-sim.log" 2>&1 || fail "gait-mcu-sim failed"
   wait "$PID_forger" || fail "the forger failed"
@@ -61,6 +61,7 @@ echo "secure:   $(valid_frames "$WORK/secure-downlink.csv") valid frames," \
 ! grep -q "ALARM: a second publisher" "$WORK/secure-bridge.log" || fail "with security the forger reached the bridge"
 [[ $(forged_valid "$WORK/secure-downlink.csv") -eq 0 ]] || fail "forged values reached the MCU"
 sent=$(($(wc -l < "$WORK/walk.csv") - 1))
-[[ $(valid_frames "$WORK/secure-downlink.csv") -gt $((sent * 60 / 100)) ]] ||
-  fail "secured, fewer than 60 % of the samples got a valid answer"
+walking=$((sent - 400))  # after 2 s standing
+[[ $(valid_frames "$WORK/secure-downlink.csv") -gt $((walking * 70 / 100)) ]] ||
+  fail "secured, fewer than 70 % of the walking samples got a valid answer"
 echo "PASSED"

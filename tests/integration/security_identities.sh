@@ -75,8 +75,13 @@ rc=0
   fail "a secure profile without identities was not refused: $(tail -n 1 "$WORK/refusal-no-dir.log")"
 echo "secure profile without identities: refused"
 
-# Least privilege: the listener reads, and cannot publish an estimate.
+# Least privilege: the listener reads, and cannot publish an estimate. Under
+# the sanitizer five secured participants at 200 Hz are more than a 2-core
+# machine carries (the services run 2-3x slower), so the walk plays at half
+# speed there: the same samples, half the load.
 make_walk NW:2,LW:8
+speed=1
+[[ -z ${GAITDDS_SANITIZED:-} ]] || speed=0.5
 start estimator "$ESTIMATOR" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml" \
   --security-dir "$ids" "${secure[@]}"
 start classifier "$CLASSIFIER" -c "$WORK/classifier.yaml" --security-dir "$ids" "${secure[@]}"
@@ -85,7 +90,7 @@ wait_for_log estimator "running:"
 wait_for_log classifier "running:"
 wait_for_log bridge "link:"
 start listener "$FORGER" --domain "$DOMAIN_ID" --profiles-file "$PROFILES" --security-dir "$ids" --role listener \
-  --publish none --duration-s 12
+  --publish none --duration-s "$(awk -v s="$speed" 'BEGIN { print 6 + 10 / s }')"
 rc=0
 "$FORGER" --domain "$DOMAIN_ID" --profiles-file "$PROFILES" --security-dir "$ids" --role listener --publish phase \
   --duration-s 1 > "$WORK/listener-publish.log" 2>&1 || rc=$?
@@ -93,11 +98,13 @@ rc=0
   fail "the listener identity could publish gait/phase (exit $rc): $(cat "$WORK/listener-publish.log")"
 echo "listener identity publishing gait/phase: $(tail -n 1 "$WORK/listener-publish.log")"
 "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1.5 --linger-s 0.5 --print-every-s 4 \
-  --downlink-log "$WORK/downlink.csv" > "$WORK/mcu-sim.log" 2>&1 || fail "gait-mcu-sim failed"
+  --speed "$speed" --downlink-log "$WORK/downlink.csv" > "$WORK/mcu-sim.log" 2>&1 || fail "gait-mcu-sim failed"
 wait "$PID_listener" || fail "the listener failed"
 echo "listener identity: $(tail -n 1 "$WORK/listener.log")"
 read -r imu phase < <(sed -n 's/^forger: received \([0-9]*\) gait\/imu, \([0-9]*\) gait\/phase.*/\1 \2/p' "$WORK/listener.log")
-[[ ${imu:-0} -gt 1000 && ${phase:-0} -gt 1000 ]] || fail "the listener identity did not read the secured topics"
+sent=$(($(wc -l < "$WORK/walk.csv") - 1))
+[[ ${imu:-0} -gt $((sent * 8 / 10)) && ${phase:-0} -gt $((sent * 8 / 10)) ]] ||
+  fail "the listener identity did not read the secured topics (of $sent samples sent)"
 forged=$(awk -F, 'NR > 1 && $3 == 1 && $7 > 29.9 && $7 < 30.1 { n++ } END { print n + 0 }' "$WORK/downlink.csv")
 [[ $forged -eq 0 ]] || fail "forged values reached the MCU"
 stop bridge

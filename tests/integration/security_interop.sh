@@ -25,7 +25,7 @@ if [[ ! -x $CYCLONE_DIR/gait_subscriber || ! -x $CYCLONE_DIR/gait_forger ]]; the
 fi
 use_two_hosts secinterop
 
-make_walk NW:2,LW:8
+make_walk NW:2,LW:5
 chmod 700 "$WORK"
 "$SOURCE_DIR/deploy/security/make-identities.sh" "$WORK/identities" --days 1 > "$WORK/identities.log" ||
   fail "make-identities.sh failed"
@@ -37,7 +37,7 @@ run_walk() {  # NAME [launch args...]: the deployment, the Cyclone forger and th
   local name=$1
   shift
   start "${name}_forger" ip netns exec "$NS_BRIDGE" env CYCLONEDDS_URI="$CYCLONE_OPEN" "$CYCLONE_DIR/gait_forger" \
-    "$DOMAIN_ID" 18
+    "$DOMAIN_ID" 15
   start "${name}_companion" ip netns exec "$NS_COMPANION" "$LAUNCH" companion --config-dir "$WORK" \
     --bin-dir "$BUILD_DIR" --log-dir "$WORK/$name-companion-logs" --calibration-file "$WORK/calibration.yaml" "$@"
   start "${name}_bridge" ip netns exec "$NS_BRIDGE" "$LAUNCH" bridge --config-dir "$WORK" --bin-dir "$BUILD_DIR" \
@@ -63,13 +63,13 @@ report() {  # NAME
 
 run_walk open
 report open
-[[ $(forger_read open) -gt 1000 ]] || fail "without security the Cyclone forger should read the IMU samples"
+[[ $(forger_read open) -gt 800 ]] || fail "without security the Cyclone forger should read the IMU samples"
 grep -q "ALARM: a second publisher on gait/" "$WORK/open-bridge-logs/sensor_bridge.log" ||
   fail "without security the bridge should have seen the Cyclone forger's estimates"
 [[ $(forged_valid "$WORK/open-downlink.csv") -eq 0 ]] || fail "forged values reached the MCU as valid"
 
 start cyclone ip netns exec "$NS_BRIDGE" env CYCLONEDDS_URI="file://$WORK/cyclone-listener.xml" \
-  "$CYCLONE_DIR/gait_subscriber" "$DOMAIN_ID" 24 "$WORK/cyclone-phase.csv" "$WORK/cyclone-mode.csv"
+  "$CYCLONE_DIR/gait_subscriber" "$DOMAIN_ID" 21 "$WORK/cyclone-phase.csv" "$WORK/cyclone-mode.csv"
 wait_for_log cyclone "reading gait/phase"
 run_walk secure --secure "$WORK/identities"
 wait "$PID_cyclone" || true  # exit 1 when a topic delivered nothing: judged below

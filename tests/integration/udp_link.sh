@@ -50,6 +50,7 @@ check_against_batch "$WORK/sensor_bridge_udp.yaml" 540  # 2 s standing, the star
 (umask 077 && openssl rand -hex 32 > "$WORK/mcu-link.key" && openssl rand -hex 32 > "$WORK/other.key")
 sed "s|^link:|link:\n  auth_key_file: $WORK/mcu-link.key|" "$WORK/sensor_bridge_udp.yaml" > "$WORK/sensor_bridge_auth.yaml"
 "$GAIT_SIM" --out "$WORK/short.csv" --sequence NW:0.5,LW:1.5 --seed 5 > /dev/null
+"$GAIT_SIM" --out "$WORK/walk-auth.csv" --sequence NW:2,LW:4 --seed 11 --stride-s 1.08 --angle-scale 1.03 > /dev/null
 start_estimator_and_classifier
 start bridge "$BRIDGE" -c "$WORK/sensor_bridge_auth.yaml"
 wait_for_log bridge "frames authenticated (protocol version 2"
@@ -64,7 +65,7 @@ attack() {  # NAME [gait-mcu-sim options...]: a short walk from the MCU's addres
 }
 attack other-key --auth-key-file "$WORK/other.key"
 attack no-key
-"$MCU_SIM" --udp-bridge "127.0.0.1:$bridge_port" --udp-listen "127.0.0.1:$mcu_port" --recording "$WORK/walk.csv" \
+"$MCU_SIM" --udp-bridge "127.0.0.1:$bridge_port" --udp-listen "127.0.0.1:$mcu_port" --recording "$WORK/walk-auth.csv" \
   --start-delay-s 0.5 --linger-s 0.3 --print-every-s 0 --auth-key-file "$WORK/mcu-link.key" --replay-every 50 \
   > "$WORK/mcu-sim-auth.log" 2>&1 || fail "gait-mcu-sim with the key failed"
 stop bridge
@@ -77,7 +78,7 @@ for reason in "MAC mismatch: another link key, or a forged frame" \
   grep -q "bad frame from the MCU: $reason" "$WORK/bridge.log" || fail "the bridge did not report '$reason'"
 done
 valid=$(sed -n 's/^downlink: \([0-9]*\) valid answers.*/\1/p' "$WORK/mcu-sim-auth.log")
-walking=$(($(wc -l < "$WORK/walk.csv") - 1 - 540))
+walking=$(($(wc -l < "$WORK/walk-auth.csv") - 1 - 540))
 [[ ${valid:-0} -gt $((walking * 8 / 10)) ]] || fail "the MCU with the key got only ${valid:-0} valid answers"
 grep -q "^downlink: .* 0 bad frames" "$WORK/mcu-sim-auth.log" || fail "the MCU refused the bridge's authenticated frames"
 echo "PASSED"

@@ -15,6 +15,26 @@ if grep -rn -- '-march' "$work_dir/prefix/lib/cmake/gaitdds"; then
   echo "package_consumer: the installed CMake package exports a -march flag (above)"
   exit 1
 fi
+# An installed copy runs a service with what it installed under share/gaitdds:
+# the launcher's configuration copy, the QoS profiles and the default models.
+share=$work_dir/prefix/share/gaitdds
+"$share/deploy/copy-configs.sh" "$work_dir/config" 73 > /dev/null
+"$work_dir/prefix/bin/estimator" -c "$work_dir/config/estimator.yaml" > "$work_dir.estimator.log" 2>&1 &
+estimator=$!
+for _ in $(seq 100); do
+  grep -q "running:" "$work_dir.estimator.log" && break
+  sleep 0.1
+done
+kill -TERM "$estimator"
+rc=0
+wait "$estimator" || rc=$?
+if [[ $rc -ne 0 ]] || ! grep -q "running:" "$work_dir.estimator.log"; then
+  echo "package_consumer: the installed estimator did not run with the installed configuration (exit $rc):"
+  cat "$work_dir.estimator.log"
+  exit 1
+fi
+"$share/deploy/launch.sh" --help > /dev/null
+echo "package_consumer: the installed estimator ran with share/gaitdds's configuration, profiles and model"
 cmake -S "$here" -B "$work_dir/build" -DCMAKE_PREFIX_PATH="$work_dir/prefix" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$work_dir/build"
 "$work_dir/build/package_consumer"

@@ -34,7 +34,7 @@ set +e
 "$tools/gait-label/gait-label" missing.csv --out x.csv > /dev/null 2> err.txt
 rc=$?
 set -e
-[ "$rc" -eq 2 ] && grep -q "missing.yaml" err.txt || fail "gait-label on a missing file: exit $rc, '$(cat err.txt)'"
+[ "$rc" -eq 2 ] && grep -q "missing.csv: recording not found" err.txt || fail "gait-label on a missing file: exit $rc, '$(cat err.txt)'"
 echo "PASS: gait-label labels a simulated recording and names a missing file"
 
 "$sim" --out pair.csv --side both --stance-asymmetry 0.04 --seed 5 \

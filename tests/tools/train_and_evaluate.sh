@@ -95,7 +95,7 @@ expect_failure 2 "scope.yaml: normalization: must be recording or device, got 's
 printf 'model: regressor\noutput: x.model\ntrain: [a.csv]\nvalidation: [b.csv]\n' > role.yaml
 expect_failure 2 "role.yaml: model: must be estimator, classifier or baseline" "$train" role.yaml
 printf 'model: estimator\noutput: x.model\ntrain: [absent.csv]\nvalidation: [synthetic-3.csv]\n' > missing-recording.yaml
-expect_failure 1 "absent.yaml: cannot open recording metadata" "$train" missing-recording.yaml
+expect_failure 1 "absent.csv: recording not found" "$train" missing-recording.yaml
 expect_failure 2 "missing.yaml: cannot open configuration file" "$train" missing.yaml
 
 cp estimator.model corrupted.model

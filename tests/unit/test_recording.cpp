@@ -166,4 +166,6 @@ TEST_F(RecordingTest, MissingOrBadMetadataIsNamed) {
   expect_error(error_reading(csv), "r.yaml: mounting: ");
   fs::remove(dir_ / "r.yaml");
   expect_error(error_reading(csv), "r.yaml: cannot open recording metadata");
+  fs::remove(csv);
+  expect_error(error_reading(csv), "r.csv: recording not found");
 }

@@ -3,6 +3,8 @@
 // classifier load at start (docs/calibration.md).
 #include <CLI/CLI.hpp>
 
+#include <optional>
+
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -12,6 +14,7 @@
 #include "gaitdds/offline/eval/evaluate.hpp"
 #include "gaitdds/offline/formats/recording.hpp"
 #include "gaitdds/offline/training/dataset.hpp"
+#include "gaitdds/tools/command_line.hpp"
 
 int main(int argc, char** argv) {
   using namespace gaitdds::core;
@@ -29,7 +32,9 @@ int main(int argc, char** argv) {
   app.add_option("--margin-samples", margin, "samples left out either side of a mode change")->capture_default_str();
   app.add_option("--min-level-walking-s", min_level_walking_s, "least steady level walking to accept")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
 
   try {
     const formats::Recording recording = formats::read_recording(recording_path);

@@ -1,5 +1,5 @@
 add_executable(gait-demo main.cpp)
-target_link_libraries(gait-demo PRIVATE gaitdds::offline CLI11::CLI11)
+target_link_libraries(gait-demo PRIVATE gaitdds::offline gaitdds::tools_cli)
 target_compile_definitions(gait-demo PRIVATE GAITDDS_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/sim")
 gaitdds_set_warnings(gait-demo)
 install(TARGETS gait-demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,11 +4,13 @@
 // simulator's truth. The README's main job runs the same walk through the
 // services instead (deploy/run-demo.sh).
 #include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,7 @@
 #include "gaitdds/offline/sim/gait_simulator.hpp"
 #include "gaitdds/offline/sim/scenarios.hpp"
 #include "gaitdds/offline/training/dataset.hpp"
+#include "gaitdds/tools/command_line.hpp"
 
 namespace {
 
@@ -141,7 +144,9 @@ int main(int argc, char** argv) {
   app.add_option("--models-dir", models_dir, "folder with estimator.model and classifier.model")->capture_default_str();
   app.add_option("--seed", seed, "simulation seed")->capture_default_str();
   app.add_option("--print-every-s", print_every_s, "seconds between printed lines")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
 
   Models models;
   try {

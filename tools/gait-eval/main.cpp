@@ -20,6 +20,7 @@
 #include "gaitdds/offline/eval/evaluate.hpp"
 #include "gaitdds/offline/eval/standstill_timing.hpp"
 #include "gaitdds/offline/training/dataset.hpp"
+#include "gaitdds/tools/command_line.hpp"
 
 namespace {
 
@@ -280,6 +281,11 @@ void load_models(const Request& request, Models& models) {
     for (int r = 0; r < kRoles; ++r) {
       if (!request.model_paths[r].empty()) {
         models[r] = model::load_model(request.model_paths[r]);
+        const model::ModelKind needed = r == kEstimator ? model::ModelKind::Estimator : model::ModelKind::Classifier;
+        if (models[r]->kind != needed) {
+          throw UsageError(request.model_paths[r] + ": kind: the model is '" + model::to_string(models[r]->kind) +
+                           "', --" + kRoleNames[r] + " needs '" + model::to_string(needed) + "'");
+        }
       }
     }
   } catch (const std::exception& e) {
@@ -516,7 +522,9 @@ int main(int argc, char** argv) {
       "--margin-samples of a labelled mode change are scored separately (the paper excludes 258 = 1.29 s)."};
   Request request;
   add_options(app, request);
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
   util::keep_freed_memory_for_reuse();
   try {
     return run(request);

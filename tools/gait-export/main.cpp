@@ -5,10 +5,12 @@
 #include <gaitdds/msg/gaitddsPubSubTypes.h>
 
 #include <CLI/CLI.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -17,6 +19,7 @@
 #include "gaitdds/offline/formats/recording.hpp"
 #include "gaitdds/service/cdr_codec.hpp"
 #include "gaitdds/service/topic_names.hpp"
+#include "gaitdds/tools/command_line.hpp"
 #include "gaitdds/tools/mode_conversion.hpp"
 
 namespace {
@@ -119,6 +122,9 @@ std::string choose_device(const Inputs& in, const std::string& requested) {
 // One row per sample of the device in recorded order; missing sequence
 // numbers (up to kMaxFilledGap) become NaN rows, as the format asks. Time is
 // the MCU's clock; after an MCU restart it continues from the host clock.
+// Seconds of a µs count, correctly rounded (25000 µs → 0.025, where × 1e-6 gives 0.024999999999999998).
+double seconds_of_us(std::uint64_t us) { return static_cast<double>(us) / 1e6; }
+
 offline::formats::Recording to_recording(const Inputs& in, const std::string& device, double sample_rate_hz) {
   offline::formats::Recording r;
   const double period_s = 1.0 / sample_rate_hz;
@@ -138,13 +144,13 @@ offline::formats::Recording to_recording(const Inputs& in, const std::string& de
     if (s.device_id().to_string() != device) {
       continue;
     }
-    double t = static_cast<double>(s.mcu_time_us()) * 1e-6 + time_offset_s;
+    double t = seconds_of_us(s.mcu_time_us()) + time_offset_s;
     if (previous != nullptr) {
       const std::uint32_t step = s.seq() - previous->seq();
       if (s.seq() <= previous->seq() || t <= r.time_s.back()) {  // MCU restart or clock step
         time_offset_s = r.time_s.back() + static_cast<double>(s.host_time_ns() - previous->host_time_ns()) * 1e-9 -
-                        static_cast<double>(s.mcu_time_us()) * 1e-6;
-        t = static_cast<double>(s.mcu_time_us()) * 1e-6 + time_offset_s;
+                        seconds_of_us(s.mcu_time_us());
+        t = seconds_of_us(s.mcu_time_us()) + time_offset_s;
         row_of_seq.clear();
       } else if (step > 1 && step <= kMaxFilledGap) {
         for (std::uint32_t k = 1; k < step; ++k) {
@@ -194,7 +200,9 @@ int main(int argc, char** argv) {
   app.add_option("--subject", subject, "subject id for the metadata")->capture_default_str();
   app.add_option("--sample-rate-hz", sample_rate_hz, "the MCU's sample rate")->capture_default_str();
   app.add_flag("--summary", summary, "print what each file holds instead of exporting");
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
   try {
     if (summary) {
       for (const std::string& path : inputs) {

@@ -4,11 +4,13 @@
 // share of missed and extra events, on all subjects, on the subjects the
 // detector's offsets were fitted on (1–6) and on the others (7–12).
 #include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,6 +18,7 @@
 #include "gaitdds/core/io/atomic_file.hpp"
 #include "gaitdds/offline/formats/ipol.hpp"
 #include "gaitdds/offline/labels/foot_imu_events.hpp"
+#include "gaitdds/tools/command_line.hpp"
 
 namespace {
 
@@ -242,7 +245,9 @@ int main(int argc, char** argv) {
       "footsteps (timing error, missed and extra events)."};
   Request request;
   add_options(app, request);
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
 
   bool meets = false;
   try {

@@ -1,10 +1,12 @@
 // gait-import: HuGaDB v1 → labelled 200 Hz recordings of each shank, with a
 // report of everything it excluded and why (docs/real-data.md).
 #include <CLI/CLI.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -12,6 +14,7 @@
 
 #include "gaitdds/core/io/atomic_file.hpp"
 #include "gaitdds/offline/import/hugadb_import.hpp"
+#include "gaitdds/tools/command_line.hpp"
 
 namespace {
 
@@ -144,7 +147,9 @@ int main(int argc, char** argv) {
       "slope labels 0 / +nominal / -nominal. Corrupted, clipped or saturated channels are excluded and reported."};
   Request request;
   add_options(app, request);
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
 
   Totals totals;
   try {

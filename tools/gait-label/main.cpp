@@ -7,6 +7,7 @@
 
 #include "gaitdds/offline/formats/recording.hpp"
 #include "gaitdds/offline/labels/force_labels.hpp"
+#include "gaitdds/tools/command_line.hpp"
 
 int main(int argc, char** argv) {
   using namespace gaitdds::core;
@@ -29,7 +30,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-stride-s", options.max_stride_s, "longer strides are removed")->capture_default_str();
   app.add_option("--min-phase-s", options.min_phase_duration_s, "shorter contacts/swings are chatter")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
   options.threshold = threshold;
 
   try {

@@ -22,6 +22,7 @@
 #include "gaitdds/offline/formats/recording.hpp"
 #include "gaitdds/offline/sim/scenarios.hpp"
 #include "gaitdds/offline/training/dataset.hpp"
+#include "gaitdds/tools/command_line.hpp"
 #include "options.hpp"
 #include "uplink_streamer.hpp"
 
@@ -253,7 +254,9 @@ int main(int argc, char** argv) {
       "frames at 200 Hz over a pseudo-terminal or UDP and prints what comes back on the downlink."};
   Options o;
   add_options(app, o);
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
   if (o.pty_path.empty() && o.udp_bridge.empty()) {
     std::fprintf(stderr, "gait-mcu-sim: give --pty PATH or --udp-bridge ADDRESS:PORT\n");
     return 2;

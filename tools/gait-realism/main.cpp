@@ -3,10 +3,12 @@
 // per mode, from HuGaDB and from gait-sim, segmented the same way (mid-swing
 // peak to mid-swing peak), compared by correlation and amplitude ratio.
 #include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -17,6 +19,7 @@
 #include "gaitdds/offline/formats/hugadb.hpp"
 #include "gaitdds/offline/plot/svg_figure.hpp"
 #include "gaitdds/offline/sim/gait_simulator.hpp"
+#include "gaitdds/tools/command_line.hpp"
 
 namespace {
 
@@ -285,7 +288,9 @@ int main(int argc, char** argv) {
   app.add_option("--curves-csv", request.csv_path, "write the mean curves (mode, channel, point, hugadb, sim) as CSV");
   app.add_option("--require-gyro-correlation", request.required_correlation,
                  "exit 1 if the sagittal angular rate correlates less than this in any mode");
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
 
   bool meets = false;
   try {

@@ -2,8 +2,10 @@
 // original timing (docs/recorder.md#gait-replay), e.g. to drive the services
 // in integration tests.
 #include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <thread>
 #include <type_traits>
 
@@ -14,6 +16,7 @@
 #include "gaitdds/service/shutdown_signal.hpp"
 #include "gaitdds/service/topic_names.hpp"
 #include "gaitdds/service/typed_writer.hpp"
+#include "gaitdds/tools/command_line.hpp"
 #include "replay_source.hpp"
 
 namespace {
@@ -137,7 +140,9 @@ int main(int argc, char** argv) {
       "readers acknowledge."};
   Request request;
   add_options(app, request);
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
   if (!(request.speed >= 0.0)) {
     std::fprintf(stderr, "gait-replay: --speed must be >= 0\n");
     return 2;

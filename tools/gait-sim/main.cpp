@@ -10,6 +10,7 @@
 
 #include "gaitdds/offline/formats/recording.hpp"
 #include "gaitdds/offline/sim/gait_simulator.hpp"
+#include "gaitdds/tools/command_line.hpp"
 
 namespace {
 
@@ -179,7 +180,9 @@ int main(int argc, char** argv) {
       "labels from a kinematic model of the shank, and writes it in the labelled recording format."};
   Request request;
   add_options(app, request);
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
 
   try {
     complete_scenario(request);

@@ -1,10 +1,12 @@
 // gait-train: trains the estimator, the classifier or the no-history baseline
 // from labelled recordings (docs/training.md).
 #include <CLI/CLI.hpp>
+
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "gaitdds/core/model/model_file.hpp"
@@ -13,6 +15,7 @@
 #include "gaitdds/offline/training/dataset.hpp"
 #include "gaitdds/offline/training/train_config.hpp"
 #include "gaitdds/offline/training/train_model.hpp"
+#include "gaitdds/tools/command_line.hpp"
 
 namespace {
 
@@ -148,7 +151,9 @@ int main(int argc, char** argv) {
   app.add_option("config", config_path, "training configuration (YAML)")->required();
   app.add_option("--threads", threads, "override the config's thread count")->check(CLI::Range(1, 256));
   app.add_option("--max-epochs", max_epochs, "override the config's max_epochs")->check(CLI::Range(1, 100000));
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
   gaitdds::core::util::keep_freed_memory_for_reuse();
 
   try {

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -16,6 +18,9 @@
 namespace gaitdds::offline::formats {
 
 namespace {
+
+// Why a stream failed, from errno (e.g. "No such file or directory", "No space left on device").
+std::string io_failure_reason() { return errno != 0 ? std::strerror(errno) : "the stream failed"; }
 
 constexpr std::array<const char*, 7> kRequiredColumns = {
     "time_s",          "acc_anterior_mps2",   "acc_proximal_mps2",
@@ -77,10 +82,12 @@ void write_metadata(const RecordingMetadata& m, const std::filesystem::path& pat
   out << YAML::Key << "proximal" << YAML::Value << m.mounting.proximal().to_string();
   out << YAML::Key << "right" << YAML::Value << m.mounting.right().to_string();
   out << YAML::EndMap << YAML::EndMap;
+  errno = 0;
   std::ofstream file(path);
   file << out.c_str() << "\n";
+  file.flush();
   if (!file) {
-    throw RecordingError(path.string() + ": cannot write recording metadata");
+    throw RecordingError(path.string() + ": cannot write recording metadata: " + io_failure_reason());
   }
 }
 
@@ -212,7 +219,11 @@ void write_recording(const Recording& r, const std::filesystem::path& csv_path) 
   } catch (const std::invalid_argument& e) {
     throw RecordingError(csv_path.string() + ": " + e.what());
   }
+  errno = 0;
   std::ofstream out(csv_path);
+  if (!out) {
+    throw RecordingError(csv_path.string() + ": cannot write recording: " + io_failure_reason());
+  }
   std::string header =
       "time_s,acc_anterior_mps2,acc_proximal_mps2,acc_right_mps2,gyro_anterior_radps,"
       "gyro_proximal_radps,gyro_right_radps";
@@ -247,8 +258,9 @@ void write_recording(const Recording& r, const std::filesystem::path& csv_path) 
     line += '\n';
     out << line;
   }
+  out.flush();
   if (!out) {
-    throw RecordingError(csv_path.string() + ": cannot write recording");
+    throw RecordingError(csv_path.string() + ": cannot write recording: " + io_failure_reason());
   }
   write_metadata(r.metadata, metadata_path_for(csv_path));
 }
@@ -371,6 +383,9 @@ void append_row(const CsvHeader& header, const CsvRow& row, Recording& r) {
 
 Recording read_recording(const std::filesystem::path& csv_path) {
   const std::string p = csv_path.string();
+  if (!std::filesystem::exists(csv_path)) {
+    throw RecordingError(p + ": recording not found");
+  }
   Recording r;
   r.metadata = read_metadata(metadata_path_for(csv_path));
 

@@ -45,8 +45,13 @@ signal::NormalizationStats finish_for(const signal::NormalizationAccumulator& ac
   try {
     return accumulator.finish(min_samples);
   } catch (const signal::NormalizationError& e) {
+    const bool labelled = std::any_of(recording.mode.begin(), recording.mode.end(),
+                                      [](formats::ModeLabel m) { return formats::is_gait_mode(m); });
+    const std::string why = labelled ? e.what()
+                                     : "no mode labels, so no level walking to normalise by (label the modes with "
+                                       "gait-label, e.g. --mode-from-button, or write a mode column)";
     throw signal::NormalizationError("subject " + recording.metadata.subject + ", device " +
-                                     recording.metadata.device_id + ": " + e.what());
+                                     recording.metadata.device_id + ": " + why);
   }
 }
 

@@ -24,14 +24,16 @@ enum Channel : std::size_t { kImu, kContact, kModeLabel, kPhase, kMode, kCalibra
 template <typename T, typename PubSubType>
 class TopicRecorder {
  public:
-  TopicRecorder(service::DdsSession& session, RecordingFiles& files, std::size_t channel, const std::string& topic,
-                const char* profile)
+  TopicRecorder(service::DdsSession& session, RecordingFiles& files, service::LatencyWindow& latency,
+                std::size_t channel, const std::string& topic, const char* profile)
       : reader_(session, topic, profile,
-                ReaderCallbacks<T>{[&files, channel](const T& sample, const service::fdds::SampleInfo& info) {
+                ReaderCallbacks<T>{[&files, &latency, channel](const T& sample, const service::fdds::SampleInfo& info) {
+                                     const std::int64_t received_ns = service::monotonic_ns();
                                      files.write(channel, info.sample_identity.sequence_number().low,
                                                  static_cast<std::uint64_t>(service::realtime_ns()),
                                                  static_cast<std::uint64_t>(info.source_timestamp.to_ns()),
                                                  service::to_cdr<PubSubType>(sample));
+                                     latency.add(static_cast<double>(service::monotonic_ns() - received_ns) / 1000.0);
                                    },
                                    {},
                                    {}}) {}
@@ -54,15 +56,16 @@ std::vector<TopicChannel> recorded_topics() {
 }
 
 struct Recorder::Subscriptions {
-  Subscriptions(service::DdsSession& session, RecordingFiles& files)
-      : imu(session, files, kImu, service::topics::kImu, service::profiles::kRecorderReader),
-        contact(session, files, kContact, service::topics::kContact, service::profiles::kRecorderReader),
-        mode_label(session, files, kModeLabel, service::topics::kModeLabel, service::profiles::kRecorderReader),
-        phase(session, files, kPhase, service::topics::kPhase, service::profiles::kRecorderReader),
-        mode(session, files, kMode, service::topics::kMode, service::profiles::kRecorderReader),
-        calibration(session, files, kCalibration, service::topics::kCalibration,
+  Subscriptions(service::DdsSession& session, RecordingFiles& files, service::LatencyWindow& latency)
+      : imu(session, files, latency, kImu, service::topics::kImu, service::profiles::kRecorderReader),
+        contact(session, files, latency, kContact, service::topics::kContact, service::profiles::kRecorderReader),
+        mode_label(session, files, latency, kModeLabel, service::topics::kModeLabel,
+                   service::profiles::kRecorderReader),
+        phase(session, files, latency, kPhase, service::topics::kPhase, service::profiles::kRecorderReader),
+        mode(session, files, latency, kMode, service::topics::kMode, service::profiles::kRecorderReader),
+        calibration(session, files, latency, kCalibration, service::topics::kCalibration,
                     service::profiles::kRecorderLatchedReader),
-        status(session, files, kStatus, service::topics::kStatus, service::profiles::kRecorderLatchedReader) {}
+        status(session, files, latency, kStatus, service::topics::kStatus, service::profiles::kRecorderLatchedReader) {}
 
   // Sum of one counter over all seven readers.
   template <typename Counter>
@@ -90,7 +93,7 @@ Recorder::Recorder(const RecorderConfig& config)
     : config_(config),
       session_(service::named_participant(config.common.dds, "recorder")),
       files_(config.files, recorded_topics(), msg::kIdlText) {
-  subscriptions_ = std::make_unique<Subscriptions>(session_, files_);
+  subscriptions_ = std::make_unique<Subscriptions>(session_, files_, write_latency_);
 }
 
 Recorder::~Recorder() {
@@ -109,6 +112,9 @@ void Recorder::run(service::ShutdownSignal& shutdown) {
         snapshot.samples_out = s.messages_written;
         snapshot.samples_rejected = s.messages_dropped;
         snapshot.sequence_gaps = subscriptions_->lost();
+        const service::LatencySummary latency = write_latency_.take();
+        snapshot.latency_median_us = latency.median_us;
+        snapshot.latency_max_us = latency.max_us;
         snapshot.message = s.writing ? s.current_file : s.last_error;
         return snapshot;
       },

@@ -6,6 +6,7 @@
 #include "gaitdds/recorder/recorder_config.hpp"
 #include "gaitdds/recorder/recording_files.hpp"
 #include "gaitdds/service/dds_session.hpp"
+#include "gaitdds/service/latency_window.hpp"
 #include "gaitdds/service/shutdown_signal.hpp"
 
 namespace gaitdds::recorder {
@@ -26,6 +27,9 @@ class Recorder {
   RecorderConfig config_;
   service::DdsSession session_;
   RecordingFiles files_;
+  // Per sample: from the reader's callback to the sample handed to the file
+  // (serialising to CDR and appending), as gait/status latency.
+  service::LatencyWindow write_latency_;
   std::unique_ptr<Subscriptions> subscriptions_;
 };
 
