@@ -234,9 +234,7 @@ void run(const Options& o) {
   if (key) {
     std::printf("gait-mcu-sim: frames authenticated (protocol version 2, %s)\n", o.auth_key_file.c_str());
   }
-  mcu_sim::UplinkStreamer streamer(
-      o, *link, walk,
-      key ? mcu_link::FrameEncoder(*key, mcu_link::FrameEncoder::counter_start_now()) : mcu_link::FrameEncoder());
+  mcu_sim::UplinkStreamer streamer(o, *link, walk, mcu_link::FrameEncoder::starting_now(key));
   std::this_thread::sleep_for(std::chrono::duration<double>(o.start_delay_s));
   stream(o, walk, streamer, monitor);
   std::this_thread::sleep_for(std::chrono::duration<double>(o.linger_s));

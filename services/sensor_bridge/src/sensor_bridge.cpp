@@ -81,8 +81,7 @@ SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLi
     : config_(std::move(config)),
       link_(std::move(link)),
       decoder_([this](const mcu_link::Message& m) { on_message(m); }, config_.link_key),
-      encoder_(config_.link_key ? mcu_link::FrameEncoder(*config_.link_key, mcu_link::FrameEncoder::counter_start_now())
-                                : mcu_link::FrameEncoder()),
+      encoder_(mcu_link::FrameEncoder::starting_now(config_.link_key)),
       devices_(make_devices(config_)),
       session_(service::named_participant(config_.common.dds, "sensor_bridge")),
       imu_writer_(session_, topics::kImu, profiles::kImuWriter),

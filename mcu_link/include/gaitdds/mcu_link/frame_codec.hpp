@@ -33,6 +33,10 @@ class FrameEncoder {
   // A first counter above any this sender used before, if its clock is
   // right: the UTC seconds now in the upper 32 bits (the documented choice).
   [[nodiscard]] static std::uint64_t counter_start_now();
+  // Version 1 without a key; with one, version 2 counting from counter_start_now().
+  [[nodiscard]] static FrameEncoder starting_now(const std::optional<LinkKey>& key) {
+    return key ? FrameEncoder(*key, counter_start_now()) : FrameEncoder();
+  }
 
  private:
   std::optional<LinkKey> key_;
