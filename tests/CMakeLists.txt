@@ -22,6 +22,7 @@ add_executable(gaitdds_core_tests
   unit/test_stride_curves.cpp
   unit/test_hugadb.cpp
   unit/test_svg_figure.cpp
+  unit/test_offline_tables.cpp
   unit/test_mcap.cpp
   unit/test_foot_imu_events.cpp
   unit/test_resample.cpp

@@ -4,11 +4,16 @@
 //   gait_listener [--domain N] [--seconds S] [--print-every N]
 //
 // It prints every Nth gait/phase and gait/mode sample and, at the end, how
-// many arrived, how many were ESTIMATE_VALID and how many 10 ms deadlines
-// passed without a sample. What a controller must take from it:
+// many arrived, how many were ESTIMATE_VALID, how many were missing between
+// them (source_seq gaps) and how many 10 ms deadlines passed without a
+// sample. What a controller must take from it:
 //   * act only on status == ESTIMATE_VALID;
 //   * put a deadline on the reader, so that a late or missing estimate is an
-//     event (on_requested_deadline_missed), not silence.
+//     event (on_requested_deadline_missed), not silence;
+//   * read RELIABLE, as gaitdds' writers write: a best-effort reader drops
+//     what arrives before both sides have matched, and any sample lost later;
+//   * a writer keeps no history for late joiners (VOLATILE): the first sample
+//     is the first one published after the match, which the listener reports.
 #include <gaitdds/msg/gaitddsPubSubTypes.h>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -24,6 +29,8 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -87,8 +94,18 @@ class CountingListener : public fdds::DataReaderListener {
       if (!info.valid_data) continue;
       const long n = ++samples_;
       if (sample.status() == gaitdds::msg::ESTIMATE_VALID) ++valid_;
+      count_gap(sample);
       if (n % print_every_ == 0) print(sample);
     }
+  }
+
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) override {
+    if (status.current_count_change > 0) {
+      std::printf("gait_listener: %s: matched a writer (%d now)\n", topic_, status.current_count);
+    } else if (status.current_count_change < 0) {
+      std::printf("gait_listener: %s: a writer left (%d now)\n", topic_, status.current_count);
+    }
+    std::fflush(stdout);
   }
 
   void on_requested_deadline_missed(fdds::DataReader*, const fdds::RequestedDeadlineMissedStatus&) override {
@@ -96,8 +113,9 @@ class CountingListener : public fdds::DataReaderListener {
   }
 
   void summary() const {
-    std::printf("gait_listener: %s %ld samples (%ld valid), %ld deadline misses\n", topic_, samples_.load(),
-                valid_.load(), deadline_misses_.load());
+    std::lock_guard lock(mutex_);
+    std::printf("gait_listener: %s %ld samples (%ld valid), %ld missing between them, %ld deadline misses\n", topic_,
+                samples_.load(), valid_.load(), missing_, deadline_misses_.load());
   }
 
  private:
@@ -113,21 +131,38 @@ class CountingListener : public fdds::DataReaderListener {
                 status_text(e.status()));
   }
 
+  // Samples skipped in a device's source_seq since its first sample here (a
+  // restarted MCU starts again at a lower number: not a gap).
+  void count_gap(const Sample& sample) {
+    std::lock_guard lock(mutex_);
+    const auto [last, first] = last_seq_.try_emplace(sample.device_id().to_string(), sample.source_seq());
+    if (!first && sample.source_seq() > last->second) {
+      missing_ += static_cast<long>(sample.source_seq() - last->second - 1);
+    }
+    last->second = sample.source_seq();
+  }
+
   const char* topic_;
   long print_every_;
+  mutable std::mutex mutex_;
+  std::map<std::string, std::uint32_t> last_seq_;
+  long missing_ = 0;
   std::atomic<long> samples_{0};
   std::atomic<long> valid_{0};
   std::atomic<long> deadline_misses_{0};
 };
 
-// One topic and a reader with a 10 ms deadline (two 5 ms sample periods, as
-// gaitdds' own readers use) on it.
+// One topic and a reliable reader with a 10 ms deadline (two 5 ms sample
+// periods, as gaitdds' own readers use) on it.
 fdds::DataReader* subscribe(fdds::DomainParticipant& participant, fdds::Subscriber& subscriber, fdds::TypeSupport type,
                             const char* topic_name, fdds::DataReaderListener& listener) {
   type.register_type(&participant);
   fdds::Topic* topic = participant.create_topic(topic_name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   if (topic == nullptr) return nullptr;
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = 16;  // 80 ms of answers while the listener thread is busy
   qos.deadline().period = eprosima::fastrtps::Duration_t(0, 10'000'000);
   return subscriber.create_datareader(topic, qos, &listener, fdds::StatusMask::all());
 }

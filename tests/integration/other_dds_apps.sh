@@ -43,4 +43,9 @@ stop companion
   "$WORK/cyclone-phase.csv" "$WORK/cyclone-mode.csv" || fail "the Cyclone DDS subscriber did not receive what the bridge did"
 listener_valid=$(sed -n 's/^gait_listener: gait\/phase [0-9]* samples (\([0-9]*\) valid).*/\1/p' "$WORK/listener.log")
 [[ ${listener_valid:-0} -gt 1000 ]] || fail "gait_listener received only ${listener_valid:-0} valid gait/phase samples"
+# Started before the services and reading reliably: nothing missing from the first sample on.
+for topic in phase mode; do
+  grep -q "^gait_listener: gait/$topic [0-9]* samples ([0-9]* valid), 0 missing between them" "$WORK/listener.log" ||
+    fail "gait_listener missed gait/$topic samples"
+done
 echo "PASSED"

@@ -5,8 +5,9 @@
 # check_recording: every sample is recorded with exactly one estimate of
 # each kind, every valid estimate equals the offline batch pipeline, and the
 # paper's metrics from the recording equal gait-eval's. Then gait-export
-# turns the recording back into the CSV format, and a recorder killed with
-# SIGKILL leaves a file readable up to its last 100 ms.
+# turns the recording back into the CSV format and into a table of the
+# services' answers, which gait-eval scores as it scores the models; and a
+# recorder killed with SIGKILL leaves a file readable up to its last 100 ms.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 47
 RECORDER=$BUILD_DIR/services/recorder/recorder
 REPLAY=$BUILD_DIR/tools/gait-replay/gait-replay
@@ -49,6 +50,29 @@ paste -d, <(cut -d, -f2-7 "$WORK/walk.csv") <(cut -d, -f2-7 "$WORK/exported.csv"
   END { exit bad }' || fail "exported IMU values differ from the replayed ones"
 echo "PASS: gait-export gives back the replayed IMU samples exactly"
 
+# The live session scored: the services' valid answers against the walk's truth, as the models offline.
+EVAL=$BUILD_DIR/tools/gait-eval/gait-eval
+"$EXPORT" "$recording" --estimates --out "$WORK/answers.csv" || fail "gait-export --estimates failed"
+[ "$(($(wc -l < "$WORK/answers.csv") - 1))" -eq "$samples" ] || fail "not one row of answers per replayed sample"
+"$EVAL" --recorded-estimates "$WORK/answers.csv" "$WORK/walk.csv" --figure "$WORK/live.svg" > "$WORK/live.txt" ||
+  fail "gait-eval --recorded-estimates failed"
+"$EVAL" --estimator "$MODELS/estimator.model" --classifier "$MODELS/classifier.model" "$WORK/walk.csv" \
+  > "$WORK/batch.txt" || fail "gait-eval on the walk failed"
+row() {  # FILE LABEL: the first value of a table row (steady gait)
+  grep -m1 "^$2" "$1" | awk '{print $NF}'
+}
+live_mae=$(row "$WORK/live.txt" "Gait phase  300 ms  MAE")
+batch_mae=$(row "$WORK/batch.txt" "Gait phase  300 ms  MAE")
+live_n=$(row "$WORK/live.txt" "samples (estimator)")
+batch_n=$(row "$WORK/batch.txt" "samples (estimator)")
+echo "steady gait phase MAE: services $live_mae % over $live_n samples, models offline $batch_mae % over $batch_n"
+awk -v a="$live_mae" -v b="$batch_mae" 'BEGIN { d = a - b; exit !(d < 0.05 && d > -0.05) }' ||
+  fail "the services' phase MAE differs from the models' on the same walk"
+[ "$live_n" -ge $((batch_n * 95 / 100)) ] || fail "fewer than 95 % of the steady samples had a valid answer"
+grep -q "steady gait with both valid" "$WORK/live.txt" || fail "no coverage line"
+grep -q "services' valid answers" "$WORK/live.svg" || fail "the figure does not draw the recorded answers"
+echo "PASS: the recorded session scores as the models do offline"
+
 # Crash safety: SIGKILL while recording at real time.
 start recorder_killed "$RECORDER" -c "$WORK/recorder.yaml" -o "$WORK/killed"
 wait_for_log recorder_killed "recording to"
@@ -82,6 +106,8 @@ expect_exit2() {  # TEXT COMMAND...
   echo "PASS: $(cat "$WORK/bad.err")"
 }
 expect_exit2 "walk.csv: not an MCAP file (bad magic)" "$EXPORT" "$WORK/walk.csv" --summary
+expect_exit2 "walk.csv:1: not a table of recorded estimates" "$EVAL" --recorded-estimates "$WORK/walk.csv" \
+  "$WORK/walk.csv"
 expect_exit2 "--side: must be left or right, got 'up'" "$EXPORT" "$recording" --out "$WORK/x.csv" --side up
 expect_exit2 "absent.csv: recording not found" "$REPLAY" "$WORK/absent.csv" --qos-file "$QOS"
 expect_exit2 "--speed must be >= 0" "$REPLAY" "$WORK/walk.csv" --qos-file "$QOS" --speed -1

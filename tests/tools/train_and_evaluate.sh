@@ -47,8 +47,17 @@ YAML
   [ -s "$role.model" ] || fail "$role: no model written"
   [ "$(wc -l < "$role.model.train.csv")" -eq 4 ] || fail "$role: log should have a header and 3 epochs"
   grep -q "epoch    3" "$role.out" || fail "$role: no progress line for epoch 3"
+  grep -q "kept epoch" "$role.model.train.svg" || fail "$role: no learning curve beside the log"
   echo "PASS: trained $role"
 done
+
+"$train" --learning-curve estimator.model.train.csv --out curve.svg > curve.out
+grep -q "wrote curve.svg (3 epochs, kept epoch" curve.out || fail "no learning curve from an existing log"
+for label in ">training<" ">validation<" ">epoch<"; do
+  grep -q "$label" curve.svg || fail "learning curve lacks '$label'"
+done
+expect_failure 2 "config: a training configuration is required" "$train"
+echo "PASS: learning curves, after training and from a log"
 
 # Fine-tuning starts from a model of the same role and features, and only from one.
 printf 'model: estimator\noutput: tuned.model\ninitial_model: estimator.model\ntrain: [synthetic-2.csv]\nvalidation: [synthetic-3.csv]\nmax_epochs: 1\n' > tune.yaml
@@ -75,7 +84,8 @@ grep -q "Gait phase  300 ms  MAE in %" device.out || fail "gait-eval --normaliza
 "$evaluate" --estimator estimator.model --classifier classifier.model --baseline baseline.model \
   --figure fig.svg --figure-from-s 2 --figure-to-s 12 synthetic-3.csv > fig.out
 grep -q "wrote fig.svg" fig.out || fail "gait-eval --figure printed no summary"
-for title in "gait phase" "stair slope" "classifier probabilities" "locomotion mode" "no history"; do
+for title in "gait phase (%)" "slope (°)" "mode probabilities" "locomotion mode" "no history" ">LW<" ">SD<" \
+  "estimator .*, classifier .*, baseline " "time (s)"; do
   grep -q "$title" fig.svg || fail "figure lacks '$title'"
 done
 tail -1 fig.svg | grep -q "</svg>" || fail "figure incomplete"
@@ -102,6 +112,7 @@ cp estimator.model corrupted.model
 printf '\x7f' | dd of=corrupted.model bs=1 seek=$(( $(stat -c %s corrupted.model) - 100 )) conv=notrunc status=none
 expect_failure 2 "corrupted.model: weights.crc32: checksum mismatch" "$evaluate" --estimator corrupted.model synthetic-3.csv
 expect_failure 2 "give at least one of" "$evaluate" synthetic-3.csv
+expect_failure 2 "eval.out:1: not a training log" "$train" --learning-curve eval.out
 
 # Ctrl-C after the second epoch: the best model so far is saved, exit code 130.
 cat > long.yaml <<YAML

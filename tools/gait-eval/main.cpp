@@ -1,5 +1,6 @@
-// gait-eval: scores trained models on labelled recordings with the paper's
-// protocol and prints them in the layout of its Table II (docs/training.md).
+// gait-eval: scores trained models, or the answers the services gave in a
+// recorded session, on labelled recordings with the paper's protocol and
+// prints them in the layout of its Table II (docs/training.md).
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -18,6 +19,7 @@
 #include "gaitdds/core/util/memory.hpp"
 #include "gaitdds/offline/eval/estimate_check_rates.hpp"
 #include "gaitdds/offline/eval/evaluate.hpp"
+#include "gaitdds/offline/eval/recorded_answers.hpp"
 #include "gaitdds/offline/eval/standstill_timing.hpp"
 #include "gaitdds/offline/training/dataset.hpp"
 #include "gaitdds/tools/command_line.hpp"
@@ -188,23 +190,19 @@ struct FigureRequest {
   double to_s = 30.0;
 };
 
-void draw_figure(const FigureRequest& request, const Models& models, const Settings& settings) {
-  const std::vector<formats::Recording> recording{formats::read_recording(request.recording_path)};
+gaitdds::tools::FigureAnswers answers_of_models(const formats::Recording& recording, const std::string& path,
+                                                const Models& models, const Settings& settings) {
   gaitdds::tools::FigureModels figure_models;
   std::optional<gaitdds::tools::NormalizedModel>* slots[kRoles] = {&figure_models.estimator, &figure_models.classifier,
                                                                    &figure_models.baseline};
   for (int r = 0; r < kRoles; ++r) {
     if (models[r]) {
-      *slots[r] =
-          gaitdds::tools::NormalizedModel{&*models[r], normalizations(recording, {request.recording_path}, *models[r],
-                                                                      settings, training::NormalizationScope::Recording)
-                                                           .front()};
+      *slots[r] = gaitdds::tools::NormalizedModel{
+          &*models[r],
+          normalizations({recording}, {path}, *models[r], settings, training::NormalizationScope::Recording).front()};
     }
   }
-  const plot::Figure figure = gaitdds::tools::prediction_figure(
-      recording.front(), std::filesystem::path(request.recording_path).filename().string(), figure_models,
-      request.from_s, request.to_s);
-  plot::write_svg(figure, request.svg_path);
+  return gaitdds::tools::model_answers(recording, figure_models);
 }
 
 // Everything the command line asks for.
@@ -215,6 +213,7 @@ struct Request {
   std::optional<std::size_t> normalization_margin;
   std::string normalization = "recording";
   std::string json_path;
+  std::string recorded_estimates;
   FigureRequest figure;
   bool estimate_checks = false;
   bool standstill = false;
@@ -243,6 +242,9 @@ void add_options(CLI::App& app, Request& r) {
   app.add_flag("--columns-by-subject", r.settings.columns_by_subject,
                "one test column per subject (metadata 'subject') instead of one per recording");
   app.add_option("--json", r.json_path, "also write every score as JSON");
+  app.add_option("--recorded-estimates", r.recorded_estimates,
+                 "score (and draw) the answers the services gave in a live session (gait-export --estimates) "
+                 "against the one test recording, a labelled export of the same session; models are optional then");
   app.add_option("--figure", r.figure.svg_path, "draw estimates against the truth over time (SVG, Figures 3/4)");
   app.add_option("--figure-recording", r.figure.recording_path, "recording to draw (default: the first test one)");
   app.add_option("--figure-from-s", r.figure.from_s, "start of the drawn stretch")->capture_default_str();
@@ -291,9 +293,56 @@ void load_models(const Request& request, Models& models) {
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }
-  if (!models[kEstimator] && !models[kClassifier] && !models[kBaseline]) {
-    throw UsageError("give at least one of --estimator, --classifier, --baseline");
+  if (!models[kEstimator] && !models[kClassifier] && !models[kBaseline] && request.recorded_estimates.empty()) {
+    throw UsageError("give at least one of --estimator, --classifier, --baseline, --recorded-estimates");
   }
+}
+
+[[nodiscard]] bool any_model(const Models& models) {
+  return std::any_of(std::begin(models), std::end(models), [](const auto& m) { return m.has_value(); });
+}
+
+formats::EstimateTable load_recorded_estimates(const std::string& path) {
+  try {
+    return formats::read_estimate_table(path);
+  } catch (const formats::EstimateTableError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+std::string count_by_status(const std::array<std::size_t, formats::kEstimateStatusNames.size()>& counts) {
+  std::string text;
+  for (std::size_t k = counts.size(); k-- > 0;) {
+    if (counts[k] != 0) {
+      text += (text.empty() ? "" : ", ") + std::to_string(counts[k]) + " " + formats::kEstimateStatusNames[k];
+    }
+  }
+  return text.empty() ? "none" : text;
+}
+
+// The services' valid answers against the labels, as the tables above score models.
+void print_recorded_scores(const Request& request, const formats::Recording& recording,
+                           const formats::EstimateTable& table) {
+  const eval::RecordedAnswerScores s = eval::score_recorded_answers(table, recording, request.settings.margin_samples);
+  Column column{"recorded", {}, {}};
+  column.steady[kEstimator] = s.phase.steady;
+  column.transitions[kEstimator] = s.phase.transitions;
+  column.steady[kClassifier] = s.mode.steady;
+  column.transitions[kClassifier] = s.mode.transitions;
+  std::printf("\nRecorded answers %s against %s (only answers marked valid are scored):\n",
+              request.recorded_estimates.c_str(), request.test.front().c_str());
+  print_table("Steady gait:", {&column}, false);
+  print_table("Transitions:", {&column}, true);
+  print_confusion("recorded, steady", s.mode.steady.scores());
+  std::printf("\n%-34s %zu (%zu at times the recording has no sample at)\n", "answers", s.answers, s.unmatched);
+  std::printf("%-34s %s\n", "gait/phase by status", count_by_status(s.phase_status).c_str());
+  std::printf("%-34s %s\n", "gait/mode by status", count_by_status(s.mode_status).c_str());
+  std::printf(
+      "%-34s %zu of %zu (%s %%)\n", "steady gait with both valid", s.steady_gait_answered_valid, s.steady_gait_samples,
+      s.steady_gait_samples == 0
+          ? "-"
+          : cell(static_cast<double>(s.steady_gait_answered_valid) / static_cast<double>(s.steady_gait_samples), 100.0)
+                .c_str());
 }
 
 // The set columns (Train, Val, Test, as given) and one column per test recording or subject.
@@ -489,10 +538,25 @@ int run(Request& request) {
   if (!(figure.to_s > figure.from_s)) {
     throw UsageError("--figure-to-s must be after --figure-from-s");
   }
+  if (!request.recorded_estimates.empty() && request.test.size() != 1) {
+    throw UsageError("--recorded-estimates: give exactly one test recording, the labelled export of the session");
+  }
   Models models;
   load_models(request, models);
-  const Columns columns = evaluate_all(request, models);
-  print_report(columns, models, request.settings.margin_samples);
+  std::optional<formats::EstimateTable> recorded;
+  if (!request.recorded_estimates.empty()) {
+    recorded = load_recorded_estimates(request.recorded_estimates);
+  }
+  if (any_model(models)) {
+    const Columns columns = evaluate_all(request, models);
+    print_report(columns, models, request.settings.margin_samples);
+    if (!request.json_path.empty()) {
+      write_json(columns, request.settings.margin_samples, request.json_path);
+    }
+  }
+  if (recorded) {
+    print_recorded_scores(request, formats::read_recording(request.test.front()), *recorded);
+  }
   if (request.estimate_checks) {
     if (!models[kEstimator] || !models[kClassifier]) {
       throw UsageError("--estimate-checks needs --estimator and --classifier");
@@ -502,11 +566,16 @@ int run(Request& request) {
   if (request.standstill) {
     print_standstill_timing(request);
   }
-  if (!request.json_path.empty()) {
-    write_json(columns, request.settings.margin_samples, request.json_path);
-  }
   if (!figure.svg_path.empty()) {
-    draw_figure(figure, models, request.settings);
+    const formats::Recording recording = formats::read_recording(figure.recording_path);
+    const gaitdds::tools::FigureAnswers answers =
+        recorded ? gaitdds::tools::recorded_answers(recording, *recorded,
+                                                    "services' valid answers in " + request.recorded_estimates)
+                 : answers_of_models(recording, figure.recording_path, models, request.settings);
+    plot::write_svg(
+        gaitdds::tools::prediction_figure(recording, std::filesystem::path(figure.recording_path).filename().string(),
+                                          answers, figure.from_s, figure.to_s),
+        figure.svg_path);
     std::printf("\nwrote %s (%s, %.1f-%.1f s)\n", figure.svg_path.c_str(), figure.recording_path.c_str(), figure.from_s,
                 figure.to_s);
   }

@@ -5,7 +5,6 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
-#include <fstream>
 #include <optional>
 #include <string>
 
@@ -15,7 +14,9 @@
 #include "gaitdds/offline/training/dataset.hpp"
 #include "gaitdds/offline/training/train_config.hpp"
 #include "gaitdds/offline/training/train_model.hpp"
+#include "gaitdds/offline/training/training_log.hpp"
 #include "gaitdds/tools/command_line.hpp"
+#include "learning_curve.hpp"
 
 namespace {
 
@@ -62,24 +63,6 @@ std::vector<training::LabelledWindows> load_set(const training::TrainConfig& con
   return set;
 }
 
-class TrainingLog {
- public:
-  explicit TrainingLog(const std::filesystem::path& path) : out_(path) {
-    if (!out_) {
-      throw std::runtime_error(path.string() + ": cannot write the training log");
-    }
-    out_ << "epoch,train_loss,validation_loss,best_epoch,best_validation_loss,seconds\n";
-  }
-  void add(const training::EpochReport& r) {
-    out_ << r.epoch << ',' << r.train_loss << ',' << r.validation_loss << ',' << r.best_epoch << ','
-         << r.best_validation_loss << ',' << r.seconds << '\n'
-         << std::flush;
-  }
-
- private:
-  std::ofstream out_;
-};
-
 void print_epoch(const training::EpochReport& r, const nn::TrainingOptions& o) {
   const std::size_t patience_left = o.patience - (r.epoch - r.best_epoch);
   std::printf(
@@ -103,7 +86,8 @@ int run(const training::TrainConfig& config, const std::filesystem::path& config
     std::printf("fine-tuning %s\n", config.initial_model.string().c_str());
   }
 
-  TrainingLog log(config.log);
+  training::TrainingLogWriter log(config.log);
+  bool log_failure_reported = false;
   const nn::TrainingOptions& o = config.options;
   std::printf("batch %zu, learning rate %g, dropout %.2f, patience %zu, at most %zu epochs, seed %llu, %d thread(s)\n",
               o.batch_size, o.adam.learning_rate, o.dropout_rate, o.patience, o.max_epochs,
@@ -112,7 +96,10 @@ int run(const training::TrainConfig& config, const std::filesystem::path& config
   std::signal(SIGTERM, request_stop);
   training::TrainingHooks hooks;
   hooks.on_epoch = [&](const training::EpochReport& r) {
-    log.add(r);
+    if (!log.add(r) && !log_failure_reported) {
+      std::fprintf(stderr, "gait-train: warning: %s; training goes on\n", log.error().c_str());
+      log_failure_reported = true;
+    }
     print_epoch(r, o);
   };
   hooks.stop_requested = [] { return g_stop_requested.load(); };
@@ -128,14 +115,29 @@ int run(const training::TrainConfig& config, const std::filesystem::path& config
     trained.model.training.data.push_back(p.lexically_relative(config_folder).string());
   }
   model::save_model(trained.model, config.output);
+  const std::filesystem::path curve = std::filesystem::path(config.log).replace_extension(".svg");
+  plot::write_svg(gaitdds::tools::learning_curve_figure(result.history, "learning curve of " + config.model_id), curve);
 
   const char* why =
       result.interrupted ? "interrupted (Ctrl-C)" : (result.early_stopped ? "early stopping" : "max_epochs reached");
   const model::TrainingMetadata& meta = trained.model.training;
   std::printf("%s after %zu epochs; best epoch %zu, validation loss %.5f\n", why, meta.epochs_run, meta.best_epoch,
               meta.validation_loss);
-  std::printf("wrote %s and %s\n", config.output.string().c_str(), config.log.string().c_str());
+  std::printf("wrote %s, %s and %s\n", config.output.string().c_str(), config.log.string().c_str(),
+              curve.string().c_str());
   return result.interrupted ? 130 : 0;
+}
+
+// Draws an existing training log (--learning-curve).
+int draw_learning_curve(const std::filesystem::path& log_path, std::filesystem::path svg_path) {
+  if (svg_path.empty()) {
+    svg_path = std::filesystem::path(log_path).replace_extension(".svg");
+  }
+  const std::vector<training::EpochReport> log = training::read_training_log(log_path);
+  plot::write_svg(gaitdds::tools::learning_curve_figure(log, "learning curve: " + log_path.filename().string()),
+                  svg_path);
+  std::printf("wrote %s (%zu epochs, kept epoch %zu)\n", svg_path.string().c_str(), log.size(), log.back().best_epoch);
+  return 0;
 }
 
 }  // namespace
@@ -148,7 +150,12 @@ int main(int argc, char** argv) {
   std::string config_path;
   int threads = 0;
   std::size_t max_epochs = 0;
-  app.add_option("config", config_path, "training configuration (YAML)")->required();
+  std::string curve_of_log, curve_path;
+  app.add_option("config", config_path, "training configuration (YAML)");
+  app.add_option("--learning-curve", curve_of_log,
+                 "draw the learning curve of an existing training log (CSV) as SVG instead of training; gait-train "
+                 "draws it beside the log after every training anyway");
+  app.add_option("--out", curve_path, "SVG to write for --learning-curve (default: the log's name with .svg)");
   app.add_option("--threads", threads, "override the config's thread count")->check(CLI::Range(1, 256));
   app.add_option("--max-epochs", max_epochs, "override the config's max_epochs")->check(CLI::Range(1, 100000));
   if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
@@ -157,6 +164,13 @@ int main(int argc, char** argv) {
   gaitdds::core::util::keep_freed_memory_for_reuse();
 
   try {
+    if (!curve_of_log.empty()) {
+      return draw_learning_curve(curve_of_log, curve_path);
+    }
+    if (config_path.empty()) {
+      std::fprintf(stderr, "gait-train: config: a training configuration is required (or --learning-curve LOG)\n");
+      return gaitdds::tools::kExitBadInput;
+    }
     training::TrainConfig config = training::load_train_config(config_path);
     if (threads > 0) {
       config.options.threads = threads;
@@ -165,6 +179,9 @@ int main(int argc, char** argv) {
       config.options.max_epochs = max_epochs;
     }
     return run(config, std::filesystem::path(config_path).parent_path());
+  } catch (const training::TrainingLogError& e) {
+    std::fprintf(stderr, "gait-train: %s\n", e.what());
+    return 2;
   } catch (const training::TrainConfigError& e) {
     std::fprintf(stderr, "gait-train: %s\n", e.what());
     return 2;

@@ -1,5 +1,7 @@
 #include "gaitdds/offline/formats/recording.hpp"
 
+#include "csv_fields.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -19,6 +21,11 @@ namespace gaitdds::offline::formats {
 
 namespace {
 
+using csv::append_number;
+using csv::parse_number;
+using csv::split_commas;
+using csv::trim;
+
 // Why a stream failed, from errno (e.g. "No such file or directory", "No space left on device").
 std::string io_failure_reason() { return errno != 0 ? std::strerror(errno) : "the stream failed"; }
 
@@ -28,43 +35,6 @@ constexpr std::array<const char*, 7> kRequiredColumns = {
     "gyro_right_radps"};
 constexpr std::array<const char*, 3> kContactColumns = {"heel_force", "ball_force", "toe_force"};
 constexpr std::array<const char*, 4> kLabelColumns = {"phase_percent", "slope_deg", "mode", "button"};
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.back() == '\r' || s.back() == ' ')) {
-    s.remove_suffix(1);
-  }
-  while (!s.empty() && s.front() == ' ') {
-    s.remove_prefix(1);
-  }
-  return s;
-}
-
-std::vector<std::string_view> split_commas(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    fields.push_back(
-        trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) {
-      return fields;
-    }
-    start = comma + 1;
-  }
-}
-
-// Empty, "nan" and "NaN" mean unknown; anything else must be a number.
-std::optional<double> parse_number(std::string_view text) {
-  if (text.empty() || text == "nan" || text == "NaN") {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size()) {
-    return std::nullopt;
-  }
-  return value;
-}
 
 void write_metadata(const RecordingMetadata& m, const std::filesystem::path& path) {
   YAML::Emitter out;
@@ -148,17 +118,6 @@ RecordingMetadata read_metadata(const std::filesystem::path& path) {
     throw RecordingError(p + ": mounting: " + e.what());
   }
   return m;
-}
-
-void append_number(std::string& line, double value) {
-  if (std::isnan(value)) {
-    line += ',';
-    return;
-  }
-  std::array<char, 32> buffer{};
-  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  line += ',';
-  line.append(buffer.data(), error == std::errc() ? end : buffer.data());
 }
 
 }  // namespace

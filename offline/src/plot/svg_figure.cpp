@@ -18,6 +18,7 @@ constexpr double kMarginTopPx = 26.0;
 constexpr double kMarginBottomPx = 36.0;
 constexpr double kFigureTitlePx = 28.0;
 constexpr double kLegendRowPx = 16.0;
+constexpr double kLegendColumnPx = 118.0;  // beside the plotting area of a panel with labelled series
 
 std::string escape(const std::string& text) {
   std::string out;
@@ -83,24 +84,35 @@ struct Frame {
   [[nodiscard]] double py(double v) const { return top + height - (v - y.low) / (y.high - y.low) * height; }
 };
 
+std::vector<Tick> y_ticks_of(const Panel& panel, const Range& y) {
+  if (!panel.y_ticks.empty()) {
+    return panel.y_ticks;
+  }
+  const auto values = nice_ticks(y.low, y.high, 5);
+  const double step = values.size() > 1 ? values[1] - values[0] : 1.0;
+  std::vector<Tick> ticks;
+  for (const double v : values) {
+    ticks.push_back({v, tick_label(v, step)});
+  }
+  return ticks;
+}
+
 void draw_axes(std::ostringstream& svg, const Frame& f, const Panel& panel) {
   svg << "<rect x=\"" << number(f.left) << "\" y=\"" << number(f.top) << "\" width=\"" << number(f.width)
       << "\" height=\"" << number(f.height) << "\" fill=\"none\" stroke=\"#444\"/>\n";
   const auto x_ticks = nice_ticks(f.x.low, f.x.high, 6);
-  const auto y_ticks = nice_ticks(f.y.low, f.y.high, 5);
   const double x_step = x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : 1.0;
-  const double y_step = y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0] : 1.0;
   for (const double t : x_ticks) {
     svg << "<line x1=\"" << number(f.px(t)) << "\" y1=\"" << number(f.top) << "\" x2=\"" << number(f.px(t))
         << "\" y2=\"" << number(f.top + f.height) << "\" stroke=\"#ddd\"/>\n"
         << "<text x=\"" << number(f.px(t)) << "\" y=\"" << number(f.top + f.height + 13) << "\" text-anchor=\"middle\">"
         << tick_label(t, x_step) << "</text>\n";
   }
-  for (const double t : y_ticks) {
-    svg << "<line x1=\"" << number(f.left) << "\" y1=\"" << number(f.py(t)) << "\" x2=\"" << number(f.left + f.width)
-        << "\" y2=\"" << number(f.py(t)) << "\" stroke=\"#ddd\"/>\n"
-        << "<text x=\"" << number(f.left - 4) << "\" y=\"" << number(f.py(t) + 4) << "\" text-anchor=\"end\">"
-        << tick_label(t, y_step) << "</text>\n";
+  for (const Tick& t : y_ticks_of(panel, f.y)) {
+    svg << "<line x1=\"" << number(f.left) << "\" y1=\"" << number(f.py(t.value)) << "\" x2=\""
+        << number(f.left + f.width) << "\" y2=\"" << number(f.py(t.value)) << "\" stroke=\"#ddd\"/>\n"
+        << "<text x=\"" << number(f.left - 4) << "\" y=\"" << number(f.py(t.value) + 4) << "\" text-anchor=\"end\">"
+        << escape(t.label) << "</text>\n";
   }
   svg << "<text x=\"" << number(f.left + f.width / 2) << "\" y=\"" << number(f.top - 8)
       << "\" text-anchor=\"middle\" font-weight=\"bold\">" << escape(panel.title) << "</text>\n"
@@ -181,7 +193,7 @@ void draw_legend(std::ostringstream& svg, const Frame& f, const Panel& panel) {
     if (s.label.empty()) {
       continue;
     }
-    const double x = f.left + f.width - 110;
+    const double x = f.left + f.width + 10;
     svg << "<line x1=\"" << number(x) << "\" y1=\"" << number(y - 4) << "\" x2=\"" << number(x + 18) << "\" y2=\""
         << number(y - 4) << "\" stroke=\"" << escape(s.colour) << "\" stroke-width=\"2\""
         << (s.dashed ? " stroke-dasharray=\"5,3\"" : "") << "/>\n"
@@ -239,9 +251,11 @@ std::string render_svg(const Figure& figure) {
     if (panel.y_range) {
       y = {panel.y_range->first, panel.y_range->second};
     }
+    const bool has_legend =
+        std::any_of(panel.series.begin(), panel.series.end(), [](const Series& s) { return !s.label.empty(); });
     const Frame frame{panel_left + kMarginLeftPx,
                       panel_top + kMarginTopPx,
-                      figure.panel_width_px - kMarginLeftPx - kMarginRightPx,
+                      figure.panel_width_px - kMarginLeftPx - kMarginRightPx - (has_legend ? kLegendColumnPx : 0.0),
                       figure.panel_height_px - kMarginTopPx - kMarginBottomPx,
                       x.padded(),
                       y.padded()};

@@ -18,16 +18,24 @@ struct Series {
   bool dashed = false;
 };
 
+// A labelled position on the y axis, e.g. 0 "LW" for a mode panel.
+struct Tick {
+  double value;
+  std::string label;
+};
+
 struct Panel {
   std::string title;
-  std::string x_label;
+  std::string x_label;  // with its unit, e.g. "time (s)"
   std::string y_label;
   std::vector<Series> series;
   std::optional<std::pair<double, double>> y_range;  // default: the data's range
+  std::vector<Tick> y_ticks;                         // default: round numbers
 };
 
 // A grid of panels, filled row by row, rendered as a self-contained SVG that
-// browsers, GitHub and Inkscape show as it is.
+// browsers, GitHub and Inkscape show as it is. Legends stand to the right of
+// each panel's plotting area, never over the data.
 struct Figure {
   std::string title;
   int columns = 1;
