@@ -4,6 +4,7 @@ add_library(gaitdds_sensor_bridge
   src/bridge_config.cpp
   src/downlink_gate.cpp
   src/estimate_writers.cpp
+  src/press_placement.cpp
   src/sensor_bridge.cpp
   src/uplink_checker.cpp)
 add_library(gaitdds::sensor_bridge ALIAS gaitdds_sensor_bridge)

@@ -86,6 +86,20 @@ awk -v l="$lost_ms" 'BEGIN { exit !(l <= 100) }' || fail "more than 100 ms lost 
   fail "the restarted recorder wrote no samples"
 echo "PASS: the killed recorder's file is readable to ${lost_ms} ms before the kill; its successor writes a new file"
 
+# Mode-button presses reach the export at the sample they were pressed on:
+# gait-mcu-sim → the bridge (ModeLabel.seq = that sample) → recorder → gait-export.
+"$BUILD_DIR/tools/gait-export/gait-export" "${files[0]}" --out "$WORK/first.csv" > /dev/null ||
+  fail "gait-export of the first file failed"
+presses() {  # CSV [UNTIL_S]: "time mode" of each button press (the last column)
+  awk -F, -v until="${2:-1e9}" 'NR == 1 { if ($NF != "button") exit } NR > 1 && $NF != "" && $1 <= until { print $1, $NF }' "$1"
+}
+exported_until=$(tail -1 "$WORK/first.csv" | cut -d, -f1)
+expected=$(presses "$WORK/walk.csv" "$exported_until")
+recorded=$(presses "$WORK/first.csv")
+echo "button presses in the walk: $(echo $expected); in the recording: $(echo $recorded)"
+[[ -n $expected && "$recorded" == "$expected" ]] || fail "the presses are not at the samples they were pressed on"
+echo "PASS: button presses land on their samples"
+
 # A runtime failure (exit 1) of each service, injected 3 s after each start:
 # restarted every time, never taken for a configuration error.
 GAITDDS_INJECT_RUNTIME_FAILURE_AFTER_S=3 "$LAUNCH" companion --config-dir "$WORK" --bin-dir "$BUILD_DIR" \

@@ -1,8 +1,9 @@
-// The bridge's uplink checks without DDS: sequence, MCU time, read errors, saturation.
+// The bridge's uplink checks without DDS: sequence, MCU time, read errors, saturation, button presses.
 #include <gtest/gtest.h>
 
 #include <gaitdds/msg/gaitdds.h>
 
+#include "gaitdds/sensor_bridge/press_placement.hpp"
 #include "gaitdds/sensor_bridge/uplink_checker.hpp"
 
 using namespace gaitdds;
@@ -68,3 +69,21 @@ TEST(UplinkChecker, FlagsTimeGoingBackReadErrorsAndSaturation) {
                   checked->imu.acc_mps2[2] * checked->imu.acc_mps2[2],
               (16.0 * 9.80665) * (16.0 * 9.80665), 20.0 * 16.0 * 9.80665);
 }
+
+namespace {
+
+using gaitdds::sensor_bridge::PressPlacement;
+
+TEST(PressPlacement, APressLandsOnTheSampleOfItsMoment) {
+  PressPlacement presses(200.0);
+  EXPECT_FALSE(presses.sample_of_press(1000).has_value());  // no sample yet: nothing to refer to
+  presses.imu_sample(650, 3'250'000);
+  EXPECT_EQ(presses.sample_of_press(3'250'000), 650U);  // sent with the sample
+  EXPECT_EQ(presses.sample_of_press(3'252'600), 651U);  // 2.6 ms later: the next sample's moment
+  EXPECT_EQ(presses.sample_of_press(3'240'000), 648U);  // pressed 10 ms before, sent late
+  EXPECT_EQ(presses.sample_of_press(0), 0U);            // before the first sample: the first
+  presses.restart();
+  EXPECT_FALSE(presses.sample_of_press(3'250'000).has_value());
+}
+
+}  // namespace

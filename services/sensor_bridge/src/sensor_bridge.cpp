@@ -112,7 +112,8 @@ std::map<std::uint8_t, SensorBridge::Device> SensorBridge::make_devices(const Br
   std::map<std::uint8_t, Device> devices;
   for (const DeviceConfig& d : config.devices) {
     Device device{&d, UplinkChecker(d), DownlinkGate(d.index, config.downlink, config.estimate_bounds, now),
-                  core::online::SampleRateMonitor(config.downlink.sample_rate_hz)};
+                  core::online::SampleRateMonitor(config.downlink.sample_rate_hz),
+                  PressPlacement(config.downlink.sample_rate_hz)};
     device.gate.set_publishers_alive(false);  // until both estimate writers are followed
     devices.emplace(d.index, std::move(device));
   }
@@ -257,7 +258,9 @@ void SensorBridge::handle(const mcu_link::ImuSampleMessage& m) {
     if (checked->step.kind == core::online::SequenceStep::Kind::Restart) {
       device->gate.restart_sequence();
       device->rate.restart();
+      device->presses.restart();
     }
+    device->presses.imu_sample(m.seq, m.mcu_time_us);
     count_and_report(*device, m.seq, *checked);
     const bool rate_ok = device->rate.add(m.seq, m.mcu_time_us);
     report_rate(*device, m.seq, rate_ok);
@@ -313,9 +316,16 @@ void SensorBridge::handle(const mcu_link::ModeButtonMessage& m) {
                                      " (only 0 LW, 1 SA, 2 SD exist): dropped");
       return;
     }
+    const std::optional<std::uint32_t> sample = device->presses.sample_of_press(m.mcu_time_us);
+    if (!sample) {
+      ++counters_.invalid_values;
+      warnings_.warn(value_log_, device->config->device_id + ": mode button press " + std::to_string(m.press_seq) +
+                                     " before any IMU sample: dropped (it refers to no sample)");
+      return;
+    }
     label.device_id(device->config->device_id);
+    label.seq(*sample);
   }
-  label.seq(m.press_seq);
   label.mcu_time_us(m.mcu_time_us);
   label.host_time_ns(realtime_ns());
   label.mode(static_cast<msg::LocomotionMode>(m.mode));

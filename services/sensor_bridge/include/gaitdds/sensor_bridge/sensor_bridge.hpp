@@ -15,6 +15,7 @@
 #include "gaitdds/sensor_bridge/bridge_config.hpp"
 #include "gaitdds/sensor_bridge/downlink_gate.hpp"
 #include "gaitdds/sensor_bridge/estimate_writers.hpp"
+#include "gaitdds/sensor_bridge/press_placement.hpp"
 #include "gaitdds/sensor_bridge/uplink_checker.hpp"
 #include "gaitdds/service/latency_window.hpp"
 #include "gaitdds/service/service_warnings.hpp"
@@ -63,6 +64,7 @@ class SensorBridge {
     UplinkChecker uplink;
     DownlinkGate gate;
     core::online::SampleRateMonitor rate;
+    PressPlacement presses;
   };
 
   static std::map<std::uint8_t, Device> make_devices(const BridgeConfig& config);
