@@ -4,11 +4,13 @@
 # formats (formats/: recordings, HuGaDB, IPOL, MCAP) and figures (plot/).
 # It builds on gaitdds_core; gaitdds_core never includes anything from here.
 add_library(gaitdds_offline
+  src/eval/cross_validation.cpp
   src/eval/estimate_check_rates.cpp
   src/eval/evaluate.cpp
   src/eval/recorded_answers.cpp
   src/eval/scores.cpp
   src/eval/standstill_timing.cpp
+  src/eval/test_conditions.cpp
   src/eval/stride_curves.cpp
   src/formats/csv_fields.cpp
   src/formats/estimate_table.cpp
@@ -31,7 +33,8 @@ add_library(gaitdds_offline
   src/training/train_config.cpp
   src/training/train_model.cpp
   src/training/trainer.cpp
-  src/training/training_log.cpp)
+  src/training/training_log.cpp
+  src/training/training_sets.cpp)
 add_library(gaitdds::offline ALIAS gaitdds_offline)
 set_target_properties(gaitdds_offline PROPERTIES EXPORT_NAME offline POSITION_INDEPENDENT_CODE ON)
 set_target_properties(gaitdds_offline PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)

@@ -23,6 +23,7 @@ add_executable(gaitdds_core_tests
   unit/test_hugadb.cpp
   unit/test_svg_figure.cpp
   unit/test_offline_tables.cpp
+  unit/test_cross_validation.cpp
   unit/test_mcap.cpp
   unit/test_foot_imu_events.cpp
   unit/test_resample.cpp
@@ -83,6 +84,8 @@ add_test(NAME protocol.mcu_link_vectors
 add_test(NAME tools.train_and_evaluate
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/train_and_evaluate.sh $<TARGET_FILE_DIR:gait-train>/..
           ${CMAKE_CURRENT_BINARY_DIR}/tools-work)
+add_test(NAME tools.crossval
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/crossval.sh $<TARGET_FILE_DIR:gait-crossval>/.. ${CMAKE_CURRENT_BINARY_DIR}/crossval-work)
 add_test(NAME tools.gait_sim
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gait_sim.sh $<TARGET_FILE_DIR:gait-sim>/.. ${CMAKE_CURRENT_BINARY_DIR}/gait-sim-work)
 # Real data lives beside the repository (../shared/data), never in it.

@@ -15,6 +15,7 @@ target_link_libraries(gaitdds_tools_common INTERFACE gaitdds::offline gaitdds::t
 add_subdirectory(gait-demo)
 add_subdirectory(gait-train)
 add_subdirectory(gait-eval)
+add_subdirectory(gait-crossval)
 add_subdirectory(gait-sim)
 add_subdirectory(gait-label)
 add_subdirectory(gait-mcu-sim)

@@ -21,3 +21,17 @@ seed: 1
 threads: 1
 YAML
 }
+
+# The same settings for gait-crossval, which chooses the data per fold:
+#   hugadb_crossval_config ROLE MODEL_ID > ROLE.yaml
+hugadb_crossval_config() {
+  local role=$1 model_id=$2
+  echo "model: $role"
+  echo "model_id: $model_id"
+  cat <<YAML
+normalization: device
+$([[ $role == estimator ]] || echo "balance_modes: true")
+normalization_margin_samples: 50
+seed: 1
+YAML
+}

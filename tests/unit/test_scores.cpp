@@ -28,4 +28,23 @@ TEST(Scores, SlopeSignCountsOnlyStairSamples) {
   EXPECT_TRUE(std::isnan(ScoreAccumulator{}.scores().slope_sign_accuracy));
 }
 
+TEST(Scores, BalancedAccuracyIsTheMeanRecallOfTheModesPresent) {
+  ScoreAccumulator a;
+  for (int i = 0; i < 90; ++i) {
+    a.add_mode(0, 0);  // LW right
+  }
+  for (int i = 0; i < 10; ++i) {
+    a.add_mode(0, 1);  // LW taken for SA
+  }
+  a.add_mode(1, 1);
+  a.add_mode(1, 2);  // SA: half right; no SD at all
+  const auto s = a.scores();
+  EXPECT_DOUBLE_EQ(s.recall[0], 0.9);
+  EXPECT_DOUBLE_EQ(s.recall[1], 0.5);
+  EXPECT_TRUE(std::isnan(s.recall[2]));
+  EXPECT_DOUBLE_EQ(s.balanced_accuracy, 0.7);
+  EXPECT_DOUBLE_EQ(s.accuracy, 91.0 / 102.0);
+  EXPECT_TRUE(std::isnan(ScoreAccumulator{}.scores().balanced_accuracy));
+}
+
 }  // namespace

@@ -156,27 +156,13 @@ void print_confusion(const char* title, const eval::Scores& s) {
   }
 }
 
-void write_scores_json(std::ostream& out, const eval::Scores& s) {
-  const auto value = [](double v) { return std::isnan(v) ? std::string("null") : std::to_string(v); };
-  out << "{\"phase_samples\": " << s.phase_samples << ", \"phase_mae_percent\": " << value(s.phase_mae_percent)
-      << ", \"phase_rmse_percent\": " << value(s.phase_rmse_percent) << ", \"slope_samples\": " << s.slope_samples
-      << ", \"slope_mae_deg\": " << value(s.slope_mae_deg) << ", \"slope_rmse_deg\": " << value(s.slope_rmse_deg)
-      << ", \"slope_sign_samples\": " << s.slope_sign_samples
-      << ", \"slope_sign_accuracy\": " << value(s.slope_sign_accuracy) << ", \"mode_samples\": " << s.mode_samples
-      << ", \"accuracy\": " << value(s.accuracy) << ", \"confusion\": [";
-  for (std::size_t t = 0; t < 3; ++t) {
-    out << (t ? ", " : "") << "[" << s.confusion[t][0] << ", " << s.confusion[t][1] << ", " << s.confusion[t][2] << "]";
-  }
-  out << "]}";
-}
-
 void write_column_json(std::ostream& out, const Column& c) {
   out << "{\"name\": \"" << c.name << "\"";
   for (const auto& [kind, accumulators] : {std::pair{"steady", c.steady}, std::pair{"transitions", c.transitions}}) {
     out << ", \"" << kind << "\": {";
     for (int r = 0; r < kRoles; ++r) {
       out << (r ? ", " : "") << "\"" << kRoleNames[r] << "\": ";
-      write_scores_json(out, accumulators[r].scores());
+      eval::write_scores_json(out, accumulators[r].scores());
     }
     out << "}";
   }

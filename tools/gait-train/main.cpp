@@ -15,6 +15,7 @@
 #include "gaitdds/offline/training/train_config.hpp"
 #include "gaitdds/offline/training/train_model.hpp"
 #include "gaitdds/offline/training/training_log.hpp"
+#include "gaitdds/offline/training/training_sets.hpp"
 #include "gaitdds/tools/command_line.hpp"
 #include "learning_curve.hpp"
 
@@ -34,35 +35,6 @@ std::string duration_text(double seconds) {
   return text;
 }
 
-// Reads one set of recordings and normalises each by the level walking of its
-// scope (its own, or its subject's and device's).
-std::vector<training::LabelledWindows> load_set(const training::TrainConfig& config,
-                                                const std::vector<std::filesystem::path>& paths, const char* name) {
-  std::vector<formats::Recording> recordings;
-  for (const auto& path : paths) {
-    recordings.push_back(formats::read_recording(path));
-    const formats::Recording& recording = recordings.back();
-    for (const auto& column : recording.ignored_columns) {
-      std::printf("  note: %s: column %s is not used\n", path.string().c_str(), column.c_str());
-    }
-    if (recording.metadata.sample_rate_hz != config.features.sample_rate_hz) {
-      throw std::runtime_error(path.string() + ": sample_rate_hz " + std::to_string(recording.metadata.sample_rate_hz) +
-                               " differs from the configuration's " + std::to_string(config.features.sample_rate_hz));
-    }
-  }
-  const auto min_samples = static_cast<std::size_t>(config.min_level_walking_s * config.features.sample_rate_hz);
-  const std::vector<signal::NormalizationStats> stats = training::set_normalization_of_files(
-      recordings, paths, config.features, config.normalization_margin_samples, min_samples, config.normalization);
-  std::vector<training::LabelledWindows> set;
-  for (std::size_t i = 0; i < recordings.size(); ++i) {
-    set.push_back(
-        training::window_recording(recordings[i], config.features, stats[i], config.normalization_margin_samples));
-    std::printf("  %-10s %s: %zu samples, %zu windows\n", name, paths[i].string().c_str(), recordings[i].size(),
-                set.back().windows.rows());
-  }
-  return set;
-}
-
 void print_epoch(const training::EpochReport& r, const nn::TrainingOptions& o) {
   const std::size_t patience_left = o.patience - (r.epoch - r.best_epoch);
   std::printf(
@@ -76,11 +48,10 @@ void print_epoch(const training::EpochReport& r, const nn::TrainingOptions& o) {
 int run(const training::TrainConfig& config, const std::filesystem::path& config_folder) {
   std::printf("gait-train: %s '%s', window %zu samples, %zu inputs\n", to_string(config.kind()).c_str(),
               config.model_id.c_str(), config.features.window_length_samples, config.features.network_input_size());
-  const auto train_set = load_set(config, config.train, "train");
-  const auto validation_set = load_set(config, config.validation, "validation");
-  training::Dataset train =
-      training::make_dataset(config.kind(), train_set, config.skip_near_mode_change, config.balance_modes);
-  training::Dataset validation = training::make_dataset(config.kind(), validation_set, config.skip_near_mode_change);
+  training::TrainingSets sets =
+      training::load_training_sets(config, [](const std::string& line) { std::printf("%s\n", line.c_str()); });
+  training::Dataset& train = sets.train;
+  training::Dataset& validation = sets.validation;
   std::printf("training samples: %zu, validation samples: %zu\n", train.samples(), validation.samples());
   if (!config.initial_model.empty()) {
     std::printf("fine-tuning %s\n", config.initial_model.string().c_str());

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "gaitdds/core/signal/gait_phase.hpp"
 
@@ -68,7 +69,34 @@ Scores ScoreAccumulator::scores() const {
     }
   }
   s.accuracy = mean(static_cast<double>(correct), s.mode_samples);
+  double recall_sum = 0.0;
+  std::size_t modes_present = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::size_t of_mode = confusion_[k][0] + confusion_[k][1] + confusion_[k][2];
+    s.recall[k] = mean(static_cast<double>(confusion_[k][k]), of_mode);
+    if (of_mode > 0) {
+      recall_sum += s.recall[k];
+      ++modes_present;
+    }
+  }
+  s.balanced_accuracy = mean(recall_sum, modes_present);
   return s;
+}
+
+void write_scores_json(std::ostream& out, const Scores& s) {
+  const auto value = [](double v) { return std::isnan(v) ? std::string("null") : std::to_string(v); };
+  out << "{\"phase_samples\": " << s.phase_samples << ", \"phase_mae_percent\": " << value(s.phase_mae_percent)
+      << ", \"phase_rmse_percent\": " << value(s.phase_rmse_percent) << ", \"slope_samples\": " << s.slope_samples
+      << ", \"slope_mae_deg\": " << value(s.slope_mae_deg) << ", \"slope_rmse_deg\": " << value(s.slope_rmse_deg)
+      << ", \"slope_sign_samples\": " << s.slope_sign_samples
+      << ", \"slope_sign_accuracy\": " << value(s.slope_sign_accuracy) << ", \"mode_samples\": " << s.mode_samples
+      << ", \"accuracy\": " << value(s.accuracy) << ", \"balanced_accuracy\": " << value(s.balanced_accuracy)
+      << ", \"recall\": [" << value(s.recall[0]) << ", " << value(s.recall[1]) << ", " << value(s.recall[2])
+      << "], \"confusion\": [";
+  for (std::size_t t = 0; t < 3; ++t) {
+    out << (t ? ", " : "") << "[" << s.confusion[t][0] << ", " << s.confusion[t][1] << ", " << s.confusion[t][2] << "]";
+  }
+  out << "]}";
 }
 
 }  // namespace gaitdds::offline::eval

@@ -82,7 +82,7 @@ void read_data_options(const io::YamlConfigReader& reader, TrainConfig& config) 
 
 }  // namespace
 
-TrainConfig load_train_config(const std::filesystem::path& path) {
+TrainConfig load_train_config(const std::filesystem::path& path, DataChoice data) {
   const io::YamlConfigReader reader = io::YamlConfigReader::load_file(path);
   reader.reject_unknown(kFields);
 
@@ -93,16 +93,28 @@ TrainConfig load_train_config(const std::filesystem::path& path) {
   if (config.role == NetworkRole::Baseline) {
     config.features.window_length_samples = 1;
   }
-  config.output = reader.path_field("output");
-  config.log = config.output;
-  config.log += ".train.csv";
-  if (reader.has("log")) {
-    config.log = reader.path_field("log");
+  if (data == DataChoice::PerFold) {
+    for (const char* field : {"train", "validation", "output", "log"}) {
+      if (reader.has(field)) {
+        reader.fail(field, "the cross-validation chooses it for each fold: leave it out");
+      }
+    }
+    const char* role = config.role == NetworkRole::Estimator    ? "estimator"
+                       : config.role == NetworkRole::Classifier ? "classifier"
+                                                                : "baseline";
+    config.model_id = std::string(role) + "-crossval";
+  } else {
+    config.output = reader.path_field("output");
+    config.log = config.output;
+    config.log += ".train.csv";
+    if (reader.has("log")) {
+      config.log = reader.path_field("log");
+    }
+    config.model_id = config.output.stem().string();
+    config.train = reader.path_list("train");
+    config.validation = reader.path_list("validation");
   }
-  config.model_id = config.output.stem().string();
   reader.optional("model_id", config.model_id);
-  config.train = reader.path_list("train");
-  config.validation = reader.path_list("validation");
 
   reader.optional("window_length_samples", config.features.window_length_samples);
   reader.optional("sample_rate_hz", config.features.sample_rate_hz);

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstddef>
+#include <ostream>
 #include "gaitdds/offline/realtime_names.hpp"
 
 namespace gaitdds::offline::eval {
@@ -21,6 +22,10 @@ struct Scores {
   double accuracy = 0.0;  // fraction in [0, 1]
   // confusion[truth][predicted], indexed LW, SA, SD.
   std::array<std::array<std::size_t, 3>, 3> confusion{};
+  // Per true mode, the share predicted as it (NaN without samples of it);
+  // balanced accuracy is their mean over the modes that occur.
+  std::array<double, 3> recall{};
+  double balanced_accuracy = 0.0;
 };
 
 class ScoreAccumulator {
@@ -39,5 +44,8 @@ class ScoreAccumulator {
   std::size_t slope_sign_n_ = 0, slope_sign_correct_ = 0;
   std::array<std::array<std::size_t, 3>, 3> confusion_{};
 };
+
+// One JSON object with every field of the scores (NaN as null).
+void write_scores_json(std::ostream& out, const Scores& s);
 
 }  // namespace gaitdds::offline::eval

@@ -45,7 +45,12 @@ struct TrainConfig {
 // "<file>: <field>: <problem>", one line.
 using TrainConfigError = io::ConfigError;
 
+// Who chooses the data: the file (gait-train: output, train and validation
+// required), or a cross-validation, which sets them per fold (the file must
+// leave out train, validation, output and log).
+enum class DataChoice { FromFile, PerFold };
+
 // Relative paths in the file are taken relative to the file's folder.
-[[nodiscard]] TrainConfig load_train_config(const std::filesystem::path& path);
+[[nodiscard]] TrainConfig load_train_config(const std::filesystem::path& path, DataChoice data = DataChoice::FromFile);
 
 }  // namespace gaitdds::offline::training

@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# gait-crossval end to end on four simulated subjects: every fold trains and
+# scores, the table and the JSON hold every subject, pooled and mean ± sd; a
+# second run is the same to the digit (seeded, one thread per fold) and,
+# with --keep-existing-models, scores the saved fold models without training;
+# bad requests are one line and exit code 2.
+#   crossval.sh TOOLS_DIR WORK_DIR
+set -euo pipefail
+tools=$1
+work=$2
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+for i in 1 2 3 4; do
+  "$tools/gait-sim/gait-sim" --out "s$i.csv" --seed "$i" --subject "s$i" --stride-s "1.0$i" \
+    --sequence "NW:2,LW:12,SA:8,LW:6,SD:8,LW:6" > /dev/null
+done
+for role in estimator classifier baseline; do
+  printf 'model: %s\nmax_epochs: 3\npatience: 100\nseed: 1\n' "$role" > "$role.yaml"
+done
+crossval=("$tools/gait-crossval/gait-crossval" --estimator-config estimator.yaml --classifier-config classifier.yaml
+  --baseline-config baseline.yaml --jobs 2)
+
+"${crossval[@]}" --out first s1.csv s2.csv s3.csv s4.csv > first.txt
+for subject in s1 s2 s3 s4; do
+  for role in estimator classifier baseline; do
+    [ -s "first/fold-$subject/$role.model" ] || fail "no $role model for the fold of $subject"
+  done
+done
+grep -qE "^left-out subject +s1 +s2 +s3 +s4 +pooled +mean +sd" first.txt || fail "no column per subject, pooled, mean, sd"
+for row in "Gait phase  MAE in %" "  balanced accuracy in %" "  recall SD in %" "Loc. mode no history accuracy %" \
+  "Transitions" "confusion, classifier, steady"; do
+  grep -qF "$row" first.txt || fail "the report lacks '$row'"
+done
+python3 - first/crossval.json <<'PY' || fail "crossval.json is incomplete"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert [f["subject"] for f in d["folds"]] == ["s1", "s2", "s3", "s4"]
+for f in d["folds"]:
+    assert f["subject"] not in f["validation_subjects"]["estimator"]
+    assert f["steady"]["classifier"]["mode_samples"] > 0 and f["steady"]["estimator"]["phase_samples"] > 0
+pooled = d["pooled"]["steady"]["classifier"]
+assert pooled["mode_samples"] == sum(f["steady"]["classifier"]["mode_samples"] for f in d["folds"])
+assert 0.5 < pooled["balanced_accuracy"] <= 1.0 and len(pooled["recall"]) == 3
+assert any(r["row"] == "balanced accuracy in %" and r["model"] == "baseline" for r in d["over_folds"])
+PY
+echo "PASS: four folds trained and scored; table and JSON complete"
+
+"${crossval[@]}" --out second s1.csv s2.csv s3.csv s4.csv > second.txt
+diff <(sed -n '/^left-out/,/^wrote/p' first.txt | grep -v "^wrote") \
+  <(sed -n '/^left-out/,/^wrote/p' second.txt | grep -v "^wrote") || fail "a second run gave other scores"
+"${crossval[@]}" --out first --keep-existing-models s1.csv s2.csv s3.csv s4.csv > kept.txt
+[ "$(grep -c "kept from an earlier run" kept.txt)" -eq 12 ] || fail "--keep-existing-models trained again"
+diff <(sed -n '/^left-out/,/^wrote/p' first.txt) <(sed -n '/^left-out/,/^wrote/p' kept.txt) ||
+  fail "the kept models score differently"
+echo "PASS: reproducible, and resumable from the saved fold models"
+
+# Robustness: the same fold models on the left-out subjects with the sensor turned and sampled slower.
+"${crossval[@]}" --out first --keep-existing-models --test-rotation proximal:10 --test-source-rate-hz 40 \
+  --json robust.json s1.csv s2.csv s3.csv s4.csv > robust.txt
+grep -q "test recordings turned 10° about proximal, sampled at 40 Hz" robust.txt || fail "the report does not name the test conditions"
+grep -q '"test_conditions": "turned 10° about proximal, sampled at 40 Hz"' robust.json || fail "the JSON does not name them"
+echo "PASS: scored under other test conditions without training again"
+
+expect_exit2() {  # TEXT COMMAND...
+  local text=$1
+  shift
+  local rc=0
+  "$@" > bad.out 2> bad.err || rc=$?
+  [ "$rc" -eq 2 ] && [ "$(wc -l < bad.err)" -eq 1 ] && grep -qF -- "$text" bad.err ||
+    fail "$* exited $rc with '$(cat bad.err)', expected 2 and '$text'"
+  echo "PASS: $(cat bad.err)"
+}
+expect_exit2 "at least 3 subjects" "${crossval[@]}" --out x s1.csv s2.csv
+printf 'model: estimator\ntrain: [s1.csv]\n' > with-train.yaml
+expect_exit2 "with-train.yaml: train: the cross-validation chooses it for each fold" \
+  "$tools/gait-crossval/gait-crossval" --estimator-config with-train.yaml --out x s1.csv s2.csv s3.csv
+expect_exit2 "classifier.yaml: model: --estimator-config needs model: estimator" \
+  "$tools/gait-crossval/gait-crossval" --estimator-config classifier.yaml --out x s1.csv s2.csv s3.csv
+expect_exit2 "--test-rotation: 'up:10' is not AXIS:DEGREES" "${crossval[@]}" --out x --test-rotation up:10 \
+  s1.csv s2.csv s3.csv
+expect_exit2 "give at least one of" "$tools/gait-crossval/gait-crossval" --out x s1.csv s2.csv s3.csv
+echo "crossval: all checks passed"

@@ -1,0 +1,197 @@
+#include "crossval_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <string>
+
+#include "gaitdds/core/io/atomic_file.hpp"
+
+namespace gaitdds::tools::crossval {
+
+namespace {
+
+using offline::eval::ScoreAccumulator;
+using offline::eval::Scores;
+
+// One table row: which role's scores, and the figure taken from them.
+struct Row {
+  const char* label;
+  Role role;
+  bool transitions;
+  std::function<double(const Scores&)> value;
+  double scale;  // 100 for shares shown in %
+};
+
+const std::vector<Row>& rows() {
+  static const std::vector<Row> table = {
+      {"Gait phase  MAE in %", kEstimator, false, [](const Scores& s) { return s.phase_mae_percent; }, 1.0},
+      {"Stair slope MAE in deg", kEstimator, false, [](const Scores& s) { return s.slope_mae_deg; }, 1.0},
+      {"Slope sign on stairs in %", kEstimator, false, [](const Scores& s) { return s.slope_sign_accuracy; }, 100.0},
+      {"Loc. mode 300 ms accuracy in %", kClassifier, false, [](const Scores& s) { return s.accuracy; }, 100.0},
+      {"  balanced accuracy in %", kClassifier, false, [](const Scores& s) { return s.balanced_accuracy; }, 100.0},
+      {"  recall LW in %", kClassifier, false, [](const Scores& s) { return s.recall[0]; }, 100.0},
+      {"  recall SA in %", kClassifier, false, [](const Scores& s) { return s.recall[1]; }, 100.0},
+      {"  recall SD in %", kClassifier, false, [](const Scores& s) { return s.recall[2]; }, 100.0},
+      {"Loc. mode no history accuracy %", kBaseline, false, [](const Scores& s) { return s.accuracy; }, 100.0},
+      {"  balanced accuracy in %", kBaseline, false, [](const Scores& s) { return s.balanced_accuracy; }, 100.0},
+      {"samples (estimator)", kEstimator, false, [](const Scores& s) { return static_cast<double>(s.phase_samples); },
+       1.0},
+      {"samples (classifier)", kClassifier, false, [](const Scores& s) { return static_cast<double>(s.mode_samples); },
+       1.0},
+      {"Gait phase  MAE in %", kEstimator, true, [](const Scores& s) { return s.phase_mae_percent; }, 1.0},
+      {"Loc. mode 300 ms accuracy in %", kClassifier, true, [](const Scores& s) { return s.accuracy; }, 100.0},
+      {"Loc. mode no history accuracy %", kBaseline, true, [](const Scores& s) { return s.accuracy; }, 100.0},
+  };
+  return table;
+}
+
+Scores fold_scores(const FoldResult& f, const Row& row) {
+  const offline::eval::ModelScores& m = f.scores[row.role];
+  return (row.transitions ? m.transitions : m.steady).scores();
+}
+
+Scores pooled_scores(const std::vector<FoldResult>& folds, Role role, bool transitions) {
+  ScoreAccumulator pooled;
+  for (const FoldResult& f : folds) {
+    pooled.merge(transitions ? f.scores[role].transitions : f.scores[role].steady);
+  }
+  return pooled.scores();
+}
+
+struct Spread {
+  double mean = std::nan("");
+  double sd = std::nan("");
+};
+
+// Over the folds where the row has a value (a subject without phase labels has none).
+Spread spread(const std::vector<FoldResult>& folds, const Row& row) {
+  std::vector<double> values;
+  for (const FoldResult& f : folds) {
+    const double v = row.value(fold_scores(f, row));
+    if (std::isfinite(v)) {
+      values.push_back(v);
+    }
+  }
+  Spread s;
+  if (values.empty()) {
+    return s;
+  }
+  double sum = 0.0;
+  for (const double v : values) {
+    sum += v;
+  }
+  s.mean = sum / static_cast<double>(values.size());
+  if (values.size() > 1) {
+    double squares = 0.0;
+    for (const double v : values) {
+      squares += (v - s.mean) * (v - s.mean);
+    }
+    s.sd = std::sqrt(squares / static_cast<double>(values.size() - 1));
+  }
+  return s;
+}
+
+bool is_count(const Row& row) { return std::string(row.label).starts_with("samples"); }
+
+std::string cell(double v, const Row& row) {
+  if (std::isnan(v)) {
+    return "-";
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, is_count(row) ? "%.0f" : "%.2f", v * row.scale);
+  return text;
+}
+
+void print_confusion(const char* title, const Scores& s) {
+  std::printf("\nconfusion, %s, all subjects pooled (rows truth, columns predicted):\n%8s %8s %8s %8s\n", title, "",
+              "LW", "SA", "SD");
+  const char* names[] = {"LW", "SA", "SD"};
+  for (std::size_t t = 0; t < 3; ++t) {
+    std::printf("%8s %8zu %8zu %8zu\n", names[t], s.confusion[t][0], s.confusion[t][1], s.confusion[t][2]);
+  }
+}
+
+std::string json_number(double v) { return std::isfinite(v) ? std::to_string(v) : "null"; }
+
+}  // namespace
+
+void print_report(const std::vector<FoldResult>& folds, const FoldSettings& settings) {
+  bool transitions_started = false;
+  std::printf(
+      "\nLeave-one-subject-out, test recordings %s, steady gait (more than %zu samples from a labelled mode "
+      "change):\n%-33s",
+      settings.test_conditions.describe().c_str(), settings.margin_samples, "left-out subject");
+  for (const FoldResult& f : folds) {
+    std::printf(" %8s", f.subject.c_str());
+  }
+  std::printf(" %8s %8s %8s\n", "pooled", "mean", "sd");
+  for (const Row& row : rows()) {
+    if (row.transitions && !transitions_started) {
+      std::printf("Transitions (the samples left out above):\n");
+      transitions_started = true;
+    }
+    std::printf("%-33s", row.label);
+    for (const FoldResult& f : folds) {
+      std::printf(" %8s", cell(row.value(fold_scores(f, row)), row).c_str());
+    }
+    const Spread s = spread(folds, row);
+    std::printf(" %8s %8s %8s\n", cell(row.value(pooled_scores(folds, row.role, row.transitions)), row).c_str(),
+                is_count(row) ? "" : cell(s.mean, row).c_str(), is_count(row) ? "" : cell(s.sd, row).c_str());
+  }
+  print_confusion("classifier, steady", pooled_scores(folds, kClassifier, false));
+  print_confusion("no history, steady", pooled_scores(folds, kBaseline, false));
+}
+
+void write_json(const std::vector<FoldResult>& folds, const FoldSettings& settings, const std::filesystem::path& path) {
+  core::io::write_file_atomically(path, [&](std::ostream& out) {
+    const auto scores_by_role = [&](const std::function<Scores(Role, bool)>& scores) {
+      for (const bool transitions : {false, true}) {
+        out << (transitions ? ", \"transitions\": {" : "\"steady\": {");
+        for (std::size_t r = 0; r < kRoles; ++r) {
+          out << (r ? ", " : "") << "\"" << kRoleNames[r] << "\": ";
+          offline::eval::write_scores_json(out, scores(static_cast<Role>(r), transitions));
+        }
+        out << "}";
+      }
+    };
+    out << "{\"protocol\": \"leave-one-subject-out\", \"test_conditions\": \"" << settings.test_conditions.describe()
+        << "\", \"margin_samples\": " << settings.margin_samples
+        << ", \"validation_subjects_per_fold\": " << settings.validation_subjects << ", \"folds\": [";
+    for (std::size_t i = 0; i < folds.size(); ++i) {
+      const FoldResult& f = folds[i];
+      out << (i ? ", " : "") << "{\"subject\": \"" << f.subject << "\", \"validation_subjects\": {";
+      for (std::size_t r = 0; r < kRoles; ++r) {
+        out << (r ? ", " : "") << "\"" << kRoleNames[r] << "\": [";
+        for (std::size_t k = 0; k < f.validation_subjects[r].size(); ++k) {
+          out << (k ? ", " : "") << "\"" << f.validation_subjects[r][k] << "\"";
+        }
+        out << "]";
+      }
+      out << "}, ";
+      scores_by_role([&](Role r, bool transitions) {
+        return (transitions ? f.scores[r].transitions : f.scores[r].steady).scores();
+      });
+      out << "}";
+    }
+    out << "], \"pooled\": {";
+    scores_by_role([&](Role r, bool transitions) { return pooled_scores(folds, r, transitions); });
+    out << "}, \"over_folds\": [";
+    bool first = true;
+    for (const Row& row : rows()) {
+      if (is_count(row)) {
+        continue;
+      }
+      const Spread s = spread(folds, row);
+      const std::string label = std::string(row.label).substr(std::string(row.label).find_first_not_of(' '));
+      out << (first ? "" : ", ") << "{\"row\": \"" << label << "\", \"model\": \"" << kRoleNames[row.role]
+          << "\", \"part\": \"" << (row.transitions ? "transitions" : "steady")
+          << "\", \"mean\": " << json_number(s.mean * row.scale) << ", \"sd\": " << json_number(s.sd * row.scale)
+          << "}";
+      first = false;
+    }
+    out << "]}\n";
+  });
+}
+
+}  // namespace gaitdds::tools::crossval

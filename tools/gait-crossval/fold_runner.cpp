@@ -1,0 +1,114 @@
+#include "fold_runner.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "gaitdds/core/model/model_file.hpp"
+#include "gaitdds/offline/formats/recording.hpp"
+#include "gaitdds/offline/training/dataset.hpp"
+#include "gaitdds/offline/training/train_model.hpp"
+#include "gaitdds/offline/training/training_log.hpp"
+#include "gaitdds/offline/training/training_sets.hpp"
+
+namespace gaitdds::tools::crossval {
+
+namespace {
+
+using namespace gaitdds::core;
+using namespace gaitdds::offline;
+
+struct TrainedOrKept {
+  model::Model model;
+  std::size_t best_epoch = 0;  // 0: kept
+  bool interrupted = false;
+};
+
+TrainedOrKept train_or_keep(const training::TrainConfig& config, bool keep_existing,
+                            const std::atomic<bool>& stop_requested) {
+  if (keep_existing && std::filesystem::exists(config.output)) {
+    return {model::load_model(config.output), 0, false};
+  }
+  training::TrainingSets sets = training::load_training_sets(config, {});
+  training::TrainingLogWriter log(config.log);
+  training::TrainingHooks hooks;
+  hooks.on_epoch = [&log](const training::EpochReport& r) { (void)log.add(r); };
+  hooks.stop_requested = [&stop_requested] { return stop_requested.load(); };
+  training::TrainedModel trained =
+      training::train_model(config, std::move(sets.train), std::move(sets.validation), hooks);
+  if (trained.result.interrupted || trained.result.best_epoch == 0) {
+    return {std::move(trained.model), 0, true};
+  }
+  for (const auto& p : config.train) {
+    trained.model.training.data.push_back(p.filename().string());
+  }
+  model::save_model(trained.model, config.output);
+  return {std::move(trained.model), trained.result.best_epoch, false};
+}
+
+// The subject's recordings under the test conditions scored by the model,
+// normalised as the configuration trains (the level walking under the same
+// conditions: the calibration walk of a sensor mounted that way).
+eval::ModelScores score_subject(const model::Model& m, const training::TrainConfig& config,
+                                const eval::SubjectRecordings& subject, const FoldSettings& settings) {
+  std::vector<formats::Recording> recordings;
+  for (const auto& path : subject.paths) {
+    recordings.push_back(eval::apply_test_conditions(settings.test_conditions, formats::read_recording(path)));
+  }
+  const auto min_samples = static_cast<std::size_t>(config.min_level_walking_s * m.features.sample_rate_hz);
+  const std::vector<signal::NormalizationStats> stats = training::set_normalization_of_files(
+      recordings, subject.paths, m.features, config.normalization_margin_samples, min_samples, config.normalization);
+  eval::ModelScores total;
+  for (std::size_t i = 0; i < recordings.size(); ++i) {
+    const eval::ModelScores s = eval::evaluate_model(m, recordings[i], stats[i], settings.margin_samples);
+    total.steady.merge(s.steady);
+    total.transitions.merge(s.transitions);
+  }
+  return total;
+}
+
+}  // namespace
+
+FoldResult run_fold(const FoldSettings& settings, const std::vector<eval::SubjectRecordings>& subjects,
+                    std::size_t test_index, const std::atomic<bool>& stop_requested, const Progress& progress) {
+  const eval::SubjectRecordings& subject = subjects[test_index];
+  FoldResult result;
+  result.subject = subject.subject;
+  const std::filesystem::path dir = settings.out_dir / ("fold-" + subject.subject);
+  std::filesystem::create_directories(dir);
+  for (std::size_t r = 0; r < kRoles; ++r) {
+    if (!settings.configs[r] || stop_requested) {
+      continue;
+    }
+    training::TrainConfig config = *settings.configs[r];
+    const eval::FoldSplit split =
+        eval::leave_one_subject_out(subjects, test_index, config.kind(), settings.validation_subjects);
+    config.train = split.train;
+    config.validation = split.validation;
+    config.output = dir / (std::string(kRoleNames[r]) + ".model");
+    config.log = dir / (std::string(kRoleNames[r]) + ".model.train.csv");
+    config.model_id += "-without-" + subject.subject;
+    config.options.threads = 1;
+    if (settings.max_epochs > 0) {
+      config.options.max_epochs = settings.max_epochs;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const TrainedOrKept model = train_or_keep(config, settings.keep_existing_models, stop_requested);
+    if (model.interrupted) {
+      result.interrupted = true;
+      break;
+    }
+    result.best_epoch[r] = model.best_epoch;
+    result.validation_subjects[r] = split.validation_subjects;
+    result.scores[r] = score_subject(model.model, config, subject, settings);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    char line[200];
+    std::snprintf(line, sizeof line, "fold %s: %s %s in %.0f s", subject.subject.c_str(), kRoleNames[r],
+                  model.best_epoch == 0 ? "kept from an earlier run"
+                                        : ("trained, best epoch " + std::to_string(model.best_epoch)).c_str(),
+                  seconds);
+    progress(line);
+  }
+  return result;
+}
+
+}  // namespace gaitdds::tools::crossval

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gaitdds/offline/eval/cross_validation.hpp"
+#include "gaitdds/offline/eval/evaluate.hpp"
+#include "gaitdds/offline/eval/test_conditions.hpp"
+#include "gaitdds/offline/training/train_config.hpp"
+
+namespace gaitdds::tools::crossval {
+
+enum Role : std::size_t { kEstimator, kClassifier, kBaseline, kRoles };
+inline constexpr std::array<const char*, kRoles> kRoleNames = {"estimator", "classifier", "baseline"};
+
+struct FoldSettings {
+  std::array<std::optional<offline::training::TrainConfig>, kRoles> configs;  // a role without one is not trained
+  std::filesystem::path out_dir;
+  std::size_t validation_subjects = 1;
+  std::size_t margin_samples = 258;
+  std::size_t max_epochs = 0;  // 0: the configuration's
+  bool keep_existing_models = false;
+  offline::eval::TestConditions test_conditions;  // applied to the left-out subject's recordings only
+};
+
+// What one fold gives: the left-out subject's scores per role.
+struct FoldResult {
+  std::string subject;
+  std::array<offline::eval::ModelScores, kRoles> scores;
+  std::array<std::vector<std::string>, kRoles> validation_subjects;
+  std::array<std::size_t, kRoles> best_epoch{};  // 0: kept from an earlier run
+  bool interrupted = false;
+};
+
+using Progress = std::function<void(const std::string& line)>;
+
+// Trains every configured network without the subject (threads: 1, so the
+// models are the same bit for bit on every run), saves them in
+// out_dir/fold-<subject>/, and scores the subject's recordings with them,
+// normalised as each configuration trains. An interrupted training saves
+// nothing. Throws what training, loading and scoring throw.
+[[nodiscard]] FoldResult run_fold(const FoldSettings& settings,
+                                  const std::vector<offline::eval::SubjectRecordings>& subjects, std::size_t test_index,
+                                  const std::atomic<bool>& stop_requested, const Progress& progress);
+
+}  // namespace gaitdds::tools::crossval

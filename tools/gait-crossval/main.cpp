@@ -1,0 +1,207 @@
+// gait-crossval: leave-one-subject-out cross-validation of the estimator, the
+// classifier and the no-history baseline over labelled recordings
+// (docs/training.md#cross-validation): each subject in turn is left out,
+// the networks are trained on the others with early stopping on one of them,
+// and the left-out subject is scored. Folds run in parallel.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "crossval_report.hpp"
+#include "fold_runner.hpp"
+#include "gaitdds/core/util/memory.hpp"
+#include "gaitdds/offline/eval/cross_validation.hpp"
+#include "gaitdds/offline/eval/evaluate.hpp"
+#include "gaitdds/tools/command_line.hpp"
+
+namespace {
+
+using namespace gaitdds;
+using namespace gaitdds::tools::crossval;
+
+std::atomic<bool> g_stop_requested{false};
+
+void request_stop(int /*signal*/) { g_stop_requested.store(true); }
+
+struct Request {
+  std::vector<std::string> recordings;
+  std::array<std::string, kRoles> config_paths;
+  std::string out_dir, json_path, test_rotation;
+  std::optional<double> test_source_rate_hz;
+  unsigned jobs = std::max(1U, std::thread::hardware_concurrency());
+  FoldSettings settings;
+};
+
+// The folds, `jobs` at a time; results in subject order.
+std::vector<FoldResult> run_folds(const Request& request,
+                                  const std::vector<offline::eval::SubjectRecordings>& subjects) {
+  std::vector<std::optional<FoldResult>> results(subjects.size());
+  std::vector<std::string> errors(subjects.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex print_mutex;
+  const Progress progress = [&](const std::string& line) {
+    const std::lock_guard lock(print_mutex);
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+  };
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < subjects.size() && !g_stop_requested; i = next++) {
+      try {
+        results[i] = run_fold(request.settings, subjects, i, g_stop_requested, progress);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+        g_stop_requested = true;  // one fold that cannot run makes the table meaningless
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (unsigned j = 0; j < std::min<std::size_t>(request.jobs, subjects.size()); ++j) {
+    threads.emplace_back(worker);
+  }
+  for (std::thread& t : threads) {
+    t.join();
+  }
+  for (std::size_t i = 0; i < subjects.size(); ++i) {
+    if (!errors[i].empty()) {
+      throw std::runtime_error("fold " + subjects[i].subject + ": " + errors[i]);
+    }
+  }
+  std::vector<FoldResult> folds;
+  for (auto& r : results) {
+    if (!r || r->interrupted) {
+      return {};
+    }
+    folds.push_back(std::move(*r));
+  }
+  return folds;
+}
+
+// A request that cannot run: exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void load_configs(Request& request) {
+  bool any = false;
+  for (std::size_t r = 0; r < kRoles; ++r) {
+    if (request.config_paths[r].empty()) {
+      continue;
+    }
+    try {
+      request.settings.configs[r] =
+          offline::training::load_train_config(request.config_paths[r], offline::training::DataChoice::PerFold);
+    } catch (const offline::training::TrainConfigError& e) {
+      throw UsageError(e.what());
+    }
+    const bool baseline = request.settings.configs[r]->role == offline::training::NetworkRole::Baseline;
+    const bool estimator = request.settings.configs[r]->role == offline::training::NetworkRole::Estimator;
+    const bool fits = r == kEstimator ? estimator : r == kClassifier ? !estimator && !baseline : baseline;
+    if (!fits) {
+      throw UsageError(request.config_paths[r] + ": model: --" + kRoleNames[r] +
+                       "-config needs model: " + kRoleNames[r]);
+    }
+    any = true;
+  }
+  if (!any) {
+    throw UsageError("give at least one of --estimator-config, --classifier-config, --baseline-config");
+  }
+}
+
+int run(Request& request) {
+  load_configs(request);
+  if (!request.test_rotation.empty() &&
+      !offline::eval::parse_rotation(request.test_rotation, request.settings.test_conditions)) {
+    throw UsageError("--test-rotation: '" + request.test_rotation +
+                     "' is not AXIS:DEGREES with AXIS anterior, proximal or right and |DEGREES| <= 180");
+  }
+  request.settings.test_conditions.source_rate_hz = request.test_source_rate_hz;
+  request.settings.out_dir = request.out_dir;
+  std::vector<std::filesystem::path> paths(request.recordings.begin(), request.recordings.end());
+  const std::vector<offline::eval::SubjectRecordings> subjects = offline::eval::group_by_subject(paths);
+  std::printf("gait-crossval: %zu subjects, %zu recordings, %u fold(s) at a time, %zu validation subject(s) per fold\n",
+              subjects.size(), paths.size(), std::min<unsigned>(request.jobs, static_cast<unsigned>(subjects.size())),
+              request.settings.validation_subjects);
+  for (const auto& s : subjects) {
+    std::printf("  subject %-8s %3zu recordings%s%s\n", s.subject.c_str(), s.paths.size(),
+                s.has_phase_labels ? "" : ", no phase labels", s.has_mode_labels ? "" : ", no mode labels");
+  }
+  std::fflush(stdout);
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  const std::vector<FoldResult> folds = run_folds(request, subjects);
+  if (folds.empty()) {
+    std::fprintf(stderr,
+                 "gait-crossval: interrupted; finished models stay in %s (--keep-existing-models goes on from them)\n",
+                 request.out_dir.c_str());
+    return 130;
+  }
+  print_report(folds, request.settings);
+  const std::string json = request.json_path.empty() ? request.out_dir + "/crossval.json" : request.json_path;
+  write_json(folds, request.settings, json);
+  std::printf("\nwrote %s and the fold models in %s\n", json.c_str(), request.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "gait-crossval: leave-one-subject-out cross-validation. For each subject (metadata 'subject') of the\n"
+      "recordings: train each configured network on the other subjects, with early stopping on the next\n"
+      "subject(s) in order that carry its labels, score the left-out subject; print the folds, pooled and\n"
+      "mean ± sd in the layout of Table II, with balanced accuracy, recall per mode and transitions apart."};
+  Request request;
+  app.add_option("recordings", request.recordings, "labelled recordings of at least three subjects")->required();
+  app.add_option("--estimator-config", request.config_paths[kEstimator],
+                 "gait-train YAML of the estimator without train, validation, output, log");
+  app.add_option("--classifier-config", request.config_paths[kClassifier], "... of the classifier");
+  app.add_option("--baseline-config", request.config_paths[kBaseline], "... of the no-history baseline");
+  app.add_option("--out", request.out_dir, "folder for the fold models and logs (fold-<subject>/)")->required();
+  app.add_option("--json", request.json_path, "scores as JSON (default: OUT/crossval.json)");
+  app.add_option("--jobs", request.jobs, "folds trained at the same time (one thread each)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  app.add_option("--validation-subjects", request.settings.validation_subjects,
+                 "subjects per fold for early stopping, taken from the training side")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  app.add_option("--margin-samples", request.settings.margin_samples,
+                 "samples before and after each labelled mode change scored apart, as transitions")
+      ->capture_default_str();
+  app.add_option("--max-epochs", request.settings.max_epochs, "override the configurations' max_epochs")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--test-rotation", request.test_rotation,
+                 "score the left-out subject with the sensor turned, e.g. proximal:10 (AXIS:DEGREES, axes anterior, "
+                 "proximal, right): a mounting the models never saw");
+  app.add_option("--test-source-rate-hz", request.test_source_rate_hz,
+                 "score the left-out subject as if its IMU had sampled at this rate (e.g. 40), resampled to the "
+                 "pipeline's rate")
+      ->check(CLI::Range(10.0, 1000.0));
+  app.add_flag("--keep-existing-models", request.settings.keep_existing_models,
+               "a fold model that exists in OUT is scored, not trained again (to go on after an interruption)");
+  if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
+    return *exit_code;
+  }
+  gaitdds::core::util::keep_freed_memory_for_reuse();
+  try {
+    return run(request);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "gait-crossval: %s\n", e.what());
+    return 2;
+  } catch (const offline::eval::CrossValidationError& e) {
+    std::fprintf(stderr, "gait-crossval: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gait-crossval: %s\n", e.what());
+    return 1;
+  }
+}
