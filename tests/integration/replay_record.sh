@@ -54,8 +54,8 @@ echo "PASS: gait-export gives back the replayed IMU samples exactly"
 EVAL=$BUILD_DIR/tools/gait-eval/gait-eval
 "$EXPORT" "$recording" --estimates --out "$WORK/answers.csv" || fail "gait-export --estimates failed"
 [ "$(($(wc -l < "$WORK/answers.csv") - 1))" -eq "$samples" ] || fail "not one row of answers per replayed sample"
-"$EVAL" --recorded-estimates "$WORK/answers.csv" "$WORK/walk.csv" --figure "$WORK/live.svg" > "$WORK/live.txt" ||
-  fail "gait-eval --recorded-estimates failed"
+"$EVAL" --recorded-estimates "$WORK/answers.csv" "$WORK/walk.csv" --figure "$WORK/live.svg" --json "$WORK/live.json" \
+  > "$WORK/live.txt" || fail "gait-eval --recorded-estimates failed"
 "$EVAL" --estimator "$MODELS/estimator.model" --classifier "$MODELS/classifier.model" "$WORK/walk.csv" \
   > "$WORK/batch.txt" || fail "gait-eval on the walk failed"
 row() {  # FILE LABEL: the first value of a table row (steady gait)
@@ -70,6 +70,9 @@ awk -v a="$live_mae" -v b="$batch_mae" 'BEGIN { d = a - b; exit !(d < 0.05 && d 
   fail "the services' phase MAE differs from the models' on the same walk"
 [ "$live_n" -ge $((batch_n * 95 / 100)) ] || fail "fewer than 95 % of the steady samples had a valid answer"
 grep -q "steady gait with both valid" "$WORK/live.txt" || fail "no coverage line"
+python3 -c "import json,sys; c=json.load(open(sys.argv[1]))['columns']; \
+sys.exit(0 if c[0]['name'] == 'recorded' and c[0]['steady']['estimator']['phase_samples'] == int(sys.argv[2]) else 1)" \
+  "$WORK/live.json" "$live_n" || fail "the JSON does not hold the recorded answers' scores"
 grep -q "services' valid answers" "$WORK/live.svg" || fail "the figure does not draw the recorded answers"
 echo "PASS: the recorded session scores as the models do offline"
 

@@ -306,9 +306,10 @@ std::string count_by_status(const std::array<std::size_t, formats::kEstimateStat
   return text.empty() ? "none" : text;
 }
 
-// The services' valid answers against the labels, as the tables above score models.
-void print_recorded_scores(const Request& request, const formats::Recording& recording,
-                           const formats::EstimateTable& table) {
+// The services' valid answers against the labels, as the tables above score
+// models; returns them as a column for the JSON.
+Column print_recorded_scores(const Request& request, const formats::Recording& recording,
+                             const formats::EstimateTable& table) {
   const eval::RecordedAnswerScores s = eval::score_recorded_answers(table, recording, request.settings.margin_samples);
   Column column{"recorded", {}, {}};
   column.steady[kEstimator] = s.phase.steady;
@@ -329,6 +330,7 @@ void print_recorded_scores(const Request& request, const formats::Recording& rec
           ? "-"
           : cell(static_cast<double>(s.steady_gait_answered_valid) / static_cast<double>(s.steady_gait_samples), 100.0)
                 .c_str());
+  return column;
 }
 
 // The set columns (Train, Val, Test, as given) and one column per test recording or subject.
@@ -533,15 +535,16 @@ int run(Request& request) {
   if (!request.recorded_estimates.empty()) {
     recorded = load_recorded_estimates(request.recorded_estimates);
   }
+  Columns columns;
   if (any_model(models)) {
-    const Columns columns = evaluate_all(request, models);
+    columns = evaluate_all(request, models);
     print_report(columns, models, request.settings.margin_samples);
-    if (!request.json_path.empty()) {
-      write_json(columns, request.settings.margin_samples, request.json_path);
-    }
   }
   if (recorded) {
-    print_recorded_scores(request, formats::read_recording(request.test.front()), *recorded);
+    columns.tests.push_back(print_recorded_scores(request, formats::read_recording(request.test.front()), *recorded));
+  }
+  if (!request.json_path.empty()) {
+    write_json(columns, request.settings.margin_samples, request.json_path);
   }
   if (request.estimate_checks) {
     if (!models[kEstimator] || !models[kClassifier]) {
