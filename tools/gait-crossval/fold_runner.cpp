@@ -45,21 +45,28 @@ TrainedOrKept train_or_keep(const training::TrainConfig& config, bool keep_exist
   return {std::move(trained.model), trained.result.best_epoch, false};
 }
 
-// The subject's recordings under the test conditions scored by the model,
-// normalised as the configuration trains (the level walking under the same
-// conditions: the calibration walk of a sensor mounted that way).
-eval::ModelScores score_subject(const model::Model& m, const training::TrainConfig& config,
-                                const eval::SubjectRecordings& subject, const FoldSettings& settings) {
+// The subject's recordings as the sensor under the test conditions would have recorded them.
+std::vector<formats::Recording> test_recordings(const eval::SubjectRecordings& subject,
+                                                const eval::TestConditions& conditions) {
   std::vector<formats::Recording> recordings;
   for (const auto& path : subject.paths) {
-    recordings.push_back(eval::apply_test_conditions(settings.test_conditions, formats::read_recording(path)));
+    recordings.push_back(eval::apply_test_conditions(conditions, formats::read_recording(path)));
   }
+  return recordings;
+}
+
+// The test recordings scored by the model, normalised as the configuration
+// trains (the level walking under the same conditions: the calibration walk
+// of a sensor mounted that way).
+eval::ModelScores score_subject(const model::Model& m, const training::TrainConfig& config,
+                                const eval::SubjectRecordings& subject,
+                                const std::vector<formats::Recording>& recordings, std::size_t margin_samples) {
   const auto min_samples = static_cast<std::size_t>(config.min_level_walking_s * m.features.sample_rate_hz);
   const std::vector<signal::NormalizationStats> stats = training::set_normalization_of_files(
       recordings, subject.paths, m.features, config.normalization_margin_samples, min_samples, config.normalization);
   eval::ModelScores total;
   for (std::size_t i = 0; i < recordings.size(); ++i) {
-    const eval::ModelScores s = eval::evaluate_model(m, recordings[i], stats[i], settings.margin_samples);
+    const eval::ModelScores s = eval::evaluate_model(m, recordings[i], stats[i], margin_samples);
     total.steady.merge(s.steady);
     total.transitions.merge(s.transitions);
   }
@@ -75,6 +82,7 @@ FoldResult run_fold(const FoldSettings& settings, const std::vector<eval::Subjec
   result.subject = subject.subject;
   const std::filesystem::path dir = settings.out_dir / ("fold-" + subject.subject);
   std::filesystem::create_directories(dir);
+  const std::vector<formats::Recording> tests = test_recordings(subject, settings.test_conditions);
   for (std::size_t r = 0; r < kRoles; ++r) {
     if (!settings.configs[r] || stop_requested) {
       continue;
@@ -99,7 +107,7 @@ FoldResult run_fold(const FoldSettings& settings, const std::vector<eval::Subjec
     }
     result.best_epoch[r] = model.best_epoch;
     result.validation_subjects[r] = split.validation_subjects;
-    result.scores[r] = score_subject(model.model, config, subject, settings);
+    result.scores[r] = score_subject(model.model, config, subject, tests, settings.margin_samples);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     char line[200];
     std::snprintf(line, sizeof line, "fold %s: %s %s in %.0f s", subject.subject.c_str(), kRoleNames[r],
