@@ -18,7 +18,8 @@ add_library(gaitdds_service
   src/service_main.cpp
   src/service_warnings.cpp
   src/shutdown_signal.cpp
-  src/status_reporter.cpp)
+  src/status_reporter.cpp
+  src/topic_tap.cpp)
 add_library(gaitdds::service ALIAS gaitdds_service)
 target_include_directories(gaitdds_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gaitdds_service PUBLIC gaitdds::core gaitdds::types fastrtps spdlog::spdlog CLI11::CLI11

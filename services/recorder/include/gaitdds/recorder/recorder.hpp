@@ -8,6 +8,7 @@
 #include "gaitdds/service/dds_session.hpp"
 #include "gaitdds/service/latency_window.hpp"
 #include "gaitdds/service/shutdown_signal.hpp"
+#include "gaitdds/service/topic_tap.hpp"
 
 namespace gaitdds::recorder {
 
@@ -23,14 +24,13 @@ class Recorder {
   void run(service::ShutdownSignal& shutdown);
 
  private:
-  struct Subscriptions;
   RecorderConfig config_;
   service::DdsSession session_;
   RecordingFiles files_;
   // Per sample: from the reader's callback to the sample handed to the file
   // (serialising to CDR and appending), as gait/status latency.
   service::LatencyWindow write_latency_;
-  std::unique_ptr<Subscriptions> subscriptions_;
+  std::unique_ptr<service::EveryTopicTap> subscriptions_;
 };
 
 // The recorded topics, in channel order.

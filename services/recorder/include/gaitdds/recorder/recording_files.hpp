@@ -9,14 +9,12 @@
 
 #include "gaitdds/offline/formats/mcap.hpp"
 #include "gaitdds/recorder/recorder_config.hpp"
+#include "gaitdds/service/topic_tap.hpp"
 
 namespace gaitdds::recorder {
 
 // One recorded topic: its name and the IDL type of its messages.
-struct TopicChannel {
-  std::string topic;
-  std::string type_name;  // e.g. "gaitdds::msg::ImuSample"
-};
+using TopicChannel = service::TopicType;
 
 struct RecordingStats {
   std::uint64_t messages_written = 0;

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gaitdds/service/dds_session.hpp"
+
+namespace gaitdds::service {
+
+// One gaitdds topic and the IDL type of its samples.
+struct TopicType {
+  std::string topic;
+  std::string type_name;  // e.g. "gaitdds::msg::ImuSample"
+};
+
+// Every gaitdds topic, in the order EveryTopicTap numbers them (channel 0 first).
+[[nodiscard]] std::vector<TopicType> every_topic();
+
+// Which QoS profiles a tap reads with: one for the streams (imu, contact,
+// mode labels, estimates), one for the latched topics (calibration, status).
+struct TapProfiles {
+  std::string stream;
+  std::string latched;
+};
+
+// One sample of any topic, re-serialised to the CDR bytes it travelled as
+// (with the encapsulation header).
+struct TappedSample {
+  std::size_t channel = 0;              // index in every_topic()
+  std::int64_t taken_monotonic_ns = 0;  // when the reader handed it over, before serialising
+  std::vector<std::uint8_t> cdr;
+};
+// Runs on the readers' listener threads, so it must not block.
+using TapSink = std::function<void(const fdds::SampleInfo& info, TappedSample sample)>;
+// Whether anybody wants the samples of a channel now; those nobody wants are
+// taken from DDS and not serialised. Must be cheap and thread-safe.
+using TapDemand = std::function<bool(std::size_t channel)>;
+
+// Readers on every gaitdds topic that hand each sample to one sink: what the
+// recorder writes to files and the live view serves to its clients.
+class EveryTopicTap {
+ public:
+  // Without a demand function every sample goes to the sink.
+  EveryTopicTap(DdsSession& session, const TapProfiles& profiles, TapSink sink, TapDemand demand = {});
+  ~EveryTopicTap();
+  EveryTopicTap(const EveryTopicTap&) = delete;
+  EveryTopicTap& operator=(const EveryTopicTap&) = delete;
+
+  [[nodiscard]] std::uint64_t received() const;  // samples, all topics together
+  [[nodiscard]] std::uint64_t lost() const;      // samples DDS reported lost, all topics together
+
+ private:
+  struct Readers;
+  std::unique_ptr<Readers> readers_;
+};
+
+}  // namespace gaitdds::service
