@@ -37,11 +37,12 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 mkdir -p "$out"
-for service in sensor_bridge estimator classifier recorder; do
+for service in sensor_bridge estimator classifier recorder live_view; do
   sed -e "s|profiles_file: ../qos/|profiles_file: $SOURCE_DIR/deploy/qos/|" \
       -e "s|^model: ../../models/sim/estimator.model|model: ${models[estimator]}|" \
       -e "s|^model: ../../models/sim/classifier.model|model: ${models[classifier]}|" \
       -e "s|domain_id: 0|domain_id: $domain|" \
       -e "s|output_dir: ../../recordings|output_dir: $(cd "$out" && pwd)/recordings|" \
+      -e "s|web_dir: ../../services/live_view/web|web_dir: $SOURCE_DIR/services/live_view/web|" \
       "$SOURCE_DIR/deploy/config/$service.yaml" > "$out/$service.yaml"
 done

@@ -5,8 +5,8 @@
 #   deploy/launch.sh bridge|companion|all [options]
 #
 #   bridge     sensor_bridge (next to the prosthesis MCU)
-#   companion  estimator, classifier, recorder
-#   all        all four on one computer
+#   companion  estimator, classifier, recorder, live_view
+#   all        all five on one computer
 #
 # Each service runs under a supervisor: a crash (a signal or a non-zero exit)
 # restarts it after a back-off of 0.5 s, doubling to --max-backoff-s and
@@ -18,7 +18,7 @@
 #
 # Options:
 #   --config-dir DIR          the services' YAML files (default: deploy/config)
-#   --bin-dir DIR             where sensor_bridge, estimator, classifier, recorder are: an
+#   --bin-dir DIR             where sensor_bridge, estimator, classifier, recorder, live_view are: an
 #                             install's bin/ or a build folder (default: build/release, else $PATH)
 #   --log-dir DIR             one log per service (default: ./gaitdds-logs)
 #   --serial-device DEV       sensor_bridge: the MCU's serial port (overrides its YAML)
@@ -34,6 +34,7 @@
 #                             authenticates, may publish only its own topics, and all
 #                             gait data is encrypted. Without it the services run open
 #                             (development only) and each says so at start
+#   --no-live-view            leave the live view out (companion and all)
 #   --max-backoff-s S         longest wait before a restart (default 8)
 #   --realtime-priority P     run the services under SCHED_FIFO at priority P (1-99; needs
 #                             root or CAP_SYS_NICE): on a loaded computer it is what keeps
@@ -61,8 +62,8 @@ role=$1
 shift
 case $role in
   bridge) services=(sensor_bridge) ;;
-  companion) services=(estimator classifier recorder) ;;
-  all) services=(estimator classifier recorder sensor_bridge) ;;
+  companion) services=(estimator classifier recorder live_view) ;;
+  all) services=(estimator classifier recorder live_view sensor_bridge) ;;
   -h | --help) usage 0 ;;
   *) die "role must be bridge, companion or all, got '$role'" ;;
 esac
@@ -89,6 +90,7 @@ while [[ $# -gt 0 ]]; do
     --profiles-file) profiles_file=${2:?--profiles-file needs a file}; shift 2 ;;
     --run-discovery-server) run_discovery_server=true; shift ;;
     --secure) security_dir=${2:?--secure needs the folder of make-identities.sh}; shift 2 ;;
+    --no-live-view) services=("${services[@]/live_view}"); read -ra services <<< "${services[*]}"; shift ;;
     --max-backoff-s) max_backoff_s=${2:?--max-backoff-s needs seconds}; shift 2 ;;
     --realtime-priority) realtime=(chrt -f "${2:?--realtime-priority needs a priority}"); shift 2 ;;
     -h | --help) usage 0 ;;

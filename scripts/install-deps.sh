@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package gaitdds needs to build, test and benchmark,
-# and the npm packages of the Foxglove decoder test (tests/mcap_decode).
+# the npm packages of the live view's page (built into
+# services/live_view/web/dist) and those of the tests that use Foxglove's
+# decoders and a headless browser (tests/mcap_decode, tests/live_view).
 # Idempotent: when all packages are already installed it changes nothing and
 # skips `apt-get update` (set GAITDDS_FORCE_APT_UPDATE=1 to refresh anyway).
 set -euo pipefail
@@ -12,6 +14,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   cyclonedds-dev cyclonedds-tools
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libcli11-dev
+  libwebsocketpp-dev libasio-dev nlohmann-json3-dev chromium
   openssl libssl-dev tcpdump
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-scipy
@@ -44,15 +47,22 @@ if ! command -v npm > /dev/null; then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y --no-install-recommends nodejs npm ||
     echo "install-deps: npm unavailable; the Foxglove decoder test will skip"
 fi
-# The official MCAP reader and Foxglove's OMG IDL / CDR decoders, at the
-# versions in tests/mcap_decode/package-lock.json.
-if command -v npm > /dev/null; then
-  lock=tests/mcap_decode/package-lock.json
-  installed=tests/mcap_decode/node_modules/.package-lock.json
-  if [ -f "$installed" ] && [ "$installed" -nt "$lock" ]; then
-    echo "install-deps: npm packages of tests/mcap_decode already installed"
+# Each npm folder at the versions of its package-lock.json: the official
+# MCAP reader and Foxglove's decoders (tests/mcap_decode), the page's
+# libraries and bundler (services/live_view/web, then bundled into dist/),
+# Foxglove's WebSocket client and puppeteer-core (tests/live_view).
+npm_ci() {  # FOLDER
+  local installed=$1/node_modules/.package-lock.json
+  if [ -f "$installed" ] && [ "$installed" -nt "$1/package-lock.json" ]; then
+    echo "install-deps: npm packages of $1 already installed"
   else
-    echo "install-deps: npm ci in tests/mcap_decode"
-    (cd tests/mcap_decode && npm ci --no-audit --no-fund)
+    echo "install-deps: npm ci in $1"
+    (cd "$1" && npm ci --no-audit --no-fund)
   fi
+}
+if command -v npm > /dev/null; then
+  npm_ci tests/mcap_decode
+  npm_ci tests/live_view
+  npm_ci services/live_view/web
+  (cd services/live_view/web && npm run --silent build > /dev/null) && echo "install-deps: live view page built"
 fi

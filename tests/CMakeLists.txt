@@ -128,6 +128,14 @@ target_compile_definitions(gaitdds_service_tests PRIVATE GAITDDS_DEPLOY_DIR="${P
 gaitdds_set_warnings(gaitdds_service_tests)
 gtest_discover_tests(gaitdds_service_tests DISCOVERY_MODE PRE_TEST)
 
+# The live view's protocol, client queues, files and configuration, and its
+# server end to end over real sockets (HTTP, the WebSocket handshake, frames).
+add_executable(gaitdds_live_view_tests unit/test_live_view.cpp unit/test_live_view_server.cpp)
+target_link_libraries(gaitdds_live_view_tests PRIVATE gaitdds::live_view GTest::gtest_main)
+target_compile_definitions(gaitdds_live_view_tests PRIVATE GAITDDS_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
+gaitdds_set_warnings(gaitdds_live_view_tests)
+gtest_discover_tests(gaitdds_live_view_tests DISCOVERY_MODE PRE_TEST)
+
 # Another vendor's DDS reading gaitdds' topics (integration.other_dds_apps,
 # integration.security_interop); without cyclonedds-dev those tests skip. The
 # sanitizer build, which leaves both tests out, does not build it.
@@ -165,6 +173,15 @@ foreach(test ${integration_tests})
     set_tests_properties(integration.${test} PROPERTIES ENVIRONMENT GAITDDS_SANITIZED=1)
   endif()
 endforeach()
+# Foxglove's client and the page in headless Chromium on the live view, while
+# two devices are replayed (the sanitizer build leaves it out, as the
+# deployment tests: it measures the pipeline's deadline misses).
+if(NOT GAITDDS_SANITIZE)
+  add_test(NAME integration.live_view
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_view/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/live_view)
+  set_tests_properties(integration.live_view PROPERTIES TIMEOUT 180 RESOURCE_LOCK realtime_pipeline
+                       SKIP_RETURN_CODE 77)
+endif()
 # Foxglove's own readers on what replay_record recorded (needs its files).
 set_tests_properties(integration.replay_record PROPERTIES FIXTURES_SETUP gaitdds_recording)
 add_test(NAME integration.mcap_foxglove_decoders

@@ -196,6 +196,16 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
+    <!-- live_view: what it can show without ever slowing a writer: best effort, a short history
+         (a reliable writer does not wait for a best-effort reader). -->
+    <data_reader profile_name="live_view_reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
     <!-- gait-replay: like imu_writer, with heartbeats every 5 ms so that readers acknowledge at once
          and "as fast as the readers acknowledge" replays thousands of samples per second. -->
     <data_writer profile_name="replay_writer">

@@ -9,8 +9,8 @@
 #   governance.p7s                           governance.xml, signed (the same on every host)
 #   ROLE/identity.pem, ROLE/identity.key     one ECDSA P-256 identity per role
 #   ROLE/permissions.p7s                     what ROLE may publish and subscribe, signed
-# for the roles sensor_bridge, estimator, classifier, recorder and listener
-# (read-only, for other applications). The *_ca.key files are the deployment's
+# for the roles sensor_bridge, estimator, classifier, recorder, live_view and
+# listener (read-only, for other applications). The *_ca.key files are the deployment's
 # secrets: keep them off the devices (docs/security.md, "A real deployment").
 #
 # Existing keys and certificates are kept: re-running it only adds what is
@@ -19,7 +19,7 @@
 #
 # Options:
 #   --days N           validity of new certificates and permissions (default 365)
-#   --roles "A B ..."  the roles to make (default: all five)
+#   --roles "A B ..."  the roles to make (default: all six)
 #   --protection KIND  governance protection (docs/security.md measures them):
 #                      'payload-origin' (default: discovery, liveliness and
 #                      every topic's data encrypted, every submessage
@@ -45,7 +45,7 @@ die() {
 out=$1
 shift
 days=365
-roles=(sensor_bridge estimator classifier recorder listener)
+roles=(sensor_bridge estimator classifier recorder live_view listener)
 protection=payload-origin
 force=false
 expired=false

@@ -24,8 +24,8 @@ roles=()
 while [[ $# -gt 0 ]]; do
   case $1 in
     --dest) dest=${2:?--dest needs a folder}; shift 2 ;;
-    sensor_bridge | estimator | classifier | recorder) roles+=("$1"); shift ;;
-    *) die "'$1' is not a service role (sensor_bridge, estimator, classifier, recorder)" ;;
+    sensor_bridge | estimator | classifier | recorder | live_view) roles+=("$1"); shift ;;
+    *) die "'$1' is not a service role (sensor_bridge, estimator, classifier, recorder, live_view)" ;;
   esac
 done
 getent group gaitdds > /dev/null || die "no group gaitdds: run systemd-sysusers deploy/systemd/gaitdds.sysusers first"

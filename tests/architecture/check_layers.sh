@@ -29,7 +29,7 @@ for d in "${realtime_dirs[@]}"; do
   [ -d "$d" ] || { echo "check_layers: $d is missing (run from the repository root)"; exit 1; }
 done
 forbid 'gaitdds/offline/' "the real-time path includes the offline library" "${realtime_dirs[@]}"
-forbid 'gaitdds/(service|sensor_bridge|recorder|mcu_link)/' "the core library includes a DDS or link layer" core offline
+forbid 'gaitdds/(service|sensor_bridge|recorder|live_view|mcu_link)/' "the core library includes a DDS or link layer" core offline
 forbid 'gaitdds/tools/' "a library or service includes a tool's header" core offline mcu_link services
 # CMake: the real-time targets must not link the offline library.
 links=$(grep -nE 'target_link_libraries\((gaitdds_core|gaitdds_mcu_link|gaitdds_service|gaitdds_sensor_bridge|estimator|classifier)\b[^)]*offline' \

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # deploy/launch.sh supervising a whole role, with kill -9 of the estimator,
-# then the classifier, then the recorder, mid-walk:
+# then the classifier, the recorder and the live view, mid-walk:
 #  - estimator and classifier: the bridge's downlink turns invalid within two
 #    deadline periods (20 ms); the launcher restarts the killed one and
 #    nothing else; valid estimates resume once its pseudo-integrators have
 #    settled: within 5 s of the kill (0.5 s back-off, start-up, 3 s settling;
 #    the deployment issue's 2 s are not met, docs/services.md);
 #  - recorder: its file is readable and ends at most 100 ms before the kill;
-#    the restarted recorder writes a new file.
+#    the restarted recorder writes a new file;
+#  - live view: restarted like the others.
 # SIGTERM to the launcher stops every service and exits 0; a runtime failure
 # (exit 1, injected) is restarted; a role with a broken configuration exits 2.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 49
@@ -19,9 +20,9 @@ make_walk NW:2,LW:30
   --calibration-file "$WORK/calibration.yaml" > "$WORK/launcher.log" 2>&1 &
 launcher=$!
 PIDS+=("$launcher")
-for service in estimator classifier sensor_bridge recorder; do
+for service in estimator classifier sensor_bridge recorder live_view; do
   deadline=$((SECONDS + 20))
-  until grep -q "running:\|link:\|recording" "$WORK/launch/$service.log" 2> /dev/null; do
+  until grep -q "running:\|link:\|recording\|serving the page" "$WORK/launch/$service.log" 2> /dev/null; do
     [[ $SECONDS -lt $deadline ]] || fail "$service did not start under the launcher"
     sleep 0.1
   done
@@ -41,6 +42,7 @@ kill_service classifier
 sleep 6
 kill_service recorder
 recorder_killed_ns=$(date +%s%N)  # just after: the loss below is an upper bound
+kill_service live_view
 wait "$PID_mcu_sim" || fail "gait-mcu-sim failed"
 
 kill -TERM "$launcher"
@@ -48,9 +50,10 @@ rc=0
 wait "$launcher" || rc=$?
 cat "$LOG"
 [[ $rc -eq 0 ]] || fail "the launcher exited $rc after SIGTERM"
-pgrep -f "$WORK/(estimator|classifier|sensor_bridge|recorder).yaml" && fail "services still running after the launcher stopped"
-[[ $(grep -c "died" "$LOG") -eq 3 ]] || fail "expected exactly three deaths"
-for service in estimator classifier recorder; do
+pgrep -f "$WORK/(estimator|classifier|sensor_bridge|recorder|live_view).yaml" &&
+  fail "services still running after the launcher stopped"
+[[ $(grep -c "died" "$LOG") -eq 4 ]] || fail "expected exactly four deaths"
+for service in estimator classifier recorder live_view; do
   grep -q "$service died (exit 137); restart in 0.5 s" "$LOG" || fail "the $service was not restarted"
   [[ $(grep -c "$service started" "$LOG") -eq 2 ]] || fail "the $service should have started twice"
 done
@@ -124,7 +127,7 @@ echo "PASS: runtime failures (exit 1) were restarted"
 
 mkdir -p "$WORK/broken"
 sed 's|^model: .*|model: /nonexistent/estimator.model|' "$WORK/estimator.yaml" > "$WORK/broken/estimator.yaml"
-cp "$WORK/classifier.yaml" "$WORK/recorder.yaml" "$WORK/broken/"
+cp "$WORK/classifier.yaml" "$WORK/recorder.yaml" "$WORK/live_view.yaml" "$WORK/broken/"
 rc=0
 timeout 30 "$LAUNCH" companion --config-dir "$WORK/broken" --bin-dir "$BUILD_DIR" --log-dir "$WORK/broken-logs" \
   > "$WORK/broken.log" 2>&1 || rc=$?

@@ -26,6 +26,7 @@ inline constexpr const char* kLatchedReader = "latched_reader";
 inline constexpr const char* kRecorderReader = "recorder_reader";
 inline constexpr const char* kRecorderLatchedReader = "recorder_latched_reader";
 inline constexpr const char* kReplayWriter = "replay_writer";
+inline constexpr const char* kLiveViewReader = "live_view_reader";
 }  // namespace profiles
 
 }  // namespace gaitdds::service

@@ -1,0 +1,79 @@
+#include "gaitdds/live_view/live_view.hpp"
+
+#include <spdlog/spdlog.h>
+#include <gaitdds/msg/gaitdds_idl.hpp>
+
+#include "gaitdds/live_view/web_files.hpp"
+#include "gaitdds/service/host_clock.hpp"
+#include "gaitdds/service/status_reporter.hpp"
+#include "gaitdds/service/topic_names.hpp"
+
+namespace gaitdds::live_view {
+
+std::vector<foxglove::Channel> live_channels() {
+  std::vector<foxglove::Channel> channels;
+  for (const service::TopicType& topic : service::every_topic()) {
+    channels.push_back({static_cast<std::uint32_t>(channels.size() + 1), topic.topic, topic.type_name});
+  }
+  return channels;
+}
+
+LiveView::LiveView(const LiveViewConfig& config)
+    : config_(config),
+      session_(service::named_participant(config.common.dds, "live_view")),
+      server_(config.server, live_channels(), msg::kIdlText) {
+  const std::string missing = config.server.web_dir.empty() ? "" : WebFiles(config.server.web_dir).missing_parts();
+  if (!missing.empty()) {
+    spdlog::warn("the built-in page is incomplete (missing {}): run scripts/install-deps.sh; Foxglove still connects",
+                 missing);
+  }
+  const service::TapProfiles profiles{service::profiles::kLiveViewReader, service::profiles::kLatchedReader};
+  tap_ = std::make_unique<service::EveryTopicTap>(
+      session_, profiles,
+      [this](const service::fdds::SampleInfo&, service::TappedSample sample) {
+        server_.publish(static_cast<std::uint32_t>(sample.channel + 1),
+                        static_cast<std::uint64_t>(service::realtime_ns()), sample.taken_monotonic_ns,
+                        std::move(sample.cdr));
+      },
+      [this](std::size_t channel) { return server_.wanted(static_cast<std::uint32_t>(channel + 1)); });
+  spdlog::info("serving the page at http://{}:{}/ and Foxglove at ws://{}:{} ({})", config.server.bind_address,
+               server_.port(), config.server.bind_address, server_.port(),
+               config.server.token.empty() ? "no token" : "token required");
+}
+
+LiveView::~LiveView() {
+  tap_.reset();  // no callback may publish after the server stops
+  server_.stop();
+}
+
+void LiveView::run(service::ShutdownSignal& shutdown) {
+  service::StatusReporter status(
+      session_, "live_view", "",
+      [this] {
+        const ServerStats s = server_.stats();
+        service::StatusSnapshot snapshot;
+        snapshot.samples_in = tap_->received();
+        snapshot.samples_out = s.counters.sent;
+        snapshot.samples_rejected = s.counters.dropped;
+        snapshot.sequence_gaps = tap_->lost();
+        const service::LatencySummary latency = server_.take_latency();
+        snapshot.latency_median_us = latency.median_us;
+        snapshot.latency_max_us = latency.max_us;
+        snapshot.message = std::to_string(s.clients) + " clients on port " + std::to_string(server_.port()) + ", " +
+                           std::to_string(s.counters.dropped) + " frames dropped, " +
+                           std::to_string(s.slow_disconnects) + " slow clients closed, " + std::to_string(s.refused) +
+                           " refused";
+        return snapshot;
+      },
+      config_.common.status_period);
+  while (!shutdown.wait_for(std::chrono::milliseconds(200))) {
+  }
+  status.stop();
+  tap_.reset();
+  server_.stop();
+  const ServerStats s = server_.stats();
+  spdlog::info("stopped: {} frames sent, {} dropped, {} slow clients closed", s.counters.sent, s.counters.dropped,
+               s.slow_disconnects);
+}
+
+}  // namespace gaitdds::live_view
