@@ -38,7 +38,9 @@
 #   --max-backoff-s S         longest wait before a restart (default 8)
 #   --realtime-priority P     run the services under SCHED_FIFO at priority P (1-99; needs
 #                             root or CAP_SYS_NICE): on a loaded computer it is what keeps
-#                             the 10 ms deadlines (README, "End-to-end latency")
+#                             the 10 ms deadlines (README, "End-to-end latency"). Not the
+#                             live view: it serves people and must never take the CPU
+#                             from the pipeline
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/.." && pwd)
 
@@ -238,7 +240,9 @@ for service in "${services[@]}"; do
   args=(-c "$config_dir/$service.yaml" "${dds_args[@]}")
   [[ $service == sensor_bridge && -n $serial_device ]] && args+=(--serial-device "$serial_device")
   [[ $service == estimator && -n $calibration_file ]] && args+=(--calibration-file "$calibration_file")
-  supervise "$service" "${realtime[@]}" "$(binary_of "$service")" "${args[@]}" &
+  priority=("${realtime[@]}")
+  [[ $service != live_view ]] || priority=()
+  supervise "$service" "${priority[@]}" "$(binary_of "$service")" "${args[@]}" &
   supervisors+=($!)
 done
 trap 'stop_all; exit 0' INT TERM

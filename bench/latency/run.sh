@@ -2,7 +2,8 @@
 # End-to-end latency and memory of the live pipeline, against a bare Fast DDS
 # round trip measured in the same run (docs: README "End-to-end latency").
 #
-#   bench/latency/run.sh [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--secure [--protection KIND]] [--work DIR]
+#   bench/latency/run.sh [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P]
+#                        [--secure [--protection KIND] | --live-view [--no-page]] [--work DIR]
 #
 # 1. Reference: gait-latency ping (the bridge's part) publishes gait/imu at
 #    200 Hz; two gait-latency echo processes (the estimator's and the
@@ -23,8 +24,13 @@
 # 1.-2. twice in the same run, open and then with DDS Security (identities
 # made in --work with the governance of --protection KIND, default payload-origin;
 # each process with the identity of the service it is or stands for), and
-# prints both and their ratios. Prints one table per mode;
-# the raw logs stay in --work.
+# prints both and their ratios. --live-view measures 2. twice in the same run,
+# as it is and then watched: the live view running beside the services (on the
+# companion side) with a Foxglove client subscribed to every channel and the
+# page open in headless Chromium (tests/live_view/watch.mjs; --no-page: the
+# client only, as when the browser runs on another computer), and prints the
+# ratios and the live view's CPU and memory. Prints one table per mode; the
+# raw logs stay in --work.
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD_DIR=$SOURCE_DIR/build/release
@@ -34,6 +40,7 @@ REALTIME=()
 WORK=/tmp/gaitdds-latency
 MODES=(open)
 PROTECTION=payload-origin
+WATCH_ARGS=()
 while [[ $# -gt 0 ]]; do
   case $1 in
     --build-dir) BUILD_DIR=$(cd "$2" && pwd); shift 2 ;;
@@ -42,8 +49,10 @@ while [[ $# -gt 0 ]]; do
     --realtime-priority) REALTIME=(chrt -f "$2"); shift 2 ;;
     --secure) MODES=(open secure); shift ;;
     --protection) PROTECTION=$2; shift 2 ;;
+    --live-view) MODES=(open watched); shift ;;
+    --no-page) WATCH_ARGS=(--no-page); shift ;;
     --work) WORK=$2; shift 2 ;;
-    *) echo "usage: $0 [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--secure [--protection KIND]] [--work DIR]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--secure [--protection KIND] | --live-view [--no-page]] [--work DIR]" >&2; exit 2 ;;
   esac
 done
 [[ $SECONDS_TO_RUN =~ ^[0-9]+$ && $SECONDS_TO_RUN -ge 10 ]] || { echo "run.sh: --seconds must be an integer >= 10" >&2; exit 2; }
@@ -68,13 +77,16 @@ trap cleanup EXIT
 # program, so a background job's pid is the service's own (for its memory).
 bridge_side=("${REALTIME[@]}")
 companion_side=("${REALTIME[@]}")
+# The live view and its watchers: on the companion, never real-time (as the launcher runs it).
+viewer_side=()
 if [[ $TWO_HOSTS -eq 1 ]]; then
   source "$SOURCE_DIR/deploy/lib/two_hosts.sh"
   two_hosts_up "gaitdds-latency-$$"
   bridge_side=(ip netns exec "$NS_BRIDGE" "${REALTIME[@]}")
   companion_side=(ip netns exec "$NS_COMPANION" "${REALTIME[@]}")
+  viewer_side=(ip netns exec "$NS_COMPANION")
 fi
-start() {  # NAME bridge|companion COMMAND...
+start() {  # NAME bridge|companion|viewer COMMAND...
   local name=$1 side=$2
   shift 2
   local -n prefix=${side}_side
@@ -118,7 +130,7 @@ for device in 0 1; do
     "$device" "$name" >> "$WORK/sensor_bridge.yaml"
 done
 sed -n '/^downlink:/,$p' "$SOURCE_DIR/deploy/config/sensor_bridge.yaml" >> "$WORK/sensor_bridge.yaml"
-if [[ ${#MODES[@]} -gt 1 ]]; then
+if [[ ${MODES[1]:-} == secure ]]; then
   "$SOURCE_DIR/deploy/security/make-identities.sh" "$WORK/identities" --days 1 --protection "$PROTECTION" \
     > "$WORK/identities.log"
 fi
@@ -154,6 +166,11 @@ measure() {
   start classifier companion "$BUILD_DIR/services/classifier/classifier" -c "$WORK/classifier.yaml" "${security[@]}"
   start recorder companion "$BUILD_DIR/services/recorder/recorder" -c "$WORK/recorder.yaml" "${security[@]}"
   start bridge bridge "$BUILD_DIR/services/sensor_bridge/sensor_bridge" -c "$WORK/sensor_bridge.yaml" "${security[@]}"
+  local services=(bridge estimator classifier recorder)
+  if [[ $mode == watched ]]; then
+    start live_view viewer "$BUILD_DIR/services/live_view/live_view" -c "$WORK/live_view.yaml" --port 18765
+    wait_for_log live_view "serving the page"
+  fi
   for service in estimator classifier recorder; do wait_for_log "$service" "running"; done
   wait_for_log bridge "link"
   start_delay_s=3
@@ -164,24 +181,34 @@ measure() {
   done
   # The walking window: from 4 s into the walk (standing, window filling) for S s.
   sleep $((start_delay_s + 4))
+  if [[ $mode == watched ]]; then
+    # On the companion side, beside the live view (its loopback address).
+    start watcher viewer node "$SOURCE_DIR/tests/live_view/watch.mjs" http://127.0.0.1:18765/ "$SECONDS_TO_RUN" \
+      "${WATCH_ARGS[@]}"
+    wait_for_log watcher "watching:"
+  fi
   start status bridge "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" "${latency_security[@]}" status \
     --seconds "$SECONDS_TO_RUN"
   wait "$PID_status" || true
   local rss="" cpu=""
-  for service in bridge estimator classifier recorder; do
+  if [[ $mode == watched ]]; then
+    wait "$PID_watcher" || { tail -n 5 "$WORK/watcher.log"; exit 1; }
+    services+=(live_view)
+  fi
+  for service in "${services[@]}"; do
     pid_var=PID_$service
     # The service's own process (the launcher of `ip netns exec` execs it).
     rss+="$service $(awk '/^VmRSS:/ { printf "%.1f MiB (%d kB)", $2 / 1024, $2 }' "/proc/${!pid_var}/status" 2> /dev/null ||
       echo "unknown (exited)"); "
   done
-  for service in bridge estimator classifier recorder; do
+  for service in "${services[@]}"; do
     pid_var=PID_$service
     # CPU time since the service started (utime + stime, clock ticks) over its run.
     cpu+="$service $(awk -v hz="$(getconf CLK_TCK)" '{ printf "%.1f s", ($14 + $15) / hz }' "/proc/${!pid_var}/stat" 2> /dev/null ||
       echo "unknown"); "
   done
   wait "$PID_mcu0" "$PID_mcu1" || true
-  for service in bridge estimator classifier recorder; do stop "PID_$service"; done
+  for service in "${services[@]}"; do stop "PID_$service"; done
 
   # Answers of both devices in the walking window: S s from 4 s into the walk.
   window_start_ns=$(awk -F, 'NR == 2 { printf "%.0f", $1 + 4e9 }' "$WORK/downlink0.csv")
@@ -226,16 +253,17 @@ for mode in "${MODES[@]}"; do
 done
 if [[ ${#MODES[@]} -gt 1 ]]; then
   echo
-  awk '
+  other=${MODES[1]}
+  awk -v other="$other" '
     function field(text, name) { if (match(text, name " [0-9]+")) return substr(text, RSTART + length(name) + 1, RLENGTH - length(name) - 1); return 0 }
     FNR == 1 { line[FILENAME] = $0 }
     END {
       for (f in line) { split(f, parts, "/"); key = parts[length(parts)]; text[key] = line[f] }
-      printf "secure / open, bare two-hop: median %.2f, p99 %.2f\n",
-        field(text["secure-reference.txt"], "median") / field(text["open-reference.txt"], "median"),
-        field(text["secure-reference.txt"], "p99") / field(text["open-reference.txt"], "p99")
-      printf "secure / open, pipeline:     median %.2f, p99 %.2f\n",
-        field(text["secure-pipeline.txt"], "median") / field(text["open-pipeline.txt"], "median"),
-        field(text["secure-pipeline.txt"], "p99") / field(text["open-pipeline.txt"], "p99")
-    }' "$WORK"/{open,secure}-{reference,pipeline}.txt
+      printf "%s / open, bare two-hop: median %.2f, p99 %.2f\n", other,
+        field(text[other "-reference.txt"], "median") / field(text["open-reference.txt"], "median"),
+        field(text[other "-reference.txt"], "p99") / field(text["open-reference.txt"], "p99")
+      printf "%s / open, pipeline:     median %.2f, p99 %.2f\n", other,
+        field(text[other "-pipeline.txt"], "median") / field(text["open-pipeline.txt"], "median"),
+        field(text[other "-pipeline.txt"], "p99") / field(text["open-pipeline.txt"], "p99")
+    }' "$WORK"/{open,"$other"}-{reference,pipeline}.txt
 fi

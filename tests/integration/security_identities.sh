@@ -75,7 +75,7 @@ rc=0
   fail "a secure profile without identities was not refused: $(tail -n 1 "$WORK/refusal-no-dir.log")"
 echo "secure profile without identities: refused"
 
-# Least privilege: the listener reads, and cannot publish an estimate. Under
+# Least privilege: the listener and the live view read, and cannot publish an estimate. Under
 # the sanitizer five secured participants at 200 Hz are more than a 2-core
 # machine carries (the services run 2-3x slower), so the walk plays at half
 # speed there: the same samples, half the load.
@@ -97,6 +97,15 @@ rc=0
 [[ $rc -eq 2 ]] && grep -q "cannot create the gait/phase writer" "$WORK/listener-publish.log" ||
   fail "the listener identity could publish gait/phase (exit $rc): $(cat "$WORK/listener-publish.log")"
 echo "listener identity publishing gait/phase: $(tail -n 1 "$WORK/listener-publish.log")"
+# The live view reads everything and may publish only its own gait/status.
+for topic in phase mode; do
+  rc=0
+  "$FORGER" --domain "$DOMAIN_ID" --profiles-file "$PROFILES" --security-dir "$ids" --role live_view \
+    --publish "$topic" --duration-s 1 > "$WORK/live-view-publish.log" 2>&1 || rc=$?
+  [[ $rc -eq 2 ]] && grep -q "cannot create the gait/$topic writer" "$WORK/live-view-publish.log" ||
+    fail "the live_view identity could publish gait/$topic (exit $rc): $(cat "$WORK/live-view-publish.log")"
+done
+echo "live_view identity publishing gait/phase and gait/mode: refused"
 "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1.5 --linger-s 0.5 --print-every-s 4 \
   --speed "$speed" --downlink-log "$WORK/downlink.csv" > "$WORK/mcu-sim.log" 2>&1 || fail "gait-mcu-sim failed"
 wait "$PID_listener" || fail "the listener failed"

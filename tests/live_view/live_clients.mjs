@@ -18,6 +18,9 @@ const { FoxgloveClient } = wsProtocol;
 const [pageUrl, outDir] = process.argv.slice(2);
 const MODES = ["LW", "SA", "SD"];
 const DISPLAY_PERIOD_SAMPLES = 20; // the page redraws every 100 ms: 20 samples at 200 Hz
+// The page and this client receive each sample at slightly different moments
+// (two processes on two busy cores): up to 50 ms apart is not the page's lag.
+const DELIVERY_SLACK_SAMPLES = 10;
 const failures = [];
 const check = (ok, text) => {
   console.log(`${ok ? "ok  " : "FAIL"} ${text}`);
@@ -142,8 +145,9 @@ try {
   lags.sort((a, b) => a - b);
   const medianLag = lags[Math.floor(lags.length / 2)];
   check(compared >= 8, `compared the page with the stream ${compared} times`);
-  check(medianLag <= DISPLAY_PERIOD_SAMPLES,
-    `the page lags the stream by ${medianLag} samples (median; max ${lags[lags.length - 1]}): within one display period (${DISPLAY_PERIOD_SAMPLES})`);
+  check(medianLag <= DISPLAY_PERIOD_SAMPLES + DELIVERY_SLACK_SAMPLES,
+    `the page lags the stream by ${medianLag} samples (median; max ${lags[lags.length - 1]}): within one display ` +
+      `period (${DISPLAY_PERIOD_SAMPLES}) + ${DELIVERY_SLACK_SAMPLES} for the two clients' delivery`);
   const drawn = await page.$$eval('[data-device="right_shank"] canvas', (canvases) =>
     canvases.map((canvas) => {
       const { data } = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height);

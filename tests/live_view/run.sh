@@ -11,7 +11,8 @@
 #      the pipeline's deadline misses in each window are reported
 #      (compare_recording.mjs). They are not asserted: on a shared 2-core
 #      machine they follow whatever else runs (a parallel test's build),
-#      while the live view's own CPU is what a stalled client could change.
+#      while the live view's own CPU is what a stalled client could change;
+#   5. the recording replayed at 4x: the live view keeps up (watch.mjs).
 # Usage: run.sh BUILD_DIR WORK_DIR
 source "$(dirname "$0")/../integration/lib.sh" "$1" "$2" 71
 here=$(cd "$(dirname "$0")" && pwd)
@@ -83,12 +84,26 @@ grep "closing a client" "$WORK/live_view.log" || fail "the live view did not clo
 
 wait "$PID_replay_right_shank" || fail "gait-replay failed"
 wait "$PID_replay_left_shank" || fail "gait-replay failed"
+sleep 0.5
+stop recorder
+recording=$(ls "$WORK"/recordings/*.mcap | head -1)
+node "$here/compare_recording.mjs" "$recording" "$WORK/live.jsonl" "$WORK/phases.json" ||
+  fail "the live view served something other than what was recorded, or a stalled client cost it CPU"
+
+# Reviewing a recorded walk: its MCAP replayed at 4x through the services.
+start replay_mcap "$REPLAY" "$recording" --qos-file "$QOS" --domain "$DOMAIN_ID" --speed 4 --wait-readers 3
+wait_for_log replay_mcap "publishing"
+node "$here/watch.mjs" "http://127.0.0.1:$port/" 6 --no-page > "$WORK/watch.log" || fail "watch.mjs failed"
+cat "$WORK/watch.log"
+wait "$PID_replay_mcap" || fail "gait-replay of the recording failed"
+for topic in gait/imu gait/phase gait/mode; do
+  rate=$(awk -v t="$topic" '$1 == t { print $2 }' "$WORK/watch.log")
+  # Two devices at 200 Hz, four times faster: 1600 /s; at least 3x real time.
+  [[ ${rate:-0} -ge 1200 ]] || fail "$topic at ${rate:-0} /s during the 4x replay (expected >= 1200)"
+done
+echo "PASS: a recording replayed at 4x reaches Foxglove's client at 4x"
 stop live_view
 stop estimator
 stop classifier
-sleep 0.5
-stop recorder
 grep "stopped:" "$WORK/live_view.log"
-node "$here/compare_recording.mjs" "$(ls "$WORK"/recordings/*.mcap | head -1)" "$WORK/live.jsonl" "$WORK/phases.json" ||
-  fail "the live view served something other than what was recorded, or a stalled client cost it CPU"
 echo "PASS: Foxglove's client and the page see the live gait; a stalled client is dropped from and closed"
