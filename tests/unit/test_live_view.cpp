@@ -108,6 +108,21 @@ TEST(ClientSession, SendsOnlyWhatWasSubscribedUntilUnsubscribed) {
   EXPECT_FALSE(session.next_frame());
 }
 
+TEST(ClientSession, UnsubscribingDropsTheSubscriptionsQueuedFrames) {
+  ClientSession session(kChannels, ClientLimits{});
+  (void)session.handle(subscribe(1, 1));
+  (void)session.handle(subscribe(2, 2));
+  session.offer(1, 10, kPayload, 0, 0);
+  session.offer(2, 10, kPayload, 0, 0);
+  session.offer(1, 11, kPayload, 0, 0);
+  foxglove::ClientRequest unsubscribe;
+  unsubscribe.kind = foxglove::ClientRequest::Kind::kUnsubscribe;
+  unsubscribe.subscription_ids = {1};
+  EXPECT_TRUE(session.handle(unsubscribe).empty());
+  ASSERT_EQ(session.queued(), 1U);  // a client never gets a frame of a subscription it ended
+  EXPECT_EQ(subscription_of(session.next_frame()->bytes), 2U);
+}
+
 TEST(ClientSession, AnswersBadSubscriptionsWithErrorStatus) {
   ClientSession session(kChannels, ClientLimits{});
   const auto unknown = session.handle(subscribe(1, 99));

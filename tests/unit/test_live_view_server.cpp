@@ -152,7 +152,8 @@ class RawClient {
 };
 
 const std::vector<foxglove::Channel> kChannels{{1, "gait/imu", "gaitdds::msg::ImuSample"},
-                                               {2, "gait/phase", "gaitdds::msg::GaitPhaseEstimate"}};
+                                               {2, "gait/phase", "gaitdds::msg::GaitPhaseEstimate"},
+                                               {3, "gait/status", "gaitdds::msg::ServiceStatus", true}};
 constexpr const char* kToken = "0123456789abcdef";
 
 class LiveViewServerTest : public gaitdds::test::TempDirTest {
@@ -169,16 +170,17 @@ class LiveViewServerTest : public gaitdds::test::TempDirTest {
     options.max_clients = max_clients;
     return std::make_unique<FoxgloveServer>(options, kChannels, "module gaitdds { };");
   }
-  // Opens a WebSocket, checks serverInfo and advertise, subscribes to channel 1 as `subscription`.
-  static void open_and_subscribe(RawClient& client, std::uint32_t subscription) {
+  // Opens a WebSocket, checks serverInfo and advertise, subscribes to `channel` as `subscription`.
+  static void open_and_subscribe(RawClient& client, std::uint32_t subscription, std::uint32_t channel = 1) {
     ASSERT_NE(client.upgrade("/", foxglove::kSubprotocol).find(" 101 "), std::string::npos);
     const auto info = client.read_frame();
     ASSERT_TRUE(info);
     EXPECT_EQ(json::parse(info->payload)["op"], "serverInfo");
     const auto advertise = client.read_frame();
     ASSERT_TRUE(advertise);
-    EXPECT_EQ(json::parse(advertise->payload)["channels"].size(), 2U);
-    client.send_text(json{{"op", "subscribe"}, {"subscriptions", {{{"id", subscription}, {"channelId", 1}}}}}.dump());
+    EXPECT_EQ(json::parse(advertise->payload)["channels"].size(), 3U);
+    client.send_text(
+        json{{"op", "subscribe"}, {"subscriptions", {{{"id", subscription}, {"channelId", channel}}}}}.dump());
   }
   // Publishes on channel 1 until a frame arrives (the subscription may not be processed yet).
   static std::optional<Frame> publish_until_received(FoxgloveServer& server, RawClient& client) {
@@ -253,6 +255,23 @@ TEST_F(LiveViewServerTest, SubscribedClientGetsMessageDataFrames) {
   EXPECT_EQ(stats.clients, 1U);
   EXPECT_GE(stats.counters.sent, 1U);
   EXPECT_GT(server->take_latency().count, 0U);
+}
+
+TEST_F(LiveViewServerTest, ALateSubscriberToALatchedChannelGetsTheNewestMessagesKept) {
+  const auto server = start();
+  EXPECT_TRUE(server->wanted(3));  // latched: kept even while nobody watches
+  for (std::uint8_t i = 0; i < FoxgloveServer::kLatchedKept + 4; ++i) {
+    server->publish(3, 1000 + i, gaitdds::service::monotonic_ns(), {0, 1, 0, 0, i});
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the network thread has kept them
+  RawClient client(server->port());
+  open_and_subscribe(client, 5, 3);
+  for (std::size_t i = 4; i < FoxgloveServer::kLatchedKept + 4; ++i) {  // the oldest four were not kept
+    const auto frame = client.read_frame();
+    ASSERT_TRUE(frame) << "message " << i;
+    EXPECT_EQ(frame->payload[1], 5);
+    EXPECT_EQ(static_cast<std::size_t>(frame->payload[17]), i);
+  }
 }
 
 TEST_F(LiveViewServerTest, ABadRequestIsAnsweredWithAnErrorStatus) {

@@ -45,10 +45,13 @@ class TopicReader {
 using namespace tap_detail;
 
 std::vector<TopicType> every_topic() {
-  return {{topics::kImu, "gaitdds::msg::ImuSample"},       {topics::kContact, "gaitdds::msg::ContactSample"},
-          {topics::kModeLabel, "gaitdds::msg::ModeLabel"}, {topics::kPhase, "gaitdds::msg::GaitPhaseEstimate"},
-          {topics::kMode, "gaitdds::msg::ModeEstimate"},   {topics::kCalibration, "gaitdds::msg::Calibration"},
-          {topics::kStatus, "gaitdds::msg::ServiceStatus"}};
+  return {{topics::kImu, "gaitdds::msg::ImuSample"},
+          {topics::kContact, "gaitdds::msg::ContactSample"},
+          {topics::kModeLabel, "gaitdds::msg::ModeLabel"},
+          {topics::kPhase, "gaitdds::msg::GaitPhaseEstimate"},
+          {topics::kMode, "gaitdds::msg::ModeEstimate"},
+          {topics::kCalibration, "gaitdds::msg::Calibration", true},
+          {topics::kStatus, "gaitdds::msg::ServiceStatus", true}};
 }
 
 struct EveryTopicTap::Readers {

@@ -56,6 +56,7 @@ std::vector<std::string> ClientSession::handle(const foxglove::ClientRequest& re
         }
         by_channel_.erase(found->second);
         channel_of_.erase(found);
+        std::erase_if(queue_, [id](const QueuedFrame& frame) { return frame.subscription_id == id; });
       }
       break;
     case foxglove::ClientRequest::Kind::kUnsupported:
@@ -88,7 +89,8 @@ void ClientSession::offer(std::uint32_t channel_id, std::uint64_t receive_time_n
       full_since_ns_ = now_monotonic_ns;
     }
   }
-  queue_.push_back({foxglove::message_data(subscription.id, receive_time_ns, payload), taken_monotonic_ns});
+  queue_.push_back(
+      {foxglove::message_data(subscription.id, receive_time_ns, payload), subscription.id, taken_monotonic_ns});
 }
 
 std::optional<QueuedFrame> ClientSession::next_frame() {

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <deque>
 #include <map>
 #include <mutex>
 #include <set>
@@ -52,12 +53,15 @@ void ServerOptions::validate() const {
   limits.validate();
 }
 
-// Everything below but publish() and stats() runs on the transport's network thread.
+// Everything in Impl runs on the transport's network thread, except what
+// publish(), wanted(), stats() and take_latency() reach (atomics, mutexes, post).
 struct FoxgloveServer::Impl {
   Impl(const ServerOptions& server_options, std::vector<foxglove::Channel> server_channels, std::string idl)
       : options(server_options),
         channels(std::move(server_channels)),
         idl_text(std::move(idl)),
+        latched_channels(latched_of(channels)),
+        latched_mask(mask_of(latched_channels)),
         web(server_options.web_dir),
         session_id(std::to_string(service::monotonic_ns())),
         transport(
@@ -71,6 +75,23 @@ struct FoxgloveServer::Impl {
                 [this](ConnectionId id, bool is_text, const std::string& payload) { receive(id, is_text, payload); },
                 [this] { on_tick(); }},
             kTickPeriod, options.limits.socket_buffer_bytes) {}
+
+  static std::set<std::uint32_t> latched_of(const std::vector<foxglove::Channel>& all) {
+    std::set<std::uint32_t> latched;
+    for (const foxglove::Channel& channel : all) {
+      if (channel.latched) {
+        latched.insert(channel.id);
+      }
+    }
+    return latched;
+  }
+  static std::uint64_t mask_of(const std::set<std::uint32_t>& ids) {
+    std::uint64_t mask = 0;
+    for (const std::uint32_t id : ids) {
+      mask |= std::uint64_t{1} << id;
+    }
+    return mask;
+  }
 
   [[nodiscard]] bool token_ok(const std::string& resource) const {
     if (options.token.empty()) {
@@ -146,18 +167,49 @@ struct FoxgloveServer::Impl {
       return;
     }
     try {
-      for (const std::string& reply : found->second.handle(foxglove::parse_client_request(payload))) {
+      const foxglove::ClientRequest request = foxglove::parse_client_request(payload);
+      ClientSession& session = found->second;
+      const std::set<std::uint32_t> before = subscribed_channels(session);
+      for (const std::string& reply : session.handle(request)) {
         transport.send(id, reply, false);
       }
+      for (const std::uint32_t channel : subscribed_channels(session)) {
+        if (!before.contains(channel)) {
+          send_kept(session, channel);
+        }
+      }
       update_demand();
+      drain();
     } catch (const foxglove::ProtocolError& e) {
       transport.send(id, foxglove::status(foxglove::StatusLevel::kError, std::string("bad request: ") + e.what()),
                      false);
     }
   }
 
+  [[nodiscard]] std::set<std::uint32_t> subscribed_channels(const ClientSession& session) const {
+    std::set<std::uint32_t> subscribed;
+    for (const foxglove::Channel& channel : channels) {
+      if (session.subscribes_to(channel.id)) {
+        subscribed.insert(channel.id);
+      }
+    }
+    return subscribed;
+  }
+
+  // A new subscription to a latched channel: the messages kept of it, oldest first.
+  void send_kept(ClientSession& session, std::uint32_t channel_id) {
+    const auto kept_of = kept.find(channel_id);
+    if (kept_of == kept.end()) {
+      return;
+    }
+    const std::int64_t now = service::monotonic_ns();
+    for (const KeptMessage& message : kept_of->second) {
+      session.offer(channel_id, message.receive_time_ns, message.payload, now, now);
+    }
+  }
+
   void offer(std::uint32_t channel_id, std::uint64_t receive_time_ns, std::int64_t taken_ns,
-             const std::vector<std::uint8_t>& payload) {
+             std::vector<std::uint8_t> payload) {
     const std::int64_t now = service::monotonic_ns();
     for (auto& [id, session] : sessions) {
       if (!slow.contains(id)) {  // a client being closed gets nothing more
@@ -165,6 +217,13 @@ struct FoxgloveServer::Impl {
       }
     }
     drain();
+    if (latched_channels.contains(channel_id)) {
+      std::deque<KeptMessage>& history = kept[channel_id];
+      history.push_back({receive_time_ns, std::move(payload)});
+      if (history.size() > FoxgloveServer::kLatchedKept) {
+        history.pop_front();
+      }
+    }
   }
 
   // Hands queued frames to the sockets that are keeping up.
@@ -208,7 +267,7 @@ struct FoxgloveServer::Impl {
         }
       }
     }
-    demand = channels_wanted;
+    demand = channels_wanted | latched_mask;
   }
 
   void update_stats() {
@@ -224,9 +283,17 @@ struct FoxgloveServer::Impl {
     latest = now;
   }
 
+  struct KeptMessage {
+    std::uint64_t receive_time_ns = 0;
+    std::vector<std::uint8_t> payload;
+  };
+
   ServerOptions options;
   std::vector<foxglove::Channel> channels;
   std::string idl_text;
+  std::set<std::uint32_t> latched_channels;
+  std::uint64_t latched_mask = 0;                         // bit i: channel i is latched
+  std::map<std::uint32_t, std::deque<KeptMessage>> kept;  // latched channel → its newest messages
   WebFiles web;
   std::string session_id;
   std::map<ConnectionId, ClientSession> sessions;
@@ -237,27 +304,32 @@ struct FoxgloveServer::Impl {
   mutable std::mutex stats_mutex;
   ServerStats latest;
   service::LatencyWindow latency;
-  std::atomic<std::uint64_t> demand{0};  // bit i: a client subscribes to channel i
-  WebSocketTransport transport;          // last: its thread calls into the members above
+  std::atomic<std::uint64_t> demand{latched_mask};  // bit i: a client subscribes to channel i, or it is latched
+  WebSocketTransport transport;                     // last: its thread calls into the members above
 };
 
-FoxgloveServer::FoxgloveServer(const ServerOptions& options, std::vector<foxglove::Channel> channels,
-                               std::string idl_text)
-    : impl_(std::make_unique<Impl>(options, std::move(channels), std::move(idl_text))) {
-  for (const foxglove::Channel& channel : impl_->channels) {
+namespace {
+std::vector<foxglove::Channel> checked(std::vector<foxglove::Channel> channels) {
+  for (const foxglove::Channel& channel : channels) {
     if (channel.id >= 64) {  // the demand bit mask
       throw std::invalid_argument("channel ids must be below 64, got " + std::to_string(channel.id));
     }
   }
+  return channels;
 }
+}  // namespace
+
+FoxgloveServer::FoxgloveServer(const ServerOptions& options, std::vector<foxglove::Channel> channels,
+                               std::string idl_text)
+    : impl_(std::make_unique<Impl>(options, checked(std::move(channels)), std::move(idl_text))) {}
 
 FoxgloveServer::~FoxgloveServer() { stop(); }
 
 void FoxgloveServer::publish(std::uint32_t channel_id, std::uint64_t receive_time_ns, std::int64_t taken_monotonic_ns,
                              std::vector<std::uint8_t> payload) {
   impl_->transport.post(
-      [impl = impl_.get(), channel_id, receive_time_ns, taken_monotonic_ns, bytes = std::move(payload)] {
-        impl->offer(channel_id, receive_time_ns, taken_monotonic_ns, bytes);
+      [impl = impl_.get(), channel_id, receive_time_ns, taken_monotonic_ns, bytes = std::move(payload)]() mutable {
+        impl->offer(channel_id, receive_time_ns, taken_monotonic_ns, std::move(bytes));
       });
 }
 

@@ -13,7 +13,7 @@ namespace gaitdds::live_view {
 std::vector<foxglove::Channel> live_channels() {
   std::vector<foxglove::Channel> channels;
   for (const service::TopicType& topic : service::every_topic()) {
-    channels.push_back({static_cast<std::uint32_t>(channels.size() + 1), topic.topic, topic.type_name});
+    channels.push_back({static_cast<std::uint32_t>(channels.size() + 1), topic.topic, topic.type_name, topic.latched});
   }
   return channels;
 }

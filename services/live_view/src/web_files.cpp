@@ -67,8 +67,12 @@ std::optional<WebFile> WebFiles::get(std::string_view resource) const {
   if (type == content_types().end()) {
     return std::nullopt;
   }
+  std::error_code not_there;
+  if (!std::filesystem::is_regular_file(web_dir_ / relative, not_there)) {
+    return std::nullopt;
+  }
   std::ifstream file(web_dir_ / relative, std::ios::binary);
-  if (!file || !std::filesystem::is_regular_file(web_dir_ / relative)) {
+  if (!file) {
     return std::nullopt;
   }
   std::ostringstream body;

@@ -115,7 +115,7 @@ struct WebSocketTransport::Impl {
       return nullptr;
     }
     std::error_code error;
-    WsServer::connection_ptr connection = const_cast<WsServer&>(server).get_con_from_hdl(found->second, error);
+    WsServer::connection_ptr connection = server.get_con_from_hdl(found->second, error);
     return error ? nullptr : connection;
   }
 
@@ -132,7 +132,7 @@ struct WebSocketTransport::Impl {
   TransportHandlers handlers;
   std::chrono::milliseconds tick_period;
   asio::io_context io;
-  WsServer server;
+  mutable WsServer server;  // looking a connection up is not const in websocketpp
   asio::steady_timer timer;
   std::uint16_t bound_port = 0;
   ConnectionId next_id = 1;

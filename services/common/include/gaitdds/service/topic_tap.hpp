@@ -17,6 +17,7 @@ namespace gaitdds::service {
 struct TopicType {
   std::string topic;
   std::string type_name;  // e.g. "gaitdds::msg::ImuSample"
+  bool latched = false;   // transient-local: the newest value is what matters (calibration, status)
 };
 
 // Every gaitdds topic, in the order EveryTopicTap numbers them (channel 0 first).

@@ -32,6 +32,7 @@ struct ClientCounters {
 // A message-data frame waiting for its client's socket.
 struct QueuedFrame {
   std::string bytes;
+  std::uint32_t subscription_id = 0;
   std::int64_t taken_monotonic_ns = 0;  // when the DDS reader handed the sample over
 };
 
@@ -41,7 +42,8 @@ class ClientSession {
  public:
   ClientSession(std::vector<foxglove::Channel> channels, ClientLimits limits);
 
-  // Applies subscribe/unsubscribe; returns the status messages to send back
+  // Applies subscribe/unsubscribe (an unsubscribed subscription's queued
+  // frames are dropped unsent); returns the status messages to send back
   // (errors for unknown channels or subscriptions, unsupported operations).
   [[nodiscard]] std::vector<std::string> handle(const foxglove::ClientRequest& request);
 

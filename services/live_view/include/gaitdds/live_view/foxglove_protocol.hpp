@@ -20,6 +20,7 @@ struct Channel {
   std::uint32_t id = 0;
   std::string topic;
   std::string schema_name;  // e.g. "gaitdds::msg::ImuSample"
+  bool latched = false;     // a new subscriber first gets the newest messages the server kept
 };
 
 enum class StatusLevel { kInfo = 0, kWarning = 1, kError = 2 };

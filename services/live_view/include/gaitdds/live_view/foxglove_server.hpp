@@ -36,9 +36,14 @@ struct ServerStats {
 // serves the page's files, a WebSocket upgrade with subprotocol
 // foxglove.websocket.v1 gets serverInfo, the channels, and what it
 // subscribes to. It never accepts data from a client. One network thread;
-// publish() only queues, so a slow client never blocks the caller.
+// publish() only queues, so a slow client never blocks the caller. Of the
+// latched channels it keeps the newest kLatchedKept messages, which a client
+// gets first when it subscribes (a calibration published once, the status of
+// every service).
 class FoxgloveServer {
  public:
+  static constexpr std::size_t kLatchedKept = 16;
+
   // Listens at once; throws std::runtime_error naming the address when it cannot.
   FoxgloveServer(const ServerOptions& options, std::vector<foxglove::Channel> channels, std::string idl_text);
   ~FoxgloveServer();
@@ -49,7 +54,8 @@ class FoxgloveServer {
   // every client subscribed to the channel.
   void publish(std::uint32_t channel_id, std::uint64_t receive_time_ns, std::int64_t taken_monotonic_ns,
                std::vector<std::uint8_t> payload);
-  // Thread-safe and cheap: whether any client subscribes to the channel now.
+  // Thread-safe and cheap: whether any client subscribes to the channel now
+  // (a latched channel always: its newest messages are kept).
   [[nodiscard]] bool wanted(std::uint32_t channel_id) const;
   [[nodiscard]] ServerStats stats() const;
   // From the DDS reader to a client's socket, per frame, since the last call.
