@@ -20,3 +20,7 @@ gaitdds_set_warnings(train_race)
 add_executable(gait-latency latency/gait_latency.cpp)
 target_link_libraries(gait-latency PRIVATE gaitdds::service gaitdds::tools_cli)
 gaitdds_set_warnings(gait-latency)
+# ... and the floor under it: a plain UDP ping-pong at 200 Hz.
+add_executable(gait-udp-floor latency/udp_floor.cpp)
+target_link_libraries(gait-udp-floor PRIVATE gaitdds::service gaitdds::tools_cli)
+gaitdds_set_warnings(gait-udp-floor)

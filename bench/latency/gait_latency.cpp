@@ -36,6 +36,7 @@
 #include "gaitdds/service/typed_reader.hpp"
 #include "gaitdds/service/typed_writer.hpp"
 #include "gaitdds/tools/command_line.hpp"
+#include "latency_summary.hpp"
 
 namespace {
 
@@ -112,15 +113,7 @@ class RoundTrips {
   }
   void print(std::size_t sent_count) {
     std::lock_guard lock(mutex_);
-    std::vector<double> v = latencies_us_;
-    std::sort(v.begin(), v.end());
-    auto at = [&](double q) {
-      return v.empty() ? NAN
-                       : v[std::min(v.size() - 1,
-                                    static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1)];
-    };
-    std::printf("reference: %zu samples, median %.0f us, p99 %.0f us, p99.9 %.0f us, max %.0f us, lost %zu\n", v.size(),
-                at(0.5), at(0.99), at(0.999), v.empty() ? NAN : v.back(), sent_count - v.size());
+    bench::print_round_trips("reference", latencies_us_, sent_count);
   }
 
  private:

@@ -5,6 +5,9 @@
 #   bench/latency/run.sh [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P]
 #                        [--secure [--protection KIND] | --live-view [--no-page]] [--work DIR]
 #
+# 0. Floor: gait-udp-floor ping (bridge side) sends a 64-byte UDP datagram
+#    every 5 ms to gait-udp-floor echo (companion side), which sends it back
+#    at once — no DDS, no serialisation: what any transport must at least cost.
 # 1. Reference: gait-latency ping (the bridge's part) publishes gait/imu at
 #    200 Hz; two gait-latency echo processes (the estimator's and the
 #    classifier's part) answer each sample at once on gait/phase and gait/mode
@@ -57,7 +60,8 @@ while [[ $# -gt 0 ]]; do
 done
 [[ $SECONDS_TO_RUN =~ ^[0-9]+$ && $SECONDS_TO_RUN -ge 10 ]] || { echo "run.sh: --seconds must be an integer >= 10" >&2; exit 2; }
 LATENCY=$BUILD_DIR/bench/gait-latency
-for program in "$LATENCY" "$BUILD_DIR/bench/bench_inference" "$BUILD_DIR/services/estimator/estimator"; do
+UDP_FLOOR=$BUILD_DIR/bench/gait-udp-floor
+for program in "$LATENCY" "$UDP_FLOOR" "$BUILD_DIR/bench/bench_inference" "$BUILD_DIR/services/estimator/estimator"; do
   [[ -x $program ]] || { echo "run.sh: $program not built (cmake --build $BUILD_DIR)" >&2; exit 2; }
 done
 rm -rf "$WORK"
@@ -111,6 +115,8 @@ for device in right_shank left_shank; do
     --device-id "$device" -o "$WORK/calibration.yaml" > /dev/null
 done
 bridge_address=127.0.0.1
+companion_address=127.0.0.1
+[[ $TWO_HOSTS -eq 0 ]] || companion_address=10.77.0.2  # deploy/lib/two_hosts.sh
 # Two devices on one bridge over UDP; the bridge answers whichever MCU sent
 # last, so each answer reaches one of the two (both logs together hold all).
 cat > "$WORK/sensor_bridge.yaml" << YAML
@@ -148,6 +154,15 @@ measure() {
     security=(--security-dir "$WORK/identities" --participant-profile gaitdds_participant_secure)
     latency_security=(--security-dir "$WORK/identities")
   fi
+  echo "== $mode: floor, plain UDP round trip, ${SECONDS_TO_RUN} s at 200 Hz"
+  start udp_echo companion "$UDP_FLOOR" echo --listen "$companion_address:5700"
+  wait_for_log udp_echo answering
+  "${bridge_side[@]}" "$UDP_FLOOR" ping --to "$companion_address:5700" --seconds "$SECONDS_TO_RUN" \
+    > "$WORK/udp-ping.log" 2>&1 || { cat "$WORK/udp-ping.log"; exit 1; }
+  stop PID_udp_echo
+  local floor
+  floor=$(grep '^floor:' "$WORK/udp-ping.log")
+
   echo "== $mode: reference, bare Fast DDS round trip, ${SECONDS_TO_RUN} s at 200 Hz"
   start echo_phase companion "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" "${latency_security[@]}" echo --reply phase
   start echo_mode companion "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" "${latency_security[@]}" echo --reply mode
@@ -232,6 +247,7 @@ measure() {
   echo
   echo "== $mode"
   echo "setup: $([[ $TWO_HOSTS -eq 1 ]] && echo 'two network namespaces (veth)' || echo 'one host (loopback)'), $(nproc) cores, scheduling: ${REALTIME[*]:-default}"
+  echo "plain UDP round trip $floor"
   echo "bare Fast DDS two-hop $reference"
   echo "pipeline: $pipeline"
   echo "compute per sample (features + both networks): ${compute_us} us"
@@ -244,6 +260,16 @@ measure() {
     match(pipe, /median [0-9]+/); p = substr(pipe, RSTART + 7, RLENGTH - 7)
     printf "median ratio: pipeline / (bare two-hop + compute) = %d / (%d + %.1f) = %.2f (target <= 1.5)\n", p, r, c, p / (r + c)
   }'
+  awk -v floor="$floor" -v ref="$reference" -v pipe="$pipeline" 'BEGIN {
+    match(floor, /median [0-9]+/); f = substr(floor, RSTART + 7, RLENGTH - 7)
+    match(floor, /p99 [0-9]+/); fp = substr(floor, RSTART + 4, RLENGTH - 4)
+    match(ref, /median [0-9]+/); r = substr(ref, RSTART + 7, RLENGTH - 7)
+    match(pipe, /median [0-9]+/); p = substr(pipe, RSTART + 7, RLENGTH - 7)
+    match(pipe, /p99 [0-9]+/); pp = substr(pipe, RSTART + 4, RLENGTH - 4)
+    printf "against the UDP floor: pipeline median %d / %d = %.2f (target <= 2.5), p99 %d / %d = %.2f; bare two-hop median %.2f\n",
+      p, f, p / f, pp, fp, pp / fp, r / f
+  }'
+  printf '%s\n' "$floor" > "$WORK/$mode-floor.txt"
   printf '%s\n' "$reference" > "$WORK/$mode-reference.txt"
   printf '%s\n' "$pipeline" > "$WORK/$mode-pipeline.txt"
 }
