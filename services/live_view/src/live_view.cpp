@@ -10,10 +10,15 @@
 
 namespace gaitdds::live_view {
 
+namespace {
+// The channel of the topic every_topic()[index]: ids from 1.
+std::uint32_t channel_id_of(std::size_t topic_index) { return static_cast<std::uint32_t>(topic_index + 1); }
+}  // namespace
+
 std::vector<foxglove::Channel> live_channels() {
   std::vector<foxglove::Channel> channels;
   for (const service::TopicType& topic : service::every_topic()) {
-    channels.push_back({static_cast<std::uint32_t>(channels.size() + 1), topic.topic, topic.type_name, topic.latched});
+    channels.push_back({channel_id_of(channels.size()), topic.topic, topic.type_name, topic.latched});
   }
   return channels;
 }
@@ -31,11 +36,10 @@ LiveView::LiveView(const LiveViewConfig& config)
   tap_ = std::make_unique<service::EveryTopicTap>(
       session_, profiles,
       [this](const service::fdds::SampleInfo&, service::TappedSample sample) {
-        server_.publish(static_cast<std::uint32_t>(sample.channel + 1),
-                        static_cast<std::uint64_t>(service::realtime_ns()), sample.taken_monotonic_ns,
-                        std::move(sample.cdr));
+        server_.publish(channel_id_of(sample.channel), static_cast<std::uint64_t>(service::realtime_ns()),
+                        sample.taken_monotonic_ns, std::move(sample.cdr));
       },
-      [this](std::size_t channel) { return server_.wanted(static_cast<std::uint32_t>(channel + 1)); });
+      [this](std::size_t channel) { return server_.wanted(channel_id_of(channel)); });
   spdlog::info("serving the page at http://{}:{}/ and Foxglove at ws://{}:{} ({})", config.server.bind_address,
                server_.port(), config.server.bind_address, server_.port(),
                config.server.token.empty() ? "no token" : "token required");
@@ -61,6 +65,7 @@ void LiveView::run(service::ShutdownSignal& shutdown) {
         snapshot.latency_max_us = latency.max_us;
         snapshot.message = std::to_string(s.clients) + " clients on port " + std::to_string(server_.port()) + ", " +
                            std::to_string(s.counters.dropped) + " frames dropped, " +
+                           std::to_string(s.counters.decimated) + " left out by max_rate_hz, " +
                            std::to_string(s.slow_disconnects) + " slow clients closed, " + std::to_string(s.refused) +
                            " refused";
         return snapshot;

@@ -59,7 +59,6 @@ class ClientSession {
   [[nodiscard]] bool too_slow(std::int64_t now_monotonic_ns) const;
   [[nodiscard]] std::size_t queued() const { return queue_.size(); }
   [[nodiscard]] const ClientCounters& counters() const { return counters_; }
-  [[nodiscard]] std::size_t subscription_count() const { return by_channel_.size(); }
   [[nodiscard]] bool subscribes_to(std::uint32_t channel_id) const { return by_channel_.contains(channel_id); }
 
  private:
