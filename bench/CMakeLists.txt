@@ -24,3 +24,8 @@ gaitdds_set_warnings(gait-latency)
 add_executable(gait-udp-floor latency/udp_floor.cpp)
 target_link_libraries(gait-udp-floor PRIVATE gaitdds::service gaitdds::tools_cli)
 gaitdds_set_warnings(gait-udp-floor)
+
+add_executable(bench_warm_start bench_warm_start.cpp)
+target_link_libraries(bench_warm_start PRIVATE gaitdds::sensor_bridge benchmark::benchmark)
+target_include_directories(bench_warm_start PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gaitdds_set_warnings(bench_warm_start)

@@ -12,6 +12,7 @@ add_library(gaitdds_service
   src/host_clock.cpp
   src/inference_config.cpp
   src/inference_engine.cpp
+  src/history_request_pacer.cpp
   src/inference_service.cpp
   src/latency_window.cpp
   src/service_config.cpp

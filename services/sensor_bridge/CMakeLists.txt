@@ -4,6 +4,7 @@ add_library(gaitdds_sensor_bridge
   src/bridge_config.cpp
   src/downlink_gate.cpp
   src/estimate_writers.cpp
+  src/imu_history_store.cpp
   src/press_placement.cpp
   src/sensor_bridge.cpp
   src/uplink_checker.cpp)

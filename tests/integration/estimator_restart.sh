@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Kills the estimator (SIGKILL) mid-stream: the bridge's downlink must turn
 # invalid within two deadline periods (2 × 10 ms) of the last valid answer,
-# and valid again after the estimator is restarted (3 s later) and its
-# pseudo-integrators, started from rest mid-stride, have settled (3 s more).
+# and valid again as soon as the estimator is restarted (3 s later): it
+# rebuilds its pseudo-integrators from the bridge's recent samples
+# (gait/imu_history) instead of settling for 3 s of live walking.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 42
 
 make_walk NW:2,LW:14
@@ -28,7 +29,9 @@ awk -v d="$detection_ms" 'BEGIN { exit !(d > 0 && d <= 20.0) }' ||
 awk -v r="$next_valid" 'BEGIN { exit !(r > 0) }' || fail "no valid answer after the estimator was restarted"
 outage_ms=$(awk -v a="$last_valid" -v b="$next_valid" 'BEGIN { printf "%.0f", b - a }')
 echo "estimator killed: last valid answer → first invalid frame ${detection_ms} ms (limit 20 ms); valid again after ${outage_ms} ms"
-awk -v o="$outage_ms" 'BEGIN { exit !(o > 5000 && o < 9000) }' || fail "the outage lasted ${outage_ms} ms, expected 6-8 s"
+awk -v o="$outage_ms" 'BEGIN { exit !(o > 3000 && o < 5000) }' ||
+  fail "the outage lasted ${outage_ms} ms, expected the 3 s before the restart and at most 2 s more"
+grep -q "filters rebuilt from .* settled" "$WORK/estimator.log" || fail "the restarted estimator did not warm-start"
 after=$(awk -F, -v t="$next_valid" 'NR > 1 && $1 / 1e6 >= t && $3 == 1 { n++ } END { print n + 0 }' "$WORK/downlink.csv")
 [[ $after -gt 200 ]] || fail "only $after valid answers after the restart"
 echo "PASSED"

@@ -3,9 +3,9 @@
 # then the classifier, the recorder and the live view, mid-walk:
 #  - estimator and classifier: the bridge's downlink turns invalid within two
 #    deadline periods (20 ms); the launcher restarts the killed one and
-#    nothing else; valid estimates resume once its pseudo-integrators have
-#    settled: within 5 s of the kill (0.5 s back-off, start-up, 3 s settling;
-#    the deployment issue's 2 s are not met, docs/services.md);
+#    nothing else; valid estimates resume within 2 s of the kill (0.5 s
+#    back-off, start-up, then the bridge's recent samples rebuild its
+#    pseudo-integrators: no 3 s of settling, docs/reliability.md);
 #  - recorder: its file is readable and ends at most 100 ms before the kill;
 #    the restarted recorder writes a new file;
 #  - live view: restarted like the others.
@@ -70,10 +70,10 @@ for service in estimator classifier; do
   detection_ms=$(awk -v a="$last_valid" -v b="$first_invalid" 'BEGIN { printf "%.1f", b - a }')
   resume_ms=$(awk -v a="$last_valid" -v r="$next_valid" 'BEGIN { printf "%.0f", r - a }')
   echo "$service killed: last valid → first invalid ${detection_ms} ms (limit 20); valid again after" \
-    "${resume_ms} ms (limit 5000)"
+    "${resume_ms} ms (limit 2000)"
   awk -v d="$detection_ms" 'BEGIN { exit !(d > 0 && d <= 20.0) }' || fail "downlink not invalid within 20 ms"
-  awk -v r="$resume_ms" -v n="$next_valid" 'BEGIN { exit !(n > 0 && r <= 5000) }' ||
-    fail "valid estimates did not resume within 5 s"
+  awk -v r="$resume_ms" -v n="$next_valid" 'BEGIN { exit !(n > 0 && r <= 2000) }' ||
+    fail "valid estimates did not resume within 2 s"
 done
 
 mapfile -t files < <(ls "$WORK"/recordings/*.mcap)

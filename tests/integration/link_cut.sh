@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The two-host deployment with the link between the hosts cut for 2 s: the
 # bridge (its own network namespace, with gait-mcu-sim) must send "invalid"
-# within 100 ms of the last valid estimate and valid estimates again once the
-# estimator's restarted pseudo-integrators have settled — within 4 s of the
-# link returning (3 s settling; the 1 s of the deployment issue is not met,
-# docs/services.md); the recorder (in the companion's namespace) must
+# within 100 ms of the last valid estimate and valid estimates again within
+# 1 s of the link returning: the estimator and the classifier rebuild their
+# pseudo-integrators from the bridge's recent samples, which cover the cut
+# (docs/reliability.md); the recorder (in the companion's namespace) must
 # leave a gap in its file, not a corrupt file. Needs root (ip netns): skips
 # (77) without it.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 51
@@ -32,10 +32,10 @@ read -r last_valid first_invalid next_valid <<< "$(downlink_outage "$WORK/downli
 detection_ms=$(awk -v a="$last_valid" -v b="$first_invalid" 'BEGIN { printf "%.1f", b - a }')
 recovery_ms=$(awk -v a="$last_valid" -v r="$next_valid" -v c="$cut_ms" 'BEGIN { printf "%.0f", r - a - c }')
 echo "link cut for $cut_ms ms: last valid → first invalid ${detection_ms} ms (limit 100);" \
-  "valid again ${recovery_ms} ms after the link returned (limit 4000)"
+  "valid again ${recovery_ms} ms after the link returned (limit 1000)"
 awk -v d="$detection_ms" 'BEGIN { exit !(d > 0 && d <= 100.0) }' || fail "no invalid frame within 100 ms of the cut"
-awk -v r="$recovery_ms" -v n="$next_valid" 'BEGIN { exit !(n > 0 && r <= 4000) }' ||
-  fail "no valid estimate within 4 s of the link returning"
+awk -v r="$recovery_ms" -v n="$next_valid" 'BEGIN { exit !(n > 0 && r <= 1000) }' ||
+  fail "no valid estimate within 1 s of the link returning"
 
 recording=$(ls "$WORK"/recordings/*.mcap)
 "$BUILD_DIR/tools/gait-export/gait-export" --summary $recording > "$WORK/summary.txt" || fail "recording unreadable"

@@ -8,6 +8,7 @@
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/model/predictor.hpp"
 #include "gaitdds/offline/sim/scenarios.hpp"
+#include "gaitdds/service/history_request_pacer.hpp"
 #include "gaitdds/service/inference_config.hpp"
 #include "gaitdds/service/inference_engine.hpp"
 #include "test_support.hpp"
@@ -232,4 +233,58 @@ TEST(ModelContract, AnEstimatorWithTwoOutputsIsRefused) {
   EXPECT_NE(startup_error(config_for(dir / "two.model"), core::model::ModelKind::Estimator)
                 .find("two.model: outputs: [phase_x, phase_y], this service reads [phase_x, phase_y, slope_deg]"),
             std::string::npos);
+}
+
+// A restarted engine asks for history while it settles, and the bridge's
+// samples settle it at once: its estimates are then those of an engine
+// that never stopped.
+TEST(InferenceEngine, AWarmStartFromTheBridgesHistoryAnswersAsAnEngineThatNeverStopped) {
+  const auto walk = offline::sim::GaitSimulator(offline::sim::named_scenario("demo", 5)).simulate();
+  const core::model::Model model = estimator_model();
+  const core::io::DeviceCalibration calibration = test::plausible_device_calibration();
+  const auto make_engine = [&] {
+    auto engine =
+        std::make_unique<InferenceEngine>(InferenceEngine::Settings{{}, {}}, model,
+                                          CalibrationPolicy({std::nullopt, false, true, true, false}, model.features));
+    engine->adopt_published_calibration("left_shank", calibration);
+    return engine;
+  };
+  const auto never_stopped = make_engine();
+  for (std::size_t i = 0; i < 9000; ++i) {
+    never_stopped->step(input_at(walk, i));
+  }
+  const auto restarted = make_engine();
+  const service::InferenceStep first = restarted->step(input_at(walk, 9000));
+  EXPECT_TRUE(first.wants_history);
+  EXPECT_EQ(first.device.readiness, Readiness::InputGap);
+  never_stopped->step(input_at(walk, 9000));
+
+  std::vector<service::InferenceInput> history;
+  for (std::size_t i = 9000 - 3000; i <= 9000; ++i) {
+    history.push_back(input_at(walk, i));
+  }
+  EXPECT_EQ(restarted->warm_start("right_shank", history), 0U) << "a device it has never seen";
+  EXPECT_EQ(restarted->warm_start("left_shank", history), 3001U);
+  EXPECT_EQ(restarted->totals().warm_starts, 1U);
+  EXPECT_NE(restarted->device_summary().find("1 warm start from the bridge's history"), std::string::npos);
+  for (std::size_t i = 9001; i < 9200; ++i) {
+    const service::InferenceStep expected = never_stopped->step(input_at(walk, i));
+    const service::InferenceStep got = restarted->step(input_at(walk, i));
+    ASSERT_FALSE(got.wants_history);
+    ASSERT_EQ(got.device.readiness, expected.device.readiness) << i;
+    for (std::size_t k = 0; k < got.outputs.size(); ++k) {
+      ASSERT_NEAR(got.outputs[k], expected.outputs[k], 1e-4) << "sample " << i << " output " << k;
+    }
+  }
+  EXPECT_EQ(restarted->warm_start("left_shank", history), 0U) << "settled: not needed";
+}
+
+TEST(HistoryRequestPacer, AsksAtOnceThenAgainOnlyAfterTheRetryPeriodPerDevice) {
+  service::HistoryRequestPacer pacer(200);
+  EXPECT_TRUE(pacer.due("left_shank", 1000));
+  EXPECT_FALSE(pacer.due("left_shank", 1100));
+  EXPECT_TRUE(pacer.due("right_shank", 1100));
+  EXPECT_FALSE(pacer.due("left_shank", 1199));
+  EXPECT_TRUE(pacer.due("left_shank", 1200));
+  EXPECT_EQ(pacer.requests(), 3U);
 }

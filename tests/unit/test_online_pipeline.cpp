@@ -450,3 +450,123 @@ TEST(SampleRateMonitor, GapsDoNotBiasItAndAnMcuResetStartsAfresh) {
   EXPECT_FALSE(monitor.add(0, 1'000)) << "time went back: measured afresh";
   EXPECT_FALSE(monitor.rate_hz());
 }
+
+namespace {
+
+std::vector<DeviceInput> inputs_of(const formats::Recording& walk, std::uint32_t from, std::uint32_t to) {
+  std::vector<DeviceInput> inputs;
+  for (std::uint32_t i = from; i < to; ++i) {
+    inputs.push_back({i, sample_at(walk, i), false});
+  }
+  return inputs;
+}
+
+const formats::Recording& long_walk() {
+  static const formats::Recording walk = sim::GaitSimulator(sim::named_scenario("demo", 5)).simulate();
+  return walk;
+}
+
+float max_difference(const std::vector<float>& a, const std::vector<float>& b) {
+  float worst = 0.0F;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    worst = std::max(worst, std::abs(a[k] - b[k]));
+  }
+  return worst;
+}
+
+// A pipeline that stepped through every sample, and one that started at
+// `restart` (a restarted service) and then got the bridge's history.
+struct WarmStartCase {
+  DevicePipeline never_stopped;
+  DevicePipeline restarted;
+  std::size_t replayed = 0;
+
+  WarmStartCase(const formats::Recording& walk, std::uint32_t restart, std::uint32_t history_samples)
+      : never_stopped(DevicePipelineConfig{}), restarted(DevicePipelineConfig{}) {
+    never_stopped.set_calibration(plausible_stats());
+    restarted.set_calibration(plausible_stats());
+    for (std::uint32_t i = 0; i < restart + 3; ++i) {
+      never_stopped.step({i, sample_at(walk, i), false});
+    }
+    for (std::uint32_t i = restart; i < restart + 3; ++i) {
+      EXPECT_EQ(restarted.step({i, sample_at(walk, i), false}).readiness, Readiness::InputGap);
+    }
+    // The bridge answers a little later: its history reaches past what the pipeline holds.
+    const std::vector<DeviceInput> history = inputs_of(walk, restart + 1 - history_samples, restart + 2);
+    replayed = restarted.warm_start(history);
+  }
+};
+
+}  // namespace
+
+TEST(DevicePipeline, WarmStartedFromTheSettlingTimeOfHistoryItIsThePipelineThatNeverStopped) {
+  const formats::Recording& walk = long_walk();
+  ASSERT_GT(walk.size(), 9400U);
+  // 15 s of history: the pseudo-integrators' (τ = 1 s) start from rest has
+  // decayed by e^-15 ≈ 3e-7, below float resolution of the window.
+  WarmStartCase c(walk, 9000, 3000);
+  EXPECT_EQ(c.replayed, 3000U + 2U) << "the history before the held samples, then the three held ones";
+  EXPECT_FALSE(c.restarted.settling());
+  for (std::uint32_t i = 9003; i < 9400; ++i) {
+    const DeviceStepResult expected = c.never_stopped.step({i, sample_at(walk, i), false});
+    const DeviceStepResult got = c.restarted.step({i, sample_at(walk, i), false});
+    ASSERT_EQ(got.readiness, expected.readiness) << i;
+    ASSERT_LE(max_difference(window_of(c.restarted), window_of(c.never_stopped)), 1e-6F) << i;
+  }
+}
+
+TEST(DevicePipeline, WarmStartedFromThreeSecondsItIsValidAtOnceAndFromLessItSettlesTheRestLive) {
+  const formats::Recording& walk = long_walk();
+  WarmStartCase full(walk, 9000, 600);
+  EXPECT_EQ(full.restarted.step({9003, sample_at(walk, 9003), false}).readiness, Readiness::Valid);
+  // As good as after 3 s of continuous walking: a 5 % residue of the integrators at most.
+  full.never_stopped.step({9003, sample_at(walk, 9003), false});
+  EXPECT_LT(max_difference(window_of(full.restarted), window_of(full.never_stopped)), 0.5F);
+
+  WarmStartCase part(walk, 9000, 300);
+  EXPECT_EQ(part.replayed, 302U);
+  EXPECT_TRUE(part.restarted.settling());
+  std::uint32_t first_valid = 0;
+  for (std::uint32_t i = 9003; i < 9600 && first_valid == 0; ++i) {
+    if (part.restarted.step({i, sample_at(walk, i), false}).readiness == Readiness::Valid) {
+      first_valid = i;
+    }
+  }
+  // 600 samples counted from the first one of the history (seq 8701).
+  EXPECT_EQ(first_valid, 8701U + 599U);
+}
+
+TEST(DevicePipeline, AWarmStartThatWouldLeaveAHoleOrIsNotNeededChangesNothing) {
+  const formats::Recording& walk = long_walk();
+  DevicePipeline restarted{DevicePipelineConfig{}};
+  restarted.set_calibration(plausible_stats());
+  EXPECT_EQ(restarted.warm_start(inputs_of(walk, 0, 600)), 0U) << "nothing held yet";
+  for (std::uint32_t i = 9000; i < 9003; ++i) {
+    restarted.step({i, sample_at(walk, i), false});
+  }
+  EXPECT_EQ(restarted.warm_start(inputs_of(walk, 8000, 8990)), 0U) << "ends 10 samples before the held ones";
+  EXPECT_EQ(restarted.warm_start({}), 0U);
+  EXPECT_TRUE(restarted.settling());
+  EXPECT_EQ(restarted.warm_start(inputs_of(walk, 8400, 9000)), 603U);
+  EXPECT_FALSE(restarted.settling());
+  EXPECT_EQ(restarted.warm_start(inputs_of(walk, 8400, 9000)), 0U) << "settled: not needed";
+  EXPECT_EQ(restarted.counters().samples, 3U) << "replayed samples are not counted again";
+}
+
+TEST(DevicePipeline, AfterACutLinkTheBridgesHistoryFillsTheGapItsOwnSamplesSpan) {
+  const formats::Recording& walk = long_walk();
+  DevicePipeline pipeline{DevicePipelineConfig{}};
+  pipeline.set_calibration(plausible_stats());
+  for (std::uint32_t i = 8000; i < 9000; ++i) {
+    pipeline.step({i, sample_at(walk, i), false});
+  }
+  // 2 s lost between bridge and estimator; the bridge kept receiving them.
+  for (std::uint32_t i = 9400; i < 9420; ++i) {
+    ASSERT_EQ(pipeline.step({i, sample_at(walk, i), false}).readiness, Readiness::InputGap);
+  }
+  ASSERT_TRUE(pipeline.settling());
+  EXPECT_EQ(pipeline.warm_start(inputs_of(walk, 9420 - 800, 9421)), 800U) << "up to the newest sample it has";
+  EXPECT_FALSE(pipeline.settling());
+  EXPECT_EQ(pipeline.step({9419, sample_at(walk, 9419), false}).readiness, Readiness::Fault) << "had it already";
+  EXPECT_EQ(pipeline.step({9420, sample_at(walk, 9420), false}).readiness, Readiness::Valid);
+}

@@ -84,6 +84,23 @@ TEST_F(QosProfiles, EstimatesHaveALifespanAndStateReachesLateJoiners) {
   EXPECT_GE(recorder.history().depth, 1000);
 }
 
+TEST_F(QosProfiles, HistoryRequestsAndAnswersAreReliableAndTheLargeAnswerIsSentInFragments) {
+  for (const char* profile : {profiles::kHistoryRequestWriter, profiles::kHistoryWriter}) {
+    SCOPED_TRACE(profile);
+    const fdds::DataWriterQos qos = writer_qos(session_->publisher(), profile);
+    EXPECT_EQ(qos.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+    EXPECT_EQ(qos.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
+  }
+  for (const char* profile : {profiles::kHistoryRequestReader, profiles::kHistoryReader}) {
+    SCOPED_TRACE(profile);
+    EXPECT_EQ(reader_qos(session_->subscriber(), profile).reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+  }
+  const fdds::DataWriterQos history = writer_qos(session_->publisher(), profiles::kHistoryWriter);
+  EXPECT_EQ(history.publish_mode().kind, fdds::ASYNCHRONOUS_PUBLISH_MODE);
+  EXPECT_EQ(history.endpoint().history_memory_policy, eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE);
+  EXPECT_LE(seconds(history.reliable_writer_qos().times.heartbeatPeriod), 0.020);
+}
+
 TEST_F(QosProfiles, ParticipantsDropADeadHostWithinASecond) {
   fdds::DomainParticipantQos qos;
   ASSERT_EQ(

@@ -78,6 +78,11 @@ TEST_F(ServiceConfigTest, BridgeConfigurationErrorsNameFileAndField) {
                              "downlink.max_age_ms: must be 1..50 ms, got 60000");
   expect_one_line_mentioning(bridge_error(*this, serial + kDevices + "estimate_checks: {slope_limit_deg: 90}\n"),
                              "estimate_checks.slope_limit_deg: must be in (0, 60]");
+  expect_one_line_mentioning(bridge_error(*this, serial + kDevices + "imu_history_s: 30\n"),
+                             "imu_history_s: must be 0 (none) to 20 s");
+  expect_one_line_mentioning(
+      bridge_error(*this, serial + kDevices + "imu_history_s: 20\ndownlink: {sample_rate_hz: 400}\n"),
+      "imu_history_s: more than the 4000 samples");
   expect_one_line_mentioning(bridge_error(*this, serial + kDevices + "downlnk: {}\n"), "downlnk: unknown field");
   expect_one_line_mentioning(bridge_error(*this, serial + kDevices + "dds: {domain_id: 500}\n"),
                              "dds.domain_id: must be 0..232");

@@ -3,6 +3,7 @@
 
 #include <gaitdds/msg/gaitdds.h>
 
+#include "gaitdds/sensor_bridge/imu_history_store.hpp"
 #include "gaitdds/sensor_bridge/press_placement.hpp"
 #include "gaitdds/sensor_bridge/uplink_checker.hpp"
 
@@ -87,3 +88,32 @@ TEST(PressPlacement, APressLandsOnTheSampleOfItsMoment) {
 }
 
 }  // namespace
+
+namespace {
+msg::ImuSample published(const std::string& device_id, std::uint32_t seq) {
+  msg::ImuSample sample;
+  sample.device_id(device_id);
+  sample.seq(seq);
+  return sample;
+}
+}  // namespace
+
+TEST(ImuHistoryStore, KeepsTheNewestSamplesOfEachDeviceOldestFirst) {
+  sensor_bridge::ImuHistoryStore store({"left_shank", "right_shank"}, 4);
+  EXPECT_TRUE(store.history_of("left_shank").samples().empty());
+  for (std::uint32_t seq = 10; seq < 16; ++seq) {
+    store.keep(published("left_shank", seq));
+  }
+  store.keep(published("right_shank", 99));
+  store.keep(published("elbow", 1));  // not configured: not kept
+  const msg::ImuHistory left = store.history_of("left_shank");
+  EXPECT_EQ(left.device_id().to_string(), "left_shank");
+  ASSERT_EQ(left.samples().size(), 4U);
+  for (std::uint32_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(left.samples()[k].seq(), 12U + k);
+  }
+  ASSERT_EQ(store.history_of("right_shank").samples().size(), 1U);
+  EXPECT_TRUE(store.history_of("elbow").samples().empty());
+  EXPECT_THROW(sensor_bridge::ImuHistoryStore({"a"}, 0), std::invalid_argument);
+  EXPECT_THROW(sensor_bridge::ImuHistoryStore({"a"}, msg::IMU_HISTORY_MAX_SAMPLES + 1), std::invalid_argument);
+}

@@ -49,7 +49,6 @@ void DevicePipeline::restart_window() {
   standstill_.reset();
   last_sample_.reset();
   unsettled_samples_left_ = restart_settle_samples_;
-  ++counters_.window_restarts;
 }
 
 void DevicePipeline::set_calibration(const signal::NormalizationStats& stats) {
@@ -92,7 +91,6 @@ void DevicePipeline::bridge_gap(const signal::SagittalSample& next, std::uint32_
     feed(between);
     standstill_.step(between.gyro_ml_radps);
   }
-  counters_.bridged_samples += missing;
 }
 
 bool InputLimits::contains(const signal::SagittalSample& sample) const {
@@ -109,14 +107,14 @@ void InputLimits::validate() const {
   }
 }
 
-DeviceStepResult DevicePipeline::step(const DeviceInput& input) {
-  ++counters_.samples;
-  DeviceStepResult result;
+DevicePipeline::SignalStep DevicePipeline::advance(const DeviceInput& input, DeviceCounters& counters,
+                                                   DeviceStepResult& result) {
+  SignalStep step;
   const SequenceStep seq = sequence_.next(input.seq);
   if (seq.kind == SequenceStep::Kind::Duplicate) {
-    ++counters_.duplicates;
-    result.readiness = Readiness::Fault;
-    return result;
+    ++counters.duplicates;
+    step.duplicate = true;
+    return step;
   }
   signal::SagittalSample sample = input.sample;
   // Flagged, NaN, infinite or beyond the sensor's range: not a measurement.
@@ -124,44 +122,113 @@ DeviceStepResult DevicePipeline::step(const DeviceInput& input) {
   if (input.flagged_invalid || !config_.input_limits.contains(sample)) {
     sample.gyro_ml_radps = std::numeric_limits<double>::quiet_NaN();
   }
-  const bool usable = sample.is_finite();
+  step.usable = sample.is_finite();
   if (seq.kind == SequenceStep::Kind::Gap) {
-    ++counters_.gaps;
-    counters_.missing_samples += seq.missing;
+    ++counters.gaps;
+    counters.missing_samples += seq.missing;
     result.missing_before = seq.missing;
-    if (usable && last_sample_ && seq.missing <= config_.max_bridged_gap_samples) {
+    if (step.usable && last_sample_ && seq.missing <= config_.max_bridged_gap_samples) {
       bridge_gap(sample, seq.missing);
+      counters.bridged_samples += seq.missing;
       result.gap_bridged = true;
     } else {
       restart_window();
+      ++counters.window_restarts;
     }
   } else if (seq.kind == SequenceStep::Kind::Restart) {
     restart_window();
+    ++counters.window_restarts;
   }
-
-  if (!usable) {
-    ++counters_.invalid_samples;
+  if (!step.usable) {
+    ++counters.invalid_samples;
     feed(sample);  // the preprocessor rejects it and restarts its window
+    return step;
+  }
+  step.status = feed(sample);
+  step.standing = standstill_.step(sample.gyro_ml_radps);
+  unsettled_samples_left_ =
+      step.standing ? 0 : unsettled_samples_left_ - std::min<std::size_t>(unsettled_samples_left_, 1);
+  return step;
+}
+
+DeviceStepResult DevicePipeline::step(const DeviceInput& input) {
+  ++counters_.samples;
+  DeviceStepResult result;
+  const SignalStep signal = advance(input, counters_, result);
+  if (signal.duplicate) {
     result.readiness = Readiness::Fault;
     return result;
   }
-  const signal::PreprocessStatus status = feed(sample);
-  const bool standing = standstill_.step(sample.gyro_ml_radps);
-  swing_direction_.step(sample.gyro_ml_radps);
-  unsettled_samples_left_ = standing ? 0 : unsettled_samples_left_ - std::min<std::size_t>(unsettled_samples_left_, 1);
-  accumulate_calibration(standing, result);
-  if (status == signal::PreprocessStatus::Uncalibrated || online_) {
+  remember(input);
+  if (!signal.usable) {
+    result.readiness = Readiness::Fault;
+    return result;
+  }
+  swing_direction_.step(input.sample.gyro_ml_radps);
+  accumulate_calibration(signal.standing, result);
+  if (signal.status == signal::PreprocessStatus::Uncalibrated || online_) {
     result.readiness = Readiness::Calibrating;
-  } else if (status != signal::PreprocessStatus::WindowReady) {
+  } else if (signal.status != signal::PreprocessStatus::WindowReady) {
     result.readiness = Readiness::InputGap;
   } else if (unsettled_samples_left_ > 0) {
     result.window_ready = true;  // estimates are computed, but not valid yet
     result.readiness = Readiness::InputGap;
   } else {
     result.window_ready = true;
-    result.readiness = standing ? Readiness::NotWalking : walking_readiness(result);
+    result.readiness = signal.standing ? Readiness::NotWalking : walking_readiness(result);
   }
   return result;
+}
+
+void DevicePipeline::remember(const DeviceInput& input) {
+  recent_[recent_next_] = input;
+  recent_next_ = (recent_next_ + 1) % kRecentInputs;
+  recent_count_ = std::min(recent_count_ + 1, kRecentInputs);
+}
+
+namespace {
+// a comes before b in a 32-bit counter that wraps around.
+bool seq_before(std::uint32_t a, std::uint32_t b) { return static_cast<std::int32_t>(a - b) < 0; }
+}  // namespace
+
+std::size_t DevicePipeline::warm_start(std::span<const DeviceInput> history) {
+  if (!settling() || recent_count_ == 0) {
+    return 0;
+  }
+  const auto held = [this](std::size_t k) -> const DeviceInput& {  // k = 0: the oldest held
+    return recent_[(recent_next_ + kRecentInputs - recent_count_ + k) % kRecentInputs];
+  };
+  const std::uint32_t newest = held(recent_count_ - 1).seq;
+  std::size_t from_history = 0;  // history[0, from_history) goes up to the newest held sample
+  while (from_history < history.size() && !seq_before(newest, history[from_history].seq)) {
+    ++from_history;
+  }
+  if (from_history == 0) {
+    return 0;
+  }
+  // The held samples the history does not have yet (it was sent a moment ago) follow it.
+  const std::uint32_t history_end = history[from_history - 1].seq;
+  std::size_t first_held = 0;
+  while (first_held < recent_count_ && !seq_before(history_end, held(first_held).seq)) {
+    ++first_held;
+  }
+  if (first_held < recent_count_ && held(first_held).seq != history_end + 1) {
+    return 0;  // the history ends before the held samples begin: it would leave a hole
+  }
+  preprocessor_.reset();
+  standstill_.reset();
+  last_sample_.reset();
+  sequence_.restart();
+  unsettled_samples_left_ = restart_settle_samples_;
+  DeviceCounters replay_counters;  // the live counters counted these samples, or the bridge did
+  DeviceStepResult replay_result;
+  for (const DeviceInput& input : history.first(from_history)) {
+    advance(input, replay_counters, replay_result);
+  }
+  for (std::size_t k = first_held; k < recent_count_; ++k) {
+    advance(held(k), replay_counters, replay_result);
+  }
+  return from_history + (recent_count_ - first_held);
 }
 
 void DevicePipeline::accumulate_calibration(bool standing, DeviceStepResult& result) {

@@ -14,11 +14,13 @@
           <topic>gait/phase</topic>
           <topic>gait/calibration</topic>
           <topic>gait/status</topic>
+          <topic>gait/imu_history_request</topic>
         </topics></publish>
         <subscribe><topics>
           <topic>gait/imu</topic>
           <topic>gait/calibration</topic>
           <topic>gait/mode_label</topic>
+          <topic>gait/imu_history</topic>
         </topics></subscribe>
       </allow_rule>
       <default>DENY</default>

@@ -15,10 +15,12 @@
           <topic>gait/contact</topic>
           <topic>gait/mode_label</topic>
           <topic>gait/status</topic>
+          <topic>gait/imu_history</topic>
         </topics></publish>
         <subscribe><topics>
           <topic>gait/phase</topic>
           <topic>gait/mode</topic>
+          <topic>gait/imu_history_request</topic>
         </topics></subscribe>
       </allow_rule>
       <default>DENY</default>

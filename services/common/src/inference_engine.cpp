@@ -9,6 +9,12 @@ namespace gaitdds::service {
 using core::online::DevicePipeline;
 using core::online::Readiness;
 
+namespace {
+core::online::DeviceInput to_device_input(const InferenceInput& input) {
+  return {input.seq, input.sample, input.flagged_invalid};
+}
+}  // namespace
+
 InferenceEngine::InferenceEngine(Settings settings, core::model::Model model, CalibrationPolicy calibration)
     : settings_(std::move(settings)),
       model_(std::move(model)),
@@ -53,7 +59,8 @@ InferenceStep InferenceEngine::step(const InferenceInput& input) {
     return step;
   }
   step.known_device = true;
-  step.device = device->step({input.seq, input.sample, input.flagged_invalid});
+  step.device = device->step(to_device_input(input));
+  step.wants_history = device->settling();
   report_input_problems(input, step.device);
   if (step.device.readiness == Readiness::Valid) {
     device->window().copy_flattened(window_);
@@ -64,6 +71,26 @@ InferenceStep InferenceEngine::step(const InferenceInput& input) {
     record_online_result(input.device_id, *step.completed_calibration);
   }
   return step;
+}
+
+std::size_t InferenceEngine::warm_start(const std::string& device_id, std::span<const InferenceInput> history) {
+  const auto found = devices_.find(device_id);
+  if (found == devices_.end() || !found->second.settling()) {
+    return 0;
+  }
+  std::vector<core::online::DeviceInput> inputs;
+  inputs.reserve(history.size());
+  for (const InferenceInput& input : history) {
+    inputs.push_back(to_device_input(input));
+  }
+  const std::size_t replayed = found->second.warm_start(inputs);
+  if (replayed > 0) {
+    ++warm_starts_;
+    spdlog::info("{}: filters rebuilt from {} recent samples ({:.2f} s){}", device_id, replayed,
+                 static_cast<double>(replayed) / settings_.pipeline.features.sample_rate_hz,
+                 found->second.settling() ? ", still settling" : ", settled");
+  }
+  return replayed;
 }
 
 void InferenceEngine::record_online_result(const std::string& id, const core::io::DeviceCalibration& calibration) {
@@ -116,7 +143,7 @@ void InferenceEngine::set_mode_label(const std::string& device_id, bool level_wa
 }
 
 InferenceTotals InferenceEngine::totals() const {
-  InferenceTotals totals{unknown_device_samples_, 0};
+  InferenceTotals totals{unknown_device_samples_, 0, warm_starts_};
   for (const auto& [id, device] : devices_) {
     totals.rejected_samples += device.counters().invalid_samples + device.counters().duplicates;
     totals.sequence_gaps += device.counters().gaps;
@@ -131,6 +158,10 @@ std::string InferenceEngine::device_summary() const {
     if (device.calibrating_online()) {
       text += " calibrating " + std::to_string(static_cast<int>(100.0 * device.online_calibration_progress())) + "%";
     }
+  }
+  if (warm_starts_ > 0) {
+    text += "; " + std::to_string(warm_starts_) + " warm start" + (warm_starts_ == 1 ? "" : "s") +
+            " from the bridge's history";
   }
   return text;
 }

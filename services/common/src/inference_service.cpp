@@ -10,6 +10,25 @@ InferenceInput to_inference_input(const msg::ImuSample& sample) {
           (sample.flags() & msg::SAMPLE_FLAG_VALUE_INVALID) != 0, 0};
 }
 
+std::vector<InferenceInput> to_inference_inputs(const msg::ImuHistory& history) {
+  std::vector<InferenceInput> inputs;
+  inputs.reserve(history.samples().size());
+  for (const msg::ImuSample& sample : history.samples()) {
+    if (sample.device_id() == history.device_id()) {
+      inputs.push_back(to_inference_input(sample));
+    }
+  }
+  return inputs;
+}
+
+msg::ImuHistoryRequest history_request(const msg::ImuSample& newest, const char* requester) {
+  msg::ImuHistoryRequest request;
+  request.device_id(newest.device_id());
+  request.requester(requester);
+  request.newest_seq(newest.seq());
+  return request;
+}
+
 InferenceEngine make_inference_engine(const InferenceServiceConfig& config, core::model::Model model) {
   CalibrationPolicy calibration({config.calibration_file, config.online_calibration, config.publish_calibration,
                                  config.follow_calibration_topic, config.recalibrate},

@@ -1,5 +1,8 @@
 #include "gaitdds/sensor_bridge/bridge_config.hpp"
 
+#include <gaitdds/msg/gaitdds.h>
+
+#include <cmath>
 #include <set>
 
 #include "gaitdds/mcu_link/udp_link.hpp"
@@ -87,7 +90,7 @@ const DeviceConfig* BridgeConfig::device_by_id(const std::string& id) const {
 BridgeConfig load_bridge_config(const std::filesystem::path& path) {
   const auto root = YamlConfigReader::load_file(path);
   std::set<std::string> known = service::common_config_fields();
-  known.insert({"link", "devices", "downlink", "estimate_checks"});
+  known.insert({"link", "devices", "downlink", "estimate_checks", "imu_history_s"});
   root.reject_unknown(known);
 
   BridgeConfig config;
@@ -154,7 +157,18 @@ BridgeConfig load_bridge_config(const std::filesystem::path& path) {
       downlink->fail("watchdog_period_ms", "must not exceed deadline_ms");
     }
   }
+  root.optional("imu_history_s", config.imu_history_s);
+  if (!(config.imu_history_s >= 0.0 && config.imu_history_s <= kMaxImuHistoryS)) {
+    root.fail("imu_history_s", "must be 0 (none) to 20 s");
+  }
+  if (config.imu_history_samples() > msg::IMU_HISTORY_MAX_SAMPLES) {
+    root.fail("imu_history_s", "more than the 4000 samples gait/imu_history carries at downlink.sample_rate_hz");
+  }
   return config;
+}
+
+std::size_t BridgeConfig::imu_history_samples() const {
+  return static_cast<std::size_t>(std::lround(imu_history_s * downlink.sample_rate_hz));
 }
 
 }  // namespace gaitdds::sensor_bridge

@@ -102,6 +102,21 @@ SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLi
   const std::string& profiles_file = config_.common.dds.profiles_file;
   check_estimate_lifespans(session_, profiles_file.empty() ? "FASTRTPS_DEFAULT_PROFILES_FILE" : profiles_file,
                            config_.downlink.max_age);
+  if (config_.imu_history_samples() > 0) {
+    std::vector<std::string> ids;
+    for (const DeviceConfig& d : config_.devices) {
+      ids.push_back(d.device_id);
+    }
+    history_ = std::make_unique<ImuHistoryStore>(ids, config_.imu_history_samples());
+    history_writer_ = std::make_unique<HistoryWriter>(session_, topics::kImuHistory, profiles::kHistoryWriter);
+    history_request_reader_ = std::make_unique<HistoryRequestReader>(
+        session_, topics::kImuHistoryRequest, profiles::kHistoryRequestReader,
+        service::ReaderCallbacks<msg::ImuHistoryRequest>{
+            .on_sample = [this](const msg::ImuHistoryRequest& r,
+                                const service::fdds::SampleInfo&) { on_history_request(r); },
+            .on_deadline_missed = {},
+            .on_writer_change = {}});
+  }
   watchdog_ = std::thread([this] { watchdog_loop(); });
 }
 
@@ -278,6 +293,26 @@ void SensorBridge::handle(const mcu_link::ImuSampleMessage& m) {
   sample.host_time_ns(realtime_ns());
   if (imu_writer_.write(sample)) {
     ++counters_.imu_published;
+    if (history_) {
+      history_->keep(sample);
+    }
+  }
+}
+
+void SensorBridge::on_history_request(const msg::ImuHistoryRequest& request) {
+  const std::string id = request.device_id().to_string();
+  if (config_.device_by_id(id) == nullptr) {
+    std::lock_guard lock(mutex_);
+    warnings_.warn(history_log_, "a history request from '" + request.requester().to_string() + "' for device '" + id +
+                                     "', which is not in devices: ignored");
+    return;
+  }
+  const msg::ImuHistory history = history_->history_of(id);
+  if (history.samples().empty()) {
+    return;  // nothing published yet: the requester asks again
+  }
+  if (history_writer_->write(history)) {
+    ++counters_.histories_sent;
   }
 }
 
@@ -517,8 +552,10 @@ service::StatusSnapshot SensorBridge::snapshot() {
   }
   s.refused_by_reason = invalid.counts();
   const std::string warning = warnings_.take();
+  const std::uint64_t histories = counters_.histories_sent.load();
   s.message = warning.empty() ? "downlink valid " + std::to_string(counters_.downlink_valid.load()) + ", invalid " +
-                                    std::to_string(counters_.downlink_invalid.load())
+                                    std::to_string(counters_.downlink_invalid.load()) +
+                                    (histories > 0 ? ", " + std::to_string(histories) + " histories sent" : "")
                               : warning;
   return s;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -93,6 +94,23 @@ class DevicePipeline {
 
   DeviceStepResult step(const DeviceInput& input);
 
+  // Whether the features cannot be trusted yet: after a start, a restart or
+  // a long gap, until restart_settle_s of walking has passed (or standing).
+  [[nodiscard]] bool settling() const { return unsettled_samples_left_ > 0; }
+  // Rebuilds the signal state (filters, pseudo-integrators, window,
+  // standstill) from `history`: this device's earlier samples from
+  // elsewhere (the sensor bridge), oldest first. The history is replayed up
+  // to the newest sample this pipeline has had, then the few held samples
+  // (kRecentInputs at most) that came after the history's end; the state is
+  // then what a pipeline that had stepped through those samples would have,
+  // settling included, so "not valid before restart_settle_s of walking"
+  // holds as before. Calibration, online calibration, counters and the
+  // mounting check are kept. Returns the samples replayed: 0 when not
+  // settling() or when the history does not reach the held samples
+  // (nothing changed then).
+  std::size_t warm_start(std::span<const DeviceInput> history);
+  static constexpr std::size_t kRecentInputs = 64;
+
   void set_calibration(const signal::NormalizationStats& stats);
   // Starts accumulating a new normalisation from the walking that follows;
   // readiness is Calibrating until it completes.
@@ -110,6 +128,16 @@ class DevicePipeline {
   [[nodiscard]] const std::string& calibration_error() const { return calibration_error_; }
 
  private:
+  // What one sample did to the signal state: the part of step() that
+  // warm_start() replays.
+  struct SignalStep {
+    bool duplicate = false;
+    bool usable = false;  // finite, within the sensor's range, not flagged
+    signal::PreprocessStatus status = signal::PreprocessStatus::WindowFilling;
+    bool standing = false;
+  };
+  SignalStep advance(const DeviceInput& input, DeviceCounters& counters, DeviceStepResult& result);
+  void remember(const DeviceInput& input);
   signal::PreprocessStatus feed(const signal::SagittalSample& sample);
   void bridge_gap(const signal::SagittalSample& next, std::uint32_t missing);
   void accumulate_calibration(bool standing, DeviceStepResult& result);
@@ -132,6 +160,10 @@ class DevicePipeline {
   std::size_t unsettled_samples_left_;  // after a (re)start, before the features can be trusted
   DeviceCounters counters_;
   std::string calibration_error_;
+  // The newest inputs, a ring: what warm_start() adds to a history that ends before them.
+  std::array<DeviceInput, kRecentInputs> recent_{};
+  std::size_t recent_count_ = 0;
+  std::size_t recent_next_ = 0;
 };
 
 }  // namespace gaitdds::core::online

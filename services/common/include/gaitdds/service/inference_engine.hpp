@@ -36,12 +36,16 @@ struct InferenceStep {
   std::span<const float> outputs;
   // An online calibration finished with this sample: publish it.
   std::optional<core::io::DeviceCalibration> completed_calibration;
+  // The device's features cannot be trusted yet (a start, restart or long
+  // gap): its recent samples from the bridge would settle it at once.
+  bool wants_history = false;
 };
 
 // Totals over every device, for gait/status.
 struct InferenceTotals {
   std::uint64_t rejected_samples = 0;  // unknown devices, invalid values, duplicates
   std::uint64_t sequence_gaps = 0;
+  std::uint64_t warm_starts = 0;  // devices settled from the bridge's history
 };
 
 // The estimator's and the classifier's work without DDS: per device a
@@ -64,6 +68,12 @@ class InferenceEngine {
   // A calibration another service published on gait/calibration. Returns
   // true when the device now uses it.
   bool adopt_published_calibration(const std::string& device_id, const core::io::DeviceCalibration& calibration);
+  // The device's samples from before this engine's start or its last long
+  // gap (the bridge's gait/imu_history), oldest first: replayed through its
+  // filters without answers (DevicePipeline::warm_start). Returns the
+  // number replayed, 0 when not needed or when they do not reach the
+  // device's newest samples.
+  std::size_t warm_start(const std::string& device_id, std::span<const InferenceInput> history);
   // The subject's mode button: online calibration uses level walking only.
   void set_mode_label(const std::string& device_id, bool level_walking);
 
@@ -86,6 +96,7 @@ class InferenceEngine {
   CalibrationPolicy calibration_;
   std::map<std::string, core::online::DevicePipeline> devices_;
   std::uint64_t unknown_device_samples_ = 0;
+  std::uint64_t warm_starts_ = 0;
   ServiceWarnings warnings_;
   RateLimitedLog unknown_device_log_, gap_log_, fault_log_;
 };

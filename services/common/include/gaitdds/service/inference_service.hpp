@@ -8,10 +8,12 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "gaitdds/service/calibration_sync.hpp"
 #include "gaitdds/service/dds_session.hpp"
 #include "gaitdds/service/estimate_vetting.hpp"
+#include "gaitdds/service/history_request_pacer.hpp"
 #include "gaitdds/service/host_clock.hpp"
 #include "gaitdds/service/inference_config.hpp"
 #include "gaitdds/service/inference_engine.hpp"
@@ -26,6 +28,12 @@ namespace gaitdds::service {
 
 // The sample's sagittal channels as the engine takes them (docs/topics.md).
 [[nodiscard]] InferenceInput to_inference_input(const msg::ImuSample& sample);
+// A gait/imu_history in the engine's terms, oldest first.
+[[nodiscard]] std::vector<InferenceInput> to_inference_inputs(const msg::ImuHistory& history);
+// "Send me your recent samples of this device", from `requester`.
+[[nodiscard]] msg::ImuHistoryRequest history_request(const msg::ImuSample& newest, const char* requester);
+// How often a settling device asks again when no usable history came.
+inline constexpr std::int64_t kHistoryRequestRetryNs = 200'000'000;
 // The engine the configuration asks for: its devices, pipeline and calibration.
 [[nodiscard]] InferenceEngine make_inference_engine(const InferenceServiceConfig& config, core::model::Model model);
 // gait/status of the estimator or the classifier; takes the latest warning.
@@ -85,6 +93,11 @@ class InferenceService {
                            {.on_sample = [this](const msg::ModeLabel& l, const fdds::SampleInfo&) { on_label(l); },
                             .on_deadline_missed = {},
                             .on_writer_change = {}}),
+        history_request_writer_(session_, topics::kImuHistoryRequest, profiles::kHistoryRequestWriter),
+        history_reader_(session_, topics::kImuHistory, profiles::kHistoryReader,
+                        {.on_sample = [this](const msg::ImuHistory& h, const fdds::SampleInfo&) { on_history(h); },
+                         .on_deadline_missed = {},
+                         .on_writer_change = {}}),
         status_(
             session_, Output::kServiceName, engine_.model().model_id, [this] { return snapshot(); },
             config.common.status_period) {
@@ -131,6 +144,20 @@ class InferenceService {
     if (step.completed_calibration && calibration_writer_) {
       calibration_writer_->write(to_message(input.device_id, *step.completed_calibration));
     }
+    if (step.wants_history && history_requests_.due(input.device_id, received_ns)) {
+      history_request_writer_.write(history_request(sample, Output::kServiceName));
+    }
+  }
+
+  void on_history(const msg::ImuHistory& history) {
+    const std::vector<InferenceInput> inputs = to_inference_inputs(history);
+    std::lock_guard lock(mutex_);
+    if (inputs.size() != history.samples().size()) {
+      engine_.warnings().warn(history_log_, history.device_id().to_string() +
+                                                ": ignored a gait/imu_history holding other devices' samples");
+      return;
+    }
+    engine_.warm_start(history.device_id().to_string(), inputs);
   }
 
   void on_calibration(const msg::Calibration& message, const fdds::SampleInfo& info) {
@@ -167,11 +194,13 @@ class InferenceService {
   EstimateVetting vetting_;
   RateLimitedLog calibration_log_;
   RateLimitedLog implausible_log_;
+  RateLimitedLog history_log_;
   std::atomic<std::uint64_t> samples_in_{0};
   std::atomic<std::uint64_t> input_deadline_misses_{0};
   LatencyWindow latency_;
   std::string calibration_source_;          // the service whose gait/calibration is followed
   std::uint64_t calibrations_refused_ = 0;  // from anyone else
+  HistoryRequestPacer history_requests_{kHistoryRequestRetryNs};
 
   DdsSession session_;
   TypedWriter<Estimate, typename Output::PubSubType> estimate_writer_;
@@ -182,6 +211,8 @@ class InferenceService {
   TypedReader<msg::ImuSample, msg::ImuSamplePubSubType> imu_reader_;
   TypedReader<msg::Calibration, msg::CalibrationPubSubType> calibration_reader_;
   TypedReader<msg::ModeLabel, msg::ModeLabelPubSubType> mode_label_reader_;
+  TypedWriter<msg::ImuHistoryRequest, msg::ImuHistoryRequestPubSubType> history_request_writer_;
+  TypedReader<msg::ImuHistory, msg::ImuHistoryPubSubType> history_reader_;
   StatusReporter status_;
 };
 

@@ -12,6 +12,8 @@ inline constexpr const char* kPhase = "gait/phase";
 inline constexpr const char* kMode = "gait/mode";
 inline constexpr const char* kCalibration = "gait/calibration";
 inline constexpr const char* kStatus = "gait/status";
+inline constexpr const char* kImuHistoryRequest = "gait/imu_history_request";
+inline constexpr const char* kImuHistory = "gait/imu_history";
 }  // namespace topics
 
 namespace profiles {
@@ -27,6 +29,10 @@ inline constexpr const char* kRecorderReader = "recorder_reader";
 inline constexpr const char* kRecorderLatchedReader = "recorder_latched_reader";
 inline constexpr const char* kReplayWriter = "replay_writer";
 inline constexpr const char* kLiveViewReader = "live_view_reader";
+inline constexpr const char* kHistoryRequestWriter = "history_request_writer";
+inline constexpr const char* kHistoryRequestReader = "history_request_reader";
+inline constexpr const char* kHistoryWriter = "history_writer";
+inline constexpr const char* kHistoryReader = "history_reader";
 }  // namespace profiles
 
 }  // namespace gaitdds::service

@@ -44,6 +44,12 @@ inline constexpr std::chrono::milliseconds kMaxWatchdogPeriod{5};  // 1 sample
 // estimates no controller should act on. Checked when the bridge starts.
 inline constexpr std::chrono::milliseconds kMaxLifespan{50};  // 10 samples
 
+// A settling estimator needs restart_settle_s (3 s) of walking; a little more
+// covers the request's round trip. Longer histories rebuild the filters more
+// exactly (docs/reliability.md), up to the message's 4000 samples.
+inline constexpr double kDefaultImuHistoryS = 4.0;
+inline constexpr double kMaxImuHistoryS = 20.0;
+
 struct DownlinkTiming {
   std::chrono::milliseconds deadline{10};        // no new estimate for this long → invalid
   std::chrono::milliseconds max_age{30};         // source sample older than this when the estimate arrives → invalid
@@ -60,6 +66,11 @@ struct BridgeConfig {
   std::vector<DeviceConfig> devices;
   DownlinkTiming downlink;
   core::online::EstimateBounds estimate_bounds;  // the gate's own check of every estimate marked valid
+  // How much of each device's gait/imu is kept for gait/imu_history (0: none).
+  double imu_history_s = kDefaultImuHistoryS;
+
+  // imu_history_s in samples at the models' rate.
+  [[nodiscard]] std::size_t imu_history_samples() const;
 
   [[nodiscard]] const DeviceConfig* device_by_index(std::uint8_t index) const;
   [[nodiscard]] const DeviceConfig* device_by_id(const std::string& id) const;

@@ -15,6 +15,7 @@
 #include "gaitdds/sensor_bridge/bridge_config.hpp"
 #include "gaitdds/sensor_bridge/downlink_gate.hpp"
 #include "gaitdds/sensor_bridge/estimate_writers.hpp"
+#include "gaitdds/sensor_bridge/imu_history_store.hpp"
 #include "gaitdds/sensor_bridge/press_placement.hpp"
 #include "gaitdds/sensor_bridge/uplink_checker.hpp"
 #include "gaitdds/service/latency_window.hpp"
@@ -40,6 +41,7 @@ struct BridgeCounters {
   std::atomic<std::uint64_t> downlink_valid{0};
   std::atomic<std::uint64_t> downlink_invalid{0};
   std::atomic<std::uint64_t> downlink_write_failures{0};
+  std::atomic<std::uint64_t> histories_sent{0};  // answers on gait/imu_history
 };
 
 // The bridge between the prosthesis MCU and DDS: frames from the link →
@@ -73,6 +75,7 @@ class SensorBridge {
   void handle(const mcu_link::FootForceMessage& m);
   void handle(const mcu_link::ModeButtonMessage& m);
   void handle(const mcu_link::EstimateMessage& m);
+  void on_history_request(const msg::ImuHistoryRequest& request);
   void on_phase(const msg::GaitPhaseEstimate& estimate, const service::fdds::SampleInfo& info);
   void on_mode(const msg::ModeEstimate& estimate, const service::fdds::SampleInfo& info);
   // Under mutex_: a rate-limited warning naming the checks an estimate failed.
@@ -111,7 +114,7 @@ class SensorBridge {
   EstimateWriters mode_writers_;
   service::ServiceWarnings warnings_;
   service::RateLimitedLog decode_log_, sequence_log_, device_log_, value_log_, check_log_, rate_log_, intruder_log_,
-      foreign_log_;
+      foreign_log_, history_log_;
 
   service::DdsSession session_;
   service::TypedWriter<msg::ImuSample, msg::ImuSamplePubSubType> imu_writer_;
@@ -119,6 +122,12 @@ class SensorBridge {
   service::TypedWriter<msg::ModeLabel, msg::ModeLabelPubSubType> label_writer_;
   service::TypedReader<msg::GaitPhaseEstimate, msg::GaitPhaseEstimatePubSubType> phase_reader_;
   service::TypedReader<msg::ModeEstimate, msg::ModeEstimatePubSubType> mode_reader_;
+  // Without a history (imu_history_s: 0) neither exists: requests go unanswered.
+  std::unique_ptr<ImuHistoryStore> history_;
+  using HistoryWriter = service::TypedWriter<msg::ImuHistory, msg::ImuHistoryPubSubType>;
+  using HistoryRequestReader = service::TypedReader<msg::ImuHistoryRequest, msg::ImuHistoryRequestPubSubType>;
+  std::unique_ptr<HistoryWriter> history_writer_;
+  std::unique_ptr<HistoryRequestReader> history_request_reader_;
   std::atomic<bool> stopping_{false};
   std::thread watchdog_;
   service::StatusReporter status_;
