@@ -22,6 +22,11 @@ devices:
     acc_range_g: 16
     gyro_range_dps: 2000
 
+# Each device's last 4 s of gait/imu, for an estimator or classifier that
+# restarts or lost its input: it rebuilds its filters from them instead of
+# waiting 3 s of walking (docs/reliability.md). 0 = keep none; at most 20.
+imu_history_s: 4
+
 downlink:
   deadline_ms: 10          # two sample periods without a new estimate → invalid
   max_age_ms: 30           # an estimate whose sample is older than this is never valid

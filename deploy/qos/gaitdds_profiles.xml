@@ -118,7 +118,7 @@
     <!-- gait/imu_history_request and gait/imu_history: a settling estimator or classifier asks the
          bridge for a device's recent samples (docs/reliability.md). Volatile: an answer is for whoever
          asks now, and the asker repeats its request until it settles. A history of up to 4000 samples
-         is up to 560 kB: sent asynchronously in fragments, memory as large as the message rather than
+         is up to 448 kB: sent asynchronously in fragments, memory as large as the message rather than
          the type's bound, and a lost fragment repaired within 20 ms rather than the 3 s default. -->
     <data_writer profile_name="history_request_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>

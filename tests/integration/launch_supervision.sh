@@ -36,8 +36,10 @@ kill_service() {  # NAME: SIGKILL its process (the one started from this test's 
 start mcu_sim "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1.5 --linger-s 0.5 \
   --print-every-s 4 --downlink-log "$WORK/downlink.csv"
 sleep 8
+estimator_killed_ms=$(monotonic_ms)
 kill_service estimator
 sleep 8
+classifier_killed_ms=$(monotonic_ms)
 kill_service classifier
 sleep 6
 kill_service recorder
@@ -61,12 +63,11 @@ done
 echo "PASS: the launcher restarted each killed service alone; SIGTERM stopped all, exit 0"
 
 # Measured from the last valid answer before each outage (at most one sample
-# period before the kill); an outage after a kill lasts seconds (restart and
-# settling), so stretches under 1 s are a loaded machine's stalls, not kills.
-outage=0
+# period before the kill): the first stretch of more than 100 ms without a
+# valid answer from the moment of the kill on.
 for service in estimator classifier; do
-  outage=$((outage + 1))
-  read -r last_valid first_invalid next_valid <<< "$(downlink_outage "$WORK/downlink.csv" $outage 1000)"
+  killed_ms_var=${service}_killed_ms
+  read -r last_valid first_invalid next_valid <<< "$(downlink_outage "$WORK/downlink.csv" 1 100 "${!killed_ms_var}")"
   detection_ms=$(awk -v a="$last_valid" -v b="$first_invalid" 'BEGIN { printf "%.1f", b - a }')
   resume_ms=$(awk -v a="$last_valid" -v r="$next_valid" 'BEGIN { printf "%.0f", r - a }')
   echo "$service killed: last valid → first invalid ${detection_ms} ms (limit 20); valid again after" \

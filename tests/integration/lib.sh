@@ -102,18 +102,20 @@ check_against_batch() {
     --min-valid $((sent - $2 - sent / 200)) || fail "the downlink differs from the offline pipeline"
 }
 
-# downlink_outage DOWNLINK_CSV [N [MIN_MS]] → "LAST_VALID FIRST_INVALID
-# NEXT_VALID" in ms of the receive clock: the Nth (default first) stretch of
-# more than MIN_MS (default 100) between two valid answers once walking (200
-# valid answers in; the standing start has gaps), the first frame after its
-# start that says invalid, and the valid answer that ends it (-1: never valid
-# again). A MIN_MS of seconds skips the short stalls of a loaded machine.
+# downlink_outage DOWNLINK_CSV [N [MIN_MS [AFTER_MS]]] → "LAST_VALID
+# FIRST_INVALID NEXT_VALID" in ms of the receive clock (CLOCK_MONOTONIC): the
+# Nth (default first) stretch of more than MIN_MS (default 100) between two
+# valid answers once walking (200 valid answers in; the standing start has
+# gaps) that begins at AFTER_MS (monotonic_ms before a fault) or later, the
+# first frame after its start that says invalid, and the valid answer that
+# ends it (-1: never valid again).
+monotonic_ms() { python3 -c 'import time; print(time.monotonic_ns() / 1e6)'; }
 downlink_outage() {
-  awk -F, -v wanted="${2:-1}" -v min_ms="${3:-100}" '
+  awk -F, -v wanted="${2:-1}" -v min_ms="${3:-100}" -v after_ms="${4:-0}" '
     NR > 1 {
       t = $1 / 1e6
       if ($3 == 1) {
-        if (!found && valid > 200 && t - prev > min_ms && ++seen == wanted) {
+        if (!found && valid > 200 && prev >= after_ms - 50 && t - prev > min_ms && ++seen == wanted) {
           found = 1; start = prev; flagged = inv; resumed = t
         }
         prev = t; inv = -1; valid++

@@ -80,6 +80,11 @@ class InferenceService {
             engine_.calibration().publishes()
                 ? std::make_unique<CalibrationWriter>(session_, topics::kCalibration, profiles::kLatchedWriter)
                 : nullptr),
+        history_request_writer_(session_, topics::kImuHistoryRequest, profiles::kHistoryRequestWriter),
+        history_reader_(session_, topics::kImuHistory, profiles::kHistoryReader,
+                        {.on_sample = [this](const msg::ImuHistory& h, const fdds::SampleInfo&) { on_history(h); },
+                         .on_deadline_missed = {},
+                         .on_writer_change = {}}),
         imu_reader_(session_, topics::kImu, profiles::kImuReader,
                     {.on_sample = [this](const msg::ImuSample& s, const fdds::SampleInfo&) { on_imu(s); },
                      .on_deadline_missed = [this](const fdds::InstanceHandle_t&) { ++input_deadline_misses_; },
@@ -93,11 +98,6 @@ class InferenceService {
                            {.on_sample = [this](const msg::ModeLabel& l, const fdds::SampleInfo&) { on_label(l); },
                             .on_deadline_missed = {},
                             .on_writer_change = {}}),
-        history_request_writer_(session_, topics::kImuHistoryRequest, profiles::kHistoryRequestWriter),
-        history_reader_(session_, topics::kImuHistory, profiles::kHistoryReader,
-                        {.on_sample = [this](const msg::ImuHistory& h, const fdds::SampleInfo&) { on_history(h); },
-                         .on_deadline_missed = {},
-                         .on_writer_change = {}}),
         status_(
             session_, Output::kServiceName, engine_.model().model_id, [this] { return snapshot(); },
             config.common.status_period) {
@@ -208,11 +208,12 @@ class InferenceService {
   // DDS Security permissions do not allow one.
   using CalibrationWriter = TypedWriter<msg::Calibration, msg::CalibrationPubSubType>;
   std::unique_ptr<CalibrationWriter> calibration_writer_;
+  // Before imu_reader_: its listener may write a request while the constructor still runs.
+  TypedWriter<msg::ImuHistoryRequest, msg::ImuHistoryRequestPubSubType> history_request_writer_;
+  TypedReader<msg::ImuHistory, msg::ImuHistoryPubSubType> history_reader_;
   TypedReader<msg::ImuSample, msg::ImuSamplePubSubType> imu_reader_;
   TypedReader<msg::Calibration, msg::CalibrationPubSubType> calibration_reader_;
   TypedReader<msg::ModeLabel, msg::ModeLabelPubSubType> mode_label_reader_;
-  TypedWriter<msg::ImuHistoryRequest, msg::ImuHistoryRequestPubSubType> history_request_writer_;
-  TypedReader<msg::ImuHistory, msg::ImuHistoryPubSubType> history_reader_;
   StatusReporter status_;
 };
 
