@@ -162,7 +162,7 @@ set(integration_tests streaming_equals_batch estimator_restart bridge_faults ser
 # slower, leaves them out (it would test the VM's timing, not more code).
 if(NOT GAITDDS_SANITIZE)
   list(APPEND integration_tests launch_supervision link_cut discovery_server other_dds_apps security_forgery
-                                bridge_second_line security_capture security_interop)
+                                bridge_second_line security_capture security_interop lossy_network)
 endif()
 foreach(test ${integration_tests})
   add_test(NAME integration.${test}

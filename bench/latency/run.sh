@@ -3,7 +3,8 @@
 # round trip measured in the same run (docs: README "End-to-end latency").
 #
 #   bench/latency/run.sh [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P]
-#                        [--secure [--protection KIND] | --live-view [--no-page]] [--work DIR]
+#                        [--secure [--protection KIND] | --live-view [--no-page] | --against-profiles FILE]
+#                        [--work DIR]
 #
 # 0. Floor: gait-udp-floor ping (bridge side) sends a 64-byte UDP datagram
 #    every 5 ms to gait-udp-floor echo (companion side), which sends it back
@@ -32,7 +33,10 @@
 # companion side) with a Foxglove client subscribed to every channel and the
 # page open in headless Chromium (tests/live_view/watch.mjs; --no-page: the
 # client only, as when the browser runs on another computer), and prints the
-# ratios and the live view's CPU and memory. Prints one table per mode; the
+# ratios and the live view's CPU and memory. --against-profiles FILE measures
+# 0.-2. twice in the same run, with the shipped deploy/qos/gaitdds_profiles.xml
+# and then with every process on FILE (another QoS choice), and prints the
+# ratios. Prints one table per mode; the
 # raw logs stay in --work.
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/../.." && pwd)
@@ -54,8 +58,9 @@ while [[ $# -gt 0 ]]; do
     --protection) PROTECTION=$2; shift 2 ;;
     --live-view) MODES=(open watched); shift ;;
     --no-page) WATCH_ARGS=(--no-page); shift ;;
+    --against-profiles) MODES=(open profiles); AGAINST_PROFILES=$(realpath "$2"); shift 2 ;;
     --work) WORK=$2; shift 2 ;;
-    *) echo "usage: $0 [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--secure [--protection KIND] | --live-view [--no-page]] [--work DIR]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--secure [--protection KIND] | --live-view [--no-page] | --against-profiles FILE] [--work DIR]" >&2; exit 2 ;;
   esac
 done
 [[ $SECONDS_TO_RUN =~ ^[0-9]+$ && $SECONDS_TO_RUN -ge 10 ]] || { echo "run.sh: --seconds must be an integer >= 10" >&2; exit 2; }
@@ -149,9 +154,11 @@ compute_us=$("$BUILD_DIR/bench/bench_inference" --benchmark_filter='BM_FeaturesA
 # measure MODE: 1. and 2. of the header, open or secure; prints its table.
 measure() {
   local mode=$1
-  local security=() latency_security=()
+  local security=() latency_security=() profiles=$PROFILES
+  [[ $mode != profiles ]] || profiles=$AGAINST_PROFILES
+  security=(--profiles-file "$profiles")
   if [[ $mode == secure ]]; then
-    security=(--security-dir "$WORK/identities" --participant-profile gaitdds_participant_secure)
+    security+=(--security-dir "$WORK/identities" --participant-profile gaitdds_participant_secure)
     latency_security=(--security-dir "$WORK/identities")
   fi
   echo "== $mode: floor, plain UDP round trip, ${SECONDS_TO_RUN} s at 200 Hz"
@@ -164,11 +171,11 @@ measure() {
   floor=$(grep '^floor:' "$WORK/udp-ping.log")
 
   echo "== $mode: reference, bare Fast DDS round trip, ${SECONDS_TO_RUN} s at 200 Hz"
-  start echo_phase companion "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" "${latency_security[@]}" echo --reply phase
-  start echo_mode companion "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" "${latency_security[@]}" echo --reply mode
+  start echo_phase companion "$LATENCY" --profiles-file "$profiles" --domain "$DOMAIN" "${latency_security[@]}" echo --reply phase
+  start echo_mode companion "$LATENCY" --profiles-file "$profiles" --domain "$DOMAIN" "${latency_security[@]}" echo --reply mode
   wait_for_log echo_phase answering
   wait_for_log echo_mode answering
-  "${bridge_side[@]}" "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" "${latency_security[@]}" ping \
+  "${bridge_side[@]}" "$LATENCY" --profiles-file "$profiles" --domain "$DOMAIN" "${latency_security[@]}" ping \
     --seconds "$SECONDS_TO_RUN" > "$WORK/ping.log" 2>&1 || { cat "$WORK/ping.log"; exit 1; }
   stop PID_echo_phase
   stop PID_echo_mode
@@ -202,7 +209,7 @@ measure() {
       "${WATCH_ARGS[@]}"
     wait_for_log watcher "watching:"
   fi
-  start status bridge "$LATENCY" --profiles-file "$PROFILES" --domain "$DOMAIN" "${latency_security[@]}" status \
+  start status bridge "$LATENCY" --profiles-file "$profiles" --domain "$DOMAIN" "${latency_security[@]}" status \
     --seconds "$SECONDS_TO_RUN"
   wait "$PID_status" || true
   local rss="" cpu=""

@@ -85,7 +85,10 @@
       </rtps>
     </participant>
 
-    <!-- gait/imu: sensor bridge → estimator, classifier, recorder. 200 Hz per device. -->
+    <!-- gait/imu: sensor bridge → estimator, classifier, recorder. 200 Hz per device.
+         Heartbeats every sample period: a datagram lost on the network is repaired 5-10 ms later,
+         while its answer can still be on time, instead of after Fast DDS's 3 s default, which held
+         every later sample back behind the lost one (docs/reliability.md, lossy networks). -->
     <data_writer profile_name="imu_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
       <qos>
@@ -100,6 +103,7 @@
         </liveliness>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="imu_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
@@ -161,7 +165,8 @@
     <!-- gait/phase and gait/mode: estimator / classifier → sensor bridge (downlink) and others.
          Reliable so that the recorder and the downlink see every estimate on a healthy link
          (KEEP_LAST: a slow reader never blocks the writer); lifespan 50 ms: an estimate older
-         than that is removed before anyone reads it, repaired or not. -->
+         than that is removed before anyone reads it, repaired or not. Heartbeats every 5 ms, as
+         gait/imu's. -->
     <data_writer profile_name="estimate_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
       <qos>
@@ -177,6 +182,7 @@
         </liveliness>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="estimate_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
@@ -249,8 +255,9 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
-    <!-- gait-replay: like imu_writer, with heartbeats every 5 ms so that readers acknowledge at once
-         and "as fast as the readers acknowledge" replays thousands of samples per second. -->
+    <!-- gait-replay: like imu_writer (heartbeats every 5 ms, so that readers acknowledge at once and
+         "as fast as the readers acknowledge" replays thousands of samples per second), with a deeper
+         history for its bursts. -->
     <data_writer profile_name="replay_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
       <qos>

@@ -109,6 +109,7 @@ check_against_batch() {
 # gaps) that begins at AFTER_MS (monotonic_ms before a fault) or later, the
 # first frame after its start that says invalid, and the valid answer that
 # ends it (-1: never valid again).
+monotonic_ns() { python3 -c 'import time; print(time.monotonic_ns())'; }
 monotonic_ms() { python3 -c 'import time; print(time.monotonic_ns() / 1e6)'; }
 downlink_outage() {
   awk -F, -v wanted="${2:-1}" -v min_ms="${3:-100}" -v after_ms="${4:-0}" '

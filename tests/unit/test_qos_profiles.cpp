@@ -64,6 +64,9 @@ TEST_F(QosProfiles, LatencyCriticalTopicsHaveTwoPeriodDeadlinesAndFastLiveliness
     EXPECT_LE(seconds(qos.liveliness().lease_duration), 0.100);
     EXPECT_LT(seconds(qos.liveliness().announcement_period), seconds(qos.liveliness().lease_duration));
     EXPECT_EQ(qos.publish_mode().kind, fdds::SYNCHRONOUS_PUBLISH_MODE);
+    // A lost datagram is repaired within a sample period or two, not after
+    // the 3 s default: on a lossy link it then still arrives within max_age.
+    EXPECT_LE(seconds(qos.reliable_writer_qos().times.heartbeatPeriod), 0.005);
   }
   for (const char* profile : {profiles::kImuReader, profiles::kEstimateReader}) {
     SCOPED_TRACE(profile);
