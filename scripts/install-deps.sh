@@ -15,7 +15,7 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libcli11-dev
   libwebsocketpp-dev libasio-dev nlohmann-json3-dev chromium
-  openssl libssl-dev tcpdump nftables
+  openssl libssl-dev tcpdump nftables faketime
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-scipy
 )

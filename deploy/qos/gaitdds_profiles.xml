@@ -198,6 +198,23 @@
         </liveliness>
       </qos>
     </data_reader>
+    <!-- The sensor bridge's gait/phase and gait/mode readers: estimate_reader without a lifespan.
+         A reader's lifespan compares the writer's wall clock (the sample's source timestamp) with its
+         own, so a companion whose clock is behind the bridge's would have every estimate dropped;
+         the bridge judges an answer's age on its own monotonic clock instead (downlink.max_age_ms). -->
+    <data_reader profile_name="downlink_reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration>
+        </liveliness>
+      </qos>
+    </data_reader>
 
     <!-- gait/contact and gait/mode_label: for labelling and recording, not for control. -->
     <data_writer profile_name="label_writer">

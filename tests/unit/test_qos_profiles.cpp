@@ -87,6 +87,16 @@ TEST_F(QosProfiles, EstimatesHaveALifespanAndStateReachesLateJoiners) {
   EXPECT_GE(recorder.history().depth, 1000);
 }
 
+TEST_F(QosProfiles, TheBridgesEstimateReadersHaveNoLifespanWhichWouldCompareTwoHostsClocks) {
+  EXPECT_EQ(reader_qos(session_->subscriber(), profiles::kDownlinkReader).lifespan().duration,
+            eprosima::fastrtps::c_TimeInfinite);
+  EXPECT_DOUBLE_EQ(seconds(reader_qos(session_->subscriber(), profiles::kEstimateReader).lifespan().duration), 0.050);
+  const fdds::DataReaderQos downlink = reader_qos(session_->subscriber(), profiles::kDownlinkReader);
+  EXPECT_EQ(downlink.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_DOUBLE_EQ(seconds(downlink.deadline().period), 0.010);
+  EXPECT_LE(seconds(downlink.liveliness().lease_duration), 0.100);
+}
+
 TEST_F(QosProfiles, HistoryRequestsAndAnswersAreReliableAndTheLargeAnswerIsSentInFragments) {
   for (const char* profile : {profiles::kHistoryRequestWriter, profiles::kHistoryWriter}) {
     SCOPED_TRACE(profile);

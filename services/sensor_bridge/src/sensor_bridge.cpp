@@ -43,17 +43,18 @@ void check_estimate_lifespans(service::DdsSession& session, const std::string& p
   service::fdds::DataReaderQos reader;
   if (session.publisher().get_datawriter_qos_from_profile(profiles::kEstimateWriter, writer) !=
           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK ||
-      session.subscriber().get_datareader_qos_from_profile(profiles::kEstimateReader, reader) !=
+      session.subscriber().get_datareader_qos_from_profile(profiles::kDownlinkReader, reader) !=
           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
     throw service::StartupError(profiles_file + ": no " + profiles::kEstimateWriter + " or " +
-                                profiles::kEstimateReader + " profile");
+                                profiles::kDownlinkReader + " profile");
   }
-  for (const std::optional<std::string>& problem :
-       {lifespan_problem(profiles::kEstimateWriter, writer.lifespan().duration, max_age),
-        lifespan_problem(profiles::kEstimateReader, reader.lifespan().duration, max_age)}) {
-    if (problem) {
-      throw service::StartupError(profiles_file + ": " + *problem);
-    }
+  if (const auto problem = lifespan_problem(profiles::kEstimateWriter, writer.lifespan().duration, max_age)) {
+    throw service::StartupError(profiles_file + ": " + *problem);
+  }
+  if (reader.lifespan().duration != eprosima::fastrtps::c_TimeInfinite) {
+    throw service::StartupError(profiles_file + ": " + profiles::kDownlinkReader +
+                                " lifespan: must be infinite (a reader's lifespan compares the companion's wall "
+                                "clock with the bridge's; downlink.max_age_ms judges age on the bridge's own)");
   }
 }
 
@@ -88,12 +89,12 @@ SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLi
       contact_writer_(session_, topics::kContact, profiles::kLabelWriter),
       label_writer_(session_, topics::kModeLabel, profiles::kLabelWriter),
       phase_reader_(
-          session_, topics::kPhase, profiles::kEstimateReader,
+          session_, topics::kPhase, profiles::kDownlinkReader,
           {.on_sample = [this](const msg::GaitPhaseEstimate& e, const service::fdds::SampleInfo& i) { on_phase(e, i); },
            .on_deadline_missed = {},
            .on_writer_change = [this](const service::WriterChange& c) { on_writer_change(EstimateTopic::Phase, c); }}),
       mode_reader_(
-          session_, topics::kMode, profiles::kEstimateReader,
+          session_, topics::kMode, profiles::kDownlinkReader,
           {.on_sample = [this](const msg::ModeEstimate& e, const service::fdds::SampleInfo& i) { on_mode(e, i); },
            .on_deadline_missed = {},
            .on_writer_change = [this](const service::WriterChange& c) { on_writer_change(EstimateTopic::Mode, c); }}),

@@ -21,6 +21,7 @@ inline constexpr const char* kImuWriter = "imu_writer";
 inline constexpr const char* kImuReader = "imu_reader";
 inline constexpr const char* kEstimateWriter = "estimate_writer";
 inline constexpr const char* kEstimateReader = "estimate_reader";
+inline constexpr const char* kDownlinkReader = "downlink_reader";
 inline constexpr const char* kLabelWriter = "label_writer";
 inline constexpr const char* kLabelReader = "label_reader";
 inline constexpr const char* kLatchedWriter = "latched_writer";

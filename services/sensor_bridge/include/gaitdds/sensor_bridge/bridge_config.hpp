@@ -38,10 +38,12 @@ inline constexpr std::chrono::milliseconds kMaxDeadline{50};       // 10 samples
 inline constexpr std::chrono::milliseconds kMaxAge{50};            // 10 samples
 inline constexpr std::chrono::milliseconds kMaxInvalidRepeat{20};  // 4 samples
 inline constexpr std::chrono::milliseconds kMaxWatchdogPeriod{5};  // 1 sample
-// The estimates' QoS lifespan (estimate_writer and estimate_reader profiles)
-// must lie in [downlink.max_age_ms, kMaxLifespan]: shorter, DDS would drop
-// answers the gate still accepts; longer, other subscribers could read
-// estimates no controller should act on. Checked when the bridge starts.
+// The estimates' QoS lifespan (estimate_writer profile) must lie in
+// [downlink.max_age_ms, kMaxLifespan]: shorter, the writer would no longer
+// repair answers the gate still accepts; longer, subscribers with the
+// estimate_reader profile could read estimates no controller should act on.
+// The bridge's own readers (downlink_reader) have none: the gate judges age
+// on the bridge's clock. Checked when the bridge starts.
 inline constexpr std::chrono::milliseconds kMaxLifespan{50};  // 10 samples
 
 // A settling estimator needs restart_settle_s (3 s) of walking; a little more
