@@ -21,6 +21,8 @@
       </transport_descriptor>
     </transport_descriptors>
 
+    <!-- Every writer and reader takes up to 512 instances (devices, or services on gait/status):
+         Fast DDS's default of 10 silently drops the samples of an eleventh device. -->
     <!-- Participants: a dead host is dropped after 1 s instead of the 20 s default. -->
     <participant profile_name="gaitdds_participant" is_default_profile="true">
       <rtps>
@@ -90,7 +92,8 @@
          while its answer can still be on time, instead of after Fast DDS's 3 s default, which held
          every later sample back behind the lost one (docs/reliability.md, lossy networks). -->
     <data_writer profile_name="imu_writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos><max_samples>8192</max_samples><max_instances>512</max_instances><max_samples_per_instance>16</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -106,7 +109,8 @@
       <times><heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="imu_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos><max_samples>8192</max_samples><max_instances>512</max_instances><max_samples_per_instance>16</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -125,7 +129,8 @@
          is up to 448 kB: sent asynchronously in fragments, memory as large as the message rather than
          the type's bound, and a lost fragment repaired within 20 ms rather than the 3 s default. -->
     <data_writer profile_name="history_request_writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+        <resourceLimitsQos><max_samples>4096</max_samples><max_instances>512</max_instances><max_samples_per_instance>8</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -134,7 +139,8 @@
       </qos>
     </data_writer>
     <data_reader profile_name="history_request_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+        <resourceLimitsQos><max_samples>4096</max_samples><max_instances>512</max_instances><max_samples_per_instance>8</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -142,7 +148,8 @@
       </qos>
     </data_reader>
     <data_writer profile_name="history_writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>512</max_samples><max_instances>512</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -153,7 +160,8 @@
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="history_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>512</max_samples><max_instances>512</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -168,7 +176,8 @@
          than that is removed before anyone reads it, repaired or not. Heartbeats every 5 ms, as
          gait/imu's. -->
     <data_writer profile_name="estimate_writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>512</max_instances><max_samples_per_instance>4</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -185,7 +194,8 @@
       <times><heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="estimate_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>512</max_instances><max_samples_per_instance>4</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -203,7 +213,8 @@
          own, so a companion whose clock is behind the bridge's would have every estimate dropped;
          the bridge judges an answer's age on its own monotonic clock instead (downlink.max_age_ms). -->
     <data_reader profile_name="downlink_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>512</max_instances><max_samples_per_instance>4</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -218,7 +229,8 @@
 
     <!-- gait/contact and gait/mode_label: for labelling and recording, not for control. -->
     <data_writer profile_name="label_writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <resourceLimitsQos><max_samples>32768</max_samples><max_instances>512</max_instances><max_samples_per_instance>64</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -227,7 +239,8 @@
       </qos>
     </data_writer>
     <data_reader profile_name="label_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <resourceLimitsQos><max_samples>32768</max_samples><max_instances>512</max_instances><max_samples_per_instance>64</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -237,7 +250,8 @@
 
     <!-- gait/calibration and gait/status: late joiners get the newest value per key. -->
     <data_writer profile_name="latched_writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>512</max_samples><max_instances>512</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -245,7 +259,8 @@
       </qos>
     </data_writer>
     <data_reader profile_name="latched_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>512</max_samples><max_instances>512</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -255,7 +270,8 @@
 
     <!-- The recorder loses nothing it was able to receive: reliable, deep history. -->
     <data_reader profile_name="recorder_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>2000</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>2000</depth></historyQos>
+        <resourceLimitsQos><max_samples>1024000</max_samples><max_instances>512</max_instances><max_samples_per_instance>2000</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -265,7 +281,8 @@
     <!-- live_view: what it can show without ever slowing a writer: best effort, a short history
          (a reliable writer does not wait for a best-effort reader). -->
     <data_reader profile_name="live_view_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos>
+        <resourceLimitsQos><max_samples>16384</max_samples><max_instances>512</max_instances><max_samples_per_instance>32</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
@@ -276,7 +293,8 @@
          "as fast as the readers acknowledge" replays thousands of samples per second), with a deeper
          history for its bursts. -->
     <data_writer profile_name="replay_writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <resourceLimitsQos><max_samples>32768</max_samples><max_instances>512</max_instances><max_samples_per_instance>64</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -294,7 +312,8 @@
 
     <!-- The same for the latched topics (calibration, status): what was published before the recorder started. -->
     <data_reader profile_name="recorder_latched_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos>
+        <resourceLimitsQos><max_samples>51200</max_samples><max_instances>512</max_instances><max_samples_per_instance>100</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>

@@ -87,6 +87,26 @@ TEST_F(QosProfiles, EstimatesHaveALifespanAndStateReachesLateJoiners) {
   EXPECT_GE(recorder.history().depth, 1000);
 }
 
+TEST_F(QosProfiles, EveryProfileTakesHundredsOfDevicesNotFastDdsDefaultOfTen) {
+  for (const char* profile :
+       {profiles::kImuWriter, profiles::kEstimateWriter, profiles::kLabelWriter, profiles::kLatchedWriter,
+        profiles::kHistoryWriter, profiles::kHistoryRequestWriter, profiles::kReplayWriter}) {
+    SCOPED_TRACE(profile);
+    const fdds::DataWriterQos qos = writer_qos(session_->publisher(), profile);
+    EXPECT_GE(qos.resource_limits().max_instances, 256);
+    EXPECT_EQ(qos.resource_limits().max_samples_per_instance, qos.history().depth);
+  }
+  for (const char* profile :
+       {profiles::kImuReader, profiles::kEstimateReader, profiles::kDownlinkReader, profiles::kLabelReader,
+        profiles::kLatchedReader, profiles::kRecorderReader, profiles::kRecorderLatchedReader,
+        profiles::kLiveViewReader, profiles::kHistoryReader, profiles::kHistoryRequestReader}) {
+    SCOPED_TRACE(profile);
+    const fdds::DataReaderQos qos = reader_qos(session_->subscriber(), profile);
+    EXPECT_GE(qos.resource_limits().max_instances, 256);
+    EXPECT_EQ(qos.resource_limits().max_samples_per_instance, qos.history().depth);
+  }
+}
+
 TEST_F(QosProfiles, TheBridgesEstimateReadersHaveNoLifespanWhichWouldCompareTwoHostsClocks) {
   EXPECT_EQ(reader_qos(session_->subscriber(), profiles::kDownlinkReader).lifespan().duration,
             eprosima::fastrtps::c_TimeInfinite);

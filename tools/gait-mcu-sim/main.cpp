@@ -155,6 +155,10 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--scenario", o.scenario, "simulated walk: demo or transitions")->capture_default_str();
   app.add_option("--seed", o.seed, "simulation seed")->capture_default_str();
   app.add_option("--device-index", o.device_index, "device_index in the frames")->capture_default_str();
+  app.add_option("--devices", o.devices,
+                 "simulate this many devices, --device-index and the ones after it, each streaming the walk "
+                 "(foot force and button frames, faults and the uplink log: the first only)")
+      ->capture_default_str();
   app.add_option("--acc-range-g", o.ranges.acc_range_g, "accelerometer full scale (must match the bridge)")
       ->capture_default_str();
   app.add_option("--gyro-range-dps", o.ranges.gyro_range_dps, "gyroscope full scale (must match the bridge)")
@@ -223,9 +227,10 @@ void stream(const Options& o, const offline::formats::Recording& walk, mcu_sim::
 void run(const Options& o) {
   const offline::formats::Recording walk = load_walk(o);
   const std::unique_ptr<mcu_link::ByteLink> link = open_link(o);
-  std::printf("gait-mcu-sim: %zu samples (%.1f s at %.0f Hz) over %s, device index %d\n", walk.size(),
+  std::printf("gait-mcu-sim: %zu samples (%.1f s at %.0f Hz) over %s, device index %d%s\n", walk.size(),
               static_cast<double>(walk.size()) / walk.metadata.sample_rate_hz, walk.metadata.sample_rate_hz,
-              link->describe().c_str(), o.device_index);
+              link->describe().c_str(), o.device_index,
+              o.devices > 1 ? (" and the " + std::to_string(o.devices - 1) + " after it").c_str() : "");
   std::fflush(stdout);
   const std::optional<mcu_link::LinkKey> key =
       o.auth_key_file.empty() ? std::nullopt : std::optional(mcu_link::load_link_key(o.auth_key_file));
@@ -257,6 +262,10 @@ int main(int argc, char** argv) {
   }
   if (o.pty_path.empty() && o.udp_bridge.empty()) {
     std::fprintf(stderr, "gait-mcu-sim: give --pty PATH or --udp-bridge ADDRESS:PORT\n");
+    return 2;
+  }
+  if (o.device_index < 0 || o.devices < 1 || o.device_index + o.devices > 256) {
+    std::fprintf(stderr, "gait-mcu-sim: --device-index and --devices must stay within device indexes 0..255\n");
     return 2;
   }
   if (!(o.speed > 0.0)) {

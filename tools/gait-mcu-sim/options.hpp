@@ -16,6 +16,7 @@ struct Options {
   std::string scenario = "transitions";
   std::uint64_t seed = 7;
   int device_index = 0;
+  int devices = 1;  // device_index .. device_index + devices - 1
   mcu_link::SensorRanges ranges;
   std::string mounting = "+x,+y,+z";
   double start_delay_s = 2.0;

@@ -57,6 +57,15 @@ void UplinkStreamer::send_sample(std::size_t i) {
   if (log_.is_open()) {
     log_frame(imu, sent, sent_at_ns);
   }
+  mcu_link::ImuSampleMessage other = imu;
+  for (int k = 1; k < o_.devices; ++k) {
+    other.device_index = static_cast<std::uint8_t>(o_.device_index + k);
+    if (link_.write(encoder_.encode(other)) == mcu_link::WriteResult::NotSent) {
+      ++refused_;
+    } else {
+      ++sent_;
+    }
+  }
 }
 
 mcu_link::ImuSampleMessage UplinkStreamer::imu_frame(std::size_t i) const {

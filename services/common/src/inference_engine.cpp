@@ -84,11 +84,12 @@ std::size_t InferenceEngine::warm_start(const std::string& device_id, std::span<
     inputs.push_back(to_device_input(input));
   }
   const std::size_t replayed = found->second.warm_start(inputs);
-  if (replayed > 0) {
+  // Right after a start the bridge's history is as short as the live stream:
+  // those replays settle nothing and are retried, so only a settling one is told.
+  if (replayed > 0 && !found->second.settling()) {
     ++warm_starts_;
-    spdlog::info("{}: filters rebuilt from {} recent samples ({:.2f} s){}", device_id, replayed,
-                 static_cast<double>(replayed) / settings_.pipeline.features.sample_rate_hz,
-                 found->second.settling() ? ", still settling" : ", settled");
+    spdlog::info("{}: filters rebuilt from {} recent samples ({:.2f} s), settled", device_id, replayed,
+                 static_cast<double>(replayed) / settings_.pipeline.features.sample_rate_hz);
   }
   return replayed;
 }

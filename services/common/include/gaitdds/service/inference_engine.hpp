@@ -45,7 +45,7 @@ struct InferenceStep {
 struct InferenceTotals {
   std::uint64_t rejected_samples = 0;  // unknown devices, invalid values, duplicates
   std::uint64_t sequence_gaps = 0;
-  std::uint64_t warm_starts = 0;  // devices settled from the bridge's history
+  std::uint64_t warm_starts = 0;  // times a device was settled by the bridge's history
 };
 
 // The estimator's and the classifier's work without DDS: per device a
