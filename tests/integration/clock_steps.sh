@@ -41,18 +41,13 @@ wait_for_log recorder "recording to"
 start mcu_sim "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1.5 --linger-s 0.5 \
   --print-every-s 0 --uplink-log "$WORK/uplink.csv" --downlink-log "$WORK/downlink.csv"
 sleep 7.5  # 2 s standing, 4 s walking
-windows=()
-mark=$(monotonic_ns)
+set_clocks() {  # BRIDGE_OFFSET COMPANION_OFFSET
+  echo "$1" > "$BRIDGE_CLOCK"
+  echo "$2" > "$COMPANION_CLOCK"
+}
 # NAME:BRIDGE_OFFSET:COMPANION_OFFSET, 5 s each (the files are re-read within 1 s).
-for stretch in before:+0:+0 host+1h:+1h:+1h host-back:+0:+0 companion+1h:+0:+1h companion-1h:+0:-1h after:+0:+0; do
-  IFS=: read -r name bridge_offset companion_offset <<< "$stretch"
-  echo "$bridge_offset" > "$BRIDGE_CLOCK"
-  echo "$companion_offset" > "$COMPANION_CLOCK"
-  sleep 5
-  now=$(monotonic_ns)
-  windows+=(--window "$name:$mark:$now")
-  mark=$now
-done
+run_stretches 5 set_clocks before:+0:+0 host+1h:+1h:+1h host-back:+0:+0 companion+1h:+0:+1h companion-1h:+0:-1h \
+  after:+0:+0
 wait "$PID_mcu_sim" || fail "gait-mcu-sim failed"
 stop bridge
 stop estimator
@@ -60,7 +55,7 @@ stop classifier
 stop recorder
 
 python3 "$SOURCE_DIR/tests/integration/downlink_timeliness.py" "$WORK/uplink.csv" "$WORK/downlink.csv" \
-  "${windows[@]}" --max-bridge-age-ms 30 | tee "$WORK/timeliness.txt" || fail "a valid answer was stale"
+  "${STRETCH_WINDOWS[@]}" --max-bridge-age-ms 30 | tee "$WORK/timeliness.txt" || fail "a valid answer was stale"
 awk 'NR > 1 { gsub(/[(]/, "", $4); if ($4 + 0 < 95.0) { print $1 ": " $4 " % valid"; bad = 1 } } END { exit bad }' \
   "$WORK/timeliness.txt" || fail "a clock step cost valid answers"
 

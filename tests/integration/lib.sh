@@ -110,6 +110,23 @@ check_against_batch() {
 # first frame after its start that says invalid, and the valid answer that
 # ends it (-1: never valid again).
 monotonic_ns() { python3 -c 'import time; print(time.monotonic_ns())'; }
+# run_stretches SECONDS APPLY NAME:ARG[:ARG...]...: for each stretch, APPLY ARG...,
+# wait SECONDS, and add "--window NAME:FROM_NS:TO_NS" (CLOCK_MONOTONIC) to
+# STRETCH_WINDOWS, the arguments of downlink_timeliness.py.
+run_stretches() {
+  local seconds=$1 apply=$2 stretch mark now parts
+  shift 2
+  STRETCH_WINDOWS=()
+  mark=$(monotonic_ns)
+  for stretch in "$@"; do
+    IFS=: read -ra parts <<< "$stretch"
+    "$apply" "${parts[@]:1}"
+    sleep "$seconds"
+    now=$(monotonic_ns)
+    STRETCH_WINDOWS+=(--window "${parts[0]}:$mark:$now")
+    mark=$now
+  done
+}
 monotonic_ms() { python3 -c 'import time; print(time.monotonic_ns() / 1e6)'; }
 downlink_outage() {
   awk -F, -v wanted="${2:-1}" -v min_ms="${3:-100}" -v after_ms="${4:-0}" '

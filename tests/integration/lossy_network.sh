@@ -40,21 +40,13 @@ start mcu_sim ip netns exec "$NS_BRIDGE" "$MCU_SIM" --pty "$WORK/mcu" --recordin
   --start-delay-s 3 --linger-s 0.5 --print-every-s 0 --uplink-log "$WORK/uplink.csv" \
   --downlink-log "$WORK/downlink.csv"
 sleep 9  # start-up, 2 s standing, 4 s walking
-windows=()
-mark=$(monotonic_ns)
-for stretch in none:0 1%:10 5%:50 20%:200 none-after:0; do
-  set_loss "${stretch#*:}"
-  sleep 6
-  now=$(monotonic_ns)
-  windows+=(--window "${stretch%:*}:$mark:$now")
-  mark=$now
-done
+run_stretches 6 set_loss none:0 1%:10 5%:50 20%:200 none-after:0
 wait "$PID_mcu_sim" || fail "gait-mcu-sim failed"
 stop bridge
 stop companion
 
 python3 "$SOURCE_DIR/tests/integration/downlink_timeliness.py" "$WORK/uplink.csv" "$WORK/downlink.csv" \
-  "${windows[@]}" --max-bridge-age-ms 30 | tee "$WORK/timeliness.txt" || fail "a valid answer was stale at the MCU"
+  "${STRETCH_WINDOWS[@]}" --max-bridge-age-ms 30 | tee "$WORK/timeliness.txt" || fail "a valid answer was stale at the MCU"
 for stretch in none none-after; do
   share=$(awk -v w="$stretch" '$1 == w { gsub(/[(]/, "", $4); print $4 }' "$WORK/timeliness.txt")
   awk -v s="$share" 'BEGIN { exit !(s >= 95.0) }' || fail "only $share % valid without loss ($stretch)"
