@@ -75,10 +75,9 @@ DOMAIN=71
 PROFILES=$SOURCE_DIR/deploy/qos/gaitdds_profiles.xml
 "$SOURCE_DIR/deploy/copy-configs.sh" "$WORK" "$DOMAIN"
 
-PIDS=()
+source "$SOURCE_DIR/bench/lib/processes.sh"
 cleanup() {
-  for pid in "${PIDS[@]}"; do kill -TERM "$pid" 2> /dev/null || true; done
-  wait 2> /dev/null || true
+  stop_all
   [[ $TWO_HOSTS -eq 0 ]] || two_hosts_down
 }
 trap cleanup EXIT
@@ -99,16 +98,7 @@ start() {  # NAME bridge|companion|viewer COMMAND...
   local name=$1 side=$2
   shift 2
   local -n prefix=${side}_side
-  "${prefix[@]}" "$@" > "$WORK/$name.log" 2>&1 &
-  PIDS+=("$!")
-  printf -v "PID_$name" '%s' "$!"
-}
-wait_for_log() {  # NAME TEXT
-  local deadline=$((SECONDS + 30))
-  until grep -q -- "$2" "$WORK/$1.log" 2> /dev/null; do
-    [[ $SECONDS -lt $deadline ]] || { echo "run.sh: $1 did not log '$2'" >&2; tail -n 5 "$WORK/$1.log" >&2; exit 1; }
-    sleep 0.1
-  done
+  run_logged "$name" "${prefix[@]}" "$@"
 }
 stop() { kill -TERM "${!1}" 2> /dev/null || true; wait "${!1}" 2> /dev/null || true; }
 

@@ -39,25 +39,12 @@ DOMAIN=79
 "$SOURCE_DIR/deploy/copy-configs.sh" "$WORK" "$DOMAIN"
 PROFILES=$SOURCE_DIR/deploy/qos/gaitdds_profiles.xml
 
-PIDS=()
-cleanup() {
-  for pid in "${PIDS[@]}"; do kill -TERM "$pid" 2> /dev/null || true; done
-  wait 2> /dev/null || true
-}
-trap cleanup EXIT
+source "$SOURCE_DIR/bench/lib/processes.sh"
+trap stop_all EXIT
 start() {  # NAME COMMAND...
   local name=$1
   shift
-  "${REALTIME[@]}" "$@" > "$WORK/$name.log" 2>&1 &
-  PIDS+=("$!")
-  printf -v "PID_$name" '%s' "$!"
-}
-wait_for_log() {  # NAME TEXT
-  local deadline=$((SECONDS + 60))
-  until grep -q -- "$2" "$WORK/$1.log" 2> /dev/null; do
-    [[ $SECONDS -lt $deadline ]] || { echo "run.sh: $1 did not log '$2'" >&2; tail -n 5 "$WORK/$1.log" >&2; exit 1; }
-    sleep 0.1
-  done
+  run_logged "$name" "${REALTIME[@]}" "$@"
 }
 cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat"; }
 rss_mib() { awk '/^VmRSS:/ { printf "%.0f", $2 / 1024 }' "/proc/$1/status"; }
@@ -93,9 +80,9 @@ for n in $DEVICE_COUNTS; do
   start estimator "$BUILD_DIR/services/estimator/estimator" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml"
   start classifier "$BUILD_DIR/services/classifier/classifier" -c "$WORK/classifier.yaml"
   start bridge "$BUILD_DIR/services/sensor_bridge/sensor_bridge" -c "$WORK/sensor_bridge.yaml"
-  wait_for_log estimator running
-  wait_for_log classifier running
-  wait_for_log bridge link
+  wait_for_log estimator running 60
+  wait_for_log classifier running 60
+  wait_for_log bridge link 60
   start mcu "$BUILD_DIR/tools/gait-mcu-sim/gait-mcu-sim" --udp-bridge 127.0.0.1:5610 --recording "$WORK/walk.csv" \
     --devices "$n" --start-delay-s 1 --linger-s 0.5 --print-every-s 0 --downlink-log "$WORK/downlink-$n.csv"
   sleep 5  # 1 s start delay, 2 s standing, the window filling

@@ -10,13 +10,14 @@ InferenceInput to_inference_input(const msg::ImuSample& sample) {
           (sample.flags() & msg::SAMPLE_FLAG_VALUE_INVALID) != 0, 0};
 }
 
-std::vector<InferenceInput> to_inference_inputs(const msg::ImuHistory& history) {
+std::optional<std::vector<InferenceInput>> to_inference_inputs(const msg::ImuHistory& history) {
   std::vector<InferenceInput> inputs;
   inputs.reserve(history.samples().size());
   for (const msg::ImuSample& sample : history.samples()) {
-    if (sample.device_id() == history.device_id()) {
-      inputs.push_back(to_inference_input(sample));
+    if (sample.device_id() != history.device_id()) {
+      return std::nullopt;
     }
+    inputs.push_back(to_inference_input(sample));
   }
   return inputs;
 }

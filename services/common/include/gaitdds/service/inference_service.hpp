@@ -28,8 +28,9 @@ namespace gaitdds::service {
 
 // The sample's sagittal channels as the engine takes them (docs/topics.md).
 [[nodiscard]] InferenceInput to_inference_input(const msg::ImuSample& sample);
-// A gait/imu_history in the engine's terms, oldest first.
-[[nodiscard]] std::vector<InferenceInput> to_inference_inputs(const msg::ImuHistory& history);
+// A gait/imu_history in the engine's terms, oldest first; std::nullopt if
+// it holds a sample of another device than its own.
+[[nodiscard]] std::optional<std::vector<InferenceInput>> to_inference_inputs(const msg::ImuHistory& history);
 // "Send me your recent samples of this device", from `requester`.
 [[nodiscard]] msg::ImuHistoryRequest history_request(const msg::ImuSample& newest, const char* requester);
 // How often a settling device asks again when no usable history came.
@@ -150,14 +151,14 @@ class InferenceService {
   }
 
   void on_history(const msg::ImuHistory& history) {
-    const std::vector<InferenceInput> inputs = to_inference_inputs(history);
+    const std::optional<std::vector<InferenceInput>> inputs = to_inference_inputs(history);
     std::lock_guard lock(mutex_);
-    if (inputs.size() != history.samples().size()) {
+    if (!inputs) {
       engine_.warnings().warn(history_log_, history.device_id().to_string() +
                                                 ": ignored a gait/imu_history holding other devices' samples");
       return;
     }
-    engine_.warm_start(history.device_id().to_string(), inputs);
+    engine_.warm_start(history.device_id().to_string(), *inputs);
   }
 
   void on_calibration(const msg::Calibration& message, const fdds::SampleInfo& info) {

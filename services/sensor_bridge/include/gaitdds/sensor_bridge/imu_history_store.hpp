@@ -22,7 +22,6 @@ class ImuHistoryStore {
   void keep(const msg::ImuSample& sample);
   // The device's kept samples, oldest first; no samples for a device not kept.
   [[nodiscard]] msg::ImuHistory history_of(const std::string& device_id) const;
-  [[nodiscard]] std::size_t samples_per_device() const { return capacity_; }
 
  private:
   struct Ring {
