@@ -112,7 +112,10 @@ wait "$PID_listener" || fail "the listener failed"
 echo "listener identity: $(tail -n 1 "$WORK/listener.log")"
 read -r imu phase < <(sed -n 's/^forger: received \([0-9]*\) gait\/imu, \([0-9]*\) gait\/phase.*/\1 \2/p' "$WORK/listener.log")
 sent=$(($(wc -l < "$WORK/walk.csv") - 1))
-[[ ${imu:-0} -gt $((sent * 8 / 10)) && ${phase:-0} -gt $((sent * 8 / 10)) ]] ||
+# Permission is all or nothing: a refused reader gets no sample. Estimates
+# live 50 ms (their lifespan), so on a loaded machine a secured reader under
+# the sanitizer misses some of them; half is far from none.
+[[ ${imu:-0} -gt $((sent * 8 / 10)) && ${phase:-0} -gt $((sent / 2)) ]] ||
   fail "the listener identity did not read the secured topics (of $sent samples sent)"
 forged=$(awk -F, 'NR > 1 && $3 == 1 && $7 > 29.9 && $7 < 30.1 { n++ } END { print n + 0 }' "$WORK/downlink.csv")
 [[ $forged -eq 0 ]] || fail "forged values reached the MCU"
