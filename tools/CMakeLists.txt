@@ -12,6 +12,11 @@ add_library(gaitdds_tools_common INTERFACE)
 target_include_directories(gaitdds_tools_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
 target_link_libraries(gaitdds_tools_common INTERFACE gaitdds::offline gaitdds::types)
 
+# The recorder's MCAP sessions decoded into recordings (gait-export, gait-personalize).
+add_library(gaitdds_tools_recorded_session STATIC common/src/recorded_session.cpp)
+target_link_libraries(gaitdds_tools_recorded_session PUBLIC gaitdds_tools_common gaitdds::service gaitdds::offline)
+gaitdds_set_warnings(gaitdds_tools_recorded_session)
+
 add_subdirectory(gait-demo)
 add_subdirectory(gait-train)
 add_subdirectory(gait-eval)
