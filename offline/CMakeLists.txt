@@ -22,6 +22,7 @@ add_library(gaitdds_offline
   src/import/resample.cpp
   src/labels/foot_imu_events.cpp
   src/labels/force_labels.cpp
+  src/personalize/personalization.cpp
   src/plot/svg_figure.cpp
   src/sim/gait_simulator.cpp
   src/sim/scenarios.cpp

@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(gaitdds_core_tests
   unit/test_filters.cpp
   unit/test_force_labels.cpp
+  unit/test_personalization.cpp
   unit/test_feature_config.cpp
   unit/test_feature_window.cpp
   unit/test_gait_phase.cpp
@@ -33,7 +34,8 @@ add_executable(gaitdds_core_tests
   unit/test_atomic_file.cpp
   unit/test_estimate_checks.cpp)
 target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::offline GTest::gtest_main)
-target_compile_definitions(gaitdds_core_tests PRIVATE GAITDDS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+target_compile_definitions(gaitdds_core_tests PRIVATE GAITDDS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                                                      GAITDDS_MODELS_DIR="${PROJECT_SOURCE_DIR}/models/sim")
 gaitdds_set_warnings(gaitdds_core_tests)
 # GoogleTest and Eigen once per eight test files (as core/CMakeLists.txt).
 # A fixture in a test file's anonymous namespace is fine in a unity batch;
