@@ -165,7 +165,8 @@ set(integration_tests streaming_equals_batch estimator_restart bridge_faults ser
 # preloaded library, which libfaketime would not let it be).
 if(NOT GAITDDS_SANITIZE)
   list(APPEND integration_tests launch_supervision link_cut discovery_server other_dds_apps security_forgery
-                                bridge_second_line security_capture security_interop lossy_network clock_steps)
+                                bridge_second_line security_capture security_interop lossy_network clock_steps
+                                personalize)
 endif()
 foreach(test ${integration_tests})
   add_test(NAME integration.${test}
@@ -176,6 +177,10 @@ foreach(test ${integration_tests})
     set_tests_properties(integration.${test} PROPERTIES ENVIRONMENT GAITDDS_SANITIZED=1)
   endif()
 endforeach()
+# Two fine-tunings besides the pipeline runs.
+if(NOT GAITDDS_SANITIZE)
+  set_tests_properties(integration.personalize PROPERTIES TIMEOUT 600)
+endif()
 # Foxglove's client and the page in headless Chromium on the live view, while
 # two devices are replayed (the sanitizer build leaves it out, as the
 # deployment tests: it measures the pipeline's deadline misses).
