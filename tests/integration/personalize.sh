@@ -5,10 +5,10 @@
 # recorded by the recorder (gait/imu, the foot force sensors on gait/contact,
 # the mode button on gait/mode_label). (2) gait-personalize fine-tunes the
 # estimator and the classifier on it. (3) The services are redeployed with
-# the personal models and answer another walk of the same person, recorded;
-# so are the generic ones. The personal answers must score better (phase
-# MAE and mode accuracy, steady gait). Walks without stairs or labels, and a
-# too short one, are refused with the reason.
+# the personal models (SIGHUP, no restart) and answer another walk of the
+# same person, recorded; so did the generic ones before. The personal answers
+# must score better (phase MAE and mode accuracy, steady gait). Walks without
+# stairs or labels, and a too short one, are refused with the reason.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 77
 RECORDER=$BUILD_DIR/services/recorder/recorder
 REPLAY=$BUILD_DIR/tools/gait-replay/gait-replay
@@ -48,7 +48,8 @@ grep -q "^classifier: personal" "$WORK/personalize.log" || fail "the classifier 
 cmp -s "$WORK/personal/personalize.txt" <(sed -n '/^calibration walk/,$p' "$WORK/personalize.log") ||
   fail "personalize.txt differs from what gait-personalize printed"
 
-# (3) Another walk of the same person through the services, generic and personal.
+# (3) Another walk of the same person through the services, generic, then
+# personal.
 simulate test NW:2,LW:10,SA:10,LW:6,SD:10,LW:6 22
 "$GAIT_CALIBRATE" "$WORK/test.csv" --model "$MODELS/estimator.model" --device-id right_shank \
   -o "$WORK/calibration.yaml" > /dev/null
@@ -60,26 +61,47 @@ keep = [i for i, name in enumerate(rows[0]) if not name.endswith("_force")]
 csv.writer(sys.stdout, lineterminator="\n").writerows([r[i] for i in keep] for r in rows)
 PY
 }
-score() {  # MODELS_DIR NAME → "phase_mae_percent accuracy" of the services' steady answers
-  sed -i "s|^model: .*|model: $1/estimator.model|" "$WORK/estimator.yaml"
-  sed -i "s|^model: .*|model: $1/classifier.model|" "$WORK/classifier.yaml"
-  start "estimator_$2" "$ESTIMATOR" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml"
-  start "classifier_$2" "$CLASSIFIER" -c "$WORK/classifier.yaml"
-  wait_for_log "estimator_$2" "running:"
-  wait_for_log "classifier_$2" "running:"
-  without_force_sensors "$WORK/test.csv" > "$WORK/$2.csv"  # the services need only gait/imu
-  cp "$WORK/test.yaml" "$WORK/$2.yaml"
-  record "$2" 3
-  stop "estimator_$2"
-  stop "classifier_$2"
-  "$EXPORT" "$WORK/$2"/*.mcap --estimates --out "$WORK/$2-answers.csv" > /dev/null || fail "gait-export of $2"
-  "$EVAL" --recorded-estimates "$WORK/$2-answers.csv" "$WORK/test.csv" --json "$WORK/$2.json" > "$WORK/$2.txt" ||
-    fail "gait-eval of $2"
-  python3 -c "import json,sys; s=json.load(open(sys.argv[1]))['columns'][0]['steady']; \
-print(s['estimator']['phase_mae_percent'], s['classifier']['accuracy'])" "$WORK/$2.json"
+set_models() {  # ESTIMATOR_MODEL CLASSIFIER_MODEL: in the services' configuration files
+  sed -i "s|^model: .*|model: $1|" "$WORK/estimator.yaml"
+  sed -i "s|^model: .*|model: $2|" "$WORK/classifier.yaml"
 }
-read -r generic_mae generic_accuracy < <(score "$MODELS" generic)
-read -r personal_mae personal_accuracy < <(score "$WORK/personal" personal)
+answers() {  # NAME → "phase_mae_percent accuracy" of the running services' steady answers to the test walk
+  without_force_sensors "$WORK/test.csv" > "$WORK/$1.csv"  # the services need only gait/imu
+  cp "$WORK/test.yaml" "$WORK/$1.yaml"
+  record "$1" 3
+  "$EXPORT" "$WORK/$1"/*.mcap --estimates --out "$WORK/$1-answers.csv" > /dev/null || fail "gait-export of $1"
+  "$EVAL" --recorded-estimates "$WORK/$1-answers.csv" "$WORK/test.csv" --json "$WORK/$1.json" > "$WORK/$1.txt" ||
+    fail "gait-eval of $1"
+  python3 -c "import json,sys; s=json.load(open(sys.argv[1]))['columns'][0]['steady']; \
+print(s['estimator']['phase_mae_percent'], s['classifier']['accuracy'])" "$WORK/$1.json"
+}
+set_models "$MODELS/estimator.model" "$MODELS/classifier.model"
+start estimator "$ESTIMATOR" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml"
+start classifier "$CLASSIFIER" -c "$WORK/classifier.yaml"
+wait_for_log estimator "running:"
+wait_for_log classifier "running:"
+read -r generic_mae generic_accuracy < <(answers generic)
+
+# Redeployed without a restart: SIGHUP reloads the configured model. A file
+# the service cannot use is refused and the running model keeps answering.
+set_models "$MODELS/classifier.model" "$MODELS/classifier.model"
+kill -HUP "$PID_estimator"
+wait_for_log estimator "SIGHUP: model not reloaded"
+grep "SIGHUP" "$WORK/estimator.log"
+set_models "$WORK/personal/estimator.model" "$WORK/personal/classifier.model"
+kill -HUP "$PID_estimator" "$PID_classifier"
+wait_for_log estimator "SIGHUP: model .*-personal answers from now on"
+wait_for_log classifier "SIGHUP: model .*-personal answers from now on"
+grep -h "answers from now on" "$WORK/estimator.log" "$WORK/classifier.log"
+read -r personal_mae personal_accuracy < <(answers personal)
+stop estimator
+stop classifier
+# A service that reloads nothing says so and runs on (stop: exit 0).
+start recorder_hup "$RECORDER" -c "$WORK/recorder.yaml" -o "$WORK/hup"
+wait_for_log recorder_hup "recording to"
+kill -HUP "$PID_recorder_hup"
+wait_for_log recorder_hup "SIGHUP ignored"
+stop recorder_hup
 printf 'another walk, steady gait: phase MAE generic %.2f %% -> personal %.2f %%; mode accuracy %.2f %% -> %.2f %%\n' \
   "$generic_mae" "$personal_mae" "$(awk -v a="$generic_accuracy" 'BEGIN { print 100 * a }')" \
   "$(awk -v a="$personal_accuracy" 'BEGIN { print 100 * a }')"

@@ -167,6 +167,55 @@ TEST(InferenceEngine, AnswersAsThePipelineAndTheNetworkDoTogether) {
   EXPECT_GT(valid, walk.size() / 2);
 }
 
+// A reload (SIGHUP) changes the network, not the devices: the next sample is
+// answered by the new model from the same window, without settling again.
+TEST(InferenceEngine, ReplacingTheModelKeepsTheDevicesSettledAndRefusesOtherFeatures) {
+  const auto walk = offline::sim::GaitSimulator(offline::sim::named_scenario("demo", 5)).simulate();
+  const core::model::Model generic = estimator_model();
+  InferenceEngine engine({{}, {}}, generic,
+                         CalibrationPolicy({std::nullopt, false, true, true, false}, generic.features));
+  ASSERT_TRUE(engine.adopt_published_calibration("left_shank", test::plausible_device_calibration()));
+  std::size_t i = 0;
+  while (i < walk.size() && engine.step(input_at(walk, i)).device.readiness != Readiness::Valid) {
+    ++i;
+  }
+  i += 200;  // valid for a while: samples i0 + 1 .. i0 + 199
+  for (std::size_t k = i - 199; k < i; ++k) {
+    (void)engine.step(input_at(walk, k));
+  }
+
+  core::model::Model other_features = generic;
+  other_features.features.window_length_samples += 1;
+  EXPECT_THROW(engine.replace_model(other_features), std::invalid_argument);
+  EXPECT_EQ(engine.model().model_id, generic.model_id);
+
+  core::model::Model personal = generic;
+  personal.model_id = "personal";
+  personal.network.layers().back().bias.array() += 0.25F;
+  engine.replace_model(personal);
+  EXPECT_EQ(engine.model().model_id, "personal");
+  core::online::DevicePipeline reference(core::online::DevicePipelineConfig{});
+  reference.set_calibration(test::plausible_device_calibration().stats);
+  for (std::size_t k = 0; k <= i; ++k) {
+    (void)reference.step({static_cast<std::uint32_t>(k), input_at(walk, k).sample, false});
+  }
+  const service::InferenceStep step = engine.step(input_at(walk, i));
+  ASSERT_EQ(step.device.readiness, Readiness::Valid) << "a reload must not unsettle the device";
+  std::vector<float> window(personal.features.network_input_size());
+  reference.window().copy_flattened(window);
+  core::model::SingleSamplePredictor personal_predictor(personal), generic_predictor(generic);
+  const std::vector<float> expected = [&] {
+    const std::span<const float> out = personal_predictor.predict(window);
+    return std::vector<float>(out.begin(), out.end());
+  }();
+  const std::span<const float> before = generic_predictor.predict(window);
+  ASSERT_EQ(step.outputs.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    EXPECT_EQ(step.outputs[k], expected[k]) << "output " << k;
+  }
+  EXPECT_NE(step.outputs[0], before[0]) << "the new model answers, not the old one";
+}
+
 TEST(InferenceEngine, OnlineCalibrationCompletesSavesAndIsStamped) {
   const auto dir = scratch_dir("online");
   const auto walk = offline::sim::GaitSimulator(offline::sim::named_scenario("demo", 6)).simulate();

@@ -157,7 +157,7 @@ int run(const Request& r) {
                                : "")
          << "use them: model: " << (r.out_dir / "estimator.model").string()
          << " in estimator.yaml, model: " << (r.out_dir / "classifier.model").string()
-         << " in classifier.yaml; restart both services\n";
+         << " in classifier.yaml; then send both services SIGHUP (or restart them)\n";
   std::ofstream(r.out_dir / "personalize.txt") << report.str();
   std::printf("%s", report.str().c_str());
   return 0;

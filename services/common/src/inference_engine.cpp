@@ -22,6 +22,18 @@ InferenceEngine::InferenceEngine(Settings settings, core::model::Model model, Ca
       window_(model_.features.network_input_size()),
       calibration_(std::move(calibration)) {}
 
+void InferenceEngine::replace_model(core::model::Model model) {
+  if (!(model.features == model_.features)) {
+    throw std::invalid_argument("its features (window " + std::to_string(model.features.window_length_samples) +
+                                " samples, filters, rate) differ from the running model's (window " +
+                                std::to_string(model_.features.window_length_samples) +
+                                " samples): a change of features needs a restart");
+  }
+  core::model::SingleSamplePredictor predictor(model);
+  model_ = std::move(model);
+  predictor_ = std::move(predictor);
+}
+
 DevicePipeline* InferenceEngine::device_for(const std::string& id) {
   if (const auto found = devices_.find(id); found != devices_.end()) {
     return &found->second;

@@ -57,8 +57,18 @@ void ServiceContext::apply_common(CommonServiceConfig& common) const {
   apply_log_level(common);
 }
 
-void ServiceContext::wait_for_shutdown() const {
-  while (!shutdown.wait_for(std::chrono::milliseconds(1000))) {
+void ServiceContext::wait_for_shutdown(const std::function<void()>& on_reload) const {
+  if (on_reload) {
+    shutdown.accepts_reload();
+  }
+  std::uint64_t handled = shutdown.reload_requests();
+  while (!shutdown.requested()) {
+    shutdown.wait_for_stop_or_reload(std::chrono::milliseconds(1000), handled);
+    const std::uint64_t received = shutdown.reload_requests();
+    if (received != handled && !shutdown.requested() && on_reload) {
+      on_reload();
+    }
+    handled = received;
   }
 }
 

@@ -2,26 +2,37 @@
 
 #include <pthread.h>
 #include <signal.h>
+#include <spdlog/spdlog.h>
 
 namespace gaitdds::service {
 namespace {
 
-sigset_t stop_signals() {
+sigset_t handled_signals() {
   sigset_t set;
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGHUP);
   return set;
 }
 
 }  // namespace
 
 ShutdownSignal::ShutdownSignal() {
-  const sigset_t set = stop_signals();
+  const sigset_t set = handled_signals();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   waiter_ = std::thread([this, set] {
     int received = 0;
-    sigwait(&set, &received);
+    while (sigwait(&set, &received) == 0 && received == SIGHUP) {
+      if (!reload_accepted_) {
+        spdlog::warn("SIGHUP ignored: this program reloads nothing; restart it to apply a changed configuration");
+      }
+      {
+        std::lock_guard lock(mutex_);
+        ++reload_requests_;
+      }
+      changed_.notify_all();
+    }
     waiter_done_ = true;
     request(received);
   });
@@ -48,6 +59,16 @@ bool ShutdownSignal::requested() {
 int ShutdownSignal::signal_number() {
   std::lock_guard lock(mutex_);
   return signal_number_;
+}
+
+std::uint64_t ShutdownSignal::reload_requests() {
+  std::lock_guard lock(mutex_);
+  return reload_requests_;
+}
+
+void ShutdownSignal::wait_for_stop_or_reload(std::chrono::milliseconds timeout, std::uint64_t seen) {
+  std::unique_lock lock(mutex_);
+  changed_.wait_for(lock, timeout, [&] { return requested_ || reload_requests_ > seen; });
 }
 
 void ShutdownSignal::request(int signal_number) {

@@ -81,6 +81,11 @@ void StatusReporter::run() {
   }
 }
 
+void StatusReporter::set_model_id(const std::string& model_id) {
+  const std::lock_guard lock(model_id_mutex_);
+  model_id_ = truncated(model_id, 64);
+}
+
 void StatusReporter::publish(const StatusSnapshot& snapshot) {
   msg::ServiceStatus status;
   status.service_name(truncated(service_name_, 32));
@@ -96,7 +101,10 @@ void StatusReporter::publish(const StatusSnapshot& snapshot) {
   status.deadline_misses(snapshot.deadline_misses);
   status.latency_median_us(snapshot.latency_median_us);
   status.latency_max_us(snapshot.latency_max_us);
-  status.model_id(model_id_);
+  {
+    const std::lock_guard lock(model_id_mutex_);
+    status.model_id(model_id_);
+  }
   status.message(truncated(snapshot.message, 160));
   status.refused_by_reason(snapshot.refused_by_reason);
   writer_.write(status);

@@ -74,6 +74,10 @@ class InferenceEngine {
   // number replayed, 0 when not needed or when they do not reach the
   // device's newest samples.
   std::size_t warm_start(const std::string& device_id, std::span<const InferenceInput> history);
+  // Answers with `model` from the next sample on (a reload: SIGHUP). The
+  // devices' filters, windows and calibrations carry on, so the model must
+  // take the same features; std::invalid_argument otherwise (nothing changes).
+  void replace_model(core::model::Model model);
   // The subject's mode button: online calibration uses level walking only.
   void set_mode_label(const std::string& device_id, bool level_walking);
 

@@ -10,7 +10,9 @@
 namespace gaitdds::service {
 
 // main() of the estimator and the classifier: the service skeleton, the
-// calibration options, the checked model, then run until SIGINT/SIGTERM.
+// calibration options, the checked model, then run until SIGINT/SIGTERM. A
+// SIGHUP reloads the model the configuration file names now (checked as at
+// start); a model that is refused leaves the running one answering.
 template <typename Output>
 int run_inference_service(int argc, char** argv, const std::string& description) {
   ServiceMain main_program(Output::kServiceName, description,
@@ -35,7 +37,17 @@ int run_inference_service(int argc, char** argv, const std::string& description)
                  model.features.network_input_size(), context.config_path);
     InferenceService<Output> service(config, std::move(model));
     spdlog::info("running: {} → {}", topics::kImu, Output::kTopic);
-    context.wait_for_shutdown();
+    context.wait_for_shutdown([&] {
+      try {
+        core::model::Model reloaded =
+            load_checked_model(load_inference_config(context.config_path), Output::kModelKind);
+        const std::string id = reloaded.model_id;
+        service.replace_model(std::move(reloaded));
+        spdlog::info("SIGHUP: model {} answers from now on ({})", id, context.config_path);
+      } catch (const std::exception& e) {
+        spdlog::error("SIGHUP: model not reloaded, {} still answers: {}", service.model_id(), e.what());
+      }
+    });
   });
 }
 

@@ -114,6 +114,21 @@ class InferenceService {
   InferenceService(const InferenceService&) = delete;
   InferenceService& operator=(const InferenceService&) = delete;
 
+  // The next sample is answered by `model` (see InferenceEngine::replace_model).
+  void replace_model(core::model::Model model) {
+    const std::string model_id = model.model_id;
+    {
+      std::lock_guard lock(mutex_);
+      engine_.replace_model(std::move(model));
+    }
+    status_.set_model_id(model_id);
+  }
+
+  [[nodiscard]] std::string model_id() {
+    std::lock_guard lock(mutex_);
+    return engine_.model().model_id;
+  }
+
   StatusSnapshot snapshot() {
     std::lock_guard lock(mutex_);
     StatusSnapshot status =

@@ -25,8 +25,9 @@ struct ServiceContext {
 
   // The command line's DDS overrides, then the log level, on a loaded configuration.
   void apply_common(CommonServiceConfig& common) const;
-  // Blocks until SIGINT or SIGTERM.
-  void wait_for_shutdown() const;
+  // Blocks until SIGINT or SIGTERM; calls `on_reload` (on this thread) for
+  // every SIGHUP meanwhile, if given.
+  void wait_for_shutdown(const std::function<void()>& on_reload = {}) const;
 };
 
 // The part of main() every service shares, in the spirit of PX4's

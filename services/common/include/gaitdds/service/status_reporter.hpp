@@ -45,6 +45,8 @@ class StatusReporter {
 
   // Publishes a final STOPPING status and stops the thread.
   void stop();
+  // The model now answering (after a reload).
+  void set_model_id(const std::string& model_id);
 
  private:
   void run();
@@ -53,7 +55,8 @@ class StatusReporter {
   TypedWriter<msg::ServiceStatus, msg::ServiceStatusPubSubType> writer_;
   std::string service_name_;
   std::string host_name_;
-  std::string model_id_;
+  std::mutex model_id_mutex_;
+  std::string model_id_;  // guarded by model_id_mutex_
   SnapshotFn snapshot_;
   std::chrono::milliseconds period_;
   std::chrono::milliseconds log_every_;
