@@ -2,12 +2,17 @@
 // and the inference engine, driven directly.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/model/predictor.hpp"
+#include "gaitdds/core/signal/gait_phase.hpp"
 #include "gaitdds/offline/sim/scenarios.hpp"
+#include "gaitdds/offline/training/dataset.hpp"
 #include "gaitdds/service/history_request_pacer.hpp"
 #include "gaitdds/service/inference_config.hpp"
 #include "gaitdds/service/inference_engine.hpp"
@@ -336,4 +341,73 @@ TEST(HistoryRequestPacer, AsksAtOnceThenAgainOnlyAfterTheRetryPeriodPerDevice) {
   EXPECT_FALSE(pacer.due("left_shank", 1199));
   EXPECT_TRUE(pacer.due("left_shank", 1200));
   EXPECT_EQ(pacer.requests(), 3U);
+}
+
+// A walk that starts in motion, mid-stride (the sensor switched on while
+// walking, or a service started then, without the bridge's history): nothing
+// is valid before 3 s of samples; the first half second of valid answers is
+// within 1.5 points of the steady phase error (a start mid-swing: its
+// pseudo-integrators start furthest from the walker's state), every later
+// half second within 0.5 points.
+TEST(InferenceEngine, AWalkStartingMidStrideIsNearTheSteadyErrorOnceValid) {
+  offline::sim::Scenario scenario;
+  scenario.segments = {{offline::formats::ModeLabel::NotWalking, 2.0, 30.0},
+                       {offline::formats::ModeLabel::LevelWalking, 40.0, 30.0}};
+  const auto walk = offline::sim::GaitSimulator(scenario).simulate();
+  const core::model::Model model = estimator_model();
+  core::io::DeviceCalibration calibration = test::plausible_device_calibration();
+  calibration.stats = offline::training::level_walking_normalization(walk, model.features, 258, 1000);
+  constexpr std::size_t kSettleSamples = 600;  // restart_settle_s at 200 Hz
+  constexpr std::size_t kBinSamples = 100;     // 0.5 s
+  struct Errors {
+    std::size_t first_valid = 0;            // samples after the first
+    std::vector<double> abs_error_per_bin;  // bin k: samples first_valid + k·100 on
+    std::vector<std::size_t> n_per_bin;
+    [[nodiscard]] double mae(std::size_t from_bin, std::size_t to_bin) const {
+      double sum = 0.0;
+      std::size_t n = 0;
+      for (std::size_t b = from_bin; b < to_bin; ++b) {
+        sum += abs_error_per_bin[b];
+        n += n_per_bin[b];
+      }
+      return sum / static_cast<double>(n);
+    }
+  };
+  const auto errors_from = [&](std::size_t first) {
+    InferenceEngine engine({{}, {}}, model,
+                           CalibrationPolicy({std::nullopt, false, true, true, false}, model.features));
+    engine.adopt_published_calibration("left_shank", calibration);
+    Errors e{walk.size(), std::vector<double>(walk.size() / kBinSamples),
+             std::vector<std::size_t>(walk.size() / kBinSamples)};
+    for (std::size_t i = first; i < walk.size(); ++i) {
+      service::InferenceInput input = input_at(walk, i);
+      input.seq = static_cast<std::uint32_t>(i - first);
+      const service::InferenceStep step = engine.step(input);
+      if (step.device.readiness != Readiness::Valid || !std::isfinite(walk.phase_percent[i])) {
+        continue;
+      }
+      e.first_valid = std::min(e.first_valid, i - first);
+      const std::size_t bin = (i - first - e.first_valid) / kBinSamples;
+      const double estimate = core::signal::vector_to_phase({step.outputs[0], step.outputs[1]});
+      e.abs_error_per_bin[bin] += core::signal::circular_phase_error(estimate, walk.phase_percent[i]);
+      ++e.n_per_bin[bin];
+    }
+    return e;
+  };
+  const double steady_mae = errors_from(0).mae(34, 74);  // about 20-40 s of the walk
+  for (const double stride_fraction : {0.1, 0.35, 0.6, 0.85}) {
+    const auto first = static_cast<std::size_t>((10.0 + stride_fraction * scenario.subject.stride_s) * 200.0);
+    const Errors in_motion = errors_from(first);
+    std::printf("start at %.0f %% of a stride: first valid after %zu samples; phase MAE per 0.5 s from there:",
+                100.0 * stride_fraction, in_motion.first_valid + 1);
+    for (std::size_t b = 0; b < 8; ++b) {
+      std::printf(" %.2f", in_motion.mae(b, b + 1));
+    }
+    std::printf(" (steady %.2f %%)\n", steady_mae);
+    EXPECT_GE(in_motion.first_valid + 1, kSettleSamples) << "valid before 3 s of samples";
+    EXPECT_LT(in_motion.mae(0, 1), steady_mae + 1.5) << "the first half second of valid answers";
+    for (std::size_t b = 1; b < 14; ++b) {
+      EXPECT_LT(in_motion.mae(b, b + 1), steady_mae + 0.5) << "half second " << b << " of valid answers";
+    }
+  }
 }

@@ -570,3 +570,22 @@ TEST(DevicePipeline, AfterACutLinkTheBridgesHistoryFillsTheGapItsOwnSamplesSpan)
   EXPECT_EQ(pipeline.step({9419, sample_at(walk, 9419), false}).readiness, Readiness::Fault) << "had it already";
   EXPECT_EQ(pipeline.step({9420, sample_at(walk, 9420), false}).readiness, Readiness::Valid);
 }
+
+// Rest is the filters' right start only if the device was at rest from the
+// start: a start in motion followed by a pause long enough to count as
+// standing (a slow walker's stance) leaves it settling; a start at rest
+// settles at the standstill.
+TEST(DevicePipeline, OnlyAStandstillSinceTheStartSettlesAtOnce) {
+  const auto settling_after = [](double first_gyro_radps) {
+    DevicePipeline pipeline{DevicePipelineConfig{}};
+    pipeline.set_calibration(plausible_stats());
+    std::uint32_t seq = 0;
+    pipeline.step({seq++, {9.81, 0.0, first_gyro_radps}, false});
+    for (int i = 0; i < 100; ++i) {  // 0.5 s quiet: standing
+      pipeline.step({seq++, {9.81, 0.0, 0.0}, false});
+    }
+    return pipeline.settling();
+  };
+  EXPECT_FALSE(settling_after(0.0)) << "at rest since the start";
+  EXPECT_TRUE(settling_after(3.0)) << "moving at the start, then a pause";
+}

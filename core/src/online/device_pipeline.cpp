@@ -49,6 +49,7 @@ void DevicePipeline::restart_window() {
   standstill_.reset();
   last_sample_.reset();
   unsettled_samples_left_ = restart_settle_samples_;
+  at_rest_since_restart_ = true;
 }
 
 void DevicePipeline::set_calibration(const signal::NormalizationStats& stats) {
@@ -146,8 +147,12 @@ DevicePipeline::SignalStep DevicePipeline::advance(const DeviceInput& input, Dev
   }
   step.status = feed(sample);
   step.standing = standstill_.step(sample.gyro_ml_radps);
-  unsettled_samples_left_ =
-      step.standing ? 0 : unsettled_samples_left_ - std::min<std::size_t>(unsettled_samples_left_, 1);
+  if (std::abs(sample.gyro_ml_radps) >= config_.standstill.gyro_threshold_radps) {
+    at_rest_since_restart_ = false;
+  }
+  unsettled_samples_left_ = step.standing && at_rest_since_restart_
+                                ? 0
+                                : unsettled_samples_left_ - std::min<std::size_t>(unsettled_samples_left_, 1);
   return step;
 }
 
@@ -220,6 +225,7 @@ std::size_t DevicePipeline::warm_start(std::span<const DeviceInput> history) {
   last_sample_.reset();
   sequence_.restart();
   unsettled_samples_left_ = restart_settle_samples_;
+  at_rest_since_restart_ = true;
   DeviceCounters replay_counters;  // the live counters counted these samples, or the bridge did
   DeviceStepResult replay_result;
   for (const DeviceInput& input : history.first(from_history)) {

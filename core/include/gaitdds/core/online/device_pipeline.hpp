@@ -50,7 +50,9 @@ struct DevicePipelineConfig {
   // start from rest; mid-stride that is wrong and decays only with τ, so the
   // estimates are garbage for seconds (measured: wrong mode for 2.5 s after a
   // 2 s cut). Not valid until this many samples have passed (3 τ: 5 % left)
-  // or the device has been standing, where rest is right.
+  // or the device has been standing since the (re)start, where rest is
+  // right. A stance pause after a start in motion is not such a standstill:
+  // the filters started off the walker's state and are still settling.
   double restart_settle_s = 3.0;
   // Online calibration: this much walking (not standing, mode label level or
   // unknown) is accumulated before the normalisation is computed...
@@ -158,6 +160,7 @@ class DevicePipeline {
   std::size_t settled_samples_ = 0;  // walking samples since standing or a label change
   std::size_t restart_settle_samples_;
   std::size_t unsettled_samples_left_;  // after a (re)start, before the features can be trusted
+  bool at_rest_since_restart_ = true;   // no movement since: a standstill settles the filters at once
   DeviceCounters counters_;
   std::string calibration_error_;
   // The newest inputs, a ring: what warm_start() adds to a history that ends before them.
