@@ -102,6 +102,8 @@ printf 'model: estimator\noutput: x.model\ntrain: [synthetic-1.csv]\nvalidation:
 expect_failure 2 "type.yaml: batch_size: has the wrong type" "$train" type.yaml
 printf 'model: estimator\noutput: x.model\ntrain: [a.csv]\nvalidation: [b.csv]\nnormalization: subject\n' > scope.yaml
 expect_failure 2 "scope.yaml: normalization: must be recording or device, got 'subject'" "$train" scope.yaml
+printf 'model: classifier\noutput: x.model\ntrain: [a.csv]\nvalidation: [b.csv]\nbalance_modes: true\nweight_modes: true\n' > both.yaml
+expect_failure 2 "both.yaml: weight_modes: cannot be combined with balance_modes" "$train" both.yaml
 printf 'model: regressor\noutput: x.model\ntrain: [a.csv]\nvalidation: [b.csv]\n' > role.yaml
 expect_failure 2 "role.yaml: model: must be estimator, classifier or baseline" "$train" role.yaml
 printf 'model: estimator\noutput: x.model\ntrain: [absent.csv]\nvalidation: [synthetic-3.csv]\n' > missing-recording.yaml

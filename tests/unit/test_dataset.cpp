@@ -56,7 +56,7 @@ TEST(SetNormalization, DeviceScopePoolsTheLevelWalkingOfOneSubjectsDevice) {
 
 namespace {
 
-TEST(MakeDataset, BalancedModesThinLevelWalkingToTheRarestMode) {
+TEST(MakeDataset, BalancedModesThinLevelWalkingToTheRarestModeOrWeightEveryMode) {
   const signal::FeatureConfig features;
   std::vector<training::LabelledWindows> set;
   for (const auto& [mode, seconds] :
@@ -73,13 +73,26 @@ TEST(MakeDataset, BalancedModesThinLevelWalkingToTheRarestMode) {
     return static_cast<std::size_t>(d.targets.row(mode).sum());
   };
   const auto all = training::make_dataset(model::ModelKind::Classifier, set, false);
-  const auto balanced = training::make_dataset(model::ModelKind::Classifier, set, false, true);
+  const auto balanced = training::make_dataset(model::ModelKind::Classifier, set, false, training::ModeBalancing::Thin);
   EXPECT_GT(count(all, 0), 3 * count(all, 1));
   const std::size_t rarest = std::min(count(all, 1), count(all, 2));
   for (Eigen::Index m = 0; m < 3; ++m) {
     EXPECT_NEAR(static_cast<double>(count(balanced, m)), static_cast<double>(rarest), 2.0) << m;
   }
-  const auto estimator_rows = training::make_dataset(model::ModelKind::Estimator, set, false, true).samples();
+  // Weighted: every row kept, each mode's weights summing to the same, mean weight 1.
+  const auto weighted =
+      training::make_dataset(model::ModelKind::Classifier, set, false, training::ModeBalancing::Weight);
+  ASSERT_EQ(weighted.samples(), all.samples());
+  ASSERT_EQ(weighted.mask.rows(), 3);
+  EXPECT_NEAR(weighted.mask.row(0).mean(), 1.0, 1e-3);  // a float sum over 12 000 samples
+  EXPECT_EQ(weighted.mask.row(0), weighted.mask.row(2)) << "one weight per sample, in every row";
+  const double per_mode = static_cast<double>(weighted.samples()) / 3.0;
+  for (Eigen::Index m = 0; m < 3; ++m) {
+    const double mode_weight = (weighted.mask.row(0).array() * weighted.targets.row(m).array()).sum();
+    EXPECT_NEAR(mode_weight, per_mode, 1e-2 * per_mode) << m;
+  }
+  const auto estimator_rows =
+      training::make_dataset(model::ModelKind::Estimator, set, false, training::ModeBalancing::Thin).samples();
   EXPECT_EQ(estimator_rows, training::make_dataset(model::ModelKind::Estimator, set, false).samples())
       << "balancing is for the classifier only";
 }

@@ -101,6 +101,33 @@ TEST(NnGradients, TanhHiddenSoftmaxOutputCrossEntropy) {
   EXPECT_LT(worst_relative_error(p), 1e-4);
 }
 
+TEST(NnGradients, WeightedCrossEntropy) {
+  Problem p =
+      make_problem({5, {{8, Activation::Tanh}, {3, Activation::Softmax}}}, LossKind::CategoricalCrossEntropy, 7);
+  p.mask = MatrixD::Ones(3, p.inputs.cols());
+  for (Eigen::Index c = 0; c < p.mask.cols(); ++c) {
+    p.mask.col(c).setConstant(0.5 + 0.4 * static_cast<double>(c));  // a sample weight, the same in every row
+  }
+  EXPECT_LT(worst_relative_error(p), 1e-4);
+}
+
+TEST(NnLoss, WeightedCrossEntropyIsTheWeightedMeanAndWeightOneIsTheUnweighted) {
+  MatrixD outputs(3, 2), targets = MatrixD::Zero(3, 2);
+  outputs << 0.7, 0.2, 0.2, 0.5, 0.1, 0.3;
+  targets(0, 0) = targets(1, 1) = 1.0;
+  const MatrixD no_mask;
+  LossAccumulator unweighted(LossKind::CategoricalCrossEntropy, 3);
+  unweighted.add<double>(outputs, targets, no_mask);
+  LossAccumulator ones(LossKind::CategoricalCrossEntropy, 3);
+  ones.add<double>(outputs, targets, MatrixD::Ones(3, 2));
+  EXPECT_DOUBLE_EQ(ones.value(), unweighted.value());
+  MatrixD weights(3, 2);
+  weights << 3.0, 1.0, 3.0, 1.0, 3.0, 1.0;
+  LossAccumulator weighted(LossKind::CategoricalCrossEntropy, 3);
+  weighted.add<double>(outputs, targets, weights);
+  EXPECT_NEAR(weighted.value(), -(3.0 * std::log(0.7) + 1.0 * std::log(0.5)) / 4.0, 1e-12);
+}
+
 TEST(NnGradients, LinearHiddenAndTanhOutputMse) {
   Problem p = make_problem({4, {{5, Activation::Linear}, {2, Activation::Tanh}}}, LossKind::MaskedMeanSquaredError, 3);
   EXPECT_LT(worst_relative_error(p), 1e-4);

@@ -151,8 +151,8 @@ NetworkOutcome personalize_network(const std::filesystem::path& generic_path, co
     return std::vector<training::LabelledWindows>{
         training::window_recording(part, generic.features, stats, settings.normalization_margin_samples)};
   };
-  training::Dataset fit = training::make_dataset(generic.kind, windows_of(split.fit), false, config.balance_modes);
-  training::Dataset held_out = training::make_dataset(generic.kind, windows_of(split.held_out), false, false);
+  training::Dataset fit = training::make_dataset(generic.kind, windows_of(split.fit), false, config.mode_balancing());
+  training::Dataset held_out = training::make_dataset(generic.kind, windows_of(split.held_out), false);
   if (fit.samples() == 0 || held_out.samples() == 0) {
     outcome.reason = "no labelled samples to fit or to hold out: kept generic";
     return outcome;

@@ -170,7 +170,7 @@ std::vector<SelectedRow> balance_modes(const std::vector<SelectedRow>& rows) {
 }  // namespace
 
 training::Dataset make_dataset(model::ModelKind kind, const std::vector<LabelledWindows>& recordings,
-                               bool skip_near_mode_change, bool balance) {
+                               bool skip_near_mode_change, ModeBalancing balancing) {
   const bool estimator = kind == model::ModelKind::Estimator;
   std::vector<SelectedRow> rows;
   std::size_t input_size = 0;
@@ -185,7 +185,7 @@ training::Dataset make_dataset(model::ModelKind kind, const std::vector<Labelled
       }
     }
   }
-  if (balance && !estimator) {
+  if (balancing == ModeBalancing::Thin && !estimator) {
     rows = balance_modes(rows);
   }
   training::Dataset d;
@@ -214,6 +214,15 @@ training::Dataset make_dataset(model::ModelKind kind, const std::vector<Labelled
     } else {
       d.targets(static_cast<Eigen::Index>(r->mode[row]), column) = 1.0F;
     }
+  }
+  if (balancing == ModeBalancing::Weight && !estimator && columns > 0) {
+    const Eigen::VectorXf count_per_mode = d.targets.rowwise().sum();
+    const auto modes_present = static_cast<float>((count_per_mode.array() > 0.0F).count());
+    const Eigen::VectorXf weight_per_mode =
+        (count_per_mode.array() > 0.0F)
+            .select(static_cast<float>(columns) / (modes_present * count_per_mode.array()), 0.0F);
+    const Eigen::RowVectorXf weight = weight_per_mode.transpose() * d.targets;  // one-hot: the row's mode's weight
+    d.mask = weight.replicate(3, 1);
   }
   return d;
 }

@@ -41,10 +41,11 @@ void LossAccumulator::add(const MatrixX<Scalar>& outputs, const Eigen::Ref<const
                           const Eigen::Ref<const MatrixX<Scalar>>& mask) {
   for (Eigen::Index c = 0; c < outputs.cols(); ++c) {
     if (kind_ == LossKind::CategoricalCrossEntropy) {
+      const double weight = mask.size() == 0 ? 1.0 : static_cast<double>(mask(0, c));  // a sample weight
       for (Eigen::Index r = 0; r < outputs.rows(); ++r) {
-        error_sum_[0] -= static_cast<double>(targets(r, c) * safe_log(outputs(r, c)));
+        error_sum_[0] -= weight * static_cast<double>(targets(r, c) * safe_log(outputs(r, c)));
       }
-      target_count_[0] += 1.0;
+      target_count_[0] += weight;
       continue;
     }
     for (Eigen::Index r = 0; r < outputs.rows(); ++r) {
@@ -76,8 +77,14 @@ Scalar loss_and_gradient(LossKind kind, Activation output_activation, const Matr
   auto& gradient = output_pre_activation_gradient;
 
   if (kind == LossKind::CategoricalCrossEntropy) {
-    // Softmax and cross-entropy together: dL/dz = (p − t) / batch.
-    gradient = (outputs - targets) / static_cast<Scalar>(outputs.cols());
+    // Softmax and cross-entropy together: dL/dz = (p − t) / batch, or with
+    // sample weights w (the mask) w (p − t) / Σw.
+    if (mask.size() == 0) {
+      gradient = (outputs - targets) / static_cast<Scalar>(outputs.cols());
+    } else {
+      const Scalar total = std::max(mask.row(0).sum(), std::numeric_limits<Scalar>::min());
+      gradient = ((outputs - targets).array().rowwise() * mask.row(0).array()).matrix() / total;
+    }
     return static_cast<Scalar>(accumulator.value());
   }
 

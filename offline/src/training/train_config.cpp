@@ -50,6 +50,7 @@ const std::set<std::string> kFields = {"model",
                                        "min_level_walking_s",
                                        "skip_near_mode_change",
                                        "balance_modes",
+                                       "weight_modes",
                                        "initial_model"};
 
 void read_training_options(const io::YamlConfigReader& reader, nn::TrainingOptions& o) {
@@ -78,6 +79,10 @@ void read_data_options(const io::YamlConfigReader& reader, TrainConfig& config) 
   reader.optional("min_level_walking_s", config.min_level_walking_s);
   reader.optional("skip_near_mode_change", config.skip_near_mode_change);
   reader.optional("balance_modes", config.balance_modes);
+  reader.optional("weight_modes", config.weight_modes);
+  if (config.balance_modes && config.weight_modes) {
+    reader.fail("weight_modes", "cannot be combined with balance_modes: choose one way to even out the modes");
+  }
 }
 
 }  // namespace

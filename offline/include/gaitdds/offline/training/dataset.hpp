@@ -75,14 +75,21 @@ struct LabelledWindows {
                                                const signal::FeatureConfig& features,
                                                const signal::NormalizationStats& stats, std::size_t margin_samples);
 
+// How a classifier's data set treats the modes' unequal counts (stairs are
+// a fifth of most walks):
+//  Thin: each mode's rows are thinned evenly to about the rarest mode's count;
+//  Weight: every row is kept, weighted (in the mask, which the cross-entropy
+//          reads as sample weights) by count / (modes × its mode's count), so
+//          each mode weighs the same and the mean weight is 1.
+enum class ModeBalancing { None, Thin, Weight };
+
 // Which rows become training samples, and with which targets:
 //  estimator: rows in a gait mode (or unlabelled) with a known phase or
 //             slope; targets (cos, sin of the phase, slope), unknowns masked.
 //  classifier: rows labelled LW, SA or SD; one-hot targets.
 // Rows near a mode change are left out when skip_near_mode_change is set.
-// balance_modes (classifier only): each mode's rows are thinned evenly to
-// about the count of the rarest mode, so level walking does not outweigh stairs.
+// `balancing` applies to a classifier only.
 [[nodiscard]] training::Dataset make_dataset(model::ModelKind kind, const std::vector<LabelledWindows>& recordings,
-                                             bool skip_near_mode_change, bool balance_modes = false);
+                                             bool skip_near_mode_change, ModeBalancing balancing = ModeBalancing::None);
 
 }  // namespace gaitdds::offline::training

@@ -14,7 +14,10 @@ namespace gaitdds::offline::training {
 void check_loss_fits_output(LossKind kind, Activation output_activation);
 
 // Sums that make up a loss over any number of batches, so a data set
-// evaluated in chunks gets exactly the loss of one big batch.
+// evaluated in chunks gets exactly the loss of one big batch. The masked MSE
+// leaves out targets whose mask is 0; the cross-entropy reads a sample's
+// weight from its mask (every row the same; ModeBalancing::Weight) and is the
+// weighted mean then.
 class LossAccumulator {
  public:
   LossAccumulator(LossKind kind, std::size_t outputs);

@@ -32,6 +32,7 @@ struct TrainConfig {
   double min_level_walking_s = 5.0;
   bool skip_near_mode_change = false;  // leave transition windows out of training
   bool balance_modes = false;          // classifier: thin LW/SA/SD rows to the rarest mode's count
+  bool weight_modes = false;           // classifier: keep every row, weight each mode the same in the loss
   // Fine-tuning: start from this model's weights, output scaling and features
   // instead of random weights (empty: train from scratch).
   std::filesystem::path initial_model;
@@ -40,6 +41,9 @@ struct TrainConfig {
     return role == NetworkRole::Estimator ? model::ModelKind::Estimator : model::ModelKind::Classifier;
   }
   [[nodiscard]] nn::Architecture architecture() const;
+  [[nodiscard]] ModeBalancing mode_balancing() const {
+    return balance_modes ? ModeBalancing::Thin : weight_modes ? ModeBalancing::Weight : ModeBalancing::None;
+  }
 };
 
 // "<file>: <field>: <problem>", one line.
