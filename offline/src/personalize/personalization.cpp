@@ -1,5 +1,6 @@
 #include "gaitdds/offline/personalize/personalization.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -73,7 +74,7 @@ WalkSplit split_walk(const formats::Recording& labelled, double held_out_fractio
       const auto held = static_cast<std::size_t>(std::lround(held_out_fraction * static_cast<double>(end - start)));
       const std::size_t cut = end - held;
       clear_labels(split.fit, start, start + guard_samples);  // the other part's windows reach this far
-      clear_labels(split.fit, cut >= guard_samples ? cut - guard_samples : 0, end);
+      clear_labels(split.fit, std::max(start, cut >= guard_samples ? cut - guard_samples : 0), end);
       clear_labels(split.held_out, start, cut + guard_samples);
     }
     start = end;
@@ -101,9 +102,12 @@ std::optional<std::string> walk_refusal(const formats::Recording& labelled, cons
   for (std::size_t m = 0; m < samples.size(); ++m) {
     const double mode_s = static_cast<double>(samples[m]) / rate_hz;
     if (mode_s < settings.min_mode_s) {
-      return std::string("the walk has ") + format("%.1f s of ", mode_s, 0.0) + kModeWords[m] +
-             format("; at least %.0f s of each of level walking, stair ascent and stair descent are needed",
-                    settings.min_mode_s, 0.0);
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "the walk has %.1f s of %s; at least %.0f s of each of level walking, stair ascent and stair "
+                    "descent are needed",
+                    mode_s, kModeWords[m], settings.min_mode_s);
+      return text;
     }
   }
   return std::nullopt;
