@@ -158,7 +158,13 @@ int run(const Request& r) {
          << "use them: model: " << (r.out_dir / "estimator.model").string()
          << " in estimator.yaml, model: " << (r.out_dir / "classifier.model").string()
          << " in classifier.yaml; then send both services SIGHUP (or restart them)\n";
-  std::ofstream(r.out_dir / "personalize.txt") << report.str();
+  const fs::path report_path = r.out_dir / "personalize.txt";
+  std::ofstream report_file(report_path);
+  report_file << report.str();
+  report_file.close();
+  if (!report_file) {
+    throw std::runtime_error(report_path.string() + ": cannot write the report (the models are written)");
+  }
   std::printf("%s", report.str().c_str());
   return 0;
 }
