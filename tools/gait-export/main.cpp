@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (side.empty()) {  // from the device id, e.g. "left_shank"
-      side = device.starts_with("left") ? "left" : device.starts_with("right") ? "right" : "";
+      side = side_of_device_id(device);
     }
     if (side.empty()) {
       throw std::runtime_error("--side: give left or right (cannot tell from device id '" + device + "')");

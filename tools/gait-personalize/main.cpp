@@ -58,9 +58,9 @@ LabelledWalk labelled_walk(const Request& r) {
   tools::SampleTimes times;
   LabelledWalk walk{tools::to_recording(session, device, r.sample_rate_hz, times), 0, ""};
   offline::formats::Recording& rec = walk.recording;
-  std::string side = r.side;
+  std::string side = r.side.empty() ? tools::side_of_device_id(device) : r.side;
   if (side.empty()) {
-    side = device.starts_with("left") ? "left" : device.starts_with("right") ? "right" : "unknown";
+    side = "unknown";
   }
   rec.metadata = {device, side, "personal", r.sample_rate_hz, "gait-personalize of " + r.recordings.front(), {}};
   if (rec.button.empty()) {

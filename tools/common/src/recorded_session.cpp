@@ -78,6 +78,10 @@ RecordedSession read_recorded_session(const std::vector<std::string>& paths,
   return in;
 }
 
+std::string side_of_device_id(const std::string& device_id) {
+  return device_id.starts_with("left") ? "left" : device_id.starts_with("right") ? "right" : "";
+}
+
 std::string choose_device(const RecordedSession& in, const std::string& requested) {
   std::set<std::string> devices;
   for (const msg::ImuSample& s : in.imu) {

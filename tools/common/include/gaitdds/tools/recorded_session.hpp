@@ -37,6 +37,9 @@ struct RecordedSession {
 // std::runtime_error naming the devices when there are several or none.
 [[nodiscard]] std::string choose_device(const RecordedSession& session, const std::string& requested);
 
+// "left" or "right" from a device id that starts with it (e.g. "left_shank"), "" otherwise.
+[[nodiscard]] std::string side_of_device_id(const std::string& device_id);
+
 // One IMU sample of a device: its sequence number and the bridge's receipt
 // time, which every answer to it carries too (seq alone repeats after an MCU
 // restart).
