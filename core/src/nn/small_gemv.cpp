@@ -3,6 +3,10 @@
 #include <array>
 #include <cstring>
 
+// GCC warns that passing a 64-byte vector by value changes the ABI on CPUs
+// without AVX-512; these helpers are internal and inlined, so no ABI is crossed.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace gaitdds::core::nn {
 
 namespace {
