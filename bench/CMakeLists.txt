@@ -29,3 +29,9 @@ add_executable(bench_warm_start bench_warm_start.cpp)
 target_link_libraries(bench_warm_start PRIVATE gaitdds::sensor_bridge benchmark::benchmark)
 target_include_directories(bench_warm_start PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gaitdds_set_warnings(bench_warm_start)
+
+# Devices that come and go (bench/churn/run.sh).
+add_executable(gait-churn churn/gait_churn.cpp)
+target_link_libraries(gait-churn PRIVATE gaitdds::service gaitdds::offline gaitdds::tools_cli)
+gaitdds_set_warnings(gait-churn)
+

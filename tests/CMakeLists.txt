@@ -117,7 +117,7 @@ gtest_discover_tests(gaitdds_mcu_link_tests DISCOVERY_MODE PRE_TEST)
 add_executable(gaitdds_service_tests unit/test_downlink_gate.cpp unit/test_estimate_writers.cpp unit/test_uplink_checker.cpp
                                      unit/test_inference_engine.cpp unit/test_service_config.cpp
                                      unit/test_participant_directory.cpp
-                                     unit/test_qos_profiles.cpp unit/test_recorder.cpp
+                                     unit/test_qos_profiles.cpp unit/test_recorder.cpp unit/test_device_churn_dds.cpp
                                      unit/test_estimate_path_property.cpp
                                      # the services' outputs, as they run in the estimator and the classifier
                                      ${PROJECT_SOURCE_DIR}/services/estimator/src/phase_output.cpp
@@ -166,7 +166,7 @@ set(integration_tests streaming_equals_batch estimator_restart bridge_faults ser
 if(NOT GAITDDS_SANITIZE)
   list(APPEND integration_tests launch_supervision link_cut discovery_server other_dds_apps security_forgery
                                 bridge_second_line security_capture security_interop lossy_network clock_steps
-                                personalize)
+                                personalize device_churn)
 endif()
 foreach(test ${integration_tests})
   add_test(NAME integration.${test}

@@ -6,6 +6,7 @@ log_level: info
 status_period_ms: 1000
 
 model: ../../models/sim/classifier.model
+idle_release_s: 60          # a device without a sample this long is released (0: never; docs/reliability.md)
 
 calibration:
   online: false            # the estimator calibrates; the classifier uses what it publishes

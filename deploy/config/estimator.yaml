@@ -7,6 +7,7 @@ status_period_ms: 1000
 
 model: ../../models/sim/estimator.model
 # devices: [right_shank]   # default: every device on gait/imu
+idle_release_s: 60          # a device without a sample this long is released (0: never; docs/reliability.md)
 
 calibration:
   # file: /var/lib/gaitdds/calibration.yaml   # or --calibration-file; online results are saved there

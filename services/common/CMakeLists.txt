@@ -13,6 +13,7 @@ add_library(gaitdds_service
   src/inference_config.cpp
   src/inference_engine.cpp
   src/history_request_pacer.cpp
+  src/periodic_task.cpp
   src/inference_service.cpp
   src/latency_window.cpp
   src/service_config.cpp

@@ -122,7 +122,7 @@ TEST(CalibrationPolicy, RefusesAFileForOtherFeaturesAndNamesAFailedSave) {
     EXPECT_NE(std::string(e.what()).find("no-such-folder"), std::string::npos) << e.what();
   }
   // Kept in memory all the same: the device stays calibrated until the service stops.
-  EXPECT_EQ(unsavable.start_for("left_shank").kind, DeviceStart::Kind::FromFile);
+  EXPECT_EQ(unsavable.start_for("left_shank").kind, DeviceStart::Kind::Remembered);
 }
 
 TEST(InferenceEngine, IgnoresDevicesNotConfiguredAndCountsThem) {
@@ -231,7 +231,7 @@ TEST(InferenceEngine, OnlineCalibrationCompletesSavesAndIsStamped) {
   for (std::size_t i = 0; i < walk.size() && !completed; ++i) {
     service::InferenceInput input = input_at(walk, i);
     input.wall_time_ns = 1'700'000'000'000'000'000 + static_cast<std::int64_t>(i);
-    completed = engine.step(input).completed_calibration;
+    completed = engine.step(input).calibration_to_publish;
     if (completed) {
       EXPECT_EQ(completed->computed_unix_ns, input.wall_time_ns);
     }
@@ -239,6 +239,105 @@ TEST(InferenceEngine, OnlineCalibrationCompletesSavesAndIsStamped) {
   ASSERT_TRUE(completed) << "a level walk of " << walk.size() << " samples must complete online calibration";
   EXPECT_EQ(completed->source, "online");
   EXPECT_EQ(core::io::load_calibration_file(dir / "calibration.yaml").devices.count("left_shank"), 1U);
+}
+
+namespace {
+
+constexpr std::int64_t kSampleNs = 5'000'000;
+constexpr std::int64_t kIdleNs = 5'000'000'000;
+
+// Steps `count` samples of the walk from `first`, arriving every 5 ms from
+// `first_ns`; returns how many were answered valid and the last published calibration.
+struct Stepped {
+  std::size_t valid = 0;
+  std::optional<core::io::DeviceCalibration> published;
+  std::size_t publications = 0;
+};
+Stepped step_walk(InferenceEngine& engine, const offline::formats::Recording& walk, std::size_t first,
+                  std::size_t count, std::int64_t first_ns) {
+  Stepped stepped;
+  for (std::size_t i = first; i < first + count && i < walk.size(); ++i) {
+    service::InferenceInput input = input_at(walk, i);
+    input.monotonic_ns = first_ns + static_cast<std::int64_t>(i - first) * kSampleNs;
+    const service::InferenceStep step = engine.step(input);
+    stepped.valid += step.device.readiness == Readiness::Valid ? 1 : 0;
+    if (step.calibration_to_publish) {
+      stepped.published = step.calibration_to_publish;
+      ++stepped.publications;
+    }
+  }
+  return stepped;
+}
+
+}  // namespace
+
+// A device that stops sending is forgotten after idle_release_ns (its
+// filters, window and counters), so an engine serving devices that come
+// and go does not grow; one that comes back starts from the calibration it
+// had and says so, so the topic gets it again (its instance was given up).
+TEST(InferenceEngine, AnIdleDeviceIsReleasedAndComesBackWithItsOnlineCalibration) {
+  const auto walk = offline::sim::GaitSimulator(offline::sim::named_scenario("demo", 6)).simulate();
+  const core::model::Model model = estimator_model();
+  InferenceEngine engine({{}, {}, kIdleNs}, model,
+                         CalibrationPolicy({std::nullopt, true, true, true, false}, model.features));
+  const std::size_t first_walk = walk.size() / 2;
+  const Stepped before = step_walk(engine, walk, 0, first_walk, 1);
+  ASSERT_TRUE(before.published) << "the first half of the walk must complete online calibration";
+  EXPECT_EQ(before.published->source, "online");
+  ASSERT_GT(before.valid, 0U);
+  const std::int64_t last_ns = 1 + static_cast<std::int64_t>(first_walk - 1) * kSampleNs;
+
+  EXPECT_TRUE(engine.release_idle_devices(last_ns + kIdleNs - 1).empty());
+  EXPECT_EQ(engine.release_idle_devices(last_ns + kIdleNs), std::vector<std::string>{"left_shank"});
+  EXPECT_EQ(engine.totals().released_devices, 1U);
+  EXPECT_TRUE(engine.device_summary().find("left_shank") == std::string::npos) << engine.device_summary();
+
+  const Stepped after = step_walk(engine, walk, first_walk, walk.size() - first_walk, last_ns + 2 * kIdleNs);
+  ASSERT_EQ(after.publications, 1U) << "the remembered calibration is published once, with the first sample back";
+  EXPECT_EQ(after.published->stats.mean, before.published->stats.mean);
+  EXPECT_EQ(after.published->source, "online");
+  EXPECT_GT(after.valid, 0U) << "valid again after settling, without calibrating a second time";
+}
+
+// The classifier's case: a calibration adopted from gait/calibration is
+// remembered across a release, since the estimator may still serve the
+// device and will not publish it again.
+TEST(InferenceEngine, AReleasedDeviceKeepsTheCalibrationItAdoptedAndOneWithoutSamplesIsKept) {
+  const auto walk = offline::sim::GaitSimulator(offline::sim::named_scenario("demo", 5)).simulate();
+  const core::model::Model model = estimator_model();
+  InferenceEngine engine({{}, {}, kIdleNs}, model,
+                         CalibrationPolicy({std::nullopt, false, false, true, false}, model.features));
+  ASSERT_TRUE(engine.adopt_published_calibration("left_shank", test::plausible_device_calibration()));
+  ASSERT_TRUE(engine.adopt_published_calibration("right_shank", test::plausible_device_calibration()));
+  const std::size_t half = walk.size() / 2;
+  ASSERT_GT(step_walk(engine, walk, 0, half, 1).valid, 0U);
+
+  EXPECT_EQ(engine.release_idle_devices(std::int64_t{1} << 62), std::vector<std::string>{"left_shank"})
+      << "right_shank never sent a sample: its adopted calibration waits for it";
+  const Stepped after = step_walk(engine, walk, half, walk.size() - half, std::int64_t{1} << 62);
+  EXPECT_GT(after.valid, 0U) << "valid again with the adopted calibration, no new gait/calibration needed";
+}
+
+TEST(InferenceEngine, ReleasingIsOffWithoutAnIdleTimeAndTheTotalsNeverGoBack) {
+  const auto walk = offline::sim::GaitSimulator(offline::sim::named_scenario("demo", 5)).simulate();
+  const core::model::Model model = estimator_model();
+  InferenceEngine never({{}, {}, 0}, model, CalibrationPolicy({std::nullopt, true, true, true, false}, model.features));
+  (void)step_walk(never, walk, 0, 100, 1);
+  EXPECT_TRUE(never.release_idle_devices(std::int64_t{1} << 62).empty());
+
+  InferenceEngine engine({{}, {}, kIdleNs}, model,
+                         CalibrationPolicy({std::nullopt, true, true, true, false}, model.features));
+  for (std::size_t i = 0; i < 400; i += (i == 100 ? 20 : 1)) {  // a gap of 19 samples at 100
+    service::InferenceInput input = input_at(walk, i);
+    input.monotonic_ns = 1 + static_cast<std::int64_t>(i) * kSampleNs;
+    (void)engine.step(input);
+  }
+  const service::InferenceTotals before = engine.totals();
+  ASSERT_EQ(before.sequence_gaps, 1U);
+  ASSERT_EQ(engine.release_idle_devices(std::int64_t{1} << 62).size(), 1U);
+  EXPECT_EQ(engine.totals().sequence_gaps, before.sequence_gaps);
+  EXPECT_EQ(engine.totals().rejected_samples, before.rejected_samples);
+  EXPECT_EQ(engine.device_count(), 0U);
 }
 
 namespace {

@@ -37,6 +37,9 @@ void CalibrationPolicy::refuse_file(const std::string& reason, const core::signa
 }
 
 DeviceStart CalibrationPolicy::start_for(const std::string& device_id) const {
+  if (const auto learned = learned_this_run_.find(device_id); learned != learned_this_run_.end()) {
+    return {DeviceStart::Kind::Remembered, learned->second};
+  }
   if (const auto it = known_.devices.find(device_id); it != known_.devices.end() && !config_.recalibrate) {
     return {DeviceStart::Kind::FromFile, it->second};
   }
@@ -53,9 +56,14 @@ std::vector<std::pair<std::string, core::io::DeviceCalibration>> CalibrationPoli
 void CalibrationPolicy::record_online_result(const std::string& device_id,
                                              const core::io::DeviceCalibration& calibration) {
   known_.devices[device_id] = calibration;
+  learned_this_run_[device_id] = calibration;
   if (config_.file) {
     core::io::save_calibration_file(known_, *config_.file);
   }
+}
+
+void CalibrationPolicy::remember_adopted(const std::string& device_id, const core::io::DeviceCalibration& calibration) {
+  learned_this_run_[device_id] = calibration;
 }
 
 }  // namespace gaitdds::service

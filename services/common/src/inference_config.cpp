@@ -7,8 +7,8 @@ namespace gaitdds::service {
 InferenceServiceConfig load_inference_config(const std::filesystem::path& path) {
   const auto root = core::io::YamlConfigReader::load_file(path);
   std::set<std::string> known = common_config_fields();
-  known.insert(
-      {"model", "devices", "features", "calibration", "gaps", "standstill", "estimate_checks", "input_limits"});
+  known.insert({"model", "devices", "idle_release_s", "features", "calibration", "gaps", "standstill",
+                "estimate_checks", "input_limits"});
   root.reject_unknown(known);
 
   InferenceServiceConfig config;
@@ -22,6 +22,11 @@ InferenceServiceConfig load_inference_config(const std::filesystem::path& path) 
       }
       config.devices.insert(id);
     }
+  }
+  root.optional("idle_release_s", config.idle_release_s);
+  if (!(config.idle_release_s == 0.0 || (config.idle_release_s >= 5.0 && config.idle_release_s <= 86400.0))) {
+    root.fail("idle_release_s",
+              "must be 0 (never release) or 5..86400 s, got " + std::to_string(config.idle_release_s));
   }
   core::signal::FeatureConfig& features = config.pipeline.features;
   if (const auto section = root.optional_section("features")) {

@@ -37,7 +37,9 @@ InferenceEngine make_inference_engine(const InferenceServiceConfig& config, core
   if (!calibration.refused_file().empty()) {
     spdlog::error("calibration file refused: {}", calibration.refused_file());
   }
-  return {{config.devices, config.pipeline}, std::move(model), std::move(calibration)};
+  return {{config.devices, config.pipeline, static_cast<std::int64_t>(config.idle_release_s * 1e9)},
+          std::move(model),
+          std::move(calibration)};
 }
 
 StatusSnapshot inference_status(InferenceEngine& engine, std::uint64_t samples_in, const WriterCounters& estimates,

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -31,9 +32,11 @@ struct CalibrationPolicyConfig {
 
 // How a device seen for the first time starts.
 struct DeviceStart {
-  enum class Kind { FromFile, Online, WaitForTopic };
+  // Remembered: this run calibrated it (online or from gait/calibration)
+  // before it was released for being idle.
+  enum class Kind { FromFile, Remembered, Online, WaitForTopic };
   Kind kind = Kind::WaitForTopic;
-  std::optional<core::io::DeviceCalibration> calibration;  // for FromFile
+  std::optional<core::io::DeviceCalibration> calibration;  // for FromFile and Remembered
 };
 
 class CalibrationPolicy {
@@ -44,6 +47,7 @@ class CalibrationPolicy {
   // device calibrates online, and refused_file() says why.
   CalibrationPolicy(CalibrationPolicyConfig config, const core::signal::FeatureConfig& model_features);
 
+  // Also for a device that was released after being idle and came back.
   [[nodiscard]] DeviceStart start_for(const std::string& device_id) const;
   // The file's calibrations, to publish at start (none with recalibrate or
   // when not publishing).
@@ -52,6 +56,9 @@ class CalibrationPolicy {
   // core::io::ConfigError naming the file when saving fails; the
   // calibration is kept in memory either way.
   void record_online_result(const std::string& device_id, const core::io::DeviceCalibration& calibration);
+  // A calibration adopted from gait/calibration: a device that is released
+  // and comes back starts with it (kept in memory, not saved, not published).
+  void remember_adopted(const std::string& device_id, const core::io::DeviceCalibration& calibration);
 
   [[nodiscard]] bool publishes() const { return config_.publish; }
   [[nodiscard]] bool follows_topic() const { return config_.follow_topic; }
@@ -64,6 +71,8 @@ class CalibrationPolicy {
 
   CalibrationPolicyConfig config_;
   core::io::CalibrationSet known_;
+  // This run's calibrations, online or adopted, newest per device: used even with recalibrate.
+  std::map<std::string, core::io::DeviceCalibration> learned_this_run_;
   std::string refused_file_;
 };
 

@@ -16,6 +16,7 @@ class HistoryRequestPacer {
 
   // Whether to send a request for the device now (monotonic ns); if so, it counts as sent.
   bool due(const std::string& device_id, std::int64_t now_ns);
+  void forget(const std::string& device_id) { last_request_ns_.erase(device_id); }
   [[nodiscard]] std::uint64_t requests() const { return requests_; }
 
  private:

@@ -18,6 +18,7 @@ struct InferenceServiceConfig {
   CommonServiceConfig common;
   std::filesystem::path model_path;
   std::set<std::string> devices;  // empty: every device that publishes on gait/imu
+  double idle_release_s = 60.0;   // a device silent this long is released (0: never)
   core::online::DevicePipelineConfig pipeline;
   core::online::EstimateBounds estimate_bounds;  // what a VALID estimate must satisfy
 

@@ -19,6 +19,7 @@
 #include "gaitdds/service/inference_engine.hpp"
 #include "gaitdds/service/latency_window.hpp"
 #include "gaitdds/service/participant_directory.hpp"
+#include "gaitdds/service/periodic_task.hpp"
 #include "gaitdds/service/status_reporter.hpp"
 #include "gaitdds/service/topic_names.hpp"
 #include "gaitdds/service/typed_reader.hpp"
@@ -109,7 +110,10 @@ class InferenceService {
     }
   }
 
-  ~InferenceService() { status_.stop(); }
+  ~InferenceService() {
+    idle_release_.stop();
+    status_.stop();
+  }
 
   InferenceService(const InferenceService&) = delete;
   InferenceService& operator=(const InferenceService&) = delete;
@@ -143,6 +147,7 @@ class InferenceService {
     ++samples_in_;
     InferenceInput input = to_inference_input(sample);
     input.wall_time_ns = realtime_ns();
+    input.monotonic_ns = received_ns;
     std::lock_guard lock(mutex_);
     const InferenceStep step = engine_.step(input);
     if (!step.known_device) {
@@ -155,13 +160,38 @@ class InferenceService {
       warn_implausible(engine_, implausible_log_, input.device_id, sample.seq(), verdict.failed_checks);
     }
     estimate.publish_host_time_ns(realtime_ns());
-    estimate_writer_.write(estimate);
+    if (!estimate_writer_.write(estimate)) {
+      engine_.warnings().warn(write_log_, input.device_id + ": the answer to sample " + std::to_string(sample.seq()) +
+                                              " could not be written (Fast DDS refused it; " +
+                                              std::to_string(estimate_writer_.counters().write_failures.load()) +
+                                              " so far)");
+    }
     latency_.add(static_cast<double>(monotonic_ns() - received_ns) / 1000.0);
-    if (step.completed_calibration && calibration_writer_) {
-      calibration_writer_->write(to_message(input.device_id, *step.completed_calibration));
+    if (step.calibration_to_publish && calibration_writer_) {
+      calibration_writer_->write(to_message(input.device_id, *step.calibration_to_publish));
     }
     if (step.wants_history && history_requests_.due(input.device_id, received_ns)) {
       history_request_writer_.write(history_request(sample, Output::kServiceName));
+    }
+  }
+
+  // Devices silent for idle_release_s: their state goes, and so do their
+  // instances in our writers, so neither grows with every device ever seen.
+  void release_idle_devices() {
+    std::lock_guard lock(mutex_);
+    for (const std::string& device_id : engine_.release_idle_devices(monotonic_ns())) {
+      history_requests_.forget(device_id);
+      msg::ImuHistoryRequest request_key;
+      request_key.device_id(device_id);
+      history_request_writer_.unregister(request_key);
+      Estimate estimate_key;
+      estimate_key.device_id(device_id);
+      estimate_writer_.unregister(estimate_key);
+      if (calibration_writer_) {
+        msg::Calibration calibration_key;
+        calibration_key.device_id(device_id);
+        calibration_writer_->unregister(calibration_key);
+      }
     }
   }
 
@@ -211,6 +241,7 @@ class InferenceService {
   RateLimitedLog calibration_log_;
   RateLimitedLog implausible_log_;
   RateLimitedLog history_log_;
+  RateLimitedLog write_log_;
   std::atomic<std::uint64_t> samples_in_{0};
   std::atomic<std::uint64_t> input_deadline_misses_{0};
   LatencyWindow latency_;
@@ -231,6 +262,7 @@ class InferenceService {
   TypedReader<msg::Calibration, msg::CalibrationPubSubType> calibration_reader_;
   TypedReader<msg::ModeLabel, msg::ModeLabelPubSubType> mode_label_reader_;
   StatusReporter status_;
+  PeriodicTask idle_release_{std::chrono::seconds(1), [this] { release_idle_devices(); }};
 };
 
 }  // namespace gaitdds::service

@@ -16,6 +16,7 @@ struct WriterCounters {
   std::atomic<std::int32_t> matched_readers{0};
   std::atomic<std::uint64_t> written{0};
   std::atomic<std::uint64_t> write_failures{0};
+  std::atomic<std::uint64_t> unregistered{0};     // instances (devices) given up
   std::atomic<std::uint64_t> deadline_misses{0};  // we did not write within our offered deadline
   std::atomic<std::uint64_t> liveliness_lost{0};
   std::atomic<std::uint64_t> incompatible_qos{0};
@@ -68,6 +69,18 @@ class TypedWriter {
       return true;
     }
     ++counters_.write_failures;
+    return false;
+  }
+
+  // Tells the readers that this writer has nothing more for the instance
+  // whose key `key_holder` carries, and frees the instance in this writer
+  // (its history slots and deadline); false if it was not registered.
+  bool unregister(const T& key_holder) {
+    if (writer_->unregister_instance(const_cast<T*>(&key_holder), fdds::HANDLE_NIL) ==
+        eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      ++counters_.unregistered;
+      return true;
+    }
     return false;
   }
 
