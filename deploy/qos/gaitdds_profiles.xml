@@ -248,7 +248,9 @@
       </qos>
     </data_reader>
 
-    <!-- gait/calibration and gait/status: late joiners get the newest value per key. -->
+    <!-- gait/calibration and gait/status: late joiners get the newest value per key. A lost
+         calibration is repaired within 100 ms, not the 3 s default heartbeat: until it arrives the
+         classifier cannot answer that device. -->
     <data_writer profile_name="latched_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
         <resourceLimitsQos><max_samples>512</max_samples><max_instances>512</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos></topic>
@@ -257,6 +259,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="latched_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>

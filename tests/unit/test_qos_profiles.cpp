@@ -87,6 +87,15 @@ TEST_F(QosProfiles, EstimatesHaveALifespanAndStateReachesLateJoiners) {
   EXPECT_GE(recorder.history().depth, 1000);
 }
 
+// Measured with devices coming and going (bench/churn/run.sh): with the 3 s
+// default a lost calibration reached the classifier 5.6 s late, after its
+// device had gone.
+TEST_F(QosProfiles, ALostCalibrationIsRepairedWithinATenthOfASecond) {
+  EXPECT_LE(
+      seconds(writer_qos(session_->publisher(), profiles::kLatchedWriter).reliable_writer_qos().times.heartbeatPeriod),
+      0.100);
+}
+
 TEST_F(QosProfiles, EveryProfileTakesHundredsOfDevicesNotFastDdsDefaultOfTen) {
   for (const char* profile :
        {profiles::kImuWriter, profiles::kEstimateWriter, profiles::kLabelWriter, profiles::kLatchedWriter,
