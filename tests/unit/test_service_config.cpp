@@ -104,6 +104,10 @@ TEST_F(ServiceConfigTest, InferenceConfigurationErrorsNameFileAndField) {
   expect_one_line_mentioning(inference_error(*this, "model: m.model\nfeatures: {window_length_samples: 0}\n"),
                              "features");
   expect_one_line_mentioning(inference_error(*this, "model: m.model\nmodle: x\n"), "modle: unknown field");
+  expect_one_line_mentioning(inference_error(*this, "model: m.model\nidle_release_s: 2\n"),
+                             "idle_release_s: must be 0 (never release) or 5..86400 s");
+  expect_one_line_mentioning(inference_error(*this, "model: m.model\nidle_release_s: 60\nidle_release_s: 0\n"),
+                             "idle_release_s: given twice");
 }
 
 TEST_F(ServiceConfigTest, AModelThatDoesNotFitTheServiceIsAStartupError) {

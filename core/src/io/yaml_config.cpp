@@ -78,10 +78,15 @@ std::vector<YamlConfigReader> YamlConfigReader::section_list(const std::string& 
 }
 
 void YamlConfigReader::reject_unknown(const std::set<std::string>& known) const {
+  std::set<std::string> seen;
   for (const auto& entry : node_) {
     const auto key = entry.first.as<std::string>();
     if (!known.contains(key)) {
       fail(key, "unknown field (typo?)");
+    }
+    // yaml-cpp keeps both and reads the first: which one was meant is unknowable.
+    if (!seen.insert(key).second) {
+      fail(key, "given twice");
     }
   }
 }
