@@ -35,3 +35,8 @@ add_executable(gait-churn churn/gait_churn.cpp)
 target_link_libraries(gait-churn PRIVATE gaitdds::service gaitdds::offline gaitdds::tools_cli)
 gaitdds_set_warnings(gait-churn)
 
+
+# The soak run's accounting of what the recorder wrote (bench/soak/run.sh).
+add_executable(gait-recorded-samples soak/recorded_samples.cpp)
+target_link_libraries(gait-recorded-samples PRIVATE gaitdds::service gaitdds::offline gaitdds::tools_cli)
+gaitdds_set_warnings(gait-recorded-samples)

@@ -59,6 +59,14 @@ void stamp_source(Estimate& estimate, const msg::ImuSample& source) {
   estimate.source_host_time_ns(source.host_time_ns());
 }
 
+// Gives up the device's instance in `writer` (its topic is keyed by device_id).
+template <typename Message, typename Writer>
+void unregister_device(Writer& writer, const std::string& device_id) {
+  Message key;
+  key.device_id(device_id);
+  writer.unregister(key);
+}
+
 // The estimator and the classifier as DDS services: gait/imu in, one
 // estimate per sample out, calibrations in and out. The work itself is the
 // InferenceEngine's (no DDS); this shell converts messages and publishes.
@@ -181,16 +189,10 @@ class InferenceService {
     std::lock_guard lock(mutex_);
     for (const std::string& device_id : engine_.release_idle_devices(monotonic_ns())) {
       history_requests_.forget(device_id);
-      msg::ImuHistoryRequest request_key;
-      request_key.device_id(device_id);
-      history_request_writer_.unregister(request_key);
-      Estimate estimate_key;
-      estimate_key.device_id(device_id);
-      estimate_writer_.unregister(estimate_key);
+      unregister_device<msg::ImuHistoryRequest>(history_request_writer_, device_id);
+      unregister_device<Estimate>(estimate_writer_, device_id);
       if (calibration_writer_) {
-        msg::Calibration calibration_key;
-        calibration_key.device_id(device_id);
-        calibration_writer_->unregister(calibration_key);
+        unregister_device<msg::Calibration>(*calibration_writer_, device_id);
       }
     }
   }
