@@ -29,7 +29,7 @@ edit() {  # FILE SED_EXPRESSION → FILE-edited.yaml
 
 expect_refusal "$ESTIMATOR" "configuration file missing" "absent.yaml: cannot open configuration file" -c absent.yaml
 edit estimator.yaml 's|^model: .*|model: [unclosed|'
-expect_refusal "$ESTIMATOR" "YAML syntax error" "estimator-edited.yaml:11: not valid YAML" -c estimator-edited.yaml
+expect_refusal "$ESTIMATOR" "YAML syntax error" "estimator-edited.yaml:10: not valid YAML" -c estimator-edited.yaml
 edit estimator.yaml 's|^model:|modle:|'
 expect_refusal "$ESTIMATOR" "misspelt field" "estimator-edited.yaml: modle: unknown field" -c estimator-edited.yaml
 edit classifier.yaml '/^model:/d'

@@ -185,8 +185,9 @@ std::vector<std::string> InferenceEngine::release_idle_devices(std::int64_t now_
     released_counters_.invalid_samples += counters.invalid_samples;
     released_counters_.duplicates += counters.duplicates;
     released_counters_.gaps += counters.gaps;
-    spdlog::info("{}: released after {:.0f} s without a sample (its calibration is remembered)", it->first,
-                 static_cast<double>(now_ns - served.last_sample_ns) * 1e-9);
+    spdlog::info("{}: released after {:.0f} s without a sample{}", it->first,
+                 static_cast<double>(now_ns - served.last_sample_ns) * 1e-9,
+                 served.pipeline.calibration() ? " (its calibration is remembered)" : "");
     released.push_back(it->first);
     it = devices_.erase(it);
     ++released_devices_;
