@@ -98,12 +98,6 @@ wait_mcu() {
   wait "${!pid_var}" || fail "gait-mcu-sim session $session failed"
 }
 service_pid() { pgrep -f "services/$1/$1 -c $WORK/$1.yaml" || true; }
-kill_service() {
-  local pid
-  pid=$(service_pid "$1")
-  [[ -n $pid ]] || fail "no $1 process to kill"
-  kill -KILL "$pid"
-}
 # Windows: NAME FROM_NS TO_NS (CLOCK_MONOTONIC), the samples a fault may cost.
 windows=$WORK/windows.txt
 : > "$windows"
@@ -126,13 +120,7 @@ mark_window() {  # NAME FROM_NS SECONDS_AFTER_NOW
 ) > "$WORK/rss.csv" &
 PIDS+=("$!")
 
-for s in companion-logs/estimator companion-logs/classifier companion-logs/recorder bridge-logs/sensor_bridge; do
-  deadline=$((SECONDS + 30))
-  until grep -q "running:\|link:\|recording" "$WORK/$s.log" 2> /dev/null; do
-    [[ $SECONDS -lt $deadline ]] || fail "$s did not start under the launcher"
-    sleep 0.1
-  done
-done
+wait_until_serving 30 "$WORK"/companion-logs/{estimator,classifier,recorder}.log "$WORK/bridge-logs/sensor_bridge.log"
 started_ns=$(monotonic_ns)
 end_ns=$((started_ns + MINUTES * 60 * 1000000000))
 faults=(kill_estimator kill_classifier kill_recorder kill_sensor_bridge link_cut mcu_reset corrupted_frames disk_full)

@@ -20,19 +20,7 @@ make_walk NW:2,LW:30
   --calibration-file "$WORK/calibration.yaml" > "$WORK/launcher.log" 2>&1 &
 launcher=$!
 PIDS+=("$launcher")
-for service in estimator classifier sensor_bridge recorder live_view; do
-  deadline=$((SECONDS + 20))
-  until grep -q "running:\|link:\|recording\|serving the page" "$WORK/launch/$service.log" 2> /dev/null; do
-    [[ $SECONDS -lt $deadline ]] || fail "$service did not start under the launcher"
-    sleep 0.1
-  done
-done
-kill_service() {  # NAME: SIGKILL its process (the one started from this test's YAML)
-  local pid
-  pid=$(pgrep -f "services/$1/$1 -c $WORK/$1.yaml")
-  [[ -n $pid ]] || fail "no $1 process"
-  kill -KILL "$pid"
-}
+wait_until_serving 20 "$WORK"/launch/{estimator,classifier,sensor_bridge,recorder,live_view}.log
 start mcu_sim "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1.5 --linger-s 0.5 \
   --print-every-s 4 --downlink-log "$WORK/downlink.csv"
 sleep 8

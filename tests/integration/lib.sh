@@ -80,6 +80,27 @@ start_services() {  # [extra estimator args...]
   wait_for_log bridge "link:"
 }
 
+# wait_until_serving SECONDS LOG...: each service log (a launcher's --log-dir)
+# says the service is serving, within SECONDS each.
+wait_until_serving() {
+  local seconds=$1 log deadline
+  shift
+  for log in "$@"; do
+    deadline=$((SECONDS + seconds))
+    until grep -q "running:\|link:\|recording\|serving the page" "$log" 2> /dev/null; do
+      [[ $SECONDS -lt $deadline ]] || fail "$(basename "$log" .log) did not start under the launcher"
+      sleep 0.1
+    done
+  done
+}
+# kill_service NAME: SIGKILL its process (the one started from this run's YAML).
+kill_service() {
+  local pid
+  pid=$(pgrep -f "services/$1/$1 -c $WORK/$1.yaml")
+  [[ -n $pid ]] || fail "no $1 process"
+  kill -KILL "$pid"
+}
+
 # A simulated walk and its offline calibration. Start it standing (NW:2), as
 # a subject does: the default models, trained only on walks that start
 # standing, are far off on a recording that starts mid-stride (phase MAE 9 %
