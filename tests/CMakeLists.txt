@@ -88,6 +88,9 @@ add_test(NAME tools.train_and_evaluate
           ${CMAKE_CURRENT_BINARY_DIR}/tools-work)
 add_test(NAME tools.crossval
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/crossval.sh $<TARGET_FILE_DIR:gait-crossval>/.. ${CMAKE_CURRENT_BINARY_DIR}/crossval-work)
+# It trains two folds at once (--jobs 2): next to it, the real-time pipeline tests got a third of a core
+# under the sanitizers, and answered samples too late (invalid) or not at all: ctest runs it alone.
+set_tests_properties(tools.crossval PROPERTIES PROCESSORS 2)
 add_test(NAME tools.gait_sim
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gait_sim.sh $<TARGET_FILE_DIR:gait-sim>/.. ${CMAKE_CURRENT_BINARY_DIR}/gait-sim-work)
 # Real data lives beside the repository (../shared/data), never in it.
