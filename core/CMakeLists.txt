@@ -18,6 +18,7 @@ add_library(gaitdds_core
   src/nn/training_options.cpp
   src/online/device_pipeline.cpp
   src/online/estimate_checks.cpp
+  src/online/output_smoother.cpp
   src/online/sample_rate_monitor.cpp
   src/online/sequence_tracker.cpp
   src/online/standstill_detector.cpp

@@ -59,6 +59,24 @@ diff <(sed -n '/^left-out/,/^wrote/p' first.txt) <(sed -n '/^left-out/,/^wrote/p
   fail "the kept models score differently"
 echo "PASS: reproducible, and resumable from the saved fold models"
 
+"${crossval[@]}" --out first --keep-existing-models --mode-smoothing-ms 100 --json smoothed.json \
+  s1.csv s2.csv s3.csv s4.csv > smoothed.txt
+grep -q "mode probabilities averaged over 100 ms" smoothed.txt || fail "the report does not say the probabilities were averaged"
+python3 - first/crossval.json smoothed.json <<'PY' || fail "mode changes are not timed, or smoothing changed nothing"
+import json, sys
+per_sample, smoothed = (json.load(open(p)) for p in sys.argv[1:])
+assert per_sample["mode_smoothing_ms"] == 0 and smoothed["mode_smoothing_ms"] == 100
+for d in (per_sample, smoothed):
+    c = d["pooled"]["transitions"]["classifier"]
+    # every walk: LW->SA, SA->LW, LW->SD, SD->LW
+    assert c["mode_changes"] == 16, c["mode_changes"]
+    assert c["mode_changes_missed"] < 16 and c["mode_change_delay_median_ms"] is not None
+# the estimator is not averaged; the classifier's answers are
+assert per_sample["pooled"]["steady"]["estimator"] == smoothed["pooled"]["steady"]["estimator"]
+assert per_sample["pooled"]["steady"]["classifier"]["confusion"] != smoothed["pooled"]["steady"]["classifier"]["confusion"]
+PY
+echo "PASS: mode changes timed; probabilities averaged over 100 ms on request"
+
 # Robustness: the same fold models on the left-out subjects with the sensor turned and sampled slower.
 "${crossval[@]}" --out first --keep-existing-models --test-rotation proximal:10 --test-source-rate-hz 40 \
   --json robust.json s1.csv s2.csv s3.csv s4.csv > robust.txt

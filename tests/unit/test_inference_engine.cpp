@@ -172,6 +172,50 @@ TEST(InferenceEngine, AnswersAsThePipelineAndTheNetworkDoTogether) {
   EXPECT_GT(valid, walk.size() / 2);
 }
 
+TEST(InferenceEngine, AveragesTheClassifiersProbabilitiesOverItsSmoothingWindowAndAfreshAfterEachPause) {
+  const auto walk = offline::sim::GaitSimulator(offline::sim::named_scenario("demo", 5)).simulate();
+  const core::model::Model model =
+      core::model::load_model(std::filesystem::path(GAITDDS_MODELS_DIR) / "classifier.model");
+  const core::io::DeviceCalibration calibration = test::plausible_device_calibration();
+  constexpr std::size_t kWindow = 20;  // 100 ms
+
+  InferenceEngine engine({{}, {}, 0, kWindow}, model,
+                         CalibrationPolicy({std::nullopt, false, true, true, false}, model.features));
+  ASSERT_TRUE(engine.adopt_published_calibration("left_shank", calibration));
+  core::online::DevicePipeline reference(core::online::DevicePipelineConfig{});
+  reference.set_calibration(calibration.stats);
+  core::model::SingleSamplePredictor predictor(model);
+  core::online::OutputSmoother smoother(kWindow, 3);
+  std::vector<float> window(model.features.network_input_size());
+
+  std::size_t averaged = 0, restarts = 0;
+  bool was_valid = false;
+  for (std::size_t i = 0; i < walk.size(); ++i) {
+    const service::InferenceInput input = input_at(walk, i);
+    const service::InferenceStep step = engine.step(input);
+    const core::online::DeviceStepResult expected = reference.step({input.seq, input.sample, false});
+    ASSERT_EQ(step.device.readiness, expected.readiness) << "sample " << i;
+    if (expected.readiness != Readiness::Valid) {
+      smoother.reset();
+      restarts += was_valid ? 1U : 0U;
+      was_valid = false;
+      continue;
+    }
+    was_valid = true;
+    reference.window().copy_flattened(window);
+    const std::span<const float> own = predictor.predict(window);
+    const float own_level_walking = own[0];
+    const std::span<const float> mean = smoother.add(own);
+    ASSERT_EQ(step.outputs.size(), 3U);
+    for (std::size_t k = 0; k < 3; ++k) {
+      ASSERT_EQ(step.outputs[k], mean[k]) << "sample " << i << " output " << k;
+    }
+    averaged += std::abs(mean[0] - own_level_walking) > 1e-6F ? 1U : 0U;
+  }
+  EXPECT_GT(averaged, walk.size() / 4);  // the average is not the sample's own answer
+  EXPECT_GE(restarts, 1U);               // the demo walk pauses: the average started afresh
+}
+
 // A reload (SIGHUP) changes the network, not the devices: the next sample is
 // answered by the new model from the same window, without settling again.
 TEST(InferenceEngine, ReplacingTheModelKeepsTheDevicesSettledAndRefusesOtherFeatures) {
@@ -371,6 +415,16 @@ TEST(ModelContract, AClassifierWithAnotherClassOrderIsRefusedNamingTheFile) {
   EXPECT_EQ(
       startup_error(config_for(dir / "swapped.model"), core::model::ModelKind::Classifier),
       (dir / "swapped.model").string() + ": outputs: [SA, LW, SD], this service reads [LW, SA, SD] in this order");
+}
+
+TEST(ModelContract, OnlyTheClassifierAveragesItsOutputs) {
+  service::InferenceServiceConfig config = config_for(std::filesystem::path(GAITDDS_MODELS_DIR) / "estimator.model");
+  config.mode_smoothing_ms = 100;
+  EXPECT_EQ(startup_error(config, core::model::ModelKind::Estimator),
+            "mode_smoothing_ms: only the classifier averages its outputs; the estimator answers per sample (set 0 or "
+            "leave it out)");
+  config.model_path = std::filesystem::path(GAITDDS_MODELS_DIR) / "classifier.model";
+  EXPECT_EQ(startup_error(config, core::model::ModelKind::Classifier), "");
 }
 
 TEST(ModelContract, AnEstimatorWithTwoOutputsIsRefused) {

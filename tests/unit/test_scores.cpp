@@ -47,4 +47,21 @@ TEST(Scores, BalancedAccuracyIsTheMeanRecallOfTheModesPresent) {
   EXPECT_TRUE(std::isnan(ScoreAccumulator{}.scores().balanced_accuracy));
 }
 
+TEST(Scores, ModeChangeDelaysArePooledAsMedianAndP90WithTheMissedApart) {
+  ScoreAccumulator a;
+  for (const double ms : {10.0, 20.0, 30.0, 40.0}) {
+    a.add_mode_change(ms);
+  }
+  ScoreAccumulator b;
+  b.add_mode_change(500.0);
+  b.add_mode_change(std::nullopt);  // never followed
+  b.merge(a);
+  const auto s = b.scores();
+  EXPECT_EQ(s.mode_changes, 6U);
+  EXPECT_EQ(s.mode_changes_missed, 1U);
+  EXPECT_DOUBLE_EQ(s.mode_change_delay_median_ms, 30.0);  // of the five timed: 10 20 30 40 500
+  EXPECT_DOUBLE_EQ(s.mode_change_delay_p90_ms, 500.0);
+  EXPECT_TRUE(std::isnan(ScoreAccumulator{}.scores().mode_change_delay_median_ms));
+}
+
 }  // namespace

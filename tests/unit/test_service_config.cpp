@@ -108,6 +108,8 @@ TEST_F(ServiceConfigTest, InferenceConfigurationErrorsNameFileAndField) {
                              "idle_release_s: must be 0 (never release) or 5..86400 s");
   expect_one_line_mentioning(inference_error(*this, "model: m.model\nidle_release_s: 60\nidle_release_s: 0\n"),
                              "idle_release_s: given twice");
+  expect_one_line_mentioning(inference_error(*this, "model: m.model\nmode_smoothing_ms: -5\n"),
+                             "mode_smoothing_ms: must be 0 (per sample) to 1000 ms");
 }
 
 TEST_F(ServiceConfigTest, AModelThatDoesNotFitTheServiceIsAStartupError) {

@@ -42,6 +42,18 @@ const std::vector<Row>& rows() {
       {"Gait phase  MAE in %", kEstimator, true, [](const Scores& s) { return s.phase_mae_percent; }, 1.0},
       {"Loc. mode 300 ms accuracy in %", kClassifier, true, [](const Scores& s) { return s.accuracy; }, 100.0},
       {"Loc. mode no history accuracy %", kBaseline, true, [](const Scores& s) { return s.accuracy; }, 100.0},
+      {"Mode changes, 300 ms: delay ms", kClassifier, true,
+       [](const Scores& s) { return s.mode_change_delay_median_ms; }, 1.0},
+      {"  90th percentile of delay ms", kClassifier, true, [](const Scores& s) { return s.mode_change_delay_p90_ms; },
+       1.0},
+      {"  share missed in %", kClassifier, true,
+       [](const Scores& s) {
+         return s.mode_changes == 0 ? std::nan("")
+                                    : static_cast<double>(s.mode_changes_missed) / static_cast<double>(s.mode_changes);
+       },
+       100.0},
+      {"changes (classifier)", kClassifier, true, [](const Scores& s) { return static_cast<double>(s.mode_changes); },
+       1.0},
   };
   return table;
 }
@@ -92,7 +104,10 @@ Spread spread(const std::vector<FoldResult>& folds, const Row& row) {
   return s;
 }
 
-bool is_count(const Row& row) { return std::string(row.label).starts_with("samples"); }
+bool is_count(const Row& row) {
+  const std::string label(row.label);
+  return label.starts_with("samples") || label.starts_with("changes");
+}
 
 std::string cell(double v, const Row& row) {
   if (std::isnan(v)) {
@@ -112,6 +127,15 @@ void print_confusion(const char* title, const Scores& s) {
   }
 }
 
+std::string smoothing(const FoldSettings& settings) {
+  if (settings.mode_smoothing_ms <= 0.0) {
+    return "per sample";
+  }
+  char text[48];
+  std::snprintf(text, sizeof text, "averaged over %g ms", settings.mode_smoothing_ms);
+  return text;
+}
+
 std::string json_number(double v) { return std::isfinite(v) ? std::to_string(v) : "null"; }
 
 }  // namespace
@@ -119,9 +143,10 @@ std::string json_number(double v) { return std::isfinite(v) ? std::to_string(v) 
 void print_report(const std::vector<FoldResult>& folds, const FoldSettings& settings) {
   bool transitions_started = false;
   std::printf(
-      "\nLeave-one-subject-out, test recordings %s, steady gait (more than %zu samples from a labelled mode "
-      "change):\n%-33s",
-      settings.test_conditions.describe().c_str(), settings.margin_samples, "left-out subject");
+      "\nLeave-one-subject-out, test recordings %s, mode probabilities %s, steady gait (more than %zu samples "
+      "from a labelled mode change):\n%-33s",
+      settings.test_conditions.describe().c_str(), smoothing(settings).c_str(), settings.margin_samples,
+      "left-out subject");
   for (const FoldResult& f : folds) {
     std::printf(" %8s", f.subject.c_str());
   }
@@ -156,7 +181,8 @@ void write_json(const std::vector<FoldResult>& folds, const FoldSettings& settin
       }
     };
     out << "{\"protocol\": \"leave-one-subject-out\", \"test_conditions\": \"" << settings.test_conditions.describe()
-        << "\", \"margin_samples\": " << settings.margin_samples
+        << "\", \"mode_smoothing_ms\": " << settings.mode_smoothing_ms
+        << ", \"margin_samples\": " << settings.margin_samples
         << ", \"validation_subjects_per_fold\": " << settings.validation_subjects << ", \"folds\": [";
     for (std::size_t i = 0; i < folds.size(); ++i) {
       const FoldResult& f = folds[i];

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "gaitdds/core/model/model_file.hpp"
+#include "gaitdds/core/online/output_smoother.hpp"
 #include "gaitdds/offline/formats/recording.hpp"
 #include "gaitdds/offline/training/dataset.hpp"
 #include "gaitdds/offline/training/train_model.hpp"
@@ -60,13 +61,16 @@ std::vector<formats::Recording> test_recordings(const eval::SubjectRecordings& s
 // of a sensor mounted that way).
 eval::ModelScores score_subject(const model::Model& m, const training::TrainConfig& config,
                                 const eval::SubjectRecordings& subject,
-                                const std::vector<formats::Recording>& recordings, std::size_t margin_samples) {
+                                const std::vector<formats::Recording>& recordings, std::size_t margin_samples,
+                                double mode_smoothing_ms) {
   const auto min_samples = static_cast<std::size_t>(config.min_level_walking_s * m.features.sample_rate_hz);
   const std::vector<signal::NormalizationStats> stats = training::set_normalization_of_files(
       recordings, subject.paths, m.features, config.normalization_margin_samples, min_samples, config.normalization);
+  const std::size_t smoothing_samples =
+      core::online::smoothing_window_samples(mode_smoothing_ms, m.features.sample_rate_hz);
   eval::ModelScores total;
   for (std::size_t i = 0; i < recordings.size(); ++i) {
-    const eval::ModelScores s = eval::evaluate_model(m, recordings[i], stats[i], margin_samples);
+    const eval::ModelScores s = eval::evaluate_model(m, recordings[i], stats[i], margin_samples, smoothing_samples);
     total.steady.merge(s.steady);
     total.transitions.merge(s.transitions);
   }
@@ -107,7 +111,8 @@ FoldResult run_fold(const FoldSettings& settings, const std::vector<eval::Subjec
     }
     result.best_epoch[r] = model.best_epoch;
     result.validation_subjects[r] = split.validation_subjects;
-    result.scores[r] = score_subject(model.model, config, subject, tests, settings.margin_samples);
+    result.scores[r] =
+        score_subject(model.model, config, subject, tests, settings.margin_samples, settings.mode_smoothing_ms);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     char line[200];
     std::snprintf(line, sizeof line, "fold %s: %s %s in %.0f s", subject.subject.c_str(), kRoleNames[r],

@@ -25,6 +25,7 @@ struct FoldSettings {
   std::size_t margin_samples = 258;
   std::size_t max_epochs = 0;  // 0: the configuration's
   bool keep_existing_models = false;
+  double mode_smoothing_ms = 0.0;  // the classifiers' probabilities averaged over this long before scoring (0: not)
   offline::eval::TestConditions test_conditions;  // applied to the left-out subject's recordings only
 };
 

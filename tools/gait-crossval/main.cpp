@@ -186,6 +186,11 @@ int main(int argc, char** argv) {
                  "score the left-out subject as if its IMU had sampled at this rate (e.g. 40), resampled to the "
                  "pipeline's rate")
       ->check(CLI::Range(10.0, 1000.0));
+  app.add_option("--mode-smoothing-ms", request.settings.mode_smoothing_ms,
+                 "score the classifiers' mode probabilities averaged over this long, as the classifier service's "
+                 "mode_smoothing_ms does (0: per sample)")
+      ->check(CLI::Range(0.0, 2000.0))
+      ->capture_default_str();
   app.add_flag("--keep-existing-models", request.settings.keep_existing_models,
                "a fold model that exists in OUT is scored, not trained again (to go on after an interruption)");
   if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {

@@ -16,6 +16,7 @@
 #include "figure.hpp"
 #include "gaitdds/core/io/atomic_file.hpp"
 #include "gaitdds/core/model/model_file.hpp"
+#include "gaitdds/core/online/output_smoother.hpp"
 #include "gaitdds/core/util/memory.hpp"
 #include "gaitdds/offline/eval/estimate_check_rates.hpp"
 #include "gaitdds/offline/eval/evaluate.hpp"
@@ -52,6 +53,7 @@ struct Settings {
   double min_level_walking_s;
   bool columns_by_subject = false;
   training::NormalizationScope scope = training::NormalizationScope::Recording;
+  double mode_smoothing_ms = 0.0;  // the classifiers' probabilities averaged over this long (0: per sample)
 };
 
 // The loaded models by role; a role without a model is empty.
@@ -83,7 +85,9 @@ std::vector<Column> evaluate_set(const std::vector<std::string>& paths, const Mo
     const std::vector<signal::NormalizationStats> stats =
         normalizations(recordings, paths, m, settings, settings.scope);
     for (std::size_t i = 0; i < recordings.size(); ++i) {
-      const eval::ModelScores scores = eval::evaluate_model(m, recordings[i], stats[i], settings.margin_samples);
+      const eval::ModelScores scores =
+          eval::evaluate_model(m, recordings[i], stats[i], settings.margin_samples,
+                               online::smoothing_window_samples(settings.mode_smoothing_ms, m.features.sample_rate_hz));
       columns[i].steady[r] = scores.steady;
       columns[i].transitions[r] = scores.transitions;
     }
@@ -227,6 +231,11 @@ void add_options(CLI::App& app, Request& r) {
       ->capture_default_str();
   app.add_flag("--columns-by-subject", r.settings.columns_by_subject,
                "one test column per subject (metadata 'subject') instead of one per recording");
+  app.add_option("--mode-smoothing-ms", r.settings.mode_smoothing_ms,
+                 "score the classifiers' mode probabilities averaged over this long, as the classifier service's "
+                 "mode_smoothing_ms does (0: per sample)")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
   app.add_option("--json", r.json_path, "also write every score as JSON");
   app.add_option("--recorded-estimates", r.recorded_estimates,
                  "score (and draw) the answers the services gave in a live session (gait-export --estimates) "
@@ -368,16 +377,22 @@ Columns evaluate_all(const Request& request, const Models& models) {
   return columns;
 }
 
-void print_report(const Columns& columns, const Models& models, std::size_t margin_samples) {
+void print_report(const Columns& columns, const Models& models, const Settings& settings) {
   char steady_title[160];
-  std::snprintf(
-      steady_title, sizeof steady_title,
-      "Steady gait (samples more than %zu from a labelled mode change), as the paper's Table II:", margin_samples);
+  std::snprintf(steady_title, sizeof steady_title,
+                "Steady gait (samples more than %zu from a labelled mode change), as the paper's Table II:",
+                settings.margin_samples);
   print_table(steady_title, columns.all(), false);
   print_table("Transitions (the samples excluded above):", columns.all(), true);
   const Column& test_set = columns.sets.back();
   if (models[kClassifier]) {
     print_confusion("classifier, Test, steady", test_set.steady[kClassifier].scores());
+    const eval::Scores changes = test_set.transitions[kClassifier].scores();
+    std::printf(
+        "mode changes, classifier, Test (probabilities averaged over %.0f ms; 0: per sample): %zu, the new "
+        "mode predicted after a median of %.0f ms (90th percentile %.0f ms), %zu never\n",
+        settings.mode_smoothing_ms, changes.mode_changes, changes.mode_change_delay_median_ms,
+        changes.mode_change_delay_p90_ms, changes.mode_changes_missed);
   }
   if (models[kBaseline]) {
     print_confusion("baseline, Test, steady", test_set.steady[kBaseline].scores());
@@ -538,7 +553,7 @@ int run(Request& request) {
   Columns columns;
   if (any_model(models)) {
     columns = evaluate_all(request, models);
-    print_report(columns, models, request.settings.margin_samples);
+    print_report(columns, models, request.settings);
   }
   if (recorded) {
     columns.tests.push_back(print_recorded_scores(request, formats::read_recording(request.test.front()), *recorded));

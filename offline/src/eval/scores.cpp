@@ -1,5 +1,6 @@
 #include "gaitdds/offline/eval/scores.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -33,6 +34,14 @@ void ScoreAccumulator::add_mode(std::size_t truth, std::size_t predicted) {
   ++confusion_[truth][predicted];
 }
 
+void ScoreAccumulator::add_mode_change(std::optional<double> delay_ms) {
+  if (delay_ms) {
+    mode_change_delays_ms_.push_back(*delay_ms);
+  } else {
+    ++mode_changes_missed_;
+  }
+}
+
 void ScoreAccumulator::merge(const ScoreAccumulator& other) {
   phase_n_ += other.phase_n_;
   phase_abs_ += other.phase_abs_;
@@ -47,7 +56,25 @@ void ScoreAccumulator::merge(const ScoreAccumulator& other) {
       confusion_[t][p] += other.confusion_[t][p];
     }
   }
+  mode_change_delays_ms_.insert(mode_change_delays_ms_.end(), other.mode_change_delays_ms_.begin(),
+                                other.mode_change_delays_ms_.end());
+  mode_changes_missed_ += other.mode_changes_missed_;
 }
+
+namespace {
+
+// The q-quantile (nearest rank) of `values`; NaN when empty.
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) {
+    return std::nan("");
+  }
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+  const auto k = static_cast<std::ptrdiff_t>(std::clamp<std::size_t>(rank, 1, values.size()) - 1);
+  std::nth_element(values.begin(), values.begin() + k, values.end());
+  return values[static_cast<std::size_t>(k)];
+}
+
+}  // namespace
 
 Scores ScoreAccumulator::scores() const {
   const auto mean = [](double sum, std::size_t n) { return n == 0 ? std::nan("") : sum / static_cast<double>(n); };
@@ -80,6 +107,10 @@ Scores ScoreAccumulator::scores() const {
     }
   }
   s.balanced_accuracy = mean(recall_sum, modes_present);
+  s.mode_changes = mode_change_delays_ms_.size() + mode_changes_missed_;
+  s.mode_changes_missed = mode_changes_missed_;
+  s.mode_change_delay_median_ms = quantile(mode_change_delays_ms_, 0.5);
+  s.mode_change_delay_p90_ms = quantile(mode_change_delays_ms_, 0.9);
   return s;
 }
 
@@ -96,7 +127,9 @@ void write_scores_json(std::ostream& out, const Scores& s) {
   for (std::size_t t = 0; t < 3; ++t) {
     out << (t ? ", " : "") << "[" << s.confusion[t][0] << ", " << s.confusion[t][1] << ", " << s.confusion[t][2] << "]";
   }
-  out << "]}";
+  out << "], \"mode_changes\": " << s.mode_changes << ", \"mode_changes_missed\": " << s.mode_changes_missed
+      << ", \"mode_change_delay_median_ms\": " << value(s.mode_change_delay_median_ms)
+      << ", \"mode_change_delay_p90_ms\": " << value(s.mode_change_delay_p90_ms) << "}";
 }
 
 }  // namespace gaitdds::offline::eval

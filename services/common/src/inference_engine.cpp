@@ -41,7 +41,11 @@ InferenceEngine::ServedDevice* InferenceEngine::device_for(const std::string& id
   if (!settings_.devices.empty() && !settings_.devices.contains(id)) {
     return nullptr;
   }
-  ServedDevice& served = devices_.emplace(id, ServedDevice{DevicePipeline(settings_.pipeline)}).first->second;
+  ServedDevice& served = devices_
+                             .emplace(id, ServedDevice{DevicePipeline(settings_.pipeline),
+                                                       core::online::OutputSmoother(settings_.output_smoothing_samples,
+                                                                                    model_.output_names.size())})
+                             .first->second;
   DevicePipeline& device = served.pipeline;
   const DeviceStart start = calibration_.start_for(id);
   switch (start.kind) {
@@ -86,7 +90,9 @@ InferenceStep InferenceEngine::step(const InferenceInput& input) {
   report_input_problems(input, step.device);
   if (step.device.readiness == Readiness::Valid) {
     device->window().copy_flattened(window_);
-    step.outputs = predictor_.predict(window_);
+    step.outputs = served->smoother.add(predictor_.predict(window_));
+  } else {
+    served->smoother.reset();
   }
   if (step.device.calibration_completed) {
     step.calibration_to_publish = core::io::DeviceCalibration{*device->calibration(), "online", input.wall_time_ns};

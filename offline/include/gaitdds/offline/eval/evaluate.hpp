@@ -21,10 +21,6 @@ struct ModelScores {
   ScoreAccumulator transitions;
 };
 
-// Runs `model` over the recording in batches, with the recording's own
-// normalisation `stats`, and scores every sample whose window is ready and
-// whose label is known: phase and slope for an estimator (in a gait mode),
-// mode for a classifier (labelled LW, SA or SD).
 // What a model answers for every sample of a recording whose window is
 // ready: one column of `outputs` per entry of `sample_indices`, in real units
 // (estimator: phase_x, phase_y, slope_deg; classifier: P(LW), P(SA), P(SD)).
@@ -35,7 +31,16 @@ struct RecordingPredictions {
 [[nodiscard]] RecordingPredictions predict_recording(const model::Model& model, const formats::Recording& recording,
                                                      const signal::NormalizationStats& stats);
 
+// Runs `model` over the recording in batches, with the recording's own
+// normalisation `stats`, and scores every sample whose window is ready and
+// whose label is known: phase and slope for an estimator (in a gait mode),
+// mode for a classifier (labelled LW, SA or SD).
+// A classifier's probabilities are first averaged over `mode_smoothing_samples`
+// consecutive samples, as the classifier service's mode_smoothing_ms does (1:
+// as the network answers). A classifier's transitions also time each
+// labelled change of gait mode (Scores::mode_change_delay_median_ms).
 [[nodiscard]] ModelScores evaluate_model(const model::Model& model, const formats::Recording& recording,
-                                         const signal::NormalizationStats& stats, std::size_t margin_samples);
+                                         const signal::NormalizationStats& stats, std::size_t margin_samples,
+                                         std::size_t mode_smoothing_samples = 1);
 
 }  // namespace gaitdds::offline::eval

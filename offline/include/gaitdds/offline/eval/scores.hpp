@@ -2,7 +2,9 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <ostream>
+#include <vector>
 #include "gaitdds/offline/realtime_names.hpp"
 
 namespace gaitdds::offline::eval {
@@ -26,6 +28,14 @@ struct Scores {
   // balanced accuracy is their mean over the modes that occur.
   std::array<double, 3> recall{};
   double balanced_accuracy = 0.0;
+  // Labelled changes from one gait mode to another, and how long after each
+  // the predicted mode first was the new one (median and 90th percentile;
+  // NaN without changes). A change never followed before the label changed
+  // again or the recording ended is counted as missed, not timed.
+  std::size_t mode_changes = 0;
+  std::size_t mode_changes_missed = 0;
+  double mode_change_delay_median_ms = 0.0;
+  double mode_change_delay_p90_ms = 0.0;
 };
 
 class ScoreAccumulator {
@@ -33,6 +43,8 @@ class ScoreAccumulator {
   void add_phase(double truth_percent, double estimate_percent);
   void add_slope(double truth_deg, double estimate_deg);
   void add_mode(std::size_t truth, std::size_t predicted);  // 0 LW, 1 SA, 2 SD
+  // A labelled change of gait mode; nullopt: the prediction never followed it.
+  void add_mode_change(std::optional<double> delay_ms);
   void merge(const ScoreAccumulator& other);
   [[nodiscard]] Scores scores() const;
 
@@ -43,6 +55,8 @@ class ScoreAccumulator {
   double slope_abs_ = 0.0, slope_sq_ = 0.0;
   std::size_t slope_sign_n_ = 0, slope_sign_correct_ = 0;
   std::array<std::array<std::size_t, 3>, 3> confusion_{};
+  std::vector<double> mode_change_delays_ms_;
+  std::size_t mode_changes_missed_ = 0;
 };
 
 // One JSON object with every field of the scores (NaN as null).

@@ -19,6 +19,9 @@ struct InferenceServiceConfig {
   std::filesystem::path model_path;
   std::set<std::string> devices;  // empty: every device that publishes on gait/imu
   double idle_release_s = 60.0;   // a device silent this long is released (0: never)
+  // The classifier's mode probabilities averaged over this long (0: per
+  // sample). The estimator refuses anything but 0.
+  double mode_smoothing_ms = 0.0;
   core::online::DevicePipelineConfig pipeline;
   core::online::EstimateBounds estimate_bounds;  // what a VALID estimate must satisfy
 

@@ -12,6 +12,7 @@
 #include "gaitdds/core/model/model.hpp"
 #include "gaitdds/core/model/predictor.hpp"
 #include "gaitdds/core/online/device_pipeline.hpp"
+#include "gaitdds/core/online/output_smoother.hpp"
 #include "gaitdds/service/calibration_policy.hpp"
 #include "gaitdds/service/service_warnings.hpp"
 
@@ -65,6 +66,10 @@ class InferenceEngine {
     // A device without a sample for this long is released (its filters,
     // window and counters); 0: never. Its calibration is remembered.
     std::int64_t idle_release_ns = 0;
+    // The network's outputs averaged over this many consecutive valid
+    // samples of a device (1: as the network answers); any sample that is
+    // not Valid starts the average afresh.
+    std::size_t output_smoothing_samples = 1;
   };
 
   InferenceEngine(Settings settings, core::model::Model model, CalibrationPolicy calibration);
@@ -103,6 +108,7 @@ class InferenceEngine {
  private:
   struct ServedDevice {
     core::online::DevicePipeline pipeline;
+    core::online::OutputSmoother smoother;
     std::int64_t last_sample_ns = 0;    // monotonic; 0: no sample yet
     bool announce_calibration = false;  // came back remembered: publish its calibration once
   };
