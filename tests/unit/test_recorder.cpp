@@ -2,8 +2,12 @@
 // as status instead of crashes, and its configuration errors.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 
 #include "gaitdds/offline/formats/mcap.hpp"
@@ -130,6 +134,52 @@ TEST_F(RecorderFiles, AnUnwritableFolderIsAStatusNotACrashAndRecordingResumes) {
   EXPECT_TRUE(s.writing) << s.last_error;
   EXPECT_EQ(s.messages_written, 2U);
   EXPECT_EQ(s.messages_dropped, 3U);
+}
+
+// A full disk as a file-size limit: every write past 4 bytes fails (EFBIG),
+// so a new file's header cannot be written, as on a disk with no room left.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    previous_signal_ = std::signal(SIGXFSZ, SIG_IGN);
+    getrlimit(RLIMIT_FSIZE, &previous_);
+    rlimit limited = previous_;
+    limited.rlim_cur = bytes;
+    setrlimit(RLIMIT_FSIZE, &limited);
+  }
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+  ~FileSizeLimit() {
+    setrlimit(RLIMIT_FSIZE, &previous_);
+    std::signal(SIGXFSZ, previous_signal_);
+  }
+
+ private:
+  rlimit previous_{};
+  void (*previous_signal_)(int) = nullptr;
+};
+
+TEST_F(RecorderFiles, ANewFileThatCannotBeStartedIsRemovedNotLeftUnreadable) {
+  std::optional<recorder::RecordingFiles> files;
+  {
+    const FileSizeLimit full_disk(4);
+    files.emplace(options(dir_ / "out"), channels_, "x");
+    write_messages(*files, 3);
+    const recorder::RecordingStats s = files->stats();
+    EXPECT_FALSE(s.writing);
+    EXPECT_EQ(s.messages_dropped, 3U);
+    gaitdds::test::expect_one_line_mentioning(s.last_error, "write failed");
+    gaitdds::test::expect_one_line_mentioning(s.last_error, "removed it, retrying every 10 ms");
+    EXPECT_TRUE(mcap_files(dir_ / "out").empty()) << "no empty or cut file is left";
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // room again, and the retry period is over
+  files->tick();
+  write_messages(*files, 2);
+  EXPECT_TRUE(files->stats().writing) << files->stats().last_error;
+  files->close();
+  const auto written = mcap_files(dir_ / "out");
+  ASSERT_EQ(written.size(), 1U);
+  EXPECT_EQ(mcap::read_file(written[0]).messages.size(), 2U);
 }
 
 TEST_F(RecorderFiles, ConfigurationErrorsNameFileAndField) {

@@ -64,7 +64,12 @@ void RecordingFiles::open_next_locked() {
     }
     writer_.flush();
   } catch (const mcap::McapError& e) {
-    record_error_locked(e.what());
+    // Nothing was recorded in it: left behind, a file cut inside its header
+    // would only be one more unreadable file among the recordings.
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+    record_error_locked(std::string(e.what()) + " (starting a new file; removed it, retrying every " +
+                        std::to_string(options_.retry_period.count()) + " ms)");
     return;
   }
   opened_at_ = std::chrono::steady_clock::now();
