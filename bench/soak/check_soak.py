@@ -3,7 +3,7 @@
 logged, the fault windows, the recorder's files and the services' memory:
 
   check_soak.py --session UPLINK:DOWNLINK ... --windows FILE --recorded CSV
-      --recordings-summary FILE --realtime-minus-monotonic-ns N --rss CSV
+      --recordings-summary FILE --realtime-minus-monotonic-ns N --processes CSV
       [--device-id right_shank] [--min-valid-percent 99.9]
 
 Each IMU sample of the device that the MCU sent (device index 0, the one its
@@ -15,7 +15,11 @@ valid answer. Exit 1 unless: outside the windows every sample answered, at
 least --min-valid-percent valid, none missing from the recordings; no valid
 answer older than 30 ms by the bridge's stamp anywhere;
 every file readable (cut only where a fault explains it); every service
-process that ran 3 min or more within 5 % of its memory after its first minute.
+process that ran 3 min or more within 5 % of its memory after its first minute
+(the least-squares slope from there is printed), with no more open file
+descriptors or threads at its end than at most in its first 3 minutes. The processes
+CSV has a row per process and sample: monotonic ns, service, pid, resident
+KiB, file descriptors, threads.
 """
 import argparse
 import collections
@@ -105,18 +109,40 @@ def check_files(path, windows):
     return len(lines), cut, allowed
 
 
-def check_memory(path):
+Process = collections.namedtuple("Process", "service pid minutes baseline end peak slope_kib_per_h fds threads")
+
+
+def slope_per_hour(samples):
+    """Least-squares slope of (ns, value) samples, per hour."""
+    n = len(samples)
+    mean_t = sum(t for t, _ in samples) / n
+    mean_v = sum(v for _, v in samples) / n
+    spread = sum((t - mean_t) ** 2 for t, _ in samples)
+    if spread == 0:
+        return 0.0
+    return sum((t - mean_t) * (v - mean_v) for t, v in samples) / spread * 3600e9
+
+
+def check_processes(path):
     by_process = collections.defaultdict(list)
-    for t, service, pid, rss in csv.reader(open(path)):
-        by_process[(service, pid)].append((int(t), int(rss)))
+    for row in csv.reader(open(path)):
+        t, service, pid, rss = row[:4]
+        fds, threads = row[4:6] if len(row) >= 6 else (-1, -1)  # an older run's file: memory only
+        by_process[(service, pid)].append((int(t), int(rss), int(fds), int(threads)))
     results = []
     for (service, pid), samples in sorted(by_process.items()):
         samples.sort()
         lifetime = samples[-1][0] - samples[0][0]
         if lifetime < MIN_LIFETIME_NS:
             continue
-        baseline = next(rss for t, rss in samples if t >= samples[0][0] + BASELINE_AFTER_NS)
-        results.append((service, pid, lifetime / 60e9, baseline, samples[-1][1], max(r for _, r in samples)))
+        first = next(s for s in samples if s[0] >= samples[0][0] + BASELINE_AFTER_NS)
+        after_first_minute = [(t, rss) for t, rss, _, _ in samples if t >= first[0]]
+        # Counts move with the link (the serial port closes while the MCU is away): a leak is an end above
+        # the highest count of the first minutes.
+        early = [s for s in samples if s[0] <= samples[0][0] + MIN_LIFETIME_NS]
+        results.append(Process(service, pid, lifetime / 60e9, first[1], samples[-1][1], max(s[1] for s in samples),
+                               slope_per_hour(after_first_minute), (max(s[2] for s in early), samples[-1][2]),
+                               (max(s[3] for s in early), samples[-1][3])))
     return results
 
 
@@ -127,7 +153,7 @@ def main():
     parser.add_argument("--recorded", required=True)
     parser.add_argument("--recordings-summary", required=True)
     parser.add_argument("--realtime-minus-monotonic-ns", type=int, required=True)
-    parser.add_argument("--rss", required=True)
+    parser.add_argument("--processes", required=True, help="CSV: ns, service, pid, resident KiB, fds, threads")
     parser.add_argument("--device-id", default="right_shank")
     parser.add_argument("--min-valid-percent", type=float, default=99.0)
     args = parser.parse_args()
@@ -170,13 +196,20 @@ def main():
     if len(cut) > allowed or any("undecodable" in line or "gait-recorded-samples:" in line for line in cut):
         failures.append("recordings damaged beyond what the faults explain")
 
-    print("resident memory of each service process that ran 3 min or more (KiB)")
-    print(f"{'service':<15}{'pid':>8}{'minutes':>9}{'after 1 min':>13}{'end':>10}{'max':>10}{'end / 1 min':>13}")
-    for service, pid, minutes, baseline, end, peak in check_memory(args.rss):
-        ratio = end / baseline
-        print(f"{service:<15}{pid:>8}{minutes:>9.1f}{baseline:>13}{end:>10}{peak:>10}{ratio:>13.3f}")
+    print("each service process that ran 3 min or more: resident memory (KiB) after its first minute and at its "
+          "end, its slope from there; file descriptors and threads (most in its first 3 min -> at its end)")
+    print(f"{'service':<15}{'pid':>8}{'minutes':>9}{'after 1 min':>13}{'end':>10}{'max':>10}{'end / 1 min':>13}"
+          f"{'KiB/h':>9}{'fds':>9}{'threads':>9}")
+    for p in check_processes(args.processes):
+        ratio = p.end / p.baseline
+        print(f"{p.service:<15}{p.pid:>8}{p.minutes:>9.1f}{p.baseline:>13}{p.end:>10}{p.peak:>10}{ratio:>13.3f}"
+              f"{p.slope_kib_per_h:>9.0f}{'%d->%d' % p.fds:>9}{'%d->%d' % p.threads:>9}")
         if ratio > FLAT_MEMORY_RATIO:
-            failures.append(f"{service} (pid {pid}) grew to {ratio:.3f} x its memory after the first minute")
+            failures.append(f"{p.service} (pid {p.pid}) grew to {ratio:.3f} x its memory after the first minute")
+        if p.fds[1] > p.fds[0]:
+            failures.append(f"{p.service} (pid {p.pid}) has {p.fds[1]} file descriptors open, at most {p.fds[0]} early on")
+        if p.threads[1] > p.threads[0]:
+            failures.append(f"{p.service} (pid {p.pid}) runs {p.threads[1]} threads, at most {p.threads[0]} early on")
 
     for failure in failures:
         print(f"FAILED: {failure}")

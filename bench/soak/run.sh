@@ -18,7 +18,8 @@
 #     invalid with its reason, and no valid answer was older than 30 ms by the bridge's stamp;
 #   - every such sample is in the recordings, and every file is readable;
 #   - the resident memory of each service process that ran 3 minutes or more is flat
-#     within 5 % from its first minute to its end.
+#     within 5 % from its first minute to its end (its slope is printed), and it has no more
+#     open file descriptors or threads at its end than at most in its first 3 minutes.
 # Exit 0 if all hold, 1 if not; everything in WORK (report.txt). Needs root (ip netns, mount).
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/../.." && pwd)
@@ -105,19 +106,21 @@ mark_window() {  # NAME FROM_NS SECONDS_AFTER_NOW
   echo "$1 $2 $(($(monotonic_ns) + $3 * 1000000000))" >> "$windows"
 }
 
-# Resident memory of every service process every 10 s.
+# Resident memory (KiB), open file descriptors and threads of every service process every 10 s.
 (
   while true; do
     now=$(monotonic_ns)
     for s in sensor_bridge estimator classifier recorder; do
       for pid in $(service_pid "$s"); do
-        rss=$(awk '/^VmRSS:/ { print $2 }' "/proc/$pid/status" 2> /dev/null || true)
-        [[ -n $rss ]] && echo "$now,$s,$pid,$rss"
+        read -r rss threads < <(awk '/^VmRSS:/ { r = $2 } /^Threads:/ { t = $2 } END { print r, t }' \
+          "/proc/$pid/status" 2> /dev/null || true)
+        fds=$(find "/proc/$pid/fd" -mindepth 1 -maxdepth 1 2> /dev/null | wc -l)
+        [[ -n $rss && -n $threads ]] && echo "$now,$s,$pid,$rss,$fds,$threads"
       done
     done
     sleep 10
   done
-) > "$WORK/rss.csv" &
+) > "$WORK/processes.csv" &
 PIDS+=("$!")
 
 wait_until_serving 30 "$WORK"/companion-logs/{estimator,classifier,recorder}.log "$WORK/bridge-logs/sensor_bridge.log"
@@ -184,4 +187,4 @@ args=()
 for ((k = 1; k <= session; k++)); do args+=(--session "$WORK/uplink-$k.csv:$WORK/downlink-$k.csv"); done
 python3 "$SOURCE_DIR/bench/soak/check_soak.py" "${args[@]}" --windows "$windows" --recorded "$WORK/recorded.csv" \
   --recordings-summary "$WORK/recordings.txt" --realtime-minus-monotonic-ns "$realtime_minus_monotonic_ns" \
-  --rss "$WORK/rss.csv" --device-id right_shank | tee "$WORK/report.txt"
+  --processes "$WORK/processes.csv" --device-id right_shank | tee "$WORK/report.txt"
