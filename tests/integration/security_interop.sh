@@ -42,7 +42,14 @@ run_walk() {  # NAME [launch args...]: the deployment, the Cyclone forger and th
     --bin-dir "$BUILD_DIR" --log-dir "$WORK/$name-companion-logs" --calibration-file "$WORK/calibration.yaml" "$@"
   start "${name}_bridge" ip netns exec "$NS_BRIDGE" "$LAUNCH" bridge --config-dir "$WORK" --bin-dir "$BUILD_DIR" \
     --log-dir "$WORK/$name-bridge-logs" --serial-device "$WORK/mcu" "$@"
-  ip netns exec "$NS_BRIDGE" "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 4 \
+  # The walk starts once the classifier holds the estimator's calibration: on a loaded machine the
+  # secured participants took more than the walk's 12 s to authenticate each other once.
+  local deadline=$((SECONDS + 40))
+  until grep -q "normalisation from gait/calibration" "$WORK/$name-companion-logs/classifier.log" 2> /dev/null; do
+    [[ $SECONDS -lt $deadline ]] || fail "$name: the classifier got no calibration from the estimator within 40 s"
+    sleep 0.2
+  done
+  ip netns exec "$NS_BRIDGE" "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1 \
     --linger-s 0.5 --print-every-s 4 --downlink-log "$WORK/$name-downlink.csv" > "$WORK/$name-mcu-sim.log" 2>&1 ||
     fail "gait-mcu-sim failed"
   stop "${name}_bridge"
