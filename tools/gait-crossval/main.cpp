@@ -189,7 +189,7 @@ int main(int argc, char** argv) {
   app.add_option("--mode-smoothing-ms", request.settings.mode_smoothing_ms,
                  "score the classifiers' mode probabilities averaged over this long, as the classifier service's "
                  "mode_smoothing_ms does (0: per sample)")
-      ->check(CLI::Range(0.0, 2000.0))
+      ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
   app.add_flag("--keep-existing-models", request.settings.keep_existing_models,
                "a fold model that exists in OUT is scored, not trained again (to go on after an interruption)");
