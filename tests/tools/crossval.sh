@@ -47,8 +47,29 @@ pooled = d["pooled"]["steady"]["classifier"]
 assert pooled["mode_samples"] == sum(f["steady"]["classifier"]["mode_samples"] for f in d["folds"])
 assert 0.5 < pooled["balanced_accuracy"] <= 1.0 and len(pooled["recall"]) == 3
 assert any(r["row"] == "balanced accuracy in %" and r["model"] == "baseline" for r in d["over_folds"])
+for role in ("estimator", "classifier", "baseline"):
+    kept = sorted(f["kept_epoch"][role] for f in d["folds"])
+    assert all(1 <= k <= 3 for k in kept), kept
+    assert d["median_kept_epoch"][role] == (kept[1] + kept[2]) / 2
 PY
+grep -qE "^estimator( +[1-3]){4} median [1-3]\.[05]$" first.txt || fail "the report does not list the kept epochs"
 echo "PASS: four folds trained and scored; table and JSON complete"
+
+# Without validation subjects, each fold trains a fixed number of epochs on all the others.
+printf 'model: baseline\nmax_epochs: 2\npatience: 0\nseed: 1\n' > baseline-fixed.yaml
+"$tools/gait-crossval/gait-crossval" --baseline-config baseline-fixed.yaml --validation-subjects 0 --out fixed \
+  s1.csv s2.csv s3.csv s4.csv > fixed.txt
+python3 - fixed/crossval.json <<'PY' || fail "a fold without validation subjects"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["validation_subjects_per_fold"] == 0
+for f in d["folds"]:
+    assert f["validation_subjects"]["baseline"] == [] and f["kept_epoch"]["baseline"] == 2
+    assert f["steady"]["baseline"]["mode_samples"] > 0
+assert d["median_kept_epoch"] == {"estimator": None, "classifier": None, "baseline": 2.0}
+PY
+grep -q "Epoch kept (the last of a fixed number, no validation)" fixed.txt || fail "the report does not say the epochs were fixed"
+echo "PASS: --validation-subjects 0 trains on every other subject for a fixed number of epochs"
 
 "${crossval[@]}" --out second s1.csv s2.csv s3.csv s4.csv > second.txt
 diff <(sed -n '/^left-out/,/^wrote/p' first.txt | grep -v "^wrote") \
@@ -101,5 +122,7 @@ expect_exit2 "classifier.yaml: model: --estimator-config needs model: estimator"
   "$tools/gait-crossval/gait-crossval" --estimator-config classifier.yaml --out x s1.csv s2.csv s3.csv
 expect_exit2 "--test-rotation: 'up:10' is not AXIS:DEGREES" "${crossval[@]}" --out x --test-rotation up:10 \
   s1.csv s2.csv s3.csv
+expect_exit2 "baseline.yaml: patience: --validation-subjects 0 leaves no validation set" \
+  "$tools/gait-crossval/gait-crossval" --baseline-config baseline.yaml --validation-subjects 0 --out x s1.csv s2.csv s3.csv
 expect_exit2 "give at least one of" "$tools/gait-crossval/gait-crossval" --out x s1.csv s2.csv s3.csv
 echo "crossval: all checks passed"

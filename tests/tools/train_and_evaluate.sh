@@ -59,6 +59,21 @@ done
 expect_failure 2 "config: a training configuration is required" "$train"
 echo "PASS: learning curves, after training and from a log"
 
+# A fixed number of epochs (patience: 0) needs no validation set: the last epoch is kept.
+printf 'model: estimator\noutput: fixed.model\ntrain: [synthetic-1.csv, synthetic-2.csv, synthetic-3.csv]\nmax_epochs: 2\npatience: 0\n' > fixed.yaml
+"$train" fixed.yaml > fixed.out
+grep -q "max_epochs reached after 2 epochs; kept the last epoch 2, validation loss nan" fixed.out ||
+  fail "fixed epochs: $(tail -3 fixed.out)"
+[ "$(tail -1 fixed.model.train.csv | cut -d, -f3)" = nan ] || fail "fixed epochs: the log's validation loss is not nan"
+"$train" --learning-curve fixed.model.train.csv --out fixed-curve.svg > /dev/null
+grep -q "no validation set: the model is the last epoch" fixed-curve.svg || fail "fixed epochs: curve title"
+"$evaluate" --estimator fixed.model synthetic-3.csv > /dev/null || fail "fixed epochs: the model does not load"
+printf 'model: estimator\noutput: x.model\ntrain: [synthetic-1.csv]\npatience: 0\n' > fixed-open.yaml
+expect_failure 2 "fixed-open.yaml: max_epochs: required with patience: 0" "$train" fixed-open.yaml
+printf 'model: estimator\noutput: x.model\ntrain: [synthetic-1.csv]\n' > no-validation.yaml
+expect_failure 2 "no-validation.yaml: validation: missing (early stopping needs it" "$train" no-validation.yaml
+echo "PASS: a fixed number of epochs without a validation set"
+
 # Fine-tuning starts from a model of the same role and features, and only from one.
 printf 'model: estimator\noutput: tuned.model\ninitial_model: estimator.model\ntrain: [synthetic-2.csv]\nvalidation: [synthetic-3.csv]\nmax_epochs: 1\n' > tune.yaml
 "$train" tune.yaml > tune.out

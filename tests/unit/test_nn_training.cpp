@@ -233,6 +233,40 @@ TEST(NnTraining, EarlyStoppingAfterPatienceRestoresTheBestEpoch) {
   }
 }
 
+TEST(NnTraining, PatienceZeroTrainsEveryEpochKeepsTheLastAndNeedsNoValidationSet) {
+  // The same contradicting validation set as above would stop early; with
+  // patience 0 it is only logged, and without one the loss is NaN.
+  const Dataset train = regression_set(2000, 7);
+  Dataset validation = regression_set(500, 8);
+  validation.targets = -validation.targets;
+  TrainingOptions options = quick_options(LossKind::MaskedMeanSquaredError);
+  options.patience = 0;
+  options.max_epochs = 6;
+  const auto fit = [&](const Dataset& with) {
+    Mlp<float> net(kSmallRegressor);
+    net.initialize_glorot_uniform(1);
+    const TrainingResult result = Trainer(options).fit(net, train, with);
+    return std::make_pair(net, result);
+  };
+  const auto [logged_net, logged] = fit(validation);
+  EXPECT_FALSE(logged.early_stopped);
+  ASSERT_EQ(logged.history.size(), 6U);
+  EXPECT_EQ(logged.best_epoch, 6U);
+  EXPECT_EQ(evaluate_loss(logged_net, LossKind::MaskedMeanSquaredError, validation),
+            logged.history.back().validation_loss);
+  EXPECT_GT(logged.history.back().validation_loss, logged.history.front().validation_loss);
+
+  const auto [blind_net, blind] = fit(Dataset{});
+  ASSERT_EQ(blind.history.size(), 6U);
+  EXPECT_EQ(blind.best_epoch, 6U);
+  EXPECT_TRUE(std::isnan(blind.history.back().validation_loss));
+  EXPECT_TRUE(same_weights(blind_net, logged_net));  // the validation set changed nothing but the log
+
+  options.patience = 4;
+  Mlp<float> net(kSmallRegressor);
+  EXPECT_THROW((void)Trainer(options).fit(net, train, Dataset{}), std::invalid_argument);
+}
+
 TEST(NnTraining, AStopRequestEndsTrainingWithTheBestWeightsSoFar) {
   const Dataset train = regression_set(4000, 9);
   const Dataset validation = regression_set(500, 10);

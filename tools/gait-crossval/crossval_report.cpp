@@ -1,5 +1,6 @@
 #include "crossval_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -138,6 +139,40 @@ std::string smoothing(const FoldSettings& settings) {
 
 std::string json_number(double v) { return std::isfinite(v) ? std::to_string(v) : "null"; }
 
+bool role_trained(const std::vector<FoldResult>& folds, Role role) {
+  return std::any_of(folds.begin(), folds.end(), [role](const FoldResult& f) { return f.kept_epoch[role] > 0; });
+}
+
+// The median over the folds of the epoch each model kept: with early stopping,
+// the epoch count a model trained on every subject without a validation set
+// (patience: 0) would take.
+double median_kept_epoch(const std::vector<FoldResult>& folds, Role role) {
+  std::vector<double> epochs;
+  for (const FoldResult& f : folds) {
+    epochs.push_back(static_cast<double>(f.kept_epoch[role]));
+  }
+  std::sort(epochs.begin(), epochs.end());
+  const std::size_t n = epochs.size();
+  return n % 2 == 1 ? epochs[n / 2] : 0.5 * (epochs[n / 2 - 1] + epochs[n / 2]);
+}
+
+void print_kept_epochs(const std::vector<FoldResult>& folds, const FoldSettings& settings) {
+  std::printf("\nEpoch kept (%s):\n", settings.validation_subjects > 0
+                                          ? "early stopping's best on the validation subjects"
+                                          : "the last of a fixed number, no validation");
+  for (std::size_t r = 0; r < kRoles; ++r) {
+    const auto role = static_cast<Role>(r);
+    if (!role_trained(folds, role)) {
+      continue;
+    }
+    std::printf("%-33s", kRoleNames[r]);
+    for (const FoldResult& f : folds) {
+      std::printf(" %8zu", f.kept_epoch[r]);
+    }
+    std::printf(" median %.1f\n", median_kept_epoch(folds, role));
+  }
+}
+
 }  // namespace
 
 void print_report(const std::vector<FoldResult>& folds, const FoldSettings& settings) {
@@ -166,6 +201,7 @@ void print_report(const std::vector<FoldResult>& folds, const FoldSettings& sett
   }
   print_confusion("classifier, steady", pooled_scores(folds, kClassifier, false));
   print_confusion("no history, steady", pooled_scores(folds, kBaseline, false));
+  print_kept_epochs(folds, settings);
 }
 
 void write_json(const std::vector<FoldResult>& folds, const FoldSettings& settings, const std::filesystem::path& path) {
@@ -194,13 +230,23 @@ void write_json(const std::vector<FoldResult>& folds, const FoldSettings& settin
         }
         out << "]";
       }
+      out << "}, \"kept_epoch\": {";
+      for (std::size_t r = 0; r < kRoles; ++r) {
+        out << (r ? ", " : "") << "\"" << kRoleNames[r] << "\": " << f.kept_epoch[r];
+      }
       out << "}, ";
       scores_by_role([&](Role r, bool transitions) {
         return (transitions ? f.scores[r].transitions : f.scores[r].steady).scores();
       });
       out << "}";
     }
-    out << "], \"pooled\": {";
+    out << "], \"median_kept_epoch\": {";
+    for (std::size_t r = 0; r < kRoles; ++r) {
+      const auto role = static_cast<Role>(r);
+      out << (r ? ", " : "") << "\"" << kRoleNames[r]
+          << "\": " << (role_trained(folds, role) ? json_number(median_kept_epoch(folds, role)) : "null");
+    }
+    out << "}, \"pooled\": {";
     scores_by_role([&](Role r, bool transitions) { return pooled_scores(folds, r, transitions); });
     out << "}, \"over_folds\": [";
     bool first = true;

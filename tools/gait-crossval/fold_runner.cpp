@@ -20,14 +20,14 @@ using namespace gaitdds::offline;
 
 struct TrainedOrKept {
   model::Model model;
-  std::size_t best_epoch = 0;  // 0: kept
+  bool trained_now = false;  // false: kept from an earlier run
   bool interrupted = false;
 };
 
 TrainedOrKept train_or_keep(const training::TrainConfig& config, bool keep_existing,
                             const std::atomic<bool>& stop_requested) {
   if (keep_existing && std::filesystem::exists(config.output)) {
-    return {model::load_model(config.output), 0, false};
+    return {model::load_model(config.output), false, false};
   }
   training::TrainingSets sets = training::load_training_sets(config, {});
   training::TrainingLogWriter log(config.log);
@@ -37,13 +37,13 @@ TrainedOrKept train_or_keep(const training::TrainConfig& config, bool keep_exist
   training::TrainedModel trained =
       training::train_model(config, std::move(sets.train), std::move(sets.validation), hooks);
   if (trained.result.interrupted || trained.result.best_epoch == 0) {
-    return {std::move(trained.model), 0, true};
+    return {std::move(trained.model), false, true};
   }
   for (const auto& p : config.train) {
     trained.model.training.data.push_back(p.filename().string());
   }
   model::save_model(trained.model, config.output);
-  return {std::move(trained.model), trained.result.best_epoch, false};
+  return {std::move(trained.model), true, false};
 }
 
 // The subject's recordings as the sensor under the test conditions would have recorded them.
@@ -109,15 +109,15 @@ FoldResult run_fold(const FoldSettings& settings, const std::vector<eval::Subjec
       result.interrupted = true;
       break;
     }
-    result.best_epoch[r] = model.best_epoch;
+    result.kept_epoch[r] = model.model.training.best_epoch;
     result.validation_subjects[r] = split.validation_subjects;
     result.scores[r] =
         score_subject(model.model, config, subject, tests, settings.margin_samples, settings.mode_smoothing_ms);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     char line[200];
     std::snprintf(line, sizeof line, "fold %s: %s %s in %.0f s", subject.subject.c_str(), kRoleNames[r],
-                  model.best_epoch == 0 ? "kept from an earlier run"
-                                        : ("trained, best epoch " + std::to_string(model.best_epoch)).c_str(),
+                  model.trained_now ? ("trained, kept epoch " + std::to_string(model.model.training.best_epoch)).c_str()
+                                    : "kept from an earlier run",
                   seconds);
     progress(line);
   }

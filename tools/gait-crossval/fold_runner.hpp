@@ -34,7 +34,7 @@ struct FoldResult {
   std::string subject;
   std::array<offline::eval::ModelScores, kRoles> scores;
   std::array<std::vector<std::string>, kRoles> validation_subjects;
-  std::array<std::size_t, kRoles> best_epoch{};  // 0: kept from an earlier run
+  std::array<std::size_t, kRoles> kept_epoch{};  // the epoch whose weights the model holds (0: role not trained)
   bool interrupted = false;
 };
 

@@ -109,6 +109,11 @@ void load_configs(Request& request) {
       throw UsageError(request.config_paths[r] + ": model: --" + kRoleNames[r] +
                        "-config needs model: " + kRoleNames[r]);
     }
+    if (request.settings.validation_subjects == 0 && request.settings.configs[r]->options.patience != 0) {
+      throw UsageError(request.config_paths[r] +
+                       ": patience: --validation-subjects 0 leaves no validation set to stop early on; set "
+                       "patience: 0 and max_epochs");
+    }
     any = true;
   }
   if (!any) {
@@ -171,8 +176,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   app.add_option("--validation-subjects", request.settings.validation_subjects,
-                 "subjects per fold for early stopping, taken from the training side")
-      ->check(CLI::Range(1, 100))
+                 "subjects per fold for early stopping, taken from the training side (0: none; the "
+                 "configurations then need patience: 0, a fixed number of epochs)")
+      ->check(CLI::Range(0, 100))
       ->capture_default_str();
   app.add_option("--margin-samples", request.settings.margin_samples,
                  "samples before and after each labelled mode change scored apart, as transitions")

@@ -1,29 +1,35 @@
 #include "learning_curve.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace gaitdds::tools {
 
 offline::plot::Figure learning_curve_figure(const std::vector<offline::training::EpochReport>& log,
                                             const std::string& title) {
   offline::plot::Panel panel;
-  panel.title = "loss per epoch (the model is the best validation epoch's)";
   panel.x_label = "epoch";
   panel.y_label = "loss (dimensionless)";
-  std::vector<double> epochs, train, validation;
+  std::vector<double> epochs, train, validation_epochs, validation;
   for (const auto& r : log) {
     epochs.push_back(static_cast<double>(r.epoch));
     train.push_back(r.train_loss);
-    validation.push_back(r.validation_loss);
+    if (!std::isnan(r.validation_loss)) {  // nan: trained without a validation set
+      validation_epochs.push_back(static_cast<double>(r.epoch));
+      validation.push_back(r.validation_loss);
+    }
   }
-  const auto [low, high] = std::minmax_element(validation.begin(), validation.end());
-  const auto [train_low, train_high] = std::minmax_element(train.begin(), train.end());
-  const double bottom = std::min(*low, *train_low);
-  const double top = std::max(*high, *train_high);
+  panel.title = validation.empty() ? "loss per epoch (no validation set: the model is the last epoch's)"
+                                   : "loss per epoch (the model is the kept epoch's)";
+  std::vector<double> all_losses = train;
+  all_losses.insert(all_losses.end(), validation.begin(), validation.end());
+  const auto [low, high] = std::minmax_element(all_losses.begin(), all_losses.end());
   const auto best = static_cast<double>(log.back().best_epoch);
   panel.series.push_back({"training", epochs, train, "#1f77b4", false});
-  panel.series.push_back({"validation", epochs, validation, "#d62728", false});
-  panel.series.push_back({"kept epoch", {best, best}, {bottom, top}, "#444444", true});
+  if (!validation.empty()) {
+    panel.series.push_back({"validation", validation_epochs, validation, "#d62728", false});
+  }
+  panel.series.push_back({"kept epoch", {best, best}, {*low, *high}, "#444444", true});
   offline::plot::Figure figure;
   figure.title = title;
   figure.panel_width_px = 720.0;

@@ -36,12 +36,18 @@ std::string duration_text(double seconds) {
 }
 
 void print_epoch(const training::EpochReport& r, const nn::TrainingOptions& o) {
-  const std::size_t patience_left = o.patience - (r.epoch - r.best_epoch);
-  std::printf(
-      "epoch %4zu  train %.5f  val %.5f  best %zu (%.5f)  %.1f s  left: at most %s, early stop in %zu epochs "
-      "without improvement\n",
-      r.epoch, r.train_loss, r.validation_loss, r.best_epoch, r.best_validation_loss, r.seconds,
-      duration_text(r.seconds * static_cast<double>(o.max_epochs - r.epoch)).c_str(), patience_left);
+  const std::string left = duration_text(r.seconds * static_cast<double>(o.max_epochs - r.epoch));
+  if (o.patience == 0) {
+    std::printf("epoch %4zu/%zu  train %.5f  val %.5f  %.1f s  left: %s (no early stopping)\n", r.epoch, o.max_epochs,
+                r.train_loss, r.validation_loss, r.seconds, left.c_str());
+  } else {
+    const std::size_t patience_left = o.patience - (r.epoch - r.best_epoch);
+    std::printf(
+        "epoch %4zu  train %.5f  val %.5f  best %zu (%.5f)  %.1f s  left: at most %s, early stop in %zu epochs "
+        "without improvement\n",
+        r.epoch, r.train_loss, r.validation_loss, r.best_epoch, r.best_validation_loss, r.seconds, left.c_str(),
+        patience_left);
+  }
   std::fflush(stdout);
 }
 
@@ -60,9 +66,11 @@ int run(const training::TrainConfig& config, const std::filesystem::path& config
   training::TrainingLogWriter log(config.log);
   bool log_failure_reported = false;
   const nn::TrainingOptions& o = config.options;
-  std::printf("batch %zu, learning rate %g, dropout %.2f, patience %zu, at most %zu epochs, seed %llu, %d thread(s)\n",
-              o.batch_size, o.adam.learning_rate, o.dropout_rate, o.patience, o.max_epochs,
-              static_cast<unsigned long long>(o.seed), o.threads);
+  std::printf(
+      "batch %zu, learning rate %g, dropout %.2f, patience %zu (0: none), at most %zu epochs, seed %llu, %d "
+      "thread(s)\n",
+      o.batch_size, o.adam.learning_rate, o.dropout_rate, o.patience, o.max_epochs,
+      static_cast<unsigned long long>(o.seed), o.threads);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   training::TrainingHooks hooks;
@@ -92,8 +100,8 @@ int run(const training::TrainConfig& config, const std::filesystem::path& config
   const char* why =
       result.interrupted ? "interrupted (Ctrl-C)" : (result.early_stopped ? "early stopping" : "max_epochs reached");
   const model::TrainingMetadata& meta = trained.model.training;
-  std::printf("%s after %zu epochs; best epoch %zu, validation loss %.5f\n", why, meta.epochs_run, meta.best_epoch,
-              meta.validation_loss);
+  std::printf("%s after %zu epochs; %s epoch %zu, validation loss %.5f\n", why, meta.epochs_run,
+              o.patience == 0 ? "kept the last" : "best", meta.best_epoch, meta.validation_loss);
   std::printf("wrote %s, %s and %s\n", config.output.string().c_str(), config.log.string().c_str(),
               curve.string().c_str());
   return result.interrupted ? 130 : 0;

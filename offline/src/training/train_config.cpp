@@ -117,13 +117,22 @@ TrainConfig load_train_config(const std::filesystem::path& path, DataChoice data
     }
     config.model_id = config.output.stem().string();
     config.train = reader.path_list("train");
-    config.validation = reader.path_list("validation");
   }
   reader.optional("model_id", config.model_id);
 
   reader.optional("window_length_samples", config.features.window_length_samples);
   reader.optional("sample_rate_hz", config.features.sample_rate_hz);
   read_training_options(reader, config.options);
+  const bool early_stopping = config.options.patience > 0;
+  if (!early_stopping && !reader.has("max_epochs")) {
+    reader.fail("max_epochs", "required with patience: 0 (no early stopping: the number of epochs to train)");
+  }
+  if (data == DataChoice::FromFile && (early_stopping || reader.has("validation"))) {
+    if (!reader.has("validation")) {
+      reader.fail("validation", "missing (early stopping needs it; patience: 0 trains max_epochs epochs without it)");
+    }
+    config.validation = reader.path_list("validation");
+  }
   read_data_options(reader, config);
   if (reader.has("initial_model")) {
     config.initial_model = reader.path_field("initial_model");

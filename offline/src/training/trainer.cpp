@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -76,7 +77,11 @@ TrainingResult Trainer::fit(Mlp<float>& net, const Dataset& train, const Dataset
   const Architecture& architecture = net.architecture();
   check_loss_fits_output(options_.loss, architecture.layers.back().activation);
   train.validate(architecture.inputs, architecture.outputs(), "training");
-  validation.validate(architecture.inputs, architecture.outputs(), "validation");
+  const bool keeps_last_epoch = options_.patience == 0;
+  const bool has_validation = !keeps_last_epoch || validation.samples() > 0;
+  if (has_validation) {
+    validation.validate(architecture.inputs, architecture.outputs(), "validation");
+  }
   Eigen::setNbThreads(options_.threads);
 
   Rng rng(options_.seed);
@@ -118,8 +123,9 @@ TrainingResult Trainer::fit(Mlp<float>& net, const Dataset& train, const Dataset
     EpochReport report;
     report.epoch = epoch;
     report.train_loss = loss_sum / static_cast<double>(batches);
-    report.validation_loss = evaluate_loss(net, options_.loss, validation);
-    if (result.best_epoch == 0 || report.validation_loss < result.best_validation_loss) {
+    report.validation_loss =
+        has_validation ? evaluate_loss(net, options_.loss, validation) : std::numeric_limits<double>::quiet_NaN();
+    if (keeps_last_epoch || result.best_epoch == 0 || report.validation_loss < result.best_validation_loss) {
       result.best_epoch = epoch;
       result.best_validation_loss = report.validation_loss;
       best = net;
@@ -134,7 +140,7 @@ TrainingResult Trainer::fit(Mlp<float>& net, const Dataset& train, const Dataset
     if (on_epoch) {
       on_epoch(report);
     }
-    if (epochs_without_improvement >= options_.patience) {
+    if (!keeps_last_epoch && epochs_without_improvement >= options_.patience) {
       result.early_stopped = true;
       break;
     }

@@ -63,8 +63,9 @@ std::vector<EpochReport> read_training_log(const std::filesystem::path& path) {
     for (std::size_t c = 0; c < fields.size(); ++c) {
       const std::optional<double> value = formats::csv::parse_number(fields[c]);
       const bool epoch_column = c == 0 || c == 3;
-      const bool usable =
-          value && !std::isnan(*value) && (!epoch_column || (*value >= 1.0 && std::floor(*value) == *value));
+      const bool validation_column = c == 2 || c == 4;  // nan: trained without a validation set
+      const bool usable = value && (!std::isnan(*value) || validation_column) &&
+                          (!epoch_column || (*value >= 1.0 && std::floor(*value) == *value));
       if (!usable) {
         throw TrainingLogError(p + ":" + std::to_string(line_number) + ":" + std::to_string(c + 1) + " (" +
                                kColumns[c] + "): '" + std::string(fields[c]) + "' is not " +

@@ -42,10 +42,14 @@ std::vector<LabelledWindows> load_labelled_windows(const TrainConfig& config,
 
 TrainingSets load_training_sets(const TrainConfig& config, const SetReport& report) {
   const auto train = load_labelled_windows(config, config.train, "train", report);
+  Dataset train_set = make_dataset(config.kind(), train, config.skip_near_mode_change, config.mode_balancing());
+  if (config.validation.empty()) {
+    return {std::move(train_set), Dataset{}};
+  }
   const auto validation = load_labelled_windows(config, config.validation, "validation", report);
   // Weighted, the validation loss weighs each mode the same too; thinning throws data away, so never there.
   const ModeBalancing validation_balancing = config.weight_modes ? ModeBalancing::Weight : ModeBalancing::None;
-  return {make_dataset(config.kind(), train, config.skip_near_mode_change, config.mode_balancing()),
+  return {std::move(train_set),
           make_dataset(config.kind(), validation, config.skip_near_mode_change, validation_balancing)};
 }
 

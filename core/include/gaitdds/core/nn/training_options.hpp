@@ -32,7 +32,10 @@ struct TrainingOptions {
   LossKind loss = LossKind::MaskedMeanSquaredError;
   std::size_t batch_size = 2048;
   std::size_t max_epochs = 500;
-  std::size_t patience = 4;  // epochs without a better validation loss before stopping
+  // Epochs without a better validation loss before stopping; the best epoch is
+  // kept. 0: no early stopping: exactly max_epochs epochs, the last one kept, and
+  // the validation set is optional (its loss is only logged).
+  std::size_t patience = 4;
   double dropout_rate = 0.0;
   AdamOptions adam;
   std::uint64_t seed = 1;  // weights, shuffling and dropout

@@ -24,9 +24,9 @@ struct Dataset {
 };
 
 struct EpochReport {
-  std::size_t epoch = 0;    // 1-based
-  double train_loss = 0.0;  // mean of the epoch's batch losses (dropout on), as Keras reports it
-  double validation_loss = 0.0;
+  std::size_t epoch = 0;         // 1-based
+  double train_loss = 0.0;       // mean of the epoch's batch losses (dropout on), as Keras reports it
+  double validation_loss = 0.0;  // NaN without a validation set (patience 0)
   std::size_t best_epoch = 0;
   double best_validation_loss = 0.0;
   double seconds = 0.0;
@@ -49,7 +49,8 @@ class Trainer {
   explicit Trainer(const TrainingOptions& options);
 
   // Trains `net` in place (it is not re-initialised) and leaves the weights of
-  // the epoch with the lowest validation loss in it. `on_epoch` sees every
+  // the epoch with the lowest validation loss in it (with patience 0: of the
+  // last finished epoch; `validation` may then be empty). `on_epoch` sees every
   // finished epoch; `stop_requested` is polled between batches (Ctrl-C).
   TrainingResult fit(Mlp<float>& net, const Dataset& train, const Dataset& validation,
                      const std::function<void(const EpochReport&)>& on_epoch = {},
