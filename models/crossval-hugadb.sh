@@ -1,13 +1,20 @@
 #!/usr/bin/env bash
 # Leave-one-subject-out cross-validation of the real-data settings over every
-# HuGaDB subject the importer keeps: imports HuGaDB, runs gait-crossval (the
-# estimator, the classifier and the no-history baseline with the settings of
-# models/train-hugadb-models.sh, early stopping on the next subject), writes
-# the table to models/hugadb/crossval.txt (.json), then scores the same fold
-# models with the sensor turned 10° about each axis and sampled at 40 Hz
-# (models/hugadb/robustness.txt). About 17 min on 2 cores.
+# HuGaDB subject the importer keeps: imports HuGaDB and runs gait-crossval on
+# the estimator, the classifier and the no-history baseline with the settings
+# of models/train-hugadb-models.sh. Each fold trains on all seven other
+# subjects for the fixed number of epochs of models/lib/hugadb_training.sh;
+# the table goes to models/hugadb/crossval.txt (.json). The same fold models
+# then score the left-out subjects with the sensor turned 10° about each axis
+# and sampled at 40 Hz (models/hugadb/robustness.txt), and with the mode
+# probabilities averaged over 50-300 ms (models/hugadb/crossval-mode-smoothing.txt).
+# About 13 min on 2 cores.
+#
+# --early-stopping instead holds the next subject of each fold back for early
+# stopping, as the epoch counts were chosen: its report lists the epoch each
+# fold kept (models/hugadb/crossval-early-stopping.txt, .json; about 30 min).
 # Usage: models/crossval-hugadb.sh [hugadb-dir=../shared/data/hugadb] [build-dir=build/release]
-#                                  [work-dir=build/hugadb-crossval] [extra gait-crossval options...]
+#                                  [work-dir=build/hugadb-crossval] [--early-stopping] [extra gait-crossval options...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -15,6 +22,11 @@ hugadb=${1:-../shared/data/hugadb}
 build=${2:-build/release}
 work=${3:-build/hugadb-crossval}
 shift $(($# < 3 ? $# : 3))
+early_stopping=false
+if [[ ${1:-} == --early-stopping ]]; then
+  early_stopping=true
+  shift
+fi
 if [[ ! -d "$hugadb/Data" ]]; then
   echo "crossval-hugadb: $hugadb/Data not found (HuGaDB is not part of the repository)" >&2
   exit 2
@@ -22,22 +34,45 @@ fi
 tools=$(cd "$build/tools" && pwd)
 mkdir -p "$work" "$root/models/hugadb"
 work=$(cd "$work" && pwd)
+out=$root/models/hugadb
 "$tools/gait-import/gait-import" --hugadb "$hugadb" --out "$work/recordings" --min-level-walking-s 0 > "$work/import.txt"
 
 source "$root/models/lib/hugadb_training.sh"
 for role in estimator classifier baseline; do
-  hugadb_crossval_config "$role" "$role-hugadb" > "$work/$role.yaml"
+  if $early_stopping; then
+    hugadb_crossval_config "$role" "$role-hugadb" > "$work/$role.yaml"
+  else
+    hugadb_crossval_config "$role" "$role-hugadb" fixed > "$work/$role.yaml"
+  fi
 done
 crossval=("$tools/gait-crossval/gait-crossval" --estimator-config "$work/estimator.yaml"
-  --classifier-config "$work/classifier.yaml" --baseline-config "$work/baseline.yaml" --out "$work/folds" "$@")
-"${crossval[@]}" --json "$root/models/hugadb/crossval.json" "$work"/recordings/*.csv |
-  sed -e "s|$work/|work-dir/|g" -e "s|$root/||g" | tee "$root/models/hugadb/crossval.txt"
+  --classifier-config "$work/classifier.yaml" --baseline-config "$work/baseline.yaml" --out "$work/folds")
+if $early_stopping; then
+  crossval+=(--validation-subjects 1 "$@")
+  "${crossval[@]}" --json "$out/crossval-early-stopping.json" "$work"/recordings/*.csv |
+    sed -e "s|$work/|work-dir/|g" -e "s|$root/||g" | tee "$out/crossval-early-stopping.txt"
+  exit 0
+fi
+crossval+=(--validation-subjects 0 "$@")
+"${crossval[@]}" --json "$out/crossval.json" "$work"/recordings/*.csv |
+  sed -e "s|$work/|work-dir/|g" -e "s|$root/||g" | tee "$out/crossval.txt"
 
-: > "$root/models/hugadb/robustness.txt"
+: > "$out/robustness.txt"
 for condition in "--test-rotation anterior:10" "--test-rotation proximal:10" "--test-rotation right:10" \
   "--test-source-rate-hz 40"; do
   # shellcheck disable=SC2086
   "${crossval[@]}" --keep-existing-models $condition --json "$work/robustness.json" "$work"/recordings/*.csv |
-    sed -n '/^Leave-one-subject-out/,/^samples (classifier)/p' >> "$root/models/hugadb/robustness.txt"
-  echo >> "$root/models/hugadb/robustness.txt"
+    sed -n '/^Leave-one-subject-out/,/^samples (classifier)/p' >> "$out/robustness.txt"
+  echo >> "$out/robustness.txt"
 done
+
+{
+  echo "# The classifiers' probabilities averaged over 50, 100, 200 and 300 ms, scored with the fold models of"
+  echo "# crossval.txt (gait-crossval --keep-existing-models --mode-smoothing-ms MS)."
+  for ms in 50 100 200 300; do
+    echo
+    echo "## --mode-smoothing-ms $ms"
+    "${crossval[@]}" --keep-existing-models --mode-smoothing-ms "$ms" --json "$work/smoothing.json" \
+      "$work"/recordings/*.csv | sed -n '/^Leave-one-subject-out/,/^changes (classifier)/p'
+  done
+} > "$out/crossval-mode-smoothing.txt"

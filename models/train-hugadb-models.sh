@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Reproduces the real-data models in models/hugadb/ from HuGaDB: imports it
 # with gait-import (200 Hz, foot-IMU phase labels, corrupted/saturated
-# channels excluded), trains the estimator, the classifier and the no-history
-# baseline on subjects 1, 2, 3, 5, 6 (validation: subject 7), and writes their
-# Table II on the held-out subjects 8 and 9 to models/hugadb/table2.txt, and
-# the simulator-trained models' Table II on the same subjects to
-# models/hugadb/sim-models-on-hugadb.txt.
+# channels excluded) and trains the estimator, the classifier and the
+# no-history baseline on every subject the importer keeps, for the fixed
+# number of epochs of models/lib/hugadb_training.sh (no subject is held back:
+# their quality on people they never saw is the cross-validation,
+# models/crossval-hugadb.sh). Also writes the simulator-trained models' Table
+# II on HuGaDB subjects 8 and 9 to models/hugadb/sim-models-on-hugadb.txt.
+# About 4 min on 2 cores.
 # Usage: models/train-hugadb-models.sh [hugadb-dir=../shared/data/hugadb] [build-dir=build/release]
 #                                      [work-dir=build/hugadb-models]
 set -euo pipefail
@@ -41,22 +43,20 @@ subjects() {  # the imported recordings of the given subjects, as a YAML list bo
   local IFS=$sep
   echo "${files[*]}"
 }
-train=$(subjects , 1 2 3 5 6)
-validation=$(subjects , 7)
+all_subjects=(1 2 3 5 6 7 8 9)
+train=$(subjects , "${all_subjects[@]}")
 
 source "$root/models/lib/hugadb_training.sh"
 for role in estimator classifier baseline; do
-  hugadb_train_config "$role" "$role-hugadb-v1" "$train" "$validation" > "$work/$role.yaml"
+  hugadb_train_config "$role" "$role-hugadb-v2" "$train" "" > "$work/$role.yaml"
   "$tools/gait-train/gait-train" "$work/$role.yaml" | tail -2
   cp "$work/$role.model" "$root/models/hugadb/"
 done
 
-evaluate() {  # model folder, output table
-  local models=$1 out=$2
-  # shellcheck disable=SC2046
-  "$tools/gait-eval/gait-eval" --estimator "$models/estimator.model" --classifier "$models/classifier.model" \
-    --baseline "$models/baseline.model" --normalization device --normalization-margin-samples 50 \
-    --columns-by-subject --json "${out%.txt}.json" $(subjects ' ' 8 9) | tee "$out"
-}
-evaluate "$root/models/hugadb" "$root/models/hugadb/table2.txt"
-evaluate "$root/models/sim" "$root/models/hugadb/sim-models-on-hugadb.txt"
+# The simulator models have never seen HuGaDB: any subjects are new to them.
+# shellcheck disable=SC2046
+"$tools/gait-eval/gait-eval" --estimator "$root/models/sim/estimator.model" \
+  --classifier "$root/models/sim/classifier.model" --baseline "$root/models/sim/baseline.model" \
+  --normalization device --normalization-margin-samples 50 --columns-by-subject \
+  --json "$root/models/hugadb/sim-models-on-hugadb.json" $(subjects ' ' 8 9) |
+  tee "$root/models/hugadb/sim-models-on-hugadb.txt"

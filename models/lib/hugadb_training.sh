@@ -1,37 +1,62 @@
-# The gait-train configuration both HuGaDB scripts write (models/train-hugadb-models.sh,
-# models/finetune-sim-models.sh): the paper's settings, each subject's level
-# walking per leg normalising its recordings (normalization: device; 50
-# samples of margin, since HuGaDB's level walking between flights lasts 3-4 s),
-# the classifiers seeing the modes balanced (stairs are a fifth of the
-# walking), one thread so the model files are the same bit for bit each run.
+# The gait-train configuration the HuGaDB scripts write (models/train-hugadb-models.sh,
+# models/finetune-sim-models.sh, models/crossval-hugadb.sh): the paper's
+# settings, each subject's level walking per leg normalising its recordings
+# (normalization: device; 50 samples of margin, since HuGaDB's level walking
+# between flights lasts 3-4 s), the classifiers seeing the modes balanced
+# (stairs are a fifth of the walking), one thread so the model files are the
+# same bit for bit each run.
+#
+# The real-data models train a fixed number of epochs on every subject they
+# are given, with no subject held back for early stopping: the median over the
+# eight folds of the epoch early stopping kept (gait-crossval with one
+# validation subject per fold, "Epoch kept" in its report: 7, 3.5, 10).
+hugadb_epochs() {  # ROLE
+  case $1 in
+    estimator) echo 7 ;;
+    classifier) echo 4 ;;
+    baseline) echo 10 ;;
+  esac
+}
+
+hugadb_common_settings() {  # ROLE
+  cat <<YAML
+normalization: device
+$([[ $1 == estimator ]] || echo "balance_modes: true")
+normalization_margin_samples: 50
+seed: 1
+YAML
+}
+
+# With a validation list, early stopping on it (fine-tuning on a short walk);
+# without, the fixed number of epochs above.
 #   hugadb_train_config ROLE MODEL_ID TRAIN_LIST VALIDATION_LIST [INITIAL_MODEL] > ROLE.yaml
 hugadb_train_config() {
   local role=$1 model_id=$2 train=$3 validation=$4 initial=${5:-}
   echo "model: $role"
   echo "model_id: $model_id"
   [[ -z $initial ]] || echo "initial_model: $initial"
-  cat <<YAML
-output: $role.model
-train: [$train]
-validation: [$validation]
-normalization: device
-$([[ $role == estimator ]] || echo "balance_modes: true")
-normalization_margin_samples: 50
-seed: 1
-threads: 1
-YAML
+  echo "output: $role.model"
+  echo "train: [$train]"
+  if [[ -n $validation ]]; then
+    echo "validation: [$validation]"
+  else
+    echo "patience: 0"
+    echo "max_epochs: $(hugadb_epochs "$role")"
+  fi
+  hugadb_common_settings "$role"
+  echo "threads: 1"
 }
 
-# The same settings for gait-crossval, which chooses the data per fold:
-#   hugadb_crossval_config ROLE MODEL_ID > ROLE.yaml
+# The same settings for gait-crossval, which chooses the data per fold; with
+# "fixed", the fixed number of epochs (for --validation-subjects 0):
+#   hugadb_crossval_config ROLE MODEL_ID [fixed] > ROLE.yaml
 hugadb_crossval_config() {
-  local role=$1 model_id=$2
+  local role=$1 model_id=$2 epochs=${3:-}
   echo "model: $role"
   echo "model_id: $model_id"
-  cat <<YAML
-normalization: device
-$([[ $role == estimator ]] || echo "balance_modes: true")
-normalization_margin_samples: 50
-seed: 1
-YAML
+  if [[ $epochs == fixed ]]; then
+    echo "patience: 0"
+    echo "max_epochs: $(hugadb_epochs "$role")"
+  fi
+  hugadb_common_settings "$role"
 }

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # HuGaDB through gait-import and the shipped real-data models (models/hugadb):
-# the import writes the recordings and a report that names every exclusion,
-# and the models' Table II on the held-out subjects 8 and 9 stays where
-# docs/real-data.md says it is (phase MAE within the 3.5 % target; mode
-# accuracy guarded at what was measured: the 99 % target is not met yet).
-# Skips (77) when the data is absent.
+# the import writes the recordings and a report that names every exclusion;
+# the models were trained on every subject's recordings of this import, and
+# they still fit subjects 8 and 9 as well as when they were trained (their
+# figures for people they never saw are the cross-validation's,
+# models/crossval-hugadb.sh, too long for the suite). Skips (77) when the
+# data is absent.
 # Usage: gait_import.sh <tools-build-dir> <work-dir> <hugadb-dir> <models-dir>
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../lib/skip.sh"
@@ -12,7 +13,11 @@ tools=$1
 work=$2
 hugadb=$3
 models=$4
-min_accuracy=93.3  # the steady-gait accuracy measured on subjects 8 and 9 (94.31 %), less 1 point
+# Measured on subjects 8 and 9 when the models were trained: phase MAE 1.88 %,
+# accuracy 98.49 %, slope sign 100 %; each guard is that less a margin.
+max_phase=2.4
+min_accuracy=97.5
+min_sign=99.0
 if [ ! -d "$hugadb/Data" ]; then
   skip_without_data "$hugadb not found (real data is not part of the repository; see docs/real-data.md)"
 fi
@@ -34,6 +39,15 @@ grep -q "shank accelerometer saturated" $report || fail "accelerometer saturatio
 head -2 recordings/HuGaDB_v1_various_08_05_right.yaml > /dev/null || fail "metadata file missing"
 echo "PASS: import with every exclusion named"
 
+for subject in 01 02 03 05 06 07 08 09; do
+  for model in estimator classifier baseline; do
+    header_bytes=$(grep -a -m1 "^header_bytes:" "$models/$model.model" | awk '{ print $2 }')
+    header=$(head -c "$header_bytes" "$models/$model.model")
+    grep -q "HuGaDB_v1_[a-z]*_${subject}_" <<< "$header" || fail "$model.model was not trained on subject $subject"
+  done
+done
+echo "PASS: the shipped models were trained on all eight subjects"
+
 files=()
 shopt -s nullglob
 for s in 08 09; do files+=(recordings/HuGaDB_v1_{various,walking}_"$s"_*.csv); done
@@ -47,11 +61,11 @@ value() { awk -v label="$1" 'index($0, label) == 1 && !done { print $(NF - 2); d
 phase=$(value "Gait phase  300 ms  MAE in %")
 accuracy=$(value "Loc. mode   300 ms  accuracy in %")
 sign=$(value "Slope sign on stairs  correct in %")
-awk -v p="$phase" 'BEGIN { exit !(p <= 3.5) }' || fail "phase MAE $phase % above the 3.5 % target"
+awk -v p="$phase" -v max="$max_phase" 'BEGIN { exit !(p <= max) }' || fail "phase MAE $phase % above the guard of $max_phase %"
 awk -v a="$accuracy" -v min="$min_accuracy" 'BEGIN { exit !(a >= min) }' ||
   fail "accuracy $accuracy % below the guard of $min_accuracy %"
-awk -v s="$sign" 'BEGIN { exit !(s >= 96.0) }' || fail "slope sign right on only $sign % of stair samples"
-echo "PASS: Table II on held-out subjects: phase MAE $phase %, accuracy $accuracy %, slope sign $sign %"
+awk -v s="$sign" -v min="$min_sign" 'BEGIN { exit !(s >= min) }' || fail "slope sign right on only $sign % of stair samples"
+echo "PASS: the shipped models on subjects 8 and 9: phase MAE $phase %, accuracy $accuracy %, slope sign $sign %"
 
 set +e
 "$tools/gait-import/gait-import" --hugadb "$work/nowhere" --out x > bad.out 2> bad.err
