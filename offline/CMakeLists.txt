@@ -20,6 +20,7 @@ add_library(gaitdds_offline
   src/formats/recording.cpp
   src/import/hugadb_import.cpp
   src/import/resample.cpp
+  src/import/sensor_changes.cpp
   src/labels/foot_imu_events.cpp
   src/labels/force_labels.cpp
   src/personalize/personalization.cpp
@@ -28,6 +29,7 @@ add_library(gaitdds_offline
   src/sim/scenarios.cpp
   src/sim/smooth_curves.cpp
   src/training/adam.cpp
+  src/training/augmentation.cpp
   src/training/backprop.cpp
   src/training/dataset.cpp
   src/training/loss.cpp

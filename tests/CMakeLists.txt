@@ -13,6 +13,7 @@ add_executable(gaitdds_core_tests
   unit/test_mounting.cpp
   unit/test_nn_gradients.cpp
   unit/test_nn_training.cpp
+  unit/test_augmentation.cpp
   unit/test_normalization.cpp
   unit/test_preprocessor.cpp
   unit/test_recording.cpp

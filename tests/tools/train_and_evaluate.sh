@@ -74,6 +74,20 @@ printf 'model: estimator\noutput: x.model\ntrain: [synthetic-1.csv]\n' > no-vali
 expect_failure 2 "no-validation.yaml: validation: missing (early stopping needs it" "$train" no-validation.yaml
 echo "PASS: a fixed number of epochs without a validation set"
 
+# Augmentation: an altered copy of each training device, named in the progress lines; never of validation.
+printf 'model: baseline\noutput: augmented.model\ntrain: [synthetic-1.csv, synthetic-2.csv]\nvalidation: [synthetic-3.csv]\nmax_epochs: 1\naugmentation:\n  copies: 1\n  rotation_deg: 15\n  source_rates_hz: [40]\n' > augmented.yaml
+"$train" augmented.yaml > augmented.out
+[ "$(grep -c "^  augment .* copy 1: turned .* sampled at 40 Hz" augmented.out)" -ge 1 ] || fail "augmentation: no alteration line"
+grep -q "^  train      synthetic-1.csv as .*+copy1: " augmented.out || fail "augmentation: no windows of the copy"
+! grep -q "^  validation .*+copy" augmented.out || fail "augmentation: the validation set was augmented"
+for bad in "copies: 11" "rotation_deg: 50" "source_rates_hz: [5]" "turns: 3"; do
+  printf 'model: baseline\noutput: x.model\ntrain: [synthetic-1.csv]\nvalidation: [synthetic-3.csv]\naugmentation:\n  copies: 1\n  %s\n' "$bad" > bad-augmentation.yaml
+  field=${bad%%:*}
+  [ "$field" = copies ] && sed -i '/copies: 1$/d' bad-augmentation.yaml
+  expect_failure 2 "bad-augmentation.yaml: augmentation.$field:" "$train" bad-augmentation.yaml
+done
+echo "PASS: augmented copies of the training devices, and bad augmentation settings named"
+
 # Fine-tuning starts from a model of the same role and features, and only from one.
 printf 'model: estimator\noutput: tuned.model\ninitial_model: estimator.model\ntrain: [synthetic-2.csv]\nvalidation: [synthetic-3.csv]\nmax_epochs: 1\n' > tune.yaml
 "$train" tune.yaml > tune.out

@@ -1,5 +1,7 @@
 #include "gaitdds/offline/training/train_config.hpp"
 
+#include <cstdio>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -51,6 +53,7 @@ const std::set<std::string> kFields = {"model",
                                        "skip_near_mode_change",
                                        "balance_modes",
                                        "weight_modes",
+                                       "augmentation",
                                        "initial_model"};
 
 void read_training_options(const io::YamlConfigReader& reader, nn::TrainingOptions& o) {
@@ -82,6 +85,33 @@ void read_data_options(const io::YamlConfigReader& reader, TrainConfig& config) 
   reader.optional("weight_modes", config.weight_modes);
   if (config.balance_modes && config.weight_modes) {
     reader.fail("weight_modes", "cannot be combined with balance_modes: choose one way to even out the modes");
+  }
+}
+
+void read_augmentation(const io::YamlConfigReader& top, double sample_rate_hz, AugmentationOptions& a) {
+  const std::optional<io::YamlConfigReader> section = top.optional_section("augmentation");
+  if (!section) {
+    return;
+  }
+  const io::YamlConfigReader& reader = *section;
+  reader.reject_unknown({"copies", "rotation_deg", "source_rates_hz", "seed"});
+  a.copies = reader.required<std::size_t>("copies");
+  reader.optional("rotation_deg", a.rotation_deg);
+  reader.optional("source_rates_hz", a.source_rates_hz);
+  reader.optional("seed", a.seed);
+  if (a.copies > 10) {
+    reader.fail("copies", "must be 0-10 (each copy adds the whole training set again)");
+  }
+  if (!(a.rotation_deg >= 0.0 && a.rotation_deg <= 45.0)) {
+    reader.fail("rotation_deg", "must be 0-45");
+  }
+  for (const double rate : a.source_rates_hz) {
+    if (!(rate >= 10.0 && rate <= sample_rate_hz)) {
+      char problem[96];
+      std::snprintf(problem, sizeof problem, "each rate must be 10 Hz to the sample rate (%g Hz), got %g",
+                    sample_rate_hz, rate);
+      reader.fail("source_rates_hz", problem);
+    }
   }
 }
 
@@ -134,6 +164,7 @@ TrainConfig load_train_config(const std::filesystem::path& path, DataChoice data
     config.validation = reader.path_list("validation");
   }
   read_data_options(reader, config);
+  read_augmentation(reader, config.features.sample_rate_hz, config.augmentation);
   if (reader.has("initial_model")) {
     config.initial_model = reader.path_field("initial_model");
   }

@@ -9,6 +9,7 @@
 #include "gaitdds/core/model/model.hpp"
 #include "gaitdds/core/signal/feature_config.hpp"
 #include "gaitdds/offline/realtime_names.hpp"
+#include "gaitdds/offline/training/augmentation.hpp"
 #include "gaitdds/offline/training/dataset.hpp"
 #include "gaitdds/offline/training/trainer.hpp"
 
@@ -33,6 +34,7 @@ struct TrainConfig {
   bool skip_near_mode_change = false;  // leave transition windows out of training
   bool balance_modes = false;          // classifier: thin LW/SA/SD rows to the rarest mode's count
   bool weight_modes = false;           // classifier: keep every row, weight each mode the same in the loss
+  AugmentationOptions augmentation;    // altered copies of the training recordings (not of validation)
   // Fine-tuning: start from this model's weights, output scaling and features
   // instead of random weights (empty: train from scratch).
   std::filesystem::path initial_model;
