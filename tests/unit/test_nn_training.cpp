@@ -27,6 +27,14 @@ Dataset regression_set(Eigen::Index samples, unsigned seed) {
   return d;
 }
 
+// Targets that contradict regression_set's, so that the validation loss is
+// best early and then rises as training fits the training set.
+Dataset contradicting_validation_set() {
+  Dataset validation = regression_set(500, 8);
+  validation.targets = -validation.targets;
+  return validation;
+}
+
 // Three classes by the sign pattern of two inputs.
 Dataset classification_set(Eigen::Index samples, unsigned seed) {
   std::srand(seed);
@@ -215,11 +223,9 @@ TEST(NnTraining, SameSeedSameDataOneThreadGivesTheSameModelBitForBit) {
 }
 
 TEST(NnTraining, EarlyStoppingAfterPatienceRestoresTheBestEpoch) {
-  // Validation targets contradict the training targets, so validation loss
-  // is best early and then rises: training must stop `patience` epochs later.
+  // Validation loss is best early and then rises: training must stop `patience` epochs later.
   const Dataset train = regression_set(2000, 7);
-  Dataset validation = regression_set(500, 8);
-  validation.targets = -validation.targets;
+  const Dataset validation = contradicting_validation_set();
   TrainingOptions options = quick_options(LossKind::MaskedMeanSquaredError);
   options.patience = 3;
   Mlp<float> net(kSmallRegressor);
@@ -234,11 +240,10 @@ TEST(NnTraining, EarlyStoppingAfterPatienceRestoresTheBestEpoch) {
 }
 
 TEST(NnTraining, PatienceZeroTrainsEveryEpochKeepsTheLastAndNeedsNoValidationSet) {
-  // The same contradicting validation set as above would stop early; with
-  // patience 0 it is only logged, and without one the loss is NaN.
+  // A validation set that would stop training early is only logged with
+  // patience 0, and without one the loss is NaN.
   const Dataset train = regression_set(2000, 7);
-  Dataset validation = regression_set(500, 8);
-  validation.targets = -validation.targets;
+  const Dataset validation = contradicting_validation_set();
   TrainingOptions options = quick_options(LossKind::MaskedMeanSquaredError);
   options.patience = 0;
   options.max_epochs = 6;
