@@ -2,31 +2,43 @@
 
 #include <array>
 #include <cstring>
+#include <utility>
 
-// GCC warns that passing a 64-byte vector by value changes the ABI on CPUs
-// without AVX-512; these helpers are internal and inlined, so no ABI is crossed.
+// GCC warns that passing a wide vector by value changes the ABI on CPUs
+// without it; these helpers are internal and inlined, so no ABI is crossed.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace gaitdds::core::nn {
 
 namespace {
 
-// 16 floats: one AVX-512 register, or two AVX / four SSE registers on older
-// CPUs (the compiler splits it).
-typedef float Lanes16 __attribute__((vector_size(64)));
+// One vector register of floats. A wider GCC vector would be split into
+// several registers, and the 128-row kernel's accumulators would no longer
+// fit in the register file: 16-float vectors on an AVX2 CPU made the kernel
+// 20 times slower than with 8.
+#if defined(__AVX512F__)
 constexpr std::size_t kLanes = 16;
+#elif defined(__AVX__)
+constexpr std::size_t kLanes = 8;
+#else
+constexpr std::size_t kLanes = 4;
+#endif
+typedef float Lanes __attribute__((vector_size(kLanes * sizeof(float))));
 
-// Weights need not be 64-byte aligned: memcpy is the well-defined unaligned
-// load, and compiles to one (folded into the FMA).
-inline Lanes16 load_lanes(const float* p) {
-  Lanes16 v;
+constexpr std::size_t kRowMultiple = 16;  // the shapes handled are the same on every CPU
+constexpr std::size_t kMaxRows = 128;
+
+// Weights need not be aligned: memcpy is the well-defined unaligned load,
+// and compiles to one (folded into the multiply).
+inline Lanes load_lanes(const float* p) {
+  Lanes v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
 
 template <std::size_t Blocks>
 void gemv_blocks(const float* w, std::size_t cols, const float* x, float* y) {
-  Lanes16 acc[Blocks] = {};  // a plain array: std::array would drop the vector attributes
+  Lanes acc[Blocks] = {};  // a plain array: std::array would drop the vector attributes
   for (std::size_t j = 0; j < cols; ++j) {
     const float* column = w + j * Blocks * kLanes;
     const float xj = x[j];
@@ -38,13 +50,17 @@ void gemv_blocks(const float* w, std::size_t cols, const float* x, float* y) {
 }
 
 using Kernel = void (*)(const float*, std::size_t, const float*, float*);
-constexpr std::array<Kernel, 8> kKernels = {gemv_blocks<1>, gemv_blocks<2>, gemv_blocks<3>, gemv_blocks<4>,
-                                            gemv_blocks<5>, gemv_blocks<6>, gemv_blocks<7>, gemv_blocks<8>};
+
+template <std::size_t... Index>
+constexpr std::array<Kernel, sizeof...(Index)> kernels_for(std::index_sequence<Index...> /*blocks - 1*/) {
+  return {gemv_blocks<Index + 1>...};
+}
+constexpr auto kKernels = kernels_for(std::make_index_sequence<kMaxRows / kLanes>{});
 
 }  // namespace
 
 bool small_gemv(const float* weights_col_major, std::size_t rows, std::size_t cols, const float* x, float* y) {
-  if (rows == 0 || rows % kLanes != 0 || rows / kLanes > kKernels.size()) {
+  if (rows == 0 || rows % kRowMultiple != 0 || rows > kMaxRows) {
     return false;
   }
   kKernels[rows / kLanes - 1](weights_col_major, cols, x, y);
