@@ -42,13 +42,12 @@ run_walk() {  # NAME [launch args...]: the deployment, the Cyclone forger and th
     --bin-dir "$BUILD_DIR" --log-dir "$WORK/$name-companion-logs" --calibration-file "$WORK/calibration.yaml" "$@"
   start "${name}_bridge" ip netns exec "$NS_BRIDGE" "$LAUNCH" bridge --config-dir "$WORK" --bin-dir "$BUILD_DIR" \
     --log-dir "$WORK/$name-bridge-logs" --serial-device "$WORK/mcu" "$@"
-  # The walk starts once the classifier holds the estimator's calibration: on a loaded machine the
-  # secured participants took more than the walk's 12 s to authenticate each other once.
-  local deadline=$((SECONDS + 40))
-  until grep -q "normalisation from gait/calibration" "$WORK/$name-companion-logs/classifier.log" 2> /dev/null; do
-    [[ $SECONDS -lt $deadline ]] || fail "$name: the classifier got no calibration from the estimator within 40 s"
-    sleep 0.2
-  done
+  # The walk starts once the services have found each other: the classifier holds the estimator's
+  # calibration and the bridge has matched both estimate publishers. On a loaded machine secured
+  # participants took longer than the walk to authenticate each other.
+  wait_for_log "$name-companion-logs/classifier" "normalisation from gait/calibration" 40
+  wait_for_log "$name-bridge-logs/sensor_bridge" "matched a gait/phase publisher" 40
+  wait_for_log "$name-bridge-logs/sensor_bridge" "matched a gait/mode publisher" 40
   ip netns exec "$NS_BRIDGE" "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" --start-delay-s 1 \
     --linger-s 0.5 --print-every-s 4 --downlink-log "$WORK/$name-downlink.csv" > "$WORK/$name-mcu-sim.log" 2>&1 ||
     fail "gait-mcu-sim failed"

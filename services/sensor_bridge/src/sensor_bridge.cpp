@@ -447,6 +447,7 @@ void SensorBridge::on_writer_change(EstimateTopic topic, const service::WriterCh
   switch (change.kind) {
     case Kind::kMatched:
       writers.matched(id);
+      spdlog::info("matched a {} publisher: {}", topic_name(topic), service::guid_text(change.writer));
       break;
     case Kind::kUnmatched:
       writers.unmatched(id);
