@@ -158,19 +158,22 @@ gaitdds_set_warnings(check_downlink)
 add_executable(forger integration/forger.cpp)
 target_link_libraries(forger PRIVATE gaitdds::service gaitdds::tools_cli)
 gaitdds_set_warnings(forger)
+add_executable(delay_link integration/delay_link.cpp)
+target_link_libraries(delay_link PRIVATE gaitdds::tools_cli)
+gaitdds_set_warnings(delay_link)
 add_executable(check_recording integration/check_recording.cpp)
 target_link_libraries(check_recording PRIVATE gaitdds::service gaitdds::offline gaitdds::tools_cli)
 gaitdds_set_warnings(check_recording)
 set(integration_tests streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link
                       malformed_inputs online_calibration replay_record sample_rate security_identities)
 # The deployment tests (launcher, network namespaces, discovery server, other
-# vendors' DDS, attackers on the network, lossy networks, clock steps) run the same service code as those
+# vendors' DDS, attackers on the network, lossy and delaying networks, clock steps) run the same service code as those
 # above and add supervision, the network and its timing: the sanitizer build, whose services run 2-3x
 # slower, leaves them out (it would test the VM's timing, not more code; and ASan must be the first
 # preloaded library, which libfaketime would not let it be).
 if(NOT GAITDDS_SANITIZE)
   list(APPEND integration_tests launch_supervision link_cut discovery_server other_dds_apps security_forgery
-                                bridge_second_line security_capture security_interop lossy_network clock_steps
+                                bridge_second_line security_capture security_interop lossy_network network_jitter clock_steps
                                 personalize device_churn)
 endif()
 foreach(test ${integration_tests})

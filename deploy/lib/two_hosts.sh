@@ -3,15 +3,19 @@
 # nothing else in them (no other interface, no address outside them).
 # Sourced by deploy/two-host-demo.sh and the link-cut test.
 #   two_hosts_up PREFIX    creates PREFIX-bridge and PREFIX-companion
+#   two_hosts_namespaces PREFIX  the same namespaces without the veth pair
 #   on_bridge CMD...       runs CMD in the bridge namespace (on_companion alike)
 #   cut_link / restore_link
 #   two_hosts_down         deletes both (the veth pair goes with them)
 
-two_hosts_up() {
+two_hosts_namespaces() {  # PREFIX: the two namespaces, without a link
   NS_BRIDGE=$1-bridge
   NS_COMPANION=$1-companion
   ip netns add "$NS_BRIDGE"
   ip netns add "$NS_COMPANION"
+}
+two_hosts_up() {
+  two_hosts_namespaces "$1"
   ip link add veth-bridge netns "$NS_BRIDGE" type veth peer name veth-companion netns "$NS_COMPANION"
   local ns dev address
   for ns in "$NS_BRIDGE" "$NS_COMPANION"; do

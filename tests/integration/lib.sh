@@ -170,6 +170,48 @@ downlink_outage() {
 # (namespaces gaitdds-NAME-PID-bridge / -companion), torn down on exit; sets
 # LAUNCH. Without root for `ip netns` the test skips (77).
 use_two_hosts() {
+  require_network_namespaces
+  source "$SOURCE_DIR/deploy/lib/two_hosts.sh"
+  trap 'cleanup; two_hosts_down' EXIT
+  two_hosts_up "gaitdds-$1-$$"
+  LAUNCH=$SOURCE_DIR/deploy/launch.sh
+}
+
+# use_two_hosts_over_delay_link NAME: as use_two_hosts, but the hosts are
+# joined by tests/integration/delay_link (devices dl-bridge and dl-companion,
+# 10.77.0.1 and 10.77.0.2) instead of a veth pair, which set_link changes.
+use_two_hosts_over_delay_link() {
+  require_network_namespaces
+  [[ -c /dev/net/tun ]] || skip_without_tool "the delay link needs TUN devices (/dev/net/tun)"
+  source "$SOURCE_DIR/deploy/lib/two_hosts.sh"
+  trap 'cleanup; two_hosts_down' EXIT
+  two_hosts_namespaces "gaitdds-$1-$$"
+  local devices=("dl$$b" "dl$$c") names=(dl-bridge dl-companion) addresses=(10.77.0.1 10.77.0.2)
+  local namespaces=("$NS_BRIDGE" "$NS_COMPANION")
+  mkfifo "$WORK/link-settings"
+  "$BUILD_DIR/tests/delay_link" --devices "${devices[@]}" < "$WORK/link-settings" > "$WORK/delay_link.log" 2>&1 &
+  PID_delay_link=$!
+  PIDS+=("$PID_delay_link")
+  exec {LINK_SETTINGS_FD}> "$WORK/link-settings"
+  wait_for_log delay_link "ready"
+  local i
+  for i in 0 1; do
+    ip link set "${devices[i]}" netns "${namespaces[i]}"
+    ip -n "${namespaces[i]}" link set "${devices[i]}" name "${names[i]}"
+    ip -n "${namespaces[i]}" addr add "${addresses[i]}" peer "${addresses[1 - i]}" dev "${names[i]}"
+    ip -n "${namespaces[i]}" link set lo up
+    ip -n "${namespaces[i]}" link set "${names[i]}" up multicast on
+    ip -n "${namespaces[i]}" route add 224.0.0.0/4 dev "${names[i]}"
+  done
+  LAUNCH=$SOURCE_DIR/deploy/launch.sh
+}
+# set_link DELAY_MS JITTER_MS LOSS_PERCENT: each packet on the delay link from
+# now on is held DELAY_MS plus a uniform draw in [0, JITTER_MS], or dropped.
+set_link() {
+  echo "$1 $2 $3" >&"$LINK_SETTINGS_FD"
+}
+
+require_network_namespaces() {
   if ! command -v ip > /dev/null; then
     skip_without_tool "network namespaces need the ip command (apt install iproute2)"
   fi
@@ -181,10 +223,6 @@ use_two_hosts() {
     skip_without_tool "cannot create a network namespace: ${probe_error:-ip netns add failed}"
   fi
   ip netns del "gaitdds-probe-$$"
-  source "$SOURCE_DIR/deploy/lib/two_hosts.sh"
-  trap 'cleanup; two_hosts_down' EXIT
-  two_hosts_up "gaitdds-$1-$$"
-  LAUNCH=$SOURCE_DIR/deploy/launch.sh
 }
 
 # Counting a gait-mcu-sim downlink log (DOWNLINK_CSV) in the security tests.
