@@ -105,6 +105,30 @@ grep -q "test recordings turned 10° about proximal, sampled at 40 Hz" robust.tx
 grep -q '"test_conditions": "turned 10° about proximal, sampled at 40 Hz"' robust.json || fail "the JSON does not name them"
 echo "PASS: scored under other test conditions without training again"
 
+# Ensembles: a model averaged with itself scores as itself; with another seed's it scores otherwise.
+"${crossval[@]}" --out first --keep-existing-models --ensemble-with first --json self.json \
+  s1.csv s2.csv s3.csv s4.csv > self.txt
+grep -q "each network the mean of 2 models" self.txt || fail "the report does not say the networks were averaged"
+diff <(sed -n '/^left-out/,/^wrote/p' first.txt | grep -v "^wrote") \
+  <(sed -n '/^left-out/,/^wrote/p' self.txt | grep -v "^wrote") || fail "a model averaged with itself scored otherwise"
+for role in estimator classifier baseline; do
+  sed 's/^seed: 1$/seed: 2/' "$role.yaml" > "$role-seed2.yaml"
+done
+"$tools/gait-crossval/gait-crossval" --estimator-config estimator-seed2.yaml --classifier-config classifier-seed2.yaml \
+  --baseline-config baseline-seed2.yaml --jobs 2 --out seed2 s1.csv s2.csv s3.csv s4.csv > seed2.txt
+"${crossval[@]}" --out first --keep-existing-models --ensemble-with seed2 --json pair.json \
+  s1.csv s2.csv s3.csv s4.csv > pair.txt
+python3 - first/crossval.json seed2/crossval.json pair.json <<'PY' || fail "the ensemble of two seeds"
+import json, sys
+one, two, pair = (json.load(open(p)) for p in sys.argv[1:])
+assert one["ensemble_members"] == 1 and pair["ensemble_members"] == 2
+steady = lambda d, role: d["pooled"]["steady"][role]
+assert steady(one, "estimator")["phase_mae_percent"] != steady(two, "estimator")["phase_mae_percent"]
+for role in ("estimator", "classifier"):
+    assert steady(pair, role) not in (steady(one, role), steady(two, role)), role
+PY
+echo "PASS: each network scored as the mean of two fold models on request"
+
 expect_exit2() {  # TEXT COMMAND...
   local text=$1
   shift
@@ -124,5 +148,7 @@ expect_exit2 "--test-rotation: 'up:10' is not AXIS:DEGREES" "${crossval[@]}" --o
   s1.csv s2.csv s3.csv
 expect_exit2 "baseline.yaml: patience: --validation-subjects 0 leaves no validation set" \
   "$tools/gait-crossval/gait-crossval" --baseline-config baseline.yaml --validation-subjects 0 --out x s1.csv s2.csv s3.csv
+expect_exit2 "nowhere/fold-s1/estimator.model: no such model (--ensemble-with" "${crossval[@]}" --out first \
+  --keep-existing-models --ensemble-with nowhere s1.csv s2.csv s3.csv s4.csv
 expect_exit2 "give at least one of" "$tools/gait-crossval/gait-crossval" --out x s1.csv s2.csv s3.csv
 echo "crossval: all checks passed"

@@ -137,6 +137,13 @@ std::string smoothing(const FoldSettings& settings) {
   return text;
 }
 
+std::string ensemble(const FoldSettings& settings) {
+  if (settings.ensemble_dirs.empty()) {
+    return "";
+  }
+  return ", each network the mean of " + std::to_string(settings.ensemble_dirs.size() + 1) + " models";
+}
+
 std::string json_number(double v) { return std::isfinite(v) ? std::to_string(v) : "null"; }
 
 bool role_trained(const std::vector<FoldResult>& folds, Role role) {
@@ -178,10 +185,10 @@ void print_kept_epochs(const std::vector<FoldResult>& folds, const FoldSettings&
 void print_report(const std::vector<FoldResult>& folds, const FoldSettings& settings) {
   bool transitions_started = false;
   std::printf(
-      "\nLeave-one-subject-out, test recordings %s, mode probabilities %s, steady gait (more than %zu samples "
+      "\nLeave-one-subject-out, test recordings %s, mode probabilities %s%s, steady gait (more than %zu samples "
       "from a labelled mode change):\n%-33s",
-      settings.test_conditions.describe().c_str(), smoothing(settings).c_str(), settings.margin_samples,
-      "left-out subject");
+      settings.test_conditions.describe().c_str(), smoothing(settings).c_str(), ensemble(settings).c_str(),
+      settings.margin_samples, "left-out subject");
   for (const FoldResult& f : folds) {
     std::printf(" %8s", f.subject.c_str());
   }
@@ -218,6 +225,7 @@ void write_json(const std::vector<FoldResult>& folds, const FoldSettings& settin
     };
     out << "{\"protocol\": \"leave-one-subject-out\", \"test_conditions\": \"" << settings.test_conditions.describe()
         << "\", \"mode_smoothing_ms\": " << settings.mode_smoothing_ms
+        << ", \"ensemble_members\": " << settings.ensemble_dirs.size() + 1
         << ", \"margin_samples\": " << settings.margin_samples
         << ", \"validation_subjects_per_fold\": " << settings.validation_subjects << ", \"folds\": [";
     for (std::size_t i = 0; i < folds.size(); ++i) {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <span>
 
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/online/output_smoother.hpp"
@@ -59,10 +60,11 @@ std::vector<formats::Recording> test_recordings(const eval::SubjectRecordings& s
 // The test recordings scored by the model, normalised as the configuration
 // trains (the level walking under the same conditions: the calibration walk
 // of a sensor mounted that way).
-eval::ModelScores score_subject(const model::Model& m, const training::TrainConfig& config,
+eval::ModelScores score_subject(std::span<const model::Model> members, const training::TrainConfig& config,
                                 const eval::SubjectRecordings& subject,
                                 const std::vector<formats::Recording>& recordings, std::size_t margin_samples,
                                 double mode_smoothing_ms) {
+  const model::Model& m = members.front();
   const auto min_samples = static_cast<std::size_t>(config.min_level_walking_s * m.features.sample_rate_hz);
   const std::vector<signal::NormalizationStats> stats = training::set_normalization_of_files(
       recordings, subject.paths, m.features, config.normalization_margin_samples, min_samples, config.normalization);
@@ -70,7 +72,8 @@ eval::ModelScores score_subject(const model::Model& m, const training::TrainConf
       core::online::smoothing_window_samples(mode_smoothing_ms, m.features.sample_rate_hz);
   eval::ModelScores total;
   for (std::size_t i = 0; i < recordings.size(); ++i) {
-    const eval::ModelScores s = eval::evaluate_model(m, recordings[i], stats[i], margin_samples, smoothing_samples);
+    const eval::ModelScores s =
+        eval::evaluate_ensemble(members, recordings[i], stats[i], margin_samples, smoothing_samples);
     total.steady.merge(s.steady);
     total.transitions.merge(s.transitions);
   }
@@ -79,13 +82,16 @@ eval::ModelScores score_subject(const model::Model& m, const training::TrainConf
 
 }  // namespace
 
+std::filesystem::path fold_model_path(const std::filesystem::path& out_dir, const std::string& subject, Role role) {
+  return out_dir / ("fold-" + subject) / (std::string(kRoleNames[role]) + ".model");
+}
+
 FoldResult run_fold(const FoldSettings& settings, const std::vector<eval::SubjectRecordings>& subjects,
                     std::size_t test_index, const std::atomic<bool>& stop_requested, const Progress& progress) {
   const eval::SubjectRecordings& subject = subjects[test_index];
   FoldResult result;
   result.subject = subject.subject;
-  const std::filesystem::path dir = settings.out_dir / ("fold-" + subject.subject);
-  std::filesystem::create_directories(dir);
+  std::filesystem::create_directories(settings.out_dir / ("fold-" + subject.subject));
   const std::vector<formats::Recording> tests = test_recordings(subject, settings.test_conditions);
   for (std::size_t r = 0; r < kRoles; ++r) {
     if (!settings.configs[r] || stop_requested) {
@@ -96,28 +102,33 @@ FoldResult run_fold(const FoldSettings& settings, const std::vector<eval::Subjec
         eval::leave_one_subject_out(subjects, test_index, config.kind(), settings.validation_subjects);
     config.train = split.train;
     config.validation = split.validation;
-    config.output = dir / (std::string(kRoleNames[r]) + ".model");
-    config.log = dir / (std::string(kRoleNames[r]) + ".model.train.csv");
+    config.output = fold_model_path(settings.out_dir, subject.subject, static_cast<Role>(r));
+    config.log = config.output.string() + ".train.csv";
     config.model_id += "-without-" + subject.subject;
     config.options.threads = 1;
     if (settings.max_epochs > 0) {
       config.options.max_epochs = settings.max_epochs;
     }
     const auto start = std::chrono::steady_clock::now();
-    const TrainedOrKept model = train_or_keep(config, settings.keep_existing_models, stop_requested);
+    TrainedOrKept model = train_or_keep(config, settings.keep_existing_models, stop_requested);
     if (model.interrupted) {
       result.interrupted = true;
       break;
     }
     result.kept_epoch[r] = model.model.training.best_epoch;
     result.validation_subjects[r] = split.validation_subjects;
+    const bool trained_now = model.trained_now;
+    std::vector<model::Model> members{std::move(model.model)};
+    for (const std::filesystem::path& other : settings.ensemble_dirs) {
+      members.push_back(model::load_model(fold_model_path(other, subject.subject, static_cast<Role>(r))));
+    }
     result.scores[r] =
-        score_subject(model.model, config, subject, tests, settings.margin_samples, settings.mode_smoothing_ms);
+        score_subject(members, config, subject, tests, settings.margin_samples, settings.mode_smoothing_ms);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     char line[200];
     std::snprintf(line, sizeof line, "fold %s: %s %s in %.0f s", subject.subject.c_str(), kRoleNames[r],
-                  model.trained_now ? ("trained, kept epoch " + std::to_string(model.model.training.best_epoch)).c_str()
-                                    : "kept from an earlier run",
+                  trained_now ? ("trained, kept epoch " + std::to_string(result.kept_epoch[r])).c_str()
+                              : "kept from an earlier run",
                   seconds);
     progress(line);
   }

@@ -27,7 +27,14 @@ struct FoldSettings {
   bool keep_existing_models = false;
   double mode_smoothing_ms = 0.0;  // the classifiers' probabilities averaged over this long before scoring (0: not)
   offline::eval::TestConditions test_conditions;  // applied to the left-out subject's recordings only
+  // Each network scored as the mean of this run's fold model and the same
+  // fold's model in each of these earlier --out folders (an ensemble).
+  std::vector<std::filesystem::path> ensemble_dirs;
 };
+
+// The model of a role for a fold, in a crossval --out folder.
+[[nodiscard]] std::filesystem::path fold_model_path(const std::filesystem::path& out_dir, const std::string& subject,
+                                                    Role role);
 
 // What one fold gives: the left-out subject's scores per role.
 struct FoldResult {
@@ -42,8 +49,9 @@ using Progress = std::function<void(const std::string& line)>;
 
 // Trains every configured network without the subject (threads: 1, so the
 // models are the same bit for bit on every run), saves them in
-// out_dir/fold-<subject>/, and scores the subject's recordings with them,
-// normalised as each configuration trains. An interrupted training saves
+// out_dir/fold-<subject>/, and scores the subject's recordings with them
+// (with the ensemble_dirs' models of the fold, if any), normalised as each
+// configuration trains. An interrupted training saves
 // nothing. Throws what training, loading and scoring throw.
 [[nodiscard]] FoldResult run_fold(const FoldSettings& settings,
                                   const std::vector<offline::eval::SubjectRecordings>& subjects, std::size_t test_index,

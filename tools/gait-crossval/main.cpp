@@ -35,6 +35,7 @@ struct Request {
   std::vector<std::string> recordings;
   std::array<std::string, kRoles> config_paths;
   std::string out_dir, json_path, test_rotation;
+  std::vector<std::string> ensemble_dirs;
   std::optional<double> test_source_rate_hz;
   unsigned jobs = std::max(1U, std::thread::hardware_concurrency());
   FoldSettings settings;
@@ -121,6 +122,21 @@ void load_configs(Request& request) {
   }
 }
 
+// Every fold model an ensemble needs, before any fold trains.
+void check_ensemble_members(const Request& request, const std::vector<offline::eval::SubjectRecordings>& subjects) {
+  for (const std::filesystem::path dir : request.ensemble_dirs) {
+    for (const auto& subject : subjects) {
+      for (std::size_t r = 0; r < kRoles; ++r) {
+        const std::filesystem::path path = fold_model_path(dir, subject.subject, static_cast<Role>(r));
+        if (request.settings.configs[r] && !std::filesystem::exists(path)) {
+          throw UsageError(path.string() +
+                           ": no such model (--ensemble-with needs the fold models of every configured network)");
+        }
+      }
+    }
+  }
+}
+
 int run(Request& request) {
   load_configs(request);
   if (!request.test_rotation.empty() &&
@@ -132,6 +148,8 @@ int run(Request& request) {
   request.settings.out_dir = request.out_dir;
   std::vector<std::filesystem::path> paths(request.recordings.begin(), request.recordings.end());
   const std::vector<offline::eval::SubjectRecordings> subjects = offline::eval::group_by_subject(paths);
+  check_ensemble_members(request, subjects);
+  request.settings.ensemble_dirs.assign(request.ensemble_dirs.begin(), request.ensemble_dirs.end());
   std::printf("gait-crossval: %zu subjects, %zu recordings, %u fold(s) at a time, %zu validation subject(s) per fold\n",
               subjects.size(), paths.size(), std::min<unsigned>(request.jobs, static_cast<unsigned>(subjects.size())),
               request.settings.validation_subjects);
@@ -197,6 +215,10 @@ int main(int argc, char** argv) {
                  "mode_smoothing_ms does (0: per sample)")
       ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
+  app.add_option("--ensemble-with", request.ensemble_dirs,
+                 "score each network as the mean of its fold model and the same fold's model in this earlier --out "
+                 "folder (repeatable; e.g. runs with other seeds)")
+      ->allow_extra_args(false);
   app.add_flag("--keep-existing-models", request.settings.keep_existing_models,
                "a fold model that exists in OUT is scored, not trained again (to go on after an interruption)");
   if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {

@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 #include <span>
+#include <stdexcept>
 
 #include "gaitdds/core/online/output_smoother.hpp"
 #include "gaitdds/core/signal/gait_phase.hpp"
@@ -97,9 +98,30 @@ RecordingPredictions predict_recording(const model::Model& model, const formats:
 ModelScores evaluate_model(const model::Model& model, const formats::Recording& recording,
                            const signal::NormalizationStats& stats, std::size_t margin_samples,
                            std::size_t mode_smoothing_samples) {
+  return evaluate_ensemble({&model, 1}, recording, stats, margin_samples, mode_smoothing_samples);
+}
+
+ModelScores evaluate_ensemble(std::span<const model::Model> members, const formats::Recording& recording,
+                              const signal::NormalizationStats& stats, std::size_t margin_samples,
+                              std::size_t mode_smoothing_samples) {
+  if (members.empty()) {
+    throw std::invalid_argument("an ensemble needs at least one model");
+  }
+  const model::Model& model = members.front();
+  for (const model::Model& member : members) {
+    if (member.kind != model.kind || member.features != model.features) {
+      throw std::invalid_argument("the models of an ensemble must be of one kind with the same features");
+    }
+  }
   const training::LabelledWindows labelled =
       training::window_recording(recording, model.features, stats, margin_samples);
   nn::MatrixX<float> outputs = predict_windows(model, labelled.windows);
+  for (const model::Model& member : members.subspan(1)) {
+    outputs += predict_windows(member, labelled.windows);
+  }
+  if (members.size() > 1) {
+    outputs /= static_cast<float>(members.size());
+  }
   const std::vector<std::size_t>& samples = labelled.windows.sample_indices;
   const auto follows_previous_row = [&](std::size_t row) { return row > 0 && samples[row] == samples[row - 1] + 1; };
   const bool classifier = model.kind == model::ModelKind::Classifier;

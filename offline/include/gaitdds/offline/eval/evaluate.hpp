@@ -1,5 +1,6 @@
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "gaitdds/core/model/model.hpp"
@@ -42,5 +43,13 @@ struct RecordingPredictions {
 [[nodiscard]] ModelScores evaluate_model(const model::Model& model, const formats::Recording& recording,
                                          const signal::NormalizationStats& stats, std::size_t margin_samples,
                                          std::size_t mode_smoothing_samples = 1);
+
+// The same for an ensemble: the members' outputs averaged per sample (a
+// classifier's probabilities, an estimator's phase vector and slope) before
+// smoothing and scoring. Every member must be of one kind with the same
+// features; throws std::invalid_argument otherwise.
+[[nodiscard]] ModelScores evaluate_ensemble(std::span<const model::Model> members, const formats::Recording& recording,
+                                            const signal::NormalizationStats& stats, std::size_t margin_samples,
+                                            std::size_t mode_smoothing_samples = 1);
 
 }  // namespace gaitdds::offline::eval
