@@ -150,5 +150,11 @@ expect_exit2 "baseline.yaml: patience: --validation-subjects 0 leaves no validat
   "$tools/gait-crossval/gait-crossval" --baseline-config baseline.yaml --validation-subjects 0 --out x s1.csv s2.csv s3.csv
 expect_exit2 "nowhere/fold-s1/estimator.model: no such model (--ensemble-with" "${crossval[@]}" --out first \
   --keep-existing-models --ensemble-with nowhere s1.csv s2.csv s3.csv s4.csv
+printf 'model: baseline\nmax_epochs: 1\npatience: 100\nseed: 1\nwindow_length_samples: 2\n' > baseline-window2.yaml
+"$tools/gait-crossval/gait-crossval" --baseline-config baseline-window2.yaml --out window2 \
+  s1.csv s2.csv s3.csv s4.csv > window2.txt
+expect_exit2 "window2/fold-s1/baseline.model: features (window, sample rate, filters) differ from baseline.yaml's" \
+  "$tools/gait-crossval/gait-crossval" --baseline-config baseline.yaml --out first --keep-existing-models \
+  --ensemble-with window2 s1.csv s2.csv s3.csv s4.csv
 expect_exit2 "give at least one of" "$tools/gait-crossval/gait-crossval" --out x s1.csv s2.csv s3.csv
 echo "crossval: all checks passed"

@@ -17,6 +17,7 @@
 
 #include "crossval_report.hpp"
 #include "fold_runner.hpp"
+#include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/util/memory.hpp"
 #include "gaitdds/offline/eval/cross_validation.hpp"
 #include "gaitdds/offline/eval/evaluate.hpp"
@@ -122,15 +123,23 @@ void load_configs(Request& request) {
   }
 }
 
-// Every fold model an ensemble needs, before any fold trains.
+// Every fold model an ensemble needs, with the features this run trains
+// with, before any fold trains.
 void check_ensemble_members(const Request& request, const std::vector<offline::eval::SubjectRecordings>& subjects) {
   for (const std::filesystem::path dir : request.ensemble_dirs) {
     for (const auto& subject : subjects) {
       for (std::size_t r = 0; r < kRoles; ++r) {
+        if (!request.settings.configs[r]) {
+          continue;
+        }
         const std::filesystem::path path = fold_model_path(dir, subject.subject, static_cast<Role>(r));
-        if (request.settings.configs[r] && !std::filesystem::exists(path)) {
+        if (!std::filesystem::exists(path)) {
           throw UsageError(path.string() +
                            ": no such model (--ensemble-with needs the fold models of every configured network)");
+        }
+        if (core::model::load_model(path).features != request.settings.configs[r]->features) {
+          throw UsageError(path.string() + ": features (window, sample rate, filters) differ from " +
+                           request.config_paths[r] + "'s: an ensemble averages models of the same inputs");
         }
       }
     }
