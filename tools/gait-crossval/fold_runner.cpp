@@ -57,9 +57,10 @@ std::vector<formats::Recording> test_recordings(const eval::SubjectRecordings& s
   return recordings;
 }
 
-// The test recordings scored by the model, normalised as the configuration
-// trains (the level walking under the same conditions: the calibration walk
-// of a sensor mounted that way).
+// The test recordings scored by the members' averaged outputs (one member:
+// the model as it is), normalised as the configuration trains (the level
+// walking under the same conditions: the calibration walk of a sensor
+// mounted that way).
 eval::ModelScores score_subject(std::span<const model::Model> members, const training::TrainConfig& config,
                                 const eval::SubjectRecordings& subject,
                                 const std::vector<formats::Recording>& recordings, std::size_t margin_samples,
