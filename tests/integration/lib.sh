@@ -148,6 +148,36 @@ run_stretches() {
     mark=$now
   done
 }
+# walk_in_stretches SECONDS APPLY NAME:ARG[:ARG...]...: the two-host
+# deployment (use_two_hosts or use_two_hosts_over_delay_link, then make_walk)
+# through the walk, the MCU logging what it sent and got; after start-up,
+# 2 s standing and 4 s walking, run_stretches; then the timeliness of every
+# stretch in $WORK/timeliness.txt, failing on a valid answer older than the
+# bridge's 30 ms by its stamp.
+walk_in_stretches() {
+  start companion ip netns exec "$NS_COMPANION" "$LAUNCH" companion --config-dir "$WORK" --bin-dir "$BUILD_DIR" \
+    --log-dir "$WORK/companion-logs" --calibration-file "$WORK/calibration.yaml" --no-live-view
+  start bridge ip netns exec "$NS_BRIDGE" "$LAUNCH" bridge --config-dir "$WORK" --bin-dir "$BUILD_DIR" \
+    --log-dir "$WORK/bridge-logs" --serial-device "$WORK/mcu"
+  start mcu_sim ip netns exec "$NS_BRIDGE" "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" \
+    --start-delay-s 3 --linger-s 0.5 --print-every-s 0 --uplink-log "$WORK/uplink.csv" \
+    --downlink-log "$WORK/downlink.csv"
+  sleep 9
+  run_stretches "$@"
+  wait "$PID_mcu_sim" || fail "gait-mcu-sim failed"
+  stop bridge
+  stop companion
+  python3 "$SOURCE_DIR/tests/integration/downlink_timeliness.py" "$WORK/uplink.csv" "$WORK/downlink.csv" \
+    "${STRETCH_WINDOWS[@]}" --max-bridge-age-ms 30 | tee "$WORK/timeliness.txt" ||
+    fail "a valid answer was stale at the MCU"
+}
+# expect_valid_share STRETCH MIN_PERCENT WHY: at least that share of the
+# stretch's samples answered valid (walk_in_stretches' timeliness.txt).
+expect_valid_share() {
+  local share
+  share=$(awk -v w="$1" '$1 == w { gsub(/[(]/, "", $4); print $4 }' "$WORK/timeliness.txt")
+  awk -v s="$share" -v min="$2" 'BEGIN { exit !(s >= min) }' || fail "only $share % valid $3 ($1)"
+}
 monotonic_ms() { python3 -c 'import time; print(time.monotonic_ns() / 1e6)'; }
 downlink_outage() {
   awk -F, -v wanted="${2:-1}" -v min_ms="${3:-100}" -v after_ms="${4:-0}" '

@@ -32,23 +32,7 @@ set_loss() {
 }
 
 make_walk NW:2,LW:40
-start companion ip netns exec "$NS_COMPANION" "$LAUNCH" companion --config-dir "$WORK" --bin-dir "$BUILD_DIR" \
-  --log-dir "$WORK/companion-logs" --calibration-file "$WORK/calibration.yaml" --no-live-view
-start bridge ip netns exec "$NS_BRIDGE" "$LAUNCH" bridge --config-dir "$WORK" --bin-dir "$BUILD_DIR" \
-  --log-dir "$WORK/bridge-logs" --serial-device "$WORK/mcu"
-start mcu_sim ip netns exec "$NS_BRIDGE" "$MCU_SIM" --pty "$WORK/mcu" --recording "$WORK/walk.csv" \
-  --start-delay-s 3 --linger-s 0.5 --print-every-s 0 --uplink-log "$WORK/uplink.csv" \
-  --downlink-log "$WORK/downlink.csv"
-sleep 9  # start-up, 2 s standing, 4 s walking
-run_stretches 6 set_loss none:0 1%:10 5%:50 20%:200 none-after:0
-wait "$PID_mcu_sim" || fail "gait-mcu-sim failed"
-stop bridge
-stop companion
-
-python3 "$SOURCE_DIR/tests/integration/downlink_timeliness.py" "$WORK/uplink.csv" "$WORK/downlink.csv" \
-  "${STRETCH_WINDOWS[@]}" --max-bridge-age-ms 30 | tee "$WORK/timeliness.txt" || fail "a valid answer was stale at the MCU"
-for stretch in none none-after; do
-  share=$(awk -v w="$stretch" '$1 == w { gsub(/[(]/, "", $4); print $4 }' "$WORK/timeliness.txt")
-  awk -v s="$share" 'BEGIN { exit !(s >= 95.0) }' || fail "only $share % valid without loss ($stretch)"
-done
+walk_in_stretches 6 set_loss none:0 1%:10 5%:50 20%:200 none-after:0
+expect_valid_share none 95 "without loss"
+expect_valid_share none-after 95 "without loss"
 echo "PASSED"
