@@ -18,12 +18,12 @@ hugadb_epochs() {  # ROLE
   esac
 }
 
-hugadb_common_settings() {  # ROLE
+hugadb_common_settings() {  # ROLE [SEED=1]
   cat <<YAML
 normalization: device
 $([[ $1 == estimator ]] || echo "balance_modes: true")
 normalization_margin_samples: 50
-seed: 1
+seed: ${2:-1}
 YAML
 }
 
@@ -49,14 +49,14 @@ hugadb_train_config() {
 
 # The same settings for gait-crossval, which chooses the data per fold; with
 # "fixed", the fixed number of epochs (for --validation-subjects 0):
-#   hugadb_crossval_config ROLE MODEL_ID [fixed] > ROLE.yaml
+#   hugadb_crossval_config ROLE MODEL_ID [fixed] [SEED] > ROLE.yaml
 hugadb_crossval_config() {
-  local role=$1 model_id=$2 epochs=${3:-}
+  local role=$1 model_id=$2 epochs=${3:-} seed=${4:-1}
   echo "model: $role"
   echo "model_id: $model_id"
   if [[ $epochs == fixed ]]; then
     echo "patience: 0"
     echo "max_epochs: $(hugadb_epochs "$role")"
   fi
-  hugadb_common_settings "$role"
+  hugadb_common_settings "$role" "$seed"
 }
