@@ -4,7 +4,7 @@
 # (fixed epochs, every other subject trains) with seed 1, 2 and 3, then each
 # network scored as the mean of its fold models of seeds 1 and 2, and of all
 # three (gait-crossval --ensemble-with). The tables go to
-# models/hugadb/crossval-seeds.txt. About 35 min on 2 cores;
+# models/hugadb/crossval-seeds.txt. 20-35 min on 2 cores;
 # --keep-existing-models scores fold models an earlier run left in work-dir.
 # Usage: models/crossval-hugadb-seeds.sh [hugadb-dir=../shared/data/hugadb] [build-dir=build/release]
 #                                        [work-dir=build/hugadb-seeds] [--keep-existing-models]
