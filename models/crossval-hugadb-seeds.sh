@@ -16,16 +16,11 @@ build=${2:-build/release}
 work=${3:-build/hugadb-seeds}
 keep=()
 [[ ${4:-} != --keep-existing-models ]] || keep=(--keep-existing-models)
-if [[ ! -d "$hugadb/Data" ]]; then
-  echo "crossval-hugadb-seeds: $hugadb/Data not found (HuGaDB is not part of the repository)" >&2
-  exit 2
-fi
+source "$root/models/lib/hugadb_training.sh"
+hugadb_crossval_import crossval-hugadb-seeds "$hugadb" "$build/tools" "$work"
 tools=$(cd "$build/tools" && pwd)
-mkdir -p "$work"
 work=$(cd "$work" && pwd)
 out=$root/models/hugadb/crossval-seeds.txt
-"$tools/gait-import/gait-import" --hugadb "$hugadb" --out "$work/recordings" --min-level-walking-s 0 > "$work/import.txt"
-source "$root/models/lib/hugadb_training.sh"
 
 crossval() {  # SEED [gait-crossval options...]: the folds of that seed, trained or kept
   local seed=$1 dir=$work/seed$1

@@ -28,17 +28,13 @@ if [[ ${1:-} == --early-stopping ]]; then
   early_stopping=true
   shift
 fi
-if [[ ! -d "$hugadb/Data" ]]; then
-  echo "crossval-hugadb: $hugadb/Data not found (HuGaDB is not part of the repository)" >&2
-  exit 2
-fi
+source "$root/models/lib/hugadb_training.sh"
+hugadb_crossval_import crossval-hugadb "$hugadb" "$build/tools" "$work"
 tools=$(cd "$build/tools" && pwd)
-mkdir -p "$work" "$root/models/hugadb"
+mkdir -p "$root/models/hugadb"
 work=$(cd "$work" && pwd)
 out=$root/models/hugadb
-"$tools/gait-import/gait-import" --hugadb "$hugadb" --out "$work/recordings" --min-level-walking-s 0 > "$work/import.txt"
 
-source "$root/models/lib/hugadb_training.sh"
 for role in estimator classifier baseline; do
   if $early_stopping; then
     hugadb_crossval_config "$role" "$role-hugadb" > "$work/$role.yaml"

@@ -60,3 +60,18 @@ hugadb_crossval_config() {
   fi
   hugadb_common_settings "$role" "$seed"
 }
+
+# The recordings a cross-validation runs on: every HuGaDB file with walking,
+# imported into WORK/recordings (the importer's report in WORK/import.txt);
+# exit 2 naming the folder when HuGaDB is not there.
+#   hugadb_crossval_import SCRIPT_NAME HUGADB_DIR TOOLS_DIR WORK_DIR
+hugadb_crossval_import() {
+  local script=$1 hugadb=$2 tools=$3 work=$4
+  if [[ ! -d "$hugadb/Data" ]]; then
+    echo "$script: $hugadb/Data not found (HuGaDB is not part of the repository)" >&2
+    exit 2
+  fi
+  mkdir -p "$work"
+  "$tools/gait-import/gait-import" --hugadb "$hugadb" --out "$work/recordings" --min-level-walking-s 0 \
+    > "$work/import.txt"
+}
