@@ -34,7 +34,8 @@ add_executable(gaitdds_core_tests
   unit/test_dataset.cpp
   unit/test_atomic_file.cpp
   unit/test_estimate_checks.cpp
-  unit/test_output_smoother.cpp)
+  unit/test_output_smoother.cpp
+  unit/test_train_config.cpp)
 target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::offline GTest::gtest_main)
 target_compile_definitions(gaitdds_core_tests PRIVATE GAITDDS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                       GAITDDS_MODELS_DIR="${PROJECT_SOURCE_DIR}/models/sim")
@@ -93,6 +94,9 @@ add_test(NAME tools.crossval
 # It trains two folds at once (--jobs 2): next to it, the real-time pipeline tests got a third of a core
 # under the sanitizers, and answered samples too late (invalid) or not at all: ctest runs it alone.
 set_tests_properties(tools.crossval PROPERTIES PROCESSORS 2)
+add_test(NAME tools.tune
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/tune.sh $<TARGET_FILE_DIR:gait-tune>/.. ${CMAKE_CURRENT_BINARY_DIR}/tune-work)
+set_tests_properties(tools.tune PROPERTIES PROCESSORS 2)  # two folds at once, as tools.crossval
 add_test(NAME tools.gait_sim
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gait_sim.sh $<TARGET_FILE_DIR:gait-sim>/.. ${CMAKE_CURRENT_BINARY_DIR}/gait-sim-work)
 # Real data lives beside the repository (../shared/data), never in it.

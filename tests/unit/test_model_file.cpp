@@ -111,6 +111,16 @@ TEST_F(ModelFileTest, RoundTripKeepsEverythingAndTheWeightsBitForBit) {
   EXPECT_FALSE(fs::exists(good_.string() + ".partial"));
 }
 
+TEST_F(ModelFileTest, WeightDecayIsWrittenOnlyWhenUsedAndReadBack) {
+  EXPECT_EQ(read(good_).find("weight_decay"), std::string::npos);  // plain Adam: files as before
+  EXPECT_EQ(load_model(good_).training.options.adam.weight_decay, 0.0);
+  Model decayed = small_estimator();
+  decayed.training.options.adam.weight_decay = 0.004;
+  const fs::path path = dir_ / "decayed.model";
+  save_model(decayed, path);
+  EXPECT_EQ(load_model(path).training.options.adam.weight_decay, 0.004);
+}
+
 TEST_F(ModelFileTest, HeaderIsReadableText) {
   const std::string bytes = read(good_);
   EXPECT_EQ(bytes.rfind("GAITDDS-MODEL\nheader_bytes: ", 0), 0U);

@@ -147,6 +147,26 @@ TEST(NnAdam, FirstStepMovesEachParameterByTheLearningRate) {
   EXPECT_EQ(adam.steps(), 1U);
 }
 
+TEST(NnAdam, WeightDecayShrinksTheWeightsNotTheBiasesWithoutAGradient) {
+  Mlp<float> net({2, {{2, Activation::Linear}}});
+  net.layers()[0].weights << 1.0F, -2.0F, 0.5F, 4.0F;
+  net.layers()[0].bias << 3.0F, -1.0F;
+  Gradients<float> zero;
+  zero.weights.push_back(MatrixF::Zero(2, 2));
+  zero.bias.push_back(VectorX<float>::Zero(2));
+  AdamOptions options;
+  options.learning_rate = 0.01;
+  options.weight_decay = 0.1;
+  AdamOptimizer<float> adam(net, options);
+  adam.step(net, zero);
+  adam.step(net, zero);
+  const float kept = (1.0F - 0.01F * 0.1F) * (1.0F - 0.01F * 0.1F);  // two steps of 1 − lr·λ
+  EXPECT_NEAR(net.layers()[0].weights(0, 0), 1.0F * kept, 1e-6F);
+  EXPECT_NEAR(net.layers()[0].weights(1, 1), 4.0F * kept, 1e-6F);
+  EXPECT_EQ(net.layers()[0].bias(0), 3.0F);
+  EXPECT_EQ(net.layers()[0].bias(1), -1.0F);
+}
+
 TEST(NnDropout, DropsAtTheRateRescalesAndNeverTouchesTheOutputLayer) {
   Mlp<float> net({4, {{2000, Activation::Relu}, {3, Activation::Linear}}});
   net.initialize_glorot_uniform(2);

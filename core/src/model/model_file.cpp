@@ -114,6 +114,9 @@ std::string header_yaml(const Model& model, const std::vector<float>& flat) {
   out << YAML::Key << "patience" << YAML::Value << t.options.patience;
   out << YAML::Key << "dropout_rate" << YAML::Value << t.options.dropout_rate;
   out << YAML::Key << "learning_rate" << YAML::Value << t.options.adam.learning_rate;
+  if (t.options.adam.weight_decay > 0.0) {  // absent: plain Adam (files from before it existed too)
+    out << YAML::Key << "weight_decay" << YAML::Value << t.options.adam.weight_decay;
+  }
   out << YAML::EndMap;
 
   out << YAML::Key << "weights" << YAML::Value << YAML::BeginMap;
@@ -135,6 +138,9 @@ class HeaderReader {
   }
 
   YAML::Node node(const std::string& dotted) const { return lookup(root_, dotted, dotted); }
+  [[nodiscard]] bool has(const std::string& section, const std::string& key) const {
+    return root_[section].IsMap() && root_[section][key];
+  }
 
   template <typename T>
   T get(const std::string& dotted) const {
@@ -299,6 +305,9 @@ TrainingMetadata read_training(const HeaderReader& header) {
   t.options.patience = header.get<std::size_t>("training.patience");
   t.options.dropout_rate = header.get<double>("training.dropout_rate");
   t.options.adam.learning_rate = header.get<double>("training.learning_rate");
+  if (header.has("training", "weight_decay")) {
+    t.options.adam.weight_decay = header.get<double>("training.weight_decay");
+  }
   return t;
 }
 

@@ -44,6 +44,9 @@ void TrainingOptions::validate() const {
       !(adam.beta2 >= 0.0 && adam.beta2 < 1.0) || !(adam.epsilon > 0.0)) {
     throw std::invalid_argument("training: learning_rate and epsilon must be > 0, beta1 and beta2 in [0, 1)");
   }
+  if (!(adam.weight_decay >= 0.0 && adam.weight_decay < 1.0)) {
+    throw std::invalid_argument("training: weight_decay must be in [0, 1)");
+  }
   if (threads < 1) {
     throw std::invalid_argument("training: threads must be >= 1");
   }

@@ -32,8 +32,12 @@ void AdamOptimizer<Scalar>::step(Mlp<Scalar>& net, const Gradients<Scalar>& grad
   const double t = static_cast<double>(step_);
   const auto step_size = static_cast<Scalar>(options_.learning_rate * std::sqrt(1.0 - std::pow(options_.beta2, t)) /
                                              (1.0 - std::pow(options_.beta1, t)));
+  const auto decay = static_cast<Scalar>(1.0 - options_.learning_rate * options_.weight_decay);
   auto& layers = net.layers();
   for (std::size_t l = 0; l < layers.size(); ++l) {
+    if (options_.weight_decay > 0.0) {
+      layers[l].weights *= decay;
+    }
     update(layers[l].weights, gradients.weights[l], weight_m_[l], weight_v_[l], step_size);
     update(layers[l].bias, gradients.bias[l], bias_m_[l], bias_v_[l], step_size);
   }

@@ -11,7 +11,15 @@ namespace gaitdds::offline::training {
 
 nn::Architecture TrainConfig::architecture() const {
   const std::size_t inputs = features.network_input_size();
-  return role == NetworkRole::Estimator ? nn::Architecture::estimator(inputs) : nn::Architecture::classifier(inputs);
+  nn::Architecture paper =
+      role == NetworkRole::Estimator ? nn::Architecture::estimator(inputs) : nn::Architecture::classifier(inputs);
+  const nn::LayerSpec output_layer = paper.layers.back();
+  nn::LayerSpec hidden_layer = paper.layers.front();
+  hidden_layer.units = hidden_units.value_or(hidden_layer.units);
+  hidden_layer.activation = hidden_activation.value_or(hidden_layer.activation);
+  paper.layers.assign(hidden_layers.value_or(paper.layers.size() - 1), hidden_layer);
+  paper.layers.push_back(output_layer);
+  return paper;
 }
 
 namespace {
@@ -36,6 +44,10 @@ const std::set<std::string> kFields = {"model",
                                        "train",
                                        "validation",
                                        "window_length_samples",
+                                       "hidden_layers",
+                                       "hidden_units",
+                                       "hidden_activation",
+                                       "weight_decay",
                                        "sample_rate_hz",
                                        "batch_size",
                                        "max_epochs",
@@ -65,6 +77,7 @@ void read_training_options(const io::YamlConfigReader& reader, nn::TrainingOptio
   reader.optional("beta1", o.adam.beta1);
   reader.optional("beta2", o.adam.beta2);
   reader.optional("epsilon", o.adam.epsilon);
+  reader.optional("weight_decay", o.adam.weight_decay);
   reader.optional("seed", o.seed);
   reader.optional("threads", o.threads);
 }
@@ -112,6 +125,28 @@ void read_augmentation(const io::YamlConfigReader& top, double sample_rate_hz, A
                     sample_rate_hz, rate);
       reader.fail("source_rates_hz", problem);
     }
+  }
+}
+
+void read_hidden_layers(const io::YamlConfigReader& reader, TrainConfig& config) {
+  if (reader.has("hidden_layers")) {
+    config.hidden_layers = reader.required<std::size_t>("hidden_layers");
+    if (*config.hidden_layers < 1 || *config.hidden_layers > 8) {
+      reader.fail("hidden_layers", "must be 1-8");
+    }
+  }
+  if (reader.has("hidden_units")) {
+    config.hidden_units = reader.required<std::size_t>("hidden_units");
+    if (*config.hidden_units < 1 || *config.hidden_units > 4096) {
+      reader.fail("hidden_units", "must be 1-4096");
+    }
+  }
+  if (reader.has("hidden_activation")) {
+    const auto text = reader.required<std::string>("hidden_activation");
+    if (text != "relu" && text != "tanh") {
+      reader.fail("hidden_activation", "must be relu or tanh, got '" + text + "'");
+    }
+    config.hidden_activation = nn::parse_activation(text);
   }
 }
 
@@ -165,8 +200,14 @@ TrainConfig load_train_config(const std::filesystem::path& path, DataChoice data
   }
   read_data_options(reader, config);
   read_augmentation(reader, config.features.sample_rate_hz, config.augmentation);
+  read_hidden_layers(reader, config);
   if (reader.has("initial_model")) {
     config.initial_model = reader.path_field("initial_model");
+    for (const char* field : {"hidden_layers", "hidden_units", "hidden_activation"}) {
+      if (reader.has(field)) {
+        reader.fail(field, "fine-tuning keeps the initial_model's layers: leave it out");
+      }
+    }
   }
   try {
     config.features.validate();

@@ -26,6 +26,9 @@ struct AdamOptions {
   double beta1 = 0.9;
   double beta2 = 0.999;
   double epsilon = 1e-7;  // TensorFlow/Keras default, as in the paper's set-up
+  // Decoupled weight decay (AdamW): each step also shrinks every weight (not
+  // the biases) by learning_rate · weight_decay of itself. 0: plain Adam, the paper's.
+  double weight_decay = 0.0;
 };
 
 struct TrainingOptions {

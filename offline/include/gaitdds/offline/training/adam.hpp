@@ -10,7 +10,8 @@ namespace gaitdds::offline::training {
 
 // Adam (Kingma & Ba) in the form TensorFlow uses: the bias correction is
 // folded into the step size, lr_t = lr · sqrt(1 − β2^t) / (1 − β1^t), and
-// θ −= lr_t · m / (sqrt(v) + ε).
+// θ −= lr_t · m / (sqrt(v) + ε); with weight_decay, the weights first shrink
+// by lr · weight_decay of themselves (AdamW, decoupled from the gradient).
 template <typename Scalar>
 class AdamOptimizer {
  public:

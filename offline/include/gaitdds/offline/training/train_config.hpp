@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -27,6 +28,11 @@ struct TrainConfig {
   std::vector<std::filesystem::path> train;
   std::vector<std::filesystem::path> validation;
   signal::FeatureConfig features;
+  // The hidden layers, each the same; unset: the paper's network of the role
+  // (estimator 3 × 128 ReLU, classifiers 2 × 128 tanh). The output layer is the role's.
+  std::optional<std::size_t> hidden_layers;
+  std::optional<std::size_t> hidden_units;
+  std::optional<nn::Activation> hidden_activation;
   nn::TrainingOptions options;
   NormalizationScope normalization = NormalizationScope::Recording;
   std::size_t normalization_margin_samples = 258;  // level walking this far from a mode change normalises
