@@ -17,6 +17,12 @@ add_library(gaitdds_tools_recorded_session STATIC common/src/recorded_session.cp
 target_link_libraries(gaitdds_tools_recorded_session PUBLIC gaitdds_tools_common gaitdds::service gaitdds::offline)
 gaitdds_set_warnings(gaitdds_tools_recorded_session)
 
+# One leave-one-subject-out fold trained and scored (gait-crossval, gait-tune).
+add_library(gaitdds_tools_fold_runner STATIC common/src/fold_runner.cpp)
+target_include_directories(gaitdds_tools_fold_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
+target_link_libraries(gaitdds_tools_fold_runner PUBLIC gaitdds::offline)
+gaitdds_set_warnings(gaitdds_tools_fold_runner)
+
 add_subdirectory(gait-demo)
 add_subdirectory(gait-train)
 add_subdirectory(gait-eval)

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "fold_runner.hpp"
+#include "gaitdds/tools/fold_runner.hpp"
 
 namespace gaitdds::tools::crossval {
 

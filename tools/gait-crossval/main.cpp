@@ -16,12 +16,12 @@
 #include <vector>
 
 #include "crossval_report.hpp"
-#include "fold_runner.hpp"
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/util/memory.hpp"
 #include "gaitdds/offline/eval/cross_validation.hpp"
 #include "gaitdds/offline/eval/evaluate.hpp"
 #include "gaitdds/tools/command_line.hpp"
+#include "gaitdds/tools/fold_runner.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "fold_runner.hpp"
+#include "gaitdds/tools/fold_runner.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -95,7 +95,11 @@ FoldResult run_fold(const FoldSettings& settings, const std::vector<eval::Subjec
   std::filesystem::create_directories(settings.out_dir / ("fold-" + subject.subject));
   const std::vector<formats::Recording> tests = test_recordings(subject, settings.test_conditions);
   for (std::size_t r = 0; r < kRoles; ++r) {
-    if (!settings.configs[r] || stop_requested) {
+    if (stop_requested) {
+      result.interrupted = true;  // a role left out is not a score
+      break;
+    }
+    if (!settings.configs[r]) {
       continue;
     }
     training::TrainConfig config = *settings.configs[r];
