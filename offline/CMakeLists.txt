@@ -1,7 +1,8 @@
 # gaitdds_offline: what the tools need and the real-time path does not —
 # training (training/), evaluation with the paper's protocol (eval/), the gait
 # simulator (sim/), gait-event labelling (labels/), importers (import/), file
-# formats (formats/: recordings, HuGaDB, IPOL, MCAP) and figures (plot/).
+# formats (formats/: recordings, HuGaDB, IPOL, MCAP), figures (plot/) and the
+# hyper-parameter search (tuning/).
 # It builds on gaitdds_core; gaitdds_core never includes anything from here.
 add_library(gaitdds_offline
   src/eval/cross_validation.cpp
@@ -37,7 +38,11 @@ add_library(gaitdds_offline
   src/training/train_model.cpp
   src/training/trainer.cpp
   src/training/training_log.cpp
-  src/training/training_sets.cpp)
+  src/training/training_sets.cpp
+  src/tuning/objective.cpp
+  src/tuning/parzen_sampler.cpp
+  src/tuning/search_space.cpp
+  src/tuning/tuning_state.cpp)
 add_library(gaitdds::offline ALIAS gaitdds_offline)
 set_target_properties(gaitdds_offline PROPERTIES EXPORT_NAME offline POSITION_INDEPENDENT_CODE ON)
 set_target_properties(gaitdds_offline PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)

@@ -35,7 +35,8 @@ add_executable(gaitdds_core_tests
   unit/test_atomic_file.cpp
   unit/test_estimate_checks.cpp
   unit/test_output_smoother.cpp
-  unit/test_train_config.cpp)
+  unit/test_train_config.cpp
+  unit/test_tuning.cpp)
 target_link_libraries(gaitdds_core_tests PRIVATE gaitdds::offline GTest::gtest_main)
 target_compile_definitions(gaitdds_core_tests PRIVATE GAITDDS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                       GAITDDS_MODELS_DIR="${PROJECT_SOURCE_DIR}/models/sim")

@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# gait-tune end to end on four simulated subjects: the base configuration is
+# trial 0 and is scored on every fold, every trial on the first rung's folds,
+# the best written as a gait-train file that trains; the search is seeded (a
+# second run is the same), goes on from its state when extended or
+# interrupted, and bad requests are one line and exit code 2.
+#   tune.sh TOOLS_DIR WORK_DIR
+set -euo pipefail
+tools=$1
+work=$2
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+for i in 1 2 3 4; do
+  "$tools/gait-sim/gait-sim" --out "s$i.csv" --seed "$i" --subject "s$i" --stride-s "1.0$i" \
+    --sequence "NW:2,LW:12,SA:8,LW:6,SD:8,LW:6" > /dev/null
+done
+printf 'model: classifier\nmax_epochs: 2\npatience: 0\nseed: 1\n' > classifier.yaml
+cat > space.yaml <<'YAML'
+only: [window_length_samples, hidden_units, hidden_activation, learning_rate, max_epochs]
+window_length_samples: {low: 20, high: 60}
+hidden_units: {low: 8, high: 32, log: true}
+max_epochs: {low: 1, high: 3}
+YAML
+tune=("$tools/gait-tune/gait-tune" --config classifier.yaml --space space.yaml --first-rung-folds 2 --reduction 2
+  --startup-trials 3 --jobs 2)
+# The state without the timings, which differ from run to run.
+state_without_times() { grep -v training_seconds "$1/tune-state.yaml"; }
+
+"${tune[@]}" --out first --trials 6 s1.csv s2.csv s3.csv s4.csv > first.txt
+grep -qE "^trial +0 \(base\) +2 folds +[0-9.]+ +4 folds +[0-9.]+ .* window_length_samples=60 hidden_units=128 \
+hidden_activation=tanh learning_rate=0.001 max_epochs=2$" first.txt ||
+  fail "trial 0 is not the base configuration scored on every fold"
+[ "$(grep -cE '^trial +[0-9]+ .* 2 folds +[0-9.]+ ' first.txt)" -eq 6 ] || fail "not every trial was scored on 2 folds"
+grep -qE "^best: trial [0-9]+, balanced-accuracy [0-9.]+ over all 4 folds" first.txt || fail "no best trial"
+[ -s first/best-classifier.crossval.yaml ] || fail "no best-classifier.crossval.yaml"
+grep -q "^output: classifier.model" first/best-classifier.yaml || fail "best-classifier.yaml names no output"
+for s in s1 s2 s3 s4; do
+  grep -q "$work/$s.csv" first/best-classifier.yaml || fail "best-classifier.yaml does not train on $s"
+done
+(cd first && "$tools/gait-train/gait-train" best-classifier.yaml > train.txt) || fail "gait-train refused the best YAML"
+[ -s first/classifier.model ] || fail "gait-train made no model from the best YAML"
+"$tools/gait-crossval/gait-crossval" --classifier-config first/best-classifier.crossval.yaml --validation-subjects 0 \
+  --out crossval s1.csv s2.csv s3.csv s4.csv > crossval.txt || fail "gait-crossval refused the best YAML"
+echo "PASS: six trials, the base on every fold, the best as gait-train and gait-crossval files"
+
+"${tune[@]}" --out second --trials 6 s1.csv s2.csv s3.csv s4.csv > second.txt
+diff <(state_without_times first) <(state_without_times second) > /dev/null || fail "the same seed gave another search"
+echo "PASS: the same seed gives the same trials and scores"
+
+"${tune[@]}" --out extended --trials 4 s1.csv s2.csv s3.csv s4.csv > extended-4.txt
+"${tune[@]}" --out extended --trials 6 s1.csv s2.csv s3.csv s4.csv > extended-6.txt
+grep -q "resuming .*: 4 trials" extended-6.txt || fail "the extended search did not resume"
+if grep -qE "^trial [0-3]: fold s[13] scored" extended-6.txt; then
+  fail "the extended search trained a first-rung fold of the first four trials again"
+fi
+diff <(state_without_times first) <(state_without_times extended) > /dev/null ||
+  fail "extending a search from 4 to 6 trials gave other trials than 6 at once"
+echo "PASS: an extended search goes on from its state to the same trials"
+
+"${tune[@]}" --out interrupted --trials 6 s1.csv s2.csv s3.csv s4.csv > interrupted.txt 2> interrupted.err &
+pid=$!
+for _ in $(seq 1 400); do
+  grep -q "scored" interrupted.txt 2> /dev/null && break
+  sleep 0.02
+done
+kill -INT "$pid" 2> /dev/null || true
+rc=0
+wait "$pid" || rc=$?
+if [ "$rc" -eq 130 ]; then
+  grep -q "interrupted; .*tune-state.yaml holds every finished fold" interrupted.err || fail "no word on how to go on"
+  "${tune[@]}" --out interrupted --trials 6 s1.csv s2.csv s3.csv s4.csv > resumed.txt
+  grep -q "resuming" resumed.txt || fail "the interrupted search did not resume"
+  diff <(state_without_times first) <(state_without_times interrupted) > /dev/null ||
+    fail "an interrupted and resumed search differs from one run straight through"
+  echo "PASS: an interrupted search exits 130 and, run again, ends as one run straight through"
+else
+  [ "$rc" -eq 0 ] || fail "the interrupted search exited $rc"
+  echo "PASS (not exercised): the search finished before the interrupt reached it"
+fi
+
+expect_refusal() {  # NAME TEXT gait-tune options...: exit 2 and a one-line message with TEXT
+  local name=$1 text=$2
+  shift 2
+  local rc=0
+  "$tools/gait-tune/gait-tune" "$@" > "$name.out" 2> "$name.err" || rc=$?
+  [ "$rc" -eq 2 ] || fail "$name: exit $rc, expected 2"
+  [ "$(wc -l < "$name.err")" -eq 1 ] || fail "$name: not one line: $(cat "$name.err")"
+  grep -qF -- "$text" "$name.err" || fail "$name: '$(cat "$name.err")' does not say '$text'"
+}
+printf 'model: classifier\nmax_epochs: 2\npatience: 3\n' > early.yaml
+expect_refusal early-stopping "early.yaml: patience" --config early.yaml --out bad s1.csv s2.csv s3.csv s4.csv
+printf 'window_length_samples: {low: 0, high: 10}\n' > bad-space.yaml
+expect_refusal bad-range "window_length_samples" --config classifier.yaml --space bad-space.yaml --out bad-range \
+  s1.csv s2.csv s3.csv s4.csv
+expect_refusal other-search "description: seed differs" "${tune[@]:1}" --out first --trials 6 --seed 2 \
+  s1.csv s2.csv s3.csv s4.csv
+expect_refusal two-subjects "at least 3 subjects" --config classifier.yaml --out few s1.csv s2.csv
+expect_refusal objective "does not score a classifier" --config classifier.yaml --objective phase-mae --out obj \
+  s1.csv s2.csv s3.csv s4.csv
+echo "PASS: bad requests are one line and exit code 2"
