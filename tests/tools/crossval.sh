@@ -6,19 +6,7 @@
 # bad requests are one line and exit code 2.
 #   crossval.sh TOOLS_DIR WORK_DIR
 set -euo pipefail
-tools=$1
-work=$2
-rm -rf "$work"
-mkdir -p "$work"
-cd "$work"
-fail() {
-  echo "FAIL: $*" >&2
-  exit 1
-}
-for i in 1 2 3 4; do
-  "$tools/gait-sim/gait-sim" --out "s$i.csv" --seed "$i" --subject "s$i" --stride-s "1.0$i" \
-    --sequence "NW:2,LW:12,SA:8,LW:6,SD:8,LW:6" > /dev/null
-done
+source "$(dirname "$0")/four_subjects.sh" "$1" "$2"
 for role in estimator classifier baseline; do
   printf 'model: %s\nmax_epochs: 3\npatience: 100\nseed: 1\n' "$role" > "$role.yaml"
 done
