@@ -1,6 +1,7 @@
 #include "gaitdds/core/model/model.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace gaitdds::core::model {
@@ -114,8 +115,9 @@ const nn::MatrixX<float>& BatchPredictor::predict(const Eigen::Ref<const nn::Mat
 void check_feature_compatibility(const Model& model, const signal::FeatureConfig& runtime,
                                  const std::string& model_path) {
   const auto mismatch = [&](const char* field, double trained, double used) {
-    throw std::invalid_argument("model " + model_path + " was trained with feature_config." + field + " = " +
-                                std::to_string(trained) + ", but this configuration uses " + std::to_string(used));
+    char values[96];
+    std::snprintf(values, sizeof values, " = %.10g, but this configuration uses %.10g", trained, used);
+    throw std::invalid_argument("model " + model_path + " was trained with feature_config." + field + values);
   };
   const signal::FeatureConfig& trained = model.features;
   if (trained.sample_rate_hz != runtime.sample_rate_hz) {

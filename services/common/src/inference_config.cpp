@@ -123,7 +123,7 @@ core::model::Model load_checked_model(const InferenceServiceConfig& config, core
   try {
     core::model::check_feature_compatibility(model, config.pipeline.features, config.model_path.string());
   } catch (const std::invalid_argument& e) {
-    throw StartupError(e.what());
+    throw StartupError(std::string(e.what()) + " (the configuration's features: section; docs/services.md)");
   }
   return model;
 }
