@@ -2,16 +2,22 @@
 // IMU sample: the preprocessing step and both networks (paper sizes, random
 // weights: speed does not depend on the values). Besides Google Benchmark's
 // mean time, each benchmark times every single call and reports the median
-// and the 99th percentile in µs as counters.
+// and the 99th percentile in µs as counters. With --estimator-model=FILE and
+// --classifier-model=FILE it also times those trained networks, each behind
+// its own preprocessing as in its service (BM_FeaturesAndModelFilesPerSample).
 #include <benchmark/benchmark.h>
 
 #include "bench_data.hpp"
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <random>
+#include <string>
+#include <string_view>
 #include <vector>
 
+#include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/model/predictor.hpp"
 #include "gaitdds/core/signal/preprocessor.hpp"
 #include "gaitdds/core/util/memory.hpp"
@@ -71,6 +77,27 @@ void BM_FeaturesAndBothNetworksPerSample(benchmark::State& state) {
 }
 BENCHMARK(BM_FeaturesAndBothNetworksPerSample)->Unit(benchmark::kMicrosecond);
 
+// What the two services do per sample with these models: each its own
+// preprocessing (their windows may differ) and its network.
+void features_and_model_files(benchmark::State& state, const model::Model& estimator_model,
+                              const model::Model& classifier_model) {
+  const auto samples = random_signal(4096);
+  signal::Preprocessor estimator_features(estimator_model.features, typical_stats());
+  signal::Preprocessor classifier_features(classifier_model.features, typical_stats());
+  model::SingleSamplePredictor estimator(estimator_model);
+  model::SingleSamplePredictor classifier(classifier_model);
+  std::vector<float> estimator_window(estimator_features.window().flattened_size());
+  std::vector<float> classifier_window(classifier_features.window().flattened_size());
+  run_timed(state, [&](std::size_t n) {
+    (void)estimator_features.step(samples[n]);
+    estimator_features.window().copy_flattened(estimator_window);
+    benchmark::DoNotOptimize(estimator.predict(estimator_window).data());
+    (void)classifier_features.step(samples[n]);
+    classifier_features.window().copy_flattened(classifier_window);
+    benchmark::DoNotOptimize(classifier.predict(classifier_window).data());
+  });
+}
+
 template <model::ModelKind Kind, std::size_t Window>
 void BM_NetworkPerSample(benchmark::State& state) {
   model::SingleSamplePredictor predictor(paper_model(Kind, Window));
@@ -105,10 +132,44 @@ void BM_BothNetworksBatched(benchmark::State& state) {
 }
 BENCHMARK(BM_BothNetworksBatched)->Arg(8192)->Unit(benchmark::kMillisecond);
 
+// Takes --NAME=VALUE out of argv (Google Benchmark refuses flags it does not know).
+std::string take_flag(int& argc, char** argv, std::string_view name) {
+  const std::string prefix = "--" + std::string(name) + "=";
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg.substr(0, prefix.size()) == prefix) {
+      std::string value(arg.substr(prefix.size()));
+      std::copy(argv + i + 1, argv + argc, argv + i);
+      --argc;
+      return value;
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   gaitdds::core::util::keep_freed_memory_for_reuse();  // as the tools and services do
+  const std::string estimator_path = take_flag(argc, argv, "estimator-model");
+  const std::string classifier_path = take_flag(argc, argv, "classifier-model");
+  if (estimator_path.empty() != classifier_path.empty()) {
+    std::fprintf(stderr, "bench_inference: give both --estimator-model and --classifier-model, or neither\n");
+    return 2;
+  }
+  if (!estimator_path.empty()) {
+    try {
+      const model::Model estimator = model::load_model(estimator_path);
+      const model::Model classifier = model::load_model(classifier_path);
+      benchmark::RegisterBenchmark("BM_FeaturesAndModelFilesPerSample", [estimator,
+                                                                         classifier](benchmark::State& state) {
+        features_and_model_files(state, estimator, classifier);
+      })->Unit(benchmark::kMicrosecond);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_inference: %s\n", e.what());
+      return 2;
+    }
+  }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
