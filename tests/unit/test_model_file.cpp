@@ -275,3 +275,29 @@ TEST(Predictor, PaperSizedNetworksMatchTheBatchPathAndEigen) {
     }
   }
 }
+
+TEST(Predictor, HiddenLayersOfAnySizeMatchTheBatchPath) {
+  // 229 and 300 units: padded to 240 and 304 for the fast kernel, 300 in two bands of rows.
+  for (const auto activation : {nn::Activation::Tanh, nn::Activation::Relu}) {
+    Model m;
+    m.kind = ModelKind::Classifier;
+    m.network = nn::Mlp<float>(
+        nn::Architecture{93, {{229, activation}, {300, activation}, {229, activation}, {3, nn::Activation::Softmax}}});
+    m.network.initialize_glorot_uniform(5);
+    for (auto& layer : m.network.layers()) {
+      layer.bias.setRandom();
+    }
+    m.output_names = {"LW", "SA", "SD"};
+    m.scaling = OutputScaling::identity(3);
+    SingleSamplePredictor predictor(m);
+    const nn::MatrixX<float> inputs = nn::MatrixX<float>::Random(93, 40) * 3.0F;
+    const nn::MatrixX<float> batch = predict_batch(m, inputs);
+    for (Eigen::Index c = 0; c < inputs.cols(); ++c) {
+      const auto out = predictor.predict(std::span<const float>(inputs.col(c).data(), 93));
+      ASSERT_EQ(out.size(), 3U);
+      for (Eigen::Index r = 0; r < 3; ++r) {
+        ASSERT_NEAR(out[static_cast<std::size_t>(r)], batch(r, c), 1e-5F);
+      }
+    }
+  }
+}

@@ -9,7 +9,7 @@
 using namespace gaitdds::core::nn;
 
 TEST(SmallGemv, MatchesEigenForEveryRowCountItHandles) {
-  for (std::size_t rows = 16; rows <= 128; rows += 16) {
+  for (std::size_t rows = 16; rows <= 288; rows += 16) {  // above 128 in bands of rows
     for (const std::size_t cols : {1U, 6U, 128U, 360U}) {
       const MatrixX<float> w = MatrixX<float>::Random(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
       const VectorX<float> x = VectorX<float>::Random(static_cast<Eigen::Index>(cols));
@@ -32,7 +32,7 @@ TEST(SmallGemv, WorksOnUnalignedDataAndDeclinesOtherShapes) {
   EXPECT_EQ(y[16], 6.0F);
   EXPECT_EQ(y[0], 0.0F);
   EXPECT_FALSE(small_gemv(storage.data(), 3, 16, x.data(), y.data()));
-  EXPECT_FALSE(small_gemv(storage.data(), 144, 1, x.data(), y.data()));
+  EXPECT_FALSE(small_gemv(storage.data(), 229, 1, x.data(), y.data()));
   EXPECT_FALSE(small_gemv(storage.data(), 0, 1, x.data(), y.data()));
 }
 

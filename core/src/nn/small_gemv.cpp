@@ -1,5 +1,6 @@
 #include "gaitdds/core/nn/small_gemv.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <utility>
@@ -36,11 +37,12 @@ inline Lanes load_lanes(const float* p) {
   return v;
 }
 
+// Rows [0, Blocks · kLanes) of W x, W's columns `column_stride` floats apart.
 template <std::size_t Blocks>
-void gemv_blocks(const float* w, std::size_t cols, const float* x, float* y) {
+void gemv_blocks(const float* w, std::size_t column_stride, std::size_t cols, const float* x, float* y) {
   Lanes acc[Blocks] = {};  // a plain array: std::array would drop the vector attributes
   for (std::size_t j = 0; j < cols; ++j) {
-    const float* column = w + j * Blocks * kLanes;
+    const float* column = w + j * column_stride;
     const float xj = x[j];
     for (std::size_t b = 0; b < Blocks; ++b) {
       acc[b] += load_lanes(column + b * kLanes) * xj;
@@ -49,7 +51,7 @@ void gemv_blocks(const float* w, std::size_t cols, const float* x, float* y) {
   std::memcpy(y, acc, sizeof(acc));
 }
 
-using Kernel = void (*)(const float*, std::size_t, const float*, float*);
+using Kernel = void (*)(const float*, std::size_t, std::size_t, const float*, float*);
 
 template <std::size_t... Index>
 constexpr std::array<Kernel, sizeof...(Index)> kernels_for(std::index_sequence<Index...> /*blocks - 1*/) {
@@ -60,10 +62,15 @@ constexpr auto kKernels = kernels_for(std::make_index_sequence<kMaxRows / kLanes
 }  // namespace
 
 bool small_gemv(const float* weights_col_major, std::size_t rows, std::size_t cols, const float* x, float* y) {
-  if (rows == 0 || rows % kRowMultiple != 0 || rows > kMaxRows) {
+  if (rows == 0 || rows % kRowMultiple != 0) {
     return false;
   }
-  kKernels[rows / kLanes - 1](weights_col_major, cols, x, y);
+  // At most kMaxRows at a time keep their sums in registers; a taller W is
+  // done in bands of rows, each streaming its part of every column.
+  for (std::size_t first = 0; first < rows; first += kMaxRows) {
+    const std::size_t band = std::min(kMaxRows, rows - first);
+    kKernels[band / kLanes - 1](weights_col_major + first, rows, cols, x, y + first);
+  }
   return true;
 }
 

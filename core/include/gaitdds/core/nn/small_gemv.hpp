@@ -5,7 +5,7 @@
 namespace gaitdds::core::nn {
 
 // y = W x for a column-major W with `rows` rows, where rows is a multiple of
-// 16 and at most 128 (the paper's hidden layers are 128): the whole result
+// 16: up to 128 rows at a time (the paper's hidden layers are 128) the result
 // stays in registers (vectors of the CPU's register width: AVX-512, AVX or
 // SSE, chosen at compile time) while W streams through once. Per-sample
 // inference is bound by how fast the weights come from cache, and this beats
