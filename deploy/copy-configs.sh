@@ -46,3 +46,11 @@ for service in sensor_bridge estimator classifier recorder live_view; do
       -e "s|web_dir: ../../services/live_view/web|web_dir: $SOURCE_DIR/services/live_view/web|" \
       "$SOURCE_DIR/deploy/config/$service.yaml" > "$out/$service.yaml"
 done
+# A model with another window than the paper's 60 samples (the tuned HuGaDB
+# classifier: 93) needs it in its service's features: section.
+for role in estimator classifier; do
+  window=$(grep -a -m1 '^  window_length_samples:' "${models[$role]}" | awk '{ print $2 }' || true)
+  if [[ -n $window && $window != 60 ]]; then
+    printf '\nfeatures:\n  window_length_samples: %s  # the model'"'"'s\n' "$window" >> "$out/$role.yaml"
+  fi
+done

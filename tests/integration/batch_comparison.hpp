@@ -15,18 +15,20 @@ namespace gaitdds::test {
 // batch pipeline on the same samples (float32 GEMV vs GEMM: ~1e-5 at most).
 class BatchComparison {
  public:
-  // phase_slope and probabilities: batch outputs, column c for this sample.
+  // phase_slope and probabilities: batch outputs, columns e and m for this
+  // sample (the networks' windows may differ in length).
   void add(double phase_percent, double slope_deg, int mode, const std::array<double, 3>& p,
-           const core::nn::MatrixX<float>& phase_slope, const core::nn::MatrixX<float>& probabilities, Eigen::Index c) {
-    const double batch_phase = core::signal::vector_to_phase({phase_slope(0, c), phase_slope(1, c)});
+           const core::nn::MatrixX<float>& phase_slope, Eigen::Index e, const core::nn::MatrixX<float>& probabilities,
+           Eigen::Index m) {
+    const double batch_phase = core::signal::vector_to_phase({phase_slope(0, e), phase_slope(1, e)});
     max_phase_error_ =
         std::max(max_phase_error_, std::abs(core::signal::circular_phase_error(phase_percent, batch_phase)));
-    max_slope_error_ = std::max(max_slope_error_, std::abs(slope_deg - phase_slope(2, c)));
+    max_slope_error_ = std::max(max_slope_error_, std::abs(slope_deg - phase_slope(2, e)));
     Eigen::Index best = 0;
     for (Eigen::Index k = 0; k < 3; ++k) {
       max_probability_error_ =
-          std::max(max_probability_error_, std::abs(p[static_cast<std::size_t>(k)] - probabilities(k, c)));
-      best = probabilities(k, c) > probabilities(best, c) ? k : best;
+          std::max(max_probability_error_, std::abs(p[static_cast<std::size_t>(k)] - probabilities(k, m)));
+      best = probabilities(k, m) > probabilities(best, m) ? k : best;
     }
     mode_mismatch_ += mode == static_cast<int>(best) ? 0U : 1U;
   }

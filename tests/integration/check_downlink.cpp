@@ -6,12 +6,11 @@
 // answer matches; 1 otherwise, with the reason on stderr.
 #include <CLI/CLI.hpp>
 
-#include <optional>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -59,6 +58,12 @@ struct Answer {
   double p[3] = {0, 0, 0};
 };
 
+// One network's outputs over a recording, a column per ready window.
+struct NetworkBatch {
+  core::nn::MatrixX<float> outputs;
+  std::map<std::uint32_t, Eigen::Index> column_of_seq;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -104,15 +109,31 @@ int main(int argc, char** argv) {
       seqs.push_back(static_cast<std::uint32_t>(r[0]));
       samples.push_back({imu.acc_mps2[1], imu.acc_mps2[0], imu.gyro_radps[2]});
     }
-    const core::signal::WindowBatch batch = core::signal::build_windows(estimator.features, stats, samples);
-    Eigen::Map<const core::nn::MatrixX<float>> inputs(batch.inputs.data(), static_cast<Eigen::Index>(batch.input_size),
-                                                      static_cast<Eigen::Index>(batch.rows()));
-    const core::nn::MatrixX<float> phase_slope = core::model::predict_batch(estimator, inputs);
-    const core::nn::MatrixX<float> probabilities = core::model::predict_batch(classifier, inputs);
-    std::map<std::uint32_t, Eigen::Index> column_of_seq;
-    for (std::size_t c = 0; c < batch.rows(); ++c) {
-      column_of_seq[seqs[batch.sample_indices[c]]] = static_cast<Eigen::Index>(c);
-    }
+    // Each network's batch answers, by the sequence number of the sample that
+    // ends its window (the two windows may differ in length).
+    const auto batch_of = [&](const core::model::Model& model) {
+      const core::signal::WindowBatch batch = core::signal::build_windows(model.features, stats, samples);
+      Eigen::Map<const core::nn::MatrixX<float>> inputs(
+          batch.inputs.data(), static_cast<Eigen::Index>(batch.input_size), static_cast<Eigen::Index>(batch.rows()));
+      NetworkBatch result{core::model::predict_batch(model, inputs), {}};
+      for (std::size_t c = 0; c < batch.rows(); ++c) {
+        result.column_of_seq[seqs[batch.sample_indices[c]]] = static_cast<Eigen::Index>(c);
+      }
+      return result;
+    };
+    const NetworkBatch estimates = batch_of(estimator);
+    const NetworkBatch modes = batch_of(classifier);
+    const auto& phase_slope = estimates.outputs;
+    const auto& probabilities = modes.outputs;
+    // Both networks' columns for a sample, when both windows are ready.
+    const auto columns_of = [&](std::uint32_t seq) -> std::optional<std::pair<Eigen::Index, Eigen::Index>> {
+      const auto e = estimates.column_of_seq.find(seq);
+      const auto m = modes.column_of_seq.find(seq);
+      if (e == estimates.column_of_seq.end() || m == modes.column_of_seq.end()) {
+        return std::nullopt;
+      }
+      return std::make_pair(e->second, m->second);
+    };
 
     std::map<std::uint32_t, std::vector<Answer>> answers;
     for (const auto& r : read_csv(downlink)) {
@@ -140,28 +161,28 @@ int main(int argc, char** argv) {
       const Answer& a = found->second.front();
       if (a.invalid_reasons == mcu_link::kInvalidModeSlopeDisagree) {
         ++disagreeing;
-        const auto column = column_of_seq.find(seq);
+        const auto columns = columns_of(seq);
         Eigen::Index batch_mode = 0;
-        if (column != column_of_seq.end()) {
-          probabilities.col(column->second).maxCoeff(&batch_mode);
+        if (columns) {
+          probabilities.col(columns->second).maxCoeff(&batch_mode);
         }
-        disagreeing_unlike_batch +=
-            column == column_of_seq.end() ||
-                    core::online::mode_slope_disagreement(static_cast<int>(batch_mode), phase_slope(2, column->second),
-                                                          bounds) == core::online::ModeSlopeDisagreement::kNone
-                ? 1U
-                : 0U;
+        disagreeing_unlike_batch += !columns || core::online::mode_slope_disagreement(
+                                                    static_cast<int>(batch_mode), phase_slope(2, columns->first),
+                                                    bounds) == core::online::ModeSlopeDisagreement::kNone
+                                        ? 1U
+                                        : 0U;
       }
       if (!a.valid) {
         continue;
       }
       ++valid;
-      const auto column = column_of_seq.find(seq);
-      if (column == column_of_seq.end()) {
+      const auto columns = columns_of(seq);
+      if (!columns) {
         ++valid_without_reference;
         continue;
       }
-      comparison.add(a.phase, a.slope, a.mode, {a.p[0], a.p[1], a.p[2]}, phase_slope, probabilities, column->second);
+      comparison.add(a.phase, a.slope, a.mode, {a.p[0], a.p[1], a.p[2]}, phase_slope, columns->first, probabilities,
+                     columns->second);
     }
     std::printf(
         "check_downlink: %zu samples sent, %zu answered (%zu missing, %zu answered twice), %zu valid, %zu refused "

@@ -190,7 +190,7 @@ int main(int argc, char** argv) {
         continue;
       }
       comparison.add(p.phase_percent(), p.slope_deg(), static_cast<int>(m.mode()), m.probabilities(),
-                     batch_phase.outputs, batch_mode.outputs, column->second);
+                     batch_phase.outputs, column->second, batch_mode.outputs, column->second);
       if (near[seq] || !offline::formats::is_gait_mode(walk.mode[seq])) {
         continue;
       }
