@@ -71,6 +71,16 @@ else
   echo "PASS (not exercised): the search finished before the interrupt reached it"
 fi
 
+# --max-weights: no trial's network is bigger (the report lists each one's weights).
+printf 'model: classifier\nmax_epochs: 1\npatience: 0\nseed: 1\nwindow_length_samples: 20\nhidden_units: 16\n' \
+  > small.yaml
+"$tools/gait-tune/gait-tune" --config small.yaml --space space.yaml --first-rung-folds 2 --startup-trials 2 --jobs 2 \
+  --max-weights 4000 --out small --trials 6 s1.csv s2.csv s3.csv s4.csv > small.txt
+[ "$(grep -cE '^trial +[0-9]+ ' small.txt)" -eq 6 ] || fail "the small search did not make 6 trials"
+awk '/^trial +[0-9]+ / { for (i = 1; i < NF; ++i) if ($(i + 1) == "weights" && $i > 4000) bad = 1 } END { exit bad }' \
+  small.txt || fail "a trial's network has more than --max-weights 4000"
+echo "PASS: --max-weights bounds every trial's network"
+
 expect_refusal() {  # NAME TEXT gait-tune options...: exit 2 and a one-line message with TEXT
   local name=$1 text=$2
   shift 2
@@ -89,5 +99,7 @@ expect_refusal other-search "description: seed differs" "${tune[@]:1}" --out fir
   s1.csv s2.csv s3.csv s4.csv
 expect_refusal two-subjects "at least 3 subjects" --config classifier.yaml --out few s1.csv s2.csv
 expect_refusal objective "does not score a classifier" --config classifier.yaml --objective phase-mae --out obj \
+  s1.csv s2.csv s3.csv s4.csv
+expect_refusal too-big "more than --max-weights 1000" --config small.yaml --max-weights 1000 --out big \
   s1.csv s2.csv s3.csv s4.csv
 echo "PASS: bad requests are one line and exit code 2"

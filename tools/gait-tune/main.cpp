@@ -164,6 +164,9 @@ int main(int argc, char** argv) {
                  "samples before and after each labelled mode change left out of the steady scores")
       ->capture_default_str();
   app.add_option("--seed", request.settings.seed, "seed of the proposals")->capture_default_str();
+  app.add_option("--max-weights", request.settings.max_weights,
+                 "try no network with more weights and biases than this (its cost per sample; 0: any size)")
+      ->capture_default_str();
   if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
     return *exit_code;
   }

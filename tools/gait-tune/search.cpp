@@ -83,6 +83,11 @@ HyperparameterSearch::HyperparameterSearch(SearchSettings settings, const TrialC
   }
   std::filesystem::create_directories(settings_.out_dir);
   check_extremes();
+  const std::size_t base_weights = configs_.base().architecture().parameter_count();
+  if (settings_.max_weights > 0 && base_weights > settings_.max_weights) {
+    throw std::invalid_argument("the base configuration's network has " + std::to_string(base_weights) +
+                                " weights, more than --max-weights " + std::to_string(settings_.max_weights));
+  }
   load_or_start_state();
 }
 
@@ -93,23 +98,28 @@ std::vector<std::pair<std::string, std::string>> HyperparameterSearch::descripti
       recordings += p.filename().string() + " ";
     }
   }
-  return {{"role", configs_.role_name()},
-          {"objective", std::string(offline::tuning::to_string(settings_.objective))},
-          {"seed", std::to_string(settings_.seed)},
-          {"trials_per_round", std::to_string(settings_.trials_per_round)},
-          {"rungs (folds)",
-           [&] {
-             std::string r;
-             for (const auto f : rung_folds_) {
-               r += std::to_string(f) + " ";
-             }
-             return r;
-           }()},
-          {"startup_trials", std::to_string(settings_.startup_trials)},
-          {"margin_samples", std::to_string(settings_.margin_samples)},
-          {"space", describe_space(settings_.space)},
-          {"base configuration", configs_.base_text()},
-          {"recordings", recordings}};
+  std::vector<std::pair<std::string, std::string>> entries = {
+      {"role", configs_.role_name()},
+      {"objective", std::string(offline::tuning::to_string(settings_.objective))},
+      {"seed", std::to_string(settings_.seed)},
+      {"trials_per_round", std::to_string(settings_.trials_per_round)},
+      {"rungs (folds)",
+       [&] {
+         std::string r;
+         for (const auto f : rung_folds_) {
+           r += std::to_string(f) + " ";
+         }
+         return r;
+       }()},
+      {"startup_trials", std::to_string(settings_.startup_trials)},
+      {"margin_samples", std::to_string(settings_.margin_samples)},
+      {"space", describe_space(settings_.space)},
+      {"base configuration", configs_.base_text()},
+      {"recordings", recordings}};
+  if (settings_.max_weights > 0) {
+    entries.emplace_back("max_weights", std::to_string(settings_.max_weights));
+  }
+  return entries;
 }
 
 // Every field at both ends of its range must make a valid configuration.
@@ -132,12 +142,20 @@ void HyperparameterSearch::load_or_start_state() {
     return;
   }
   state_ = offline::tuning::load_tuning_state(state_path());
+  const auto find = [](const auto& entries, const std::string& key) {
+    return std::find_if(entries.begin(), entries.end(), [&key](const auto& entry) { return entry.first == key; });
+  };
   for (const auto& [key, value] : wanted) {
-    const auto it = std::find_if(state_.description.begin(), state_.description.end(),
-                                 [&key](const auto& entry) { return entry.first == key; });
+    const auto it = find(state_.description, key);
     if (it == state_.description.end() || it->second != value) {
       throw std::invalid_argument(state_path().string() + ": description: " + key +
                                   " differs from this search's: it is another search (use another --out)");
+    }
+  }
+  for (const auto& [key, value] : state_.description) {
+    if (find(wanted, key) == wanted.end()) {
+      throw std::invalid_argument(state_path().string() + ": description: " + key +
+                                  " is not set in this search: it is another search (use another --out)");
     }
   }
   for (const TrialRecord& t : state_.trials) {
@@ -172,6 +190,14 @@ void HyperparameterSearch::prepare_trial_config(std::size_t trial) {
       configs_.write_trial(settings_.space, t.values, model_id, trial_dir(trial) / (configs_.role_name() + ".yaml"));
 }
 
+std::size_t HyperparameterSearch::weights_of(const std::vector<std::string>& values) const {
+  const std::filesystem::path candidate = settings_.out_dir / "candidate.yaml";
+  const std::size_t weights =
+      configs_.write_trial(settings_.space, values, "candidate", candidate).architecture().parameter_count();
+  std::filesystem::remove(candidate);
+  return weights;
+}
+
 void HyperparameterSearch::add_trial(bool reference) {
   TrialRecord t;
   t.id = state_.trials.size();
@@ -195,7 +221,11 @@ void HyperparameterSearch::add_trial(bool reference) {
       }
     }
     const offline::tuning::ParzenSampler sampler(settings_.space, {settings_.startup_trials, 0.25, 24});
-    for (std::size_t attempt = 0; attempt < 20; ++attempt) {
+    // A proposal that was tried already, or whose network is too big, is
+    // drawn again (rejection sampling from the same proposal density).
+    constexpr std::size_t kAttempts = 200;
+    bool found = false;
+    for (std::size_t attempt = 0; attempt < kAttempts && !found; ++attempt) {
       const std::vector<double> point = sampler.propose(history, proposal_seed(settings_.seed, t.id, attempt));
       t.values.clear();
       for (std::size_t d = 0; d < settings_.space.size(); ++d) {
@@ -203,9 +233,12 @@ void HyperparameterSearch::add_trial(bool reference) {
       }
       const bool seen = std::any_of(state_.trials.begin(), state_.trials.end(),
                                     [&t](const TrialRecord& other) { return other.values == t.values; });
-      if (!seen) {
-        break;
-      }
+      found = !seen && (settings_.max_weights == 0 || weights_of(t.values) <= settings_.max_weights);
+    }
+    if (!found) {
+      throw std::invalid_argument("no new configuration of the search space within --max-weights " +
+                                  std::to_string(settings_.max_weights) + " in " + std::to_string(kAttempts) +
+                                  " proposals: widen the space or raise the limit");
     }
   }
   std::filesystem::remove_all(trial_dir(t.id));  // models of an earlier search in this folder are not this trial's
@@ -396,7 +429,8 @@ void HyperparameterSearch::print_report() const {
         std::printf("  %zu folds   —   ", rung_folds_[r]);
       }
     }
-    std::printf("  %5.1f min ", t.training_seconds / 60.0);
+    std::printf("  %5.1f min %7zu weights ", t.training_seconds / 60.0,
+                trial_configs_[t.id].architecture().parameter_count());
     for (std::size_t d = 0; d < settings_.space.size(); ++d) {
       std::printf(" %s=%s", settings_.space[d].field.c_str(), t.values[d].c_str());
     }

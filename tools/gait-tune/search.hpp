@@ -27,6 +27,7 @@ struct SearchSettings {
   std::size_t reduction = 3;         // each rung keeps the best 1/reduction, on reduction times the folds
   std::size_t startup_trials = 5;    // drawn at random before the Parzen model proposes
   std::size_t margin_samples = 258;
+  std::size_t max_weights = 0;  // networks with more weights and biases are not tried (0: any size)
   std::uint64_t seed = 1;
   unsigned jobs = 1;  // folds trained at the same time
 };
@@ -65,6 +66,7 @@ class HyperparameterSearch {
   void add_round();
   void add_trial(bool reference);
   void prepare_trial_config(std::size_t trial);
+  [[nodiscard]] std::size_t weights_of(const std::vector<std::string>& values) const;
   bool complete_rungs();
   bool run_tasks(const std::vector<FoldTask>& tasks);
   void run_task(const FoldTask& task);
