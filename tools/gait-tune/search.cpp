@@ -59,6 +59,22 @@ std::string describe_space(const offline::tuning::SearchSpace& space) {
   return text;
 }
 
+std::string joined(const std::vector<std::size_t>& numbers) {
+  std::string text;
+  for (const std::size_t n : numbers) {
+    text += std::to_string(n) + " ";
+  }
+  return text;
+}
+
+std::size_t scored_folds(const std::vector<TrialRecord>& trials) {
+  std::size_t n = 0;
+  for (const TrialRecord& t : trials) {
+    n += t.folds.size();
+  }
+  return n;
+}
+
 std::uint64_t proposal_seed(std::uint64_t seed, std::size_t trial, std::size_t attempt) {
   return seed * 0x9E3779B97F4A7C15ULL + trial * 1000003ULL + attempt;
 }
@@ -103,14 +119,7 @@ std::vector<std::pair<std::string, std::string>> HyperparameterSearch::descripti
       {"objective", std::string(offline::tuning::to_string(settings_.objective))},
       {"seed", std::to_string(settings_.seed)},
       {"trials_per_round", std::to_string(settings_.trials_per_round)},
-      {"rungs (folds)",
-       [&] {
-         std::string r;
-         for (const auto f : rung_folds_) {
-           r += std::to_string(f) + " ";
-         }
-         return r;
-       }()},
+      {"rungs (folds)", joined(rung_folds_)},
       {"startup_trials", std::to_string(settings_.startup_trials)},
       {"margin_samples", std::to_string(settings_.margin_samples)},
       {"space", describe_space(settings_.space)},
@@ -166,13 +175,7 @@ void HyperparameterSearch::load_or_start_state() {
     prepare_trial_config(t.id);
   }
   std::printf("gait-tune: resuming %s: %zu trials, %zu folds scored\n", state_path().c_str(), state_.trials.size(),
-              [&] {
-                std::size_t n = 0;
-                for (const auto& t : state_.trials) {
-                  n += t.folds.size();
-                }
-                return n;
-              }());
+              scored_folds(state_.trials));
 }
 
 std::filesystem::path HyperparameterSearch::trial_dir(std::size_t trial) const {
