@@ -51,6 +51,16 @@ YAML
   echo "PASS: trained $role"
 done
 
+# The model names its training data relative to the configuration's folder,
+# however the paths were given: here absolute paths in a file named from another folder.
+mkdir -p configs/sub
+printf 'model: baseline\noutput: %s\ntrain: [%s]\npatience: 0\nmax_epochs: 1\n' "$work/configs/sub/b.model" \
+  "$work/synthetic-1.csv" > configs/sub/b.yaml
+(cd configs && "$train" sub/b.yaml > /dev/null)
+grep -a -m1 -A1 "^  data:" configs/sub/b.model | grep -qF -- "- ../../synthetic-1.csv" ||
+  fail "the model does not name its training data relative to its configuration: $(grep -a -m1 -A1 "^  data:" configs/sub/b.model)"
+echo "PASS: training data named relative to the configuration's folder"
+
 "$train" --learning-curve estimator.model.train.csv --out curve.svg > curve.out
 grep -q "wrote curve.svg (3 epochs, kept epoch" curve.out || fail "no learning curve from an existing log"
 for label in ">training<" ">validation<" ">epoch<"; do

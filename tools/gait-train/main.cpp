@@ -90,8 +90,10 @@ int run(const training::TrainConfig& config, const std::filesystem::path& config
     return 130;
   }
   // Relative to the configuration file, as its author wrote them: no build paths in a shipped model.
+  const std::filesystem::path folder = config_folder.lexically_normal();
   for (const auto& p : config.train) {
-    trained.model.training.data.push_back(p.lexically_relative(config_folder).string());
+    trained.model.training.data.push_back(
+        std::filesystem::absolute(p).lexically_normal().lexically_relative(folder).string());
   }
   model::save_model(trained.model, config.output);
   const std::filesystem::path curve = std::filesystem::path(config.log).replace_extension(".svg");
@@ -157,7 +159,7 @@ int main(int argc, char** argv) {
     if (max_epochs > 0) {
       config.options.max_epochs = max_epochs;
     }
-    return run(config, std::filesystem::path(config_path).parent_path());
+    return run(config, std::filesystem::absolute(config_path).parent_path());
   } catch (const training::TrainingLogError& e) {
     std::fprintf(stderr, "gait-train: %s\n", e.what());
     return 2;
