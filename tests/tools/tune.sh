@@ -81,6 +81,14 @@ awk '/^trial +[0-9]+ / { for (i = 1; i < NF; ++i) if ($(i + 1) == "weights" && $
   small.txt || fail "a trial's network has more than --max-weights 4000"
 echo "PASS: --max-weights bounds every trial's network"
 
+# The estimator, searched for the slope's sign.
+printf 'model: estimator\nmax_epochs: 1\npatience: 0\nseed: 1\n' > estimator.yaml
+"$tools/gait-tune/gait-tune" --config estimator.yaml --space space.yaml --first-rung-folds 2 --startup-trials 2 \
+  --jobs 2 --objective slope-sign --out estimator --trials 3 s1.csv s2.csv s3.csv s4.csv > estimator.txt
+grep -qE "^best: trial [0-9]+, slope-sign [0-9.]+ over all 4 folds" estimator.txt || fail "no best estimator"
+[ -s estimator/best-estimator.yaml ] || fail "no best-estimator.yaml"
+echo "PASS: an estimator search by the slope's sign"
+
 expect_refusal() {  # NAME TEXT gait-tune options...: exit 2 and a one-line message with TEXT
   local name=$1 text=$2
   shift 2
