@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # How far the training seed alone moves the cross-validated figures, and what
-# an ensemble of seeds buys: the shipped protocol of models/crossval-hugadb.sh
-# (fixed epochs, every other subject trains) with seed 1, 2 and 3, then each
+# an ensemble of seeds buys: the protocol of models/crossval-hugadb.sh (fixed
+# epochs, every other subject trains) with the paper's classifier (the
+# settings before the search of models/tune-hugadb.sh) and seed 1, 2 and 3, then each
 # network scored as the mean of its fold models of seeds 1 and 2, and of all
 # three (gait-crossval --ensemble-with). The tables go to
 # models/hugadb/crossval-seeds.txt. 20-35 min on 2 cores;
@@ -27,7 +28,7 @@ crossval() {  # SEED [gait-crossval options...]: the folds of that seed, trained
   shift
   mkdir -p "$dir"
   for role in estimator classifier baseline; do
-    hugadb_crossval_config "$role" "$role-hugadb" fixed "$seed" > "$dir/$role.yaml"
+    hugadb_crossval_config "$role" "$role-hugadb" fixed "$seed" paper > "$dir/$role.yaml"
   done
   "$tools/gait-crossval/gait-crossval" --estimator-config "$dir/estimator.yaml" \
     --classifier-config "$dir/classifier.yaml" --baseline-config "$dir/baseline.yaml" --out "$dir/folds" \

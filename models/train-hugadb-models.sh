@@ -47,8 +47,9 @@ all_subjects=(1 2 3 5 6 7 8 9)
 train=$(subjects , "${all_subjects[@]}")
 
 source "$root/models/lib/hugadb_training.sh"
+declare -A model_ids=([estimator]=estimator-hugadb-v2 [classifier]=classifier-hugadb-v3 [baseline]=baseline-hugadb-v2)
 for role in estimator classifier baseline; do
-  hugadb_train_config "$role" "$role-hugadb-v2" "$train" "" > "$work/$role.yaml"
+  hugadb_train_config "$role" "${model_ids[$role]}" "$train" "" > "$work/$role.yaml"
   "$tools/gait-train/gait-train" "$work/$role.yaml" | tail -2
   cp "$work/$role.model" "$root/models/hugadb/"
 done

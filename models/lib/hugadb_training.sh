@@ -18,6 +18,26 @@ hugadb_epochs() {  # ROLE
   esac
 }
 
+# The classifier's network and training settings that a hyper-parameter
+# search bounded to 150 000 weights found (models/tune-hugadb.sh classifier
+# ... 150000: trial 1 of models/hugadb/tune-classifier-max-150000.txt, with
+# the 4 epochs above), better than the paper's with each of three seeds and
+# smaller. The estimator and the baseline keep the paper's. SETTINGS paper
+# leaves the classifier's too (the searches start from it).
+hugadb_network_settings() {  # ROLE [SETTINGS=shipped|paper]
+  [[ $1 == classifier && ${2:-shipped} == shipped ]] || return 0
+  cat <<YAML
+window_length_samples: 105
+hidden_layers: 1
+hidden_units: 92
+hidden_activation: tanh
+learning_rate: 0.001906
+batch_size: 1017
+dropout_rate: 0.1993
+weight_decay: 0.007604
+YAML
+}
+
 hugadb_common_settings() {  # ROLE [SEED=1]
   cat <<YAML
 normalization: device
@@ -43,21 +63,24 @@ hugadb_train_config() {
     echo "patience: 0"
     echo "max_epochs: $(hugadb_epochs "$role")"
   fi
+  [[ -n $initial ]] || hugadb_network_settings "$role"  # fine-tuning keeps the initial model's network
   hugadb_common_settings "$role"
   echo "threads: 1"
 }
 
 # The same settings for gait-crossval, which chooses the data per fold; with
-# "fixed", the fixed number of epochs (for --validation-subjects 0):
-#   hugadb_crossval_config ROLE MODEL_ID [fixed] [SEED] > ROLE.yaml
+# "fixed", the fixed number of epochs (for --validation-subjects 0); with
+# "paper", the paper's classifier network instead of the searched one:
+#   hugadb_crossval_config ROLE MODEL_ID [fixed] [SEED] [shipped|paper] > ROLE.yaml
 hugadb_crossval_config() {
-  local role=$1 model_id=$2 epochs=${3:-} seed=${4:-1}
+  local role=$1 model_id=$2 epochs=${3:-} seed=${4:-1} settings=${5:-shipped}
   echo "model: $role"
   echo "model_id: $model_id"
   if [[ $epochs == fixed ]]; then
     echo "patience: 0"
     echo "max_epochs: $(hugadb_epochs "$role")"
   fi
+  hugadb_network_settings "$role" "$settings"
   hugadb_common_settings "$role" "$seed"
 }
 
