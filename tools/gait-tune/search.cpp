@@ -239,9 +239,9 @@ void HyperparameterSearch::add_trial(bool reference) {
       found = !seen && (settings_.max_weights == 0 || weights_of(t.values) <= settings_.max_weights);
     }
     if (!found) {
-      throw std::invalid_argument("no new configuration of the search space within --max-weights " +
-                                  std::to_string(settings_.max_weights) + " in " + std::to_string(kAttempts) +
-                                  " proposals: widen the space or raise the limit");
+      throw std::invalid_argument("trial " + std::to_string(t.id) + ": " + std::to_string(kAttempts) +
+                                  " proposals were all tried already or over --max-weights: widen the space, raise "
+                                  "the limit or ask for fewer --trials");
     }
   }
   std::filesystem::remove_all(trial_dir(t.id));  // models of an earlier search in this folder are not this trial's
