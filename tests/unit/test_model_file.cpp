@@ -252,52 +252,51 @@ TEST(OutputScaling, FitsKnownTargetsOnlyAndRoundTrips) {
   EXPECT_EQ(OutputScaling::fit(constant, {}).std[0], 1.0);
 }
 
-TEST(Predictor, PaperSizedNetworksMatchTheBatchPathAndEigen) {
-  for (const auto kind : {ModelKind::Estimator, ModelKind::Classifier}) {
-    Model m;
-    m.kind = kind;
-    m.network =
-        nn::Mlp<float>(kind == ModelKind::Estimator ? nn::Architecture::estimator() : nn::Architecture::classifier());
-    m.network.initialize_glorot_uniform(3);
-    for (auto& layer : m.network.layers()) {
-      layer.bias.setRandom();
-    }
-    m.output_names = {"a", "b", "c"};
-    m.scaling = OutputScaling::identity(3);
-    SingleSamplePredictor predictor(m);
-    const nn::MatrixX<float> inputs = nn::MatrixX<float>::Random(360, 50) * 3.0F;
-    const nn::MatrixX<float> batch = predict_batch(m, inputs);
-    for (Eigen::Index c = 0; c < inputs.cols(); ++c) {
-      const auto out = predictor.predict(std::span<const float>(inputs.col(c).data(), 360));
-      for (Eigen::Index r = 0; r < 3; ++r) {
-        ASSERT_NEAR(out[static_cast<std::size_t>(r)], batch(r, c), 1e-5F * std::max(1.0F, std::abs(batch(r, c))));
-      }
+namespace {
+
+// A model of this shape with random weights and biases, outputs unscaled.
+Model random_model(ModelKind kind, const nn::Architecture& architecture, std::uint64_t seed) {
+  Model m;
+  m.kind = kind;
+  m.network = nn::Mlp<float>(architecture);
+  m.network.initialize_glorot_uniform(seed);
+  for (auto& layer : m.network.layers()) {
+    layer.bias.setRandom();
+  }
+  m.output_names = kind == ModelKind::Estimator ? std::vector<std::string>{"a", "b", "c"}
+                                                : std::vector<std::string>{"LW", "SA", "SD"};
+  m.scaling = OutputScaling::identity(3);
+  return m;
+}
+
+// The single-sample path answers each of `columns` random windows as the batch path does.
+void expect_single_sample_matches_batch(const Model& m, Eigen::Index columns) {
+  SingleSamplePredictor predictor(m);
+  const auto inputs_size = static_cast<Eigen::Index>(m.network.architecture().inputs);
+  const nn::MatrixX<float> inputs = nn::MatrixX<float>::Random(inputs_size, columns) * 3.0F;
+  const nn::MatrixX<float> batch = predict_batch(m, inputs);
+  for (Eigen::Index c = 0; c < inputs.cols(); ++c) {
+    const auto out =
+        predictor.predict(std::span<const float>(inputs.col(c).data(), static_cast<std::size_t>(inputs.rows())));
+    ASSERT_EQ(out.size(), 3U);
+    for (Eigen::Index r = 0; r < 3; ++r) {
+      ASSERT_NEAR(out[static_cast<std::size_t>(r)], batch(r, c), 1e-5F * std::max(1.0F, std::abs(batch(r, c))));
     }
   }
+}
+
+}  // namespace
+
+TEST(Predictor, PaperSizedNetworksMatchTheBatchPathAndEigen) {
+  expect_single_sample_matches_batch(random_model(ModelKind::Estimator, nn::Architecture::estimator(), 3), 50);
+  expect_single_sample_matches_batch(random_model(ModelKind::Classifier, nn::Architecture::classifier(), 3), 50);
 }
 
 TEST(Predictor, HiddenLayersOfAnySizeMatchTheBatchPath) {
   // 229 and 300 units: padded to 240 and 304 for the fast kernel, 300 in two bands of rows.
   for (const auto activation : {nn::Activation::Tanh, nn::Activation::Relu}) {
-    Model m;
-    m.kind = ModelKind::Classifier;
-    m.network = nn::Mlp<float>(
-        nn::Architecture{93, {{229, activation}, {300, activation}, {229, activation}, {3, nn::Activation::Softmax}}});
-    m.network.initialize_glorot_uniform(5);
-    for (auto& layer : m.network.layers()) {
-      layer.bias.setRandom();
-    }
-    m.output_names = {"LW", "SA", "SD"};
-    m.scaling = OutputScaling::identity(3);
-    SingleSamplePredictor predictor(m);
-    const nn::MatrixX<float> inputs = nn::MatrixX<float>::Random(93, 40) * 3.0F;
-    const nn::MatrixX<float> batch = predict_batch(m, inputs);
-    for (Eigen::Index c = 0; c < inputs.cols(); ++c) {
-      const auto out = predictor.predict(std::span<const float>(inputs.col(c).data(), 93));
-      ASSERT_EQ(out.size(), 3U);
-      for (Eigen::Index r = 0; r < 3; ++r) {
-        ASSERT_NEAR(out[static_cast<std::size_t>(r)], batch(r, c), 1e-5F);
-      }
-    }
+    const nn::Architecture odd{93,
+                               {{229, activation}, {300, activation}, {229, activation}, {3, nn::Activation::Softmax}}};
+    expect_single_sample_matches_batch(random_model(ModelKind::Classifier, odd, 5), 40);
   }
 }

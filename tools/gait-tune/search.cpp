@@ -304,8 +304,10 @@ std::vector<std::size_t> HyperparameterSearch::trials_deserving(std::size_t rung
 
 bool HyperparameterSearch::complete_rungs() {
   for (std::size_t rung = 0; rung < rung_folds_.size(); ++rung) {
+    // The rung below is complete, so who deserves this rung does not change while it runs.
+    const std::vector<std::size_t> deserving = trials_deserving(rung);
     std::vector<FoldTask> tasks;
-    for (const std::size_t trial : trials_deserving(rung)) {
+    for (const std::size_t trial : deserving) {
       for (std::size_t i = 0; i < rung_folds_[rung]; ++i) {
         if (state_.trials[trial].folds.count(subjects_[fold_order_[i]].subject) == 0) {
           tasks.push_back({trial, fold_order_[i]});
@@ -315,7 +317,7 @@ bool HyperparameterSearch::complete_rungs() {
     if (!run_tasks(tasks)) {
       return false;
     }
-    for (const std::size_t trial : trials_deserving(rung)) {
+    for (const std::size_t trial : deserving) {
       const bool scored_now =
           std::any_of(tasks.begin(), tasks.end(), [trial](const FoldTask& t) { return t.trial == trial; });
       if (const auto value = value_at(state_.trials[trial], rung_folds_[rung]); value && scored_now) {

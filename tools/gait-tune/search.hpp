@@ -85,7 +85,7 @@ class HyperparameterSearch {
   const std::atomic<bool>& stop_requested_;
   offline::tuning::TuningState state_;
   std::vector<offline::training::TrainConfig> trial_configs_;
-  mutable std::mutex state_mutex_;
+  std::mutex state_mutex_;
 };
 
 }  // namespace gaitdds::tools::tune
