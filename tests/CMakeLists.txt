@@ -195,6 +195,16 @@ endforeach()
 if(NOT GAITDDS_SANITIZE)
   set_tests_properties(integration.personalize PROPERTIES TIMEOUT 600)
 endif()
+# The soak of bench/soak/run.sh, 2 minutes with each fault once: the whole
+# deployment, so nothing else runs beside it (PROCESSORS 2), as for the other
+# deployment tests not in the sanitizer build; it reads the recordings with
+# bench's gait-recorded-samples.
+if(NOT GAITDDS_SANITIZE AND GAITDDS_BUILD_BENCHMARKS)
+  add_test(NAME integration.soak
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/soak.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/soak)
+  set_tests_properties(integration.soak PROPERTIES TIMEOUT 300 PROCESSORS 2 RESOURCE_LOCK realtime_pipeline
+                       SKIP_RETURN_CODE 77)
+endif()
 # Foxglove's client and the page in headless Chromium on the live view, while
 # two devices are replayed (the sanitizer build leaves it out, as the
 # deployment tests: it measures the pipeline's deadline misses).

@@ -200,7 +200,10 @@ def main():
           "end, its slope from there; file descriptors and threads (most in its first 3 min -> at its end)")
     print(f"{'service':<15}{'pid':>8}{'minutes':>9}{'after 1 min':>13}{'end':>10}{'max':>10}{'end / 1 min':>13}"
           f"{'KiB/h':>9}{'fds':>9}{'threads':>9}")
-    for p in check_processes(args.processes):
+    processes = check_processes(args.processes)
+    if not processes:
+        print("  none (a shorter run): memory, file descriptors and threads are not judged")
+    for p in processes:
         ratio = p.end / p.baseline
         print(f"{p.service:<15}{p.pid:>8}{p.minutes:>9.1f}{p.baseline:>13}{p.end:>10}{p.peak:>10}{ratio:>13.3f}"
               f"{p.slope_kib_per_h:>9.0f}{'%d->%d' % p.fds:>9}{'%d->%d' % p.threads:>9}")

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The whole two-host deployment for a long time with faults on a schedule
-# (docs/reliability.md, "Soak: an hour with faults"):
+# (docs/reliability.md, "Soak: the whole deployment with faults on a schedule"):
 #
 #   bench/soak/run.sh [--minutes M] [--fault-every-s S] [--build-dir DIR] [--work DIR]
 #
@@ -41,8 +41,9 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 [[ $MINUTES =~ ^[0-9]+$ && $MINUTES -ge 2 ]] || { echo "run.sh: --minutes must be a whole number >= 2" >&2; exit 2; }
-[[ $FAULT_EVERY_S =~ ^[0-9]+$ && $FAULT_EVERY_S -ge 20 ]] ||
-  { echo "run.sh: --fault-every-s must be a whole number >= 20" >&2; exit 2; }
+# The longest fault, a full disk, is over 13 s after it starts (10 s full, 3 s to a new file).
+[[ $FAULT_EVERY_S =~ ^[0-9]+$ && $FAULT_EVERY_S -ge 12 ]] ||
+  { echo "run.sh: --fault-every-s must be a whole number >= 12" >&2; exit 2; }
 
 # The integration tests' helpers: a private configuration copy (domain 39),
 # start/stop/fail, the two namespaces.
@@ -127,16 +128,18 @@ wait_until_serving 30 "$WORK"/companion-logs/{estimator,classifier,recorder}.log
 started_ns=$(monotonic_ns)
 end_ns=$((started_ns + MINUTES * 60 * 1000000000))
 faults=(kill_estimator kill_classifier kill_recorder kill_sensor_bridge link_cut mcu_reset corrupted_frames disk_full)
-# Fault F at (F + 1) x S + 5 s: off the minute, where the first session changes mode.
+# Fault F at (F + 1) x S + 5 s: off the minute, where the first session changes mode. A fault is
+# injected only if the run goes on for 15 s after it: every fault's window is over by then.
 fault_ns() { echo $((started_ns + (($1 + 1) * FAULT_EVERY_S + 5) * 1000000000)); }
+TAIL_NS=$((15 * 1000000000))
 # Seconds from now until the MCU's next reset (or the end of the run).
 until_next_reset_s() {
   local f=$1 at
-  while at=$(fault_ns "$f"); ((at + 20 * 1000000000 < end_ns)); do
+  while at=$(fault_ns "$f"); ((at + TAIL_NS < end_ns)); do
     case ${faults[$((f % ${#faults[@]}))]} in mcu_reset | corrupted_frames) break ;; esac
     f=$((f + 1))
   done
-  ((at + 20 * 1000000000 < end_ns)) || at=$end_ns
+  ((at + TAIL_NS < end_ns)) || at=$end_ns
   echo $(((at - $(monotonic_ns)) / 1000000000))
 }
 start_mcu "$(until_next_reset_s 0)"
@@ -145,7 +148,7 @@ fault=0
 echo "soak: $MINUTES min, a fault every $FAULT_EVERY_S s: ${faults[*]}"
 while true; do
   next_ns=$(fault_ns "$fault")
-  ((next_ns + 20 * 1000000000 < end_ns)) || break
+  ((next_ns + TAIL_NS < end_ns)) || break
   sleep "$(awk -v d=$((next_ns - $(monotonic_ns))) 'BEGIN { print (d > 0 ? d / 1e9 : 0) }')"
   name=${faults[$((fault % ${#faults[@]}))]}
   from=$(monotonic_ns)
