@@ -86,11 +86,16 @@ assert per_sample["pooled"]["steady"]["classifier"]["confusion"] != smoothed["po
 PY
 echo "PASS: mode changes timed; probabilities averaged over 100 ms on request"
 
-# Robustness: the same fold models on the left-out subjects with the sensor turned and sampled slower.
+# Robustness: the same fold models on the left-out subjects with the sensor turned and sampled slower, or walking slower.
 "${crossval[@]}" --out first --keep-existing-models --test-rotation proximal:10 --test-source-rate-hz 40 \
   --json robust.json s1.csv s2.csv s3.csv s4.csv > robust.txt
 grep -q "test recordings turned 10° about proximal, sampled at 40 Hz" robust.txt || fail "the report does not name the test conditions"
 grep -q '"test_conditions": "turned 10° about proximal, sampled at 40 Hz"' robust.json || fail "the JSON does not name them"
+"${crossval[@]}" --out first --keep-existing-models --test-time-stretch 1.15 s1.csv s2.csv s3.csv s4.csv > slower.txt
+grep -q "test recordings stretched in time x1.15" slower.txt || fail "the report does not name the stretch"
+cmp -s <(sed -n '/^left-out/,/^wrote/p' slower.txt | grep -v "^wrote") \
+  <(sed -n '/^left-out/,/^wrote/p' first.txt | grep -v "^wrote") &&
+  fail "a walk 15 % slower scored exactly as the recorded one"
 echo "PASS: scored under other test conditions without training again"
 
 # Ensembles: a model averaged with itself scores as itself; with another seed's it scores otherwise.

@@ -85,12 +85,13 @@ expect_failure 2 "no-validation.yaml: validation: missing (early stopping needs 
 echo "PASS: a fixed number of epochs without a validation set"
 
 # Augmentation: an altered copy of each training device, named in the progress lines; never of validation.
-printf 'model: baseline\noutput: augmented.model\ntrain: [synthetic-1.csv, synthetic-2.csv]\nvalidation: [synthetic-3.csv]\nmax_epochs: 1\naugmentation:\n  copies: 1\n  rotation_deg: 15\n  source_rates_hz: [40]\n' > augmented.yaml
+printf 'model: baseline\noutput: augmented.model\ntrain: [synthetic-1.csv, synthetic-2.csv]\nvalidation: [synthetic-3.csv]\nmax_epochs: 1\naugmentation:\n  copies: 1\n  rotation_deg: 15\n  source_rates_hz: [40]\n  time_stretch_percent: 15\n' > augmented.yaml
 "$train" augmented.yaml > augmented.out
-[ "$(grep -c "^  augment .* copy 1: turned .* sampled at 40 Hz" augmented.out)" -ge 1 ] || fail "augmentation: no alteration line"
+[ "$(grep -c "^  augment .* copy 1: turned .*, stretched in time x[01][.][0-9]*, sampled at 40 Hz" augmented.out)" -ge 1 ] ||
+  fail "augmentation: no alteration line"
 grep -q "^  train      synthetic-1.csv as .*+copy1: " augmented.out || fail "augmentation: no windows of the copy"
 ! grep -q "^  validation .*+copy" augmented.out || fail "augmentation: the validation set was augmented"
-for bad in "copies: 11" "rotation_deg: 50" "source_rates_hz: [5]" "turns: 3"; do
+for bad in "copies: 11" "rotation_deg: 50" "source_rates_hz: [5]" "time_stretch_percent: 40" "turns: 3"; do
   printf 'model: baseline\noutput: x.model\ntrain: [synthetic-1.csv]\nvalidation: [synthetic-3.csv]\naugmentation:\n  copies: 1\n  %s\n' "$bad" > bad-augmentation.yaml
   field=${bad%%:*}
   [ "$field" = copies ] && sed -i '/copies: 1$/d' bad-augmentation.yaml

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "gaitdds/offline/import/sensor_changes.hpp"
 #include "gaitdds/offline/training/augmentation.hpp"
@@ -62,6 +64,40 @@ TEST(SensorChanges, ATurnKeepsTheVectorsLengthAndTheLabels) {
   EXPECT_NE(turned.acc_mps2[10][0], original.acc_mps2[10][0]);
 }
 
+TEST(SensorChanges, AStretchedWalkIsTheSameWalkAtAnotherCadence) {
+  const Recording original = swinging_walk("s1", "right", 3.0);  // a 1 Hz swing, phase 100 % per second
+  for (const double factor : {1.1, 0.9}) {
+    Recording slower = original;
+    offline::import::stretch_time(slower, factor);
+    ASSERT_NO_THROW(slower.validate());
+    ASSERT_EQ(slower.size(), static_cast<std::size_t>(399 * factor + 1e-9) + 1) << factor;
+    EXPECT_DOUBLE_EQ(slower.time_s[1] - slower.time_s[0], 1.0 / 200.0);
+    for (std::size_t n = 40; n + 40 < slower.size(); n += 13) {
+      const double t = static_cast<double>(n) / 200.0 / factor;  // where the original walk was
+      // The swing at 1/factor Hz; its angular rate divided by the factor, so its angles stay.
+      EXPECT_NEAR(slower.gyro_radps[n][2], 3.0 * std::cos(6.283 * t) / factor, 2e-3) << factor << " " << n;
+      EXPECT_NEAR(slower.acc_mps2[n][0], 3.0 * std::sin(6.283 * t), 2e-3);
+      EXPECT_NEAR(slower.acc_mps2[n][1], 9.81, 1e-9);
+      const double phase_error = std::remainder(slower.phase_percent[n] - 100.0 * t, 100.0);
+      EXPECT_NEAR(phase_error, 0.0, 1e-6) << n;
+    }
+    EXPECT_EQ(slower.mode, std::vector<ModeLabel>(slower.size(), ModeLabel::LevelWalking));
+  }
+}
+
+TEST(SensorChanges, AStretchedPhaseGoesTheShortWayRoundAtTheStrideBoundary) {
+  Recording r = swinging_walk("s1", "right", 3.0);
+  r.phase_percent[199] = 99.8;
+  r.phase_percent[200] = 0.3;
+  r.button.assign(r.size(), ModeLabel::Unlabelled);
+  r.button[100] = ModeLabel::StairAscent;
+  offline::import::stretch_time(r, 2.0);
+  EXPECT_NEAR(r.phase_percent[399], 0.05, 1e-9);  // halfway from 99.8 to 0.3, not 50
+  EXPECT_EQ(r.button[200], ModeLabel::StairAscent);
+  EXPECT_EQ(std::count(r.button.begin(), r.button.end(), ModeLabel::StairAscent), 1);
+  EXPECT_THROW(offline::import::stretch_time(r, 2.5), std::invalid_argument);
+}
+
 TEST(Augmentation, EachCopyIsADeviceOfItsOwnWithTheSameLabelsWithinTheDrawnLimits) {
   const std::vector<Recording> recordings = {swinging_walk("s1", "right", 3.0), swinging_walk("s2", "right", 2.0),
                                              swinging_walk("s1", "right", 2.5), swinging_walk("s1", "left", 3.0)};
@@ -105,6 +141,29 @@ TEST(Augmentation, OneDevicesRecordingsAreTurnedAlikeAndAnotherDevicesOtherwise)
   EXPECT_TRUE(same_turn(recordings[0], out.recordings[0], recordings[2], out.recordings[1]));
   EXPECT_FALSE(same_turn(recordings[0], out.recordings[0], recordings[1], out.recordings[2]));
   EXPECT_FALSE(std::isnan(out.recordings[0].acc_mps2.back()[0]));  // no resampling asked for
+}
+
+TEST(Augmentation, EachCopyWalksAtACadenceWithinTheDrawnLimitsAndTheOtherDrawsStay) {
+  const std::vector<Recording> recordings = {swinging_walk("s1", "right", 3.0), swinging_walk("s2", "right", 2.0)};
+  AugmentationOptions options;
+  options.copies = 3;
+  options.rotation_deg = 10.0;
+  const auto unstretched = augment_recordings(options, recordings);
+  options.time_stretch_percent = 15.0;
+  const auto out = augment_recordings(options, recordings);
+  ASSERT_EQ(out.alterations.size(), 6U);
+  for (std::size_t k = 0; k < out.alterations.size(); ++k) {
+    const auto& a = out.alterations[k];
+    EXPECT_GE(a.duration_factor, 0.85);
+    EXPECT_LE(a.duration_factor, 1.15);
+    EXPECT_NE(a.duration_factor, 1.0);
+    EXPECT_EQ(out.recordings[k].size(), static_cast<std::size_t>(399 * a.duration_factor + 1e-9) + 1);
+    EXPECT_NE(a.describe().find(", stretched in time x"), std::string::npos) << a.describe();
+  }
+  // The turns of the first device's first copy are drawn before its stretch, as without one.
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    EXPECT_EQ(out.alterations[0].turn_deg[axis], unstretched.alterations[0].turn_deg[axis]);
+  }
 }
 
 TEST(Augmentation, TheDrawsDependOnTheSeedAndTheDevicesNotOnTheOrderOfTheFiles) {

@@ -38,6 +38,7 @@ struct Request {
   std::string out_dir, json_path, test_rotation;
   std::vector<std::string> ensemble_dirs;
   std::optional<double> test_source_rate_hz;
+  std::optional<double> test_time_stretch;
   unsigned jobs = std::max(1U, std::thread::hardware_concurrency());
   FoldSettings settings;
 };
@@ -154,6 +155,7 @@ int run(Request& request) {
                      "' is not AXIS:DEGREES with AXIS anterior, proximal or right and |DEGREES| <= 180");
   }
   request.settings.test_conditions.source_rate_hz = request.test_source_rate_hz;
+  request.settings.test_conditions.duration_factor = request.test_time_stretch;
   request.settings.out_dir = request.out_dir;
   std::vector<std::filesystem::path> paths(request.recordings.begin(), request.recordings.end());
   const std::vector<offline::eval::SubjectRecordings> subjects = offline::eval::group_by_subject(paths);
@@ -219,6 +221,10 @@ int main(int argc, char** argv) {
                  "score the left-out subject as if its IMU had sampled at this rate (e.g. 40), resampled to the "
                  "pipeline's rate")
       ->check(CLI::Range(10.0, 1000.0));
+  app.add_option("--test-time-stretch", request.test_time_stretch,
+                 "score the left-out subject walking at another cadence: its recordings stretched in time by this "
+                 "factor (e.g. 1.15: 15 % slower)")
+      ->check(CLI::Range(0.5, 2.0));
   app.add_option("--mode-smoothing-ms", request.settings.mode_smoothing_ms,
                  "score the classifiers' mode probabilities averaged over this long, as the classifier service's "
                  "mode_smoothing_ms does (0: per sample)")

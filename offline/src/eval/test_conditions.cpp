@@ -14,6 +14,11 @@ std::string TestConditions::describe() const {
     std::snprintf(turn, sizeof turn, "turned %g° about %s", rotation_deg, import::shank_axis_name(*rotation_axis));
     text = turn;
   }
+  if (duration_factor) {
+    char stretch[48];
+    std::snprintf(stretch, sizeof stretch, "stretched in time x%g", *duration_factor);
+    text += (text.empty() ? "" : ", ") + std::string(stretch);
+  }
   if (source_rate_hz) {
     char rate[48];
     std::snprintf(rate, sizeof rate, "sampled at %g Hz", *source_rate_hz);
@@ -48,6 +53,9 @@ bool parse_rotation(const std::string& text, TestConditions& conditions) {
 formats::Recording apply_test_conditions(const TestConditions& conditions, formats::Recording r) {
   if (conditions.rotation_axis) {
     import::turn_sensor(r, *conditions.rotation_axis, conditions.rotation_deg);
+  }
+  if (conditions.duration_factor) {
+    import::stretch_time(r, *conditions.duration_factor);
   }
   if (conditions.source_rate_hz) {
     import::sample_sensor_at(r, *conditions.source_rate_hz);

@@ -107,16 +107,20 @@ void read_augmentation(const io::YamlConfigReader& top, double sample_rate_hz, A
     return;
   }
   const io::YamlConfigReader& reader = *section;
-  reader.reject_unknown({"copies", "rotation_deg", "source_rates_hz", "seed"});
+  reader.reject_unknown({"copies", "rotation_deg", "source_rates_hz", "time_stretch_percent", "seed"});
   a.copies = reader.required<std::size_t>("copies");
   reader.optional("rotation_deg", a.rotation_deg);
   reader.optional("source_rates_hz", a.source_rates_hz);
+  reader.optional("time_stretch_percent", a.time_stretch_percent);
   reader.optional("seed", a.seed);
   if (a.copies > 10) {
     reader.fail("copies", "must be 0-10 (each copy adds the whole training set again)");
   }
   if (!(a.rotation_deg >= 0.0 && a.rotation_deg <= 45.0)) {
     reader.fail("rotation_deg", "must be 0-45");
+  }
+  if (!(a.time_stretch_percent >= 0.0 && a.time_stretch_percent <= 30.0)) {
+    reader.fail("time_stretch_percent", "must be 0-30");
   }
   for (const double rate : a.source_rates_hz) {
     if (!(rate >= 10.0 && rate <= sample_rate_hz)) {

@@ -1,8 +1,9 @@
 #pragma once
 
 // Conditions applied to test recordings to measure how robust models are to
-// hardware and placement they were not trained on: the sensor turned on the
-// shank, and a sensor that sampled slower than the pipeline.
+// hardware, placement and walking they were not trained on: the sensor turned
+// on the shank, a sensor that sampled slower than the pipeline, a person who
+// walks at another cadence.
 #include <optional>
 #include <string>
 
@@ -19,9 +20,15 @@ struct TestConditions {
   // The IMU sampled at this rate (band-limited to it), then brought back to
   // the recording's rate as the importer does.
   std::optional<double> source_rate_hz;
+  // The walk stretched in time by this factor (import::stretch_time; above 1:
+  // slower), before the sensor's sampling.
+  std::optional<double> duration_factor;
 
-  [[nodiscard]] bool any() const { return rotation_axis.has_value() || source_rate_hz.has_value(); }
-  [[nodiscard]] std::string describe() const;  // e.g. "turned 10° about proximal, sampled at 40 Hz"
+  [[nodiscard]] bool any() const {
+    return rotation_axis.has_value() || source_rate_hz.has_value() || duration_factor.has_value();
+  }
+  // e.g. "turned 10° about proximal, stretched in time x1.15, sampled at 40 Hz"
+  [[nodiscard]] std::string describe() const;
 };
 
 // "anterior:10", "proximal:-15", "right:5" → the rotation of `conditions`;
@@ -29,8 +36,8 @@ struct TestConditions {
 [[nodiscard]] bool parse_rotation(const std::string& text, TestConditions& conditions);
 
 // The recording as the sensor under those conditions would have recorded it;
-// labels and times unchanged. Samples the resampling cannot give (at the end)
-// are NaN: gaps, as a dropped sample would be.
+// labels and times unchanged but for a stretch, which stretches them too. Samples the resampling cannot give (at the
+// end) are NaN: gaps, as a dropped sample would be.
 [[nodiscard]] formats::Recording apply_test_conditions(const TestConditions& conditions, formats::Recording recording);
 
 }  // namespace gaitdds::offline::eval

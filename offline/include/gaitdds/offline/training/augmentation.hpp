@@ -2,7 +2,7 @@
 
 // Training on recordings as other sensors and other donnings would have made
 // them: each device's walks again, the sensor turned on the shank and
-// sampling slower. The per-donning normalisation already takes out any gain
+// sampling slower, the person walking at another cadence. The per-donning normalisation already takes out any gain
 // and offset of a channel (it is linear per channel), so those are not drawn.
 #include <cstddef>
 #include <cstdint>
@@ -20,6 +20,9 @@ struct AugmentationOptions {
   double rotation_deg = 0.0;
   // Each copy sampled at one of these rates, drawn uniformly (empty: at its own rate).
   std::vector<double> source_rates_hz;
+  // Each copy's walks stretched in time by a factor drawn uniformly in
+  // 1 ± time_stretch_percent / 100 (import::stretch_time): another cadence.
+  double time_stretch_percent = 0.0;
   std::uint64_t seed = 1;
 
   [[nodiscard]] bool any() const { return copies > 0; }
@@ -31,7 +34,8 @@ struct DeviceAlteration {
   std::string device_id;  // the original device
   std::size_t copy = 0;   // 1-based
   double turn_deg[3] = {0.0, 0.0, 0.0};
-  double source_rate_hz = 0.0;  // 0: its own rate
+  double source_rate_hz = 0.0;   // 0: its own rate
+  double duration_factor = 1.0;  // above 1: walked slower
 
   [[nodiscard]] std::string describe() const;  // "hugadb-01 hugadb-right-shank copy 1: turned ..."
 };
