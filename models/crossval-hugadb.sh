@@ -6,7 +6,8 @@
 # subjects for the fixed number of epochs of models/lib/hugadb_training.sh;
 # the table goes to models/hugadb/crossval.txt (.json). The same fold models
 # then score the left-out subjects with the sensor turned 10° about each axis
-# and 20° about two, and sampled at 40 Hz (models/hugadb/robustness.txt), and
+# and 20° about two, sampled at 40 Hz, and walking 15 % faster and slower
+# (models/hugadb/robustness.txt), and
 # with the mode probabilities averaged over 50-300 ms
 # (models/hugadb/crossval-mode-smoothing.txt).
 # About 13 min on 2 cores.
@@ -55,8 +56,7 @@ crossval+=(--validation-subjects 0 "$@")
   sed -e "s|$work/|work-dir/|g" -e "s|$root/||g" | tee "$out/crossval.txt"
 
 : > "$out/robustness.txt"
-for condition in "--test-rotation anterior:10" "--test-rotation proximal:10" "--test-rotation right:10" \
-  "--test-source-rate-hz 40" "--test-rotation anterior:20" "--test-rotation proximal:20"; do
+for condition in "${HUGADB_ROBUSTNESS_CONDITIONS[@]}"; do
   # shellcheck disable=SC2086
   "${crossval[@]}" --keep-existing-models $condition --json "$work/robustness.json" "$work"/recordings/*.csv |
     sed -n '/^Leave-one-subject-out/,/^samples (classifier)/p' >> "$out/robustness.txt"

@@ -84,6 +84,13 @@ hugadb_crossval_config() {
   hugadb_common_settings "$role" "$seed"
 }
 
+# The test conditions under which cross-validated fold models are scored
+# again (gait-crossval --keep-existing-models): other mountings, a slower
+# sensor, other cadences.
+HUGADB_ROBUSTNESS_CONDITIONS=("--test-rotation anterior:10" "--test-rotation proximal:10" "--test-rotation right:10"
+  "--test-source-rate-hz 40" "--test-rotation anterior:20" "--test-rotation proximal:20"
+  "--test-time-stretch 0.85" "--test-time-stretch 1.15")
+
 # The recordings a cross-validation runs on: every HuGaDB file with walking,
 # imported into WORK/recordings (the importer's report in WORK/import.txt);
 # exit 2 naming the folder when HuGaDB is not there.

@@ -24,13 +24,17 @@ signal::Vec3 turned(const signal::Vec3& v, std::size_t axis, double c, double s)
   return out;
 }
 
-// One channel at source_rate_hz and back at the recording's rate, NaN beyond what that gives.
-void resample_channel(std::vector<signal::Vec3>& channel, std::size_t k, double rate_hz, double source_rate_hz) {
+std::vector<double> component(const std::vector<signal::Vec3>& channel, std::size_t k) {
   std::vector<double> values(channel.size());
   for (std::size_t i = 0; i < channel.size(); ++i) {
     values[i] = channel[i][k];
   }
-  const std::vector<double> slow = resample_lanczos(values, rate_hz, source_rate_hz);
+  return values;
+}
+
+// One channel at source_rate_hz and back at the recording's rate, NaN beyond what that gives.
+void resample_channel(std::vector<signal::Vec3>& channel, std::size_t k, double rate_hz, double source_rate_hz) {
+  const std::vector<double> slow = resample_lanczos(component(channel, k), rate_hz, source_rate_hz);
   const std::vector<double> back = resample_lanczos(slow, source_rate_hz, rate_hz);
   for (std::size_t i = 0; i < channel.size(); ++i) {
     channel[i][k] = i < back.size() ? back[i] : std::numeric_limits<double>::quiet_NaN();
@@ -45,11 +49,7 @@ std::vector<double> stretched(const std::vector<double>& values, double factor) 
 void stretch_vectors(std::vector<signal::Vec3>& channel, double factor, double gain) {
   std::vector<signal::Vec3> out;
   for (std::size_t k = 0; k < 3; ++k) {
-    std::vector<double> values(channel.size());
-    for (std::size_t i = 0; i < channel.size(); ++i) {
-      values[i] = channel[i][k];
-    }
-    const std::vector<double> longer = stretched(values, factor);
+    const std::vector<double> longer = stretched(component(channel, k), factor);
     out.resize(longer.size());
     for (std::size_t i = 0; i < longer.size(); ++i) {
       out[i][k] = gain * longer[i];
@@ -108,14 +108,13 @@ void sample_sensor_at(formats::Recording& r, double source_rate_hz) {
   }
 }
 
-void stretch_time(formats::Recording& r, double duration_factor) {
-  if (!(duration_factor >= 0.5 && duration_factor <= 2.0)) {
+void stretch_time(formats::Recording& r, double factor) {
+  if (!(factor >= 0.5 && factor <= 2.0)) {
     throw std::invalid_argument("stretch_time: the duration factor must be 0.5-2");
   }
   if (r.size() < 2) {
     return;
   }
-  const double factor = duration_factor;
   stretch_vectors(r.acc_mps2, factor, 1.0);
   stretch_vectors(r.gyro_radps, factor, 1.0 / factor);
   const std::size_t count = r.acc_mps2.size();
