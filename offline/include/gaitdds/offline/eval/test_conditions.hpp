@@ -36,8 +36,9 @@ struct TestConditions {
 [[nodiscard]] bool parse_rotation(const std::string& text, TestConditions& conditions);
 
 // The recording as the sensor under those conditions would have recorded it;
-// labels and times unchanged but for a stretch, which stretches them too. Samples the resampling cannot give (at the
-// end) are NaN: gaps, as a dropped sample would be.
+// labels and times unchanged but for a stretch, which stretches them too.
+// Samples the resampling cannot give (at the end) are NaN: gaps, as a dropped
+// sample would be.
 [[nodiscard]] formats::Recording apply_test_conditions(const TestConditions& conditions, formats::Recording recording);
 
 }  // namespace gaitdds::offline::eval

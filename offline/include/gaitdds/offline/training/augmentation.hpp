@@ -2,8 +2,9 @@
 
 // Training on recordings as other sensors and other donnings would have made
 // them: each device's walks again, the sensor turned on the shank and
-// sampling slower, the person walking at another cadence. The per-donning normalisation already takes out any gain
-// and offset of a channel (it is linear per channel), so those are not drawn.
+// sampling slower, the person walking at another cadence. The per-donning
+// normalisation already takes out any gain and offset of a channel (it is
+// linear per channel), so those are not drawn.
 #include <cstddef>
 #include <cstdint>
 #include <string>
