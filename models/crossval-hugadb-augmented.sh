@@ -6,7 +6,8 @@
 # (docs/training.md#augmentation), then the same fold models scored under
 # the test conditions of models/hugadb/robustness.txt. The report goes to
 # models/hugadb/crossval-augmentation-NAME.txt. Each augmented copy adds the
-# whole training set again: about twice the time of crossval-hugadb.sh per copy.
+# whole training set again: with one copy a fold's estimator trains about
+# twice as long, and the whole run takes about 12 min on 2 cores.
 # Usage: models/crossval-hugadb-augmented.sh NAME AUGMENTATION [hugadb-dir=../shared/data/hugadb]
 #                                            [build-dir=build/release] [work-dir=build/hugadb-augmented-NAME]
 #   e.g. models/crossval-hugadb-augmented.sh cadence '{copies: 1, time_stretch_percent: 15}'
