@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
 # The shipped cross-validation protocol (models/crossval-hugadb.sh: every
 # fold trains the estimator and the classifier on the seven other subjects
-# for the fixed epochs of models/lib/hugadb_training.sh) with an
-# augmentation: section added to both configurations
-# (docs/training.md#augmentation), then the same fold models scored under
-# the test conditions of models/hugadb/robustness.txt. The report goes to
+# for the fixed epochs of models/lib/hugadb_training.sh) with another
+# augmentation: section in both configurations instead of the shipped one
+# (docs/training.md#augmentation; AUGMENTATION none trains on the recordings
+# alone), then the same fold models scored under the test conditions of
+# models/hugadb/robustness.txt. The report goes to
 # models/hugadb/crossval-augmentation-NAME.txt. Each augmented copy adds the
 # whole training set again: with one copy a fold's estimator trains about
-# twice as long, and the whole run takes about 12 min on 2 cores.
-# Usage: models/crossval-hugadb-augmented.sh NAME AUGMENTATION [hugadb-dir=../shared/data/hugadb]
+# twice as long, and the whole run takes about 12 min on 2 cores (7 min with none).
+# Usage: models/crossval-hugadb-augmented.sh NAME AUGMENTATION|none [hugadb-dir=../shared/data/hugadb]
 #                                            [build-dir=build/release] [work-dir=build/hugadb-augmented-NAME]
-#   e.g. models/crossval-hugadb-augmented.sh cadence '{copies: 1, time_stretch_percent: 15}'
+#   e.g. models/crossval-hugadb-augmented.sh rotation '{copies: 1, rotation_deg: 15}'
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -25,15 +26,19 @@ tools=$(cd "$build/tools" && pwd)
 work=$(cd "$work" && pwd)
 for role in estimator classifier; do
   {
-    hugadb_crossval_config "$role" "$role-hugadb" fixed
-    echo "augmentation: $augmentation"
+    hugadb_crossval_config "$role" "$role-hugadb" fixed | grep -v '^augmentation:'
+    [[ $augmentation == none ]] || echo "augmentation: $augmentation"
   } > "$work/$role.yaml"
 done
 crossval=("$tools/gait-crossval/gait-crossval" --estimator-config "$work/estimator.yaml"
   --classifier-config "$work/classifier.yaml" --out "$work/folds" --validation-subjects 0)
 report=$root/models/hugadb/crossval-augmentation-$name.txt
 {
-  echo "# The shipped protocol with 'augmentation: $augmentation' in the estimator's and the classifier's"
+  if [[ $augmentation == none ]]; then
+    echo "# The shipped protocol without augmentation in the estimator's and the classifier's"
+  else
+    echo "# The shipped protocol with 'augmentation: $augmentation' instead of the shipped one in the estimator's and the classifier's"
+  fi
   echo "# configurations (models/crossval-hugadb-augmented.sh $name '$augmentation'), then the same fold"
   echo "# models under the test conditions of robustness.txt."
   echo
