@@ -10,7 +10,7 @@
 # (models/hugadb/robustness.txt), and
 # with the mode probabilities averaged over 50-300 ms
 # (models/hugadb/crossval-mode-smoothing.txt).
-# About 13 min on 2 cores.
+# About 14 min on 2 cores.
 #
 # --early-stopping instead holds the next subject of each fold back for early
 # stopping, as the epoch counts were chosen: its report lists the epoch each

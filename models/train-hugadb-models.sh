@@ -7,7 +7,7 @@
 # their quality on people they never saw is the cross-validation,
 # models/crossval-hugadb.sh). Also writes the simulator-trained models' Table
 # II on HuGaDB subjects 8 and 9 to models/hugadb/sim-models-on-hugadb.txt.
-# About 4 min on 2 cores.
+# About 8 min on 2 cores.
 # Usage: models/train-hugadb-models.sh [hugadb-dir=../shared/data/hugadb] [build-dir=build/release]
 #                                      [work-dir=build/hugadb-models]
 set -euo pipefail
@@ -47,7 +47,7 @@ all_subjects=(1 2 3 5 6 7 8 9)
 train=$(subjects , "${all_subjects[@]}")
 
 source "$root/models/lib/hugadb_training.sh"
-declare -A model_ids=([estimator]=estimator-hugadb-v2 [classifier]=classifier-hugadb-v3 [baseline]=baseline-hugadb-v2)
+declare -A model_ids=([estimator]=estimator-hugadb-v3 [classifier]=classifier-hugadb-v4 [baseline]=baseline-hugadb-v2)
 for role in estimator classifier baseline; do
   hugadb_train_config "$role" "${model_ids[$role]}" "$train" "" > "$work/$role.yaml"
   "$tools/gait-train/gait-train" "$work/$role.yaml" | tail -2

@@ -38,6 +38,17 @@ weight_decay: 0.007604
 YAML
 }
 
+# The shipped estimator and classifier also learn each training device at
+# another cadence: one copy of it stretched in time by a factor drawn in
+# 0.85-1.15 (models/hugadb/robustness.txt against crossval-augmentation-none.txt:
+# as accurate, and phase MAE 1.40 % instead of 2.83 % on walks 15 % faster, for
+# +0.11 points at the recorded cadence). The baseline and the searches' paper settings (SETTINGS
+# paper) train on the recordings alone.
+hugadb_augmentation() {  # ROLE [SETTINGS=shipped|paper]
+  [[ $1 != baseline && ${2:-shipped} == shipped ]] || return 0
+  echo "augmentation: {copies: 1, time_stretch_percent: 15}"
+}
+
 hugadb_common_settings() {  # ROLE [SEED=1]
   cat <<YAML
 normalization: device
@@ -63,14 +74,18 @@ hugadb_train_config() {
     echo "patience: 0"
     echo "max_epochs: $(hugadb_epochs "$role")"
   fi
-  [[ -n $initial ]] || hugadb_network_settings "$role"  # fine-tuning keeps the initial model's network
+  if [[ -z $initial ]]; then  # fine-tuning keeps the initial model's network and trains on the walk as recorded
+    hugadb_network_settings "$role"
+    hugadb_augmentation "$role"
+  fi
   hugadb_common_settings "$role"
   echo "threads: 1"
 }
 
 # The same settings for gait-crossval, which chooses the data per fold; with
 # "fixed", the fixed number of epochs (for --validation-subjects 0); with
-# "paper", the paper's classifier network instead of the searched one:
+# "paper", the paper's classifier network instead of the searched one, and
+# no augmentation:
 #   hugadb_crossval_config ROLE MODEL_ID [fixed] [SEED] [shipped|paper] > ROLE.yaml
 hugadb_crossval_config() {
   local role=$1 model_id=$2 epochs=${3:-} seed=${4:-1} settings=${5:-shipped}
@@ -81,6 +96,7 @@ hugadb_crossval_config() {
     echo "max_epochs: $(hugadb_epochs "$role")"
   fi
   hugadb_network_settings "$role" "$settings"
+  hugadb_augmentation "$role" "$settings"
   hugadb_common_settings "$role" "$seed"
 }
 

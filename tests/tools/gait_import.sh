@@ -13,9 +13,8 @@ tools=$1
 work=$2
 hugadb=$3
 models=$4
-# Measured on subjects 8 and 9 when the models were trained: phase MAE 1.88 %,
-# accuracy 98.78 % (98.49 % with the paper's classifier), slope sign 100 %;
-# each guard is that less a margin.
+# Measured on subjects 8 and 9 when the models were trained: phase MAE 1.83 %,
+# accuracy 98.51 %, slope sign 99.86 %; each guard is that less a margin.
 max_phase=2.4
 min_accuracy=97.5
 min_sign=99.0
