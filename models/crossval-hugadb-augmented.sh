@@ -33,12 +33,10 @@ done
 crossval=("$tools/gait-crossval/gait-crossval" --estimator-config "$work/estimator.yaml"
   --classifier-config "$work/classifier.yaml" --out "$work/folds" --validation-subjects 0)
 report=$root/models/hugadb/crossval-augmentation-$name.txt
+changed="with 'augmentation: $augmentation' instead of the shipped one"
+[[ $augmentation != none ]] || changed="without augmentation"
 {
-  if [[ $augmentation == none ]]; then
-    echo "# The shipped protocol without augmentation in the estimator's and the classifier's"
-  else
-    echo "# The shipped protocol with 'augmentation: $augmentation' instead of the shipped one in the estimator's and the classifier's"
-  fi
+  echo "# The shipped protocol $changed in the estimator's and the classifier's"
   echo "# configurations (models/crossval-hugadb-augmented.sh $name '$augmentation'), then the same fold"
   echo "# models under the test conditions of robustness.txt."
   echo

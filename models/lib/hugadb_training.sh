@@ -40,10 +40,11 @@ YAML
 
 # The shipped estimator and classifier also learn each training device at
 # another cadence: one copy of it stretched in time by a factor drawn in
-# 0.85-1.15 (models/hugadb/robustness.txt against crossval-augmentation-none.txt:
-# as accurate, and phase MAE 1.40 % instead of 2.83 % on walks 15 % faster, for
-# +0.11 points at the recorded cadence). The baseline and the searches' paper settings (SETTINGS
-# paper) train on the recordings alone.
+# 0.85-1.15 (models/hugadb/robustness.txt against
+# crossval-augmentation-none.txt: as accurate, and phase MAE 1.40 % instead of
+# 2.83 % on walks 15 % faster, for +0.11 points at the recorded cadence). The
+# baseline and the searches' paper settings (SETTINGS paper) train on the
+# recordings alone.
 hugadb_augmentation() {  # ROLE [SETTINGS=shipped|paper]
   [[ $1 != baseline && ${2:-shipped} == shipped ]] || return 0
   echo "augmentation: {copies: 1, time_stretch_percent: 15}"
