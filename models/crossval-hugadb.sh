@@ -9,7 +9,9 @@
 # and 20° about two, sampled at 40 Hz, and walking 15 % faster and slower
 # (models/hugadb/robustness.txt), and
 # with the mode probabilities averaged over 50-300 ms
-# (models/hugadb/crossval-mode-smoothing.txt).
+# (models/hugadb/crossval-mode-smoothing.txt), and with the modes decided by
+# the classifier and the estimator's slope together
+# (models/hugadb/crossval-mode-with-slope.txt).
 # About 14 min on 2 cores.
 #
 # --early-stopping instead holds the next subject of each fold back for early
@@ -73,3 +75,11 @@ done
       "$work"/recordings/*.csv | sed -n '/^Leave-one-subject-out/,/^changes (classifier)/p'
   done
 } > "$out/crossval-mode-smoothing.txt"
+
+{
+  echo "# The modes decided by the classifier and the estimator's slope together, scored with the fold models of"
+  echo "# crossval.txt (gait-crossval --keep-existing-models --mode-with-slope)."
+  echo
+  "${crossval[@]}" --keep-existing-models --mode-with-slope --json "$work/mode-with-slope.json" \
+    "$work"/recordings/*.csv | sed -n '/^Leave-one-subject-out/,/^Epoch kept/p' | sed '$d'
+} > "$out/crossval-mode-with-slope.txt"

@@ -8,6 +8,7 @@ add_library(gaitdds_offline
   src/eval/cross_validation.cpp
   src/eval/estimate_check_rates.cpp
   src/eval/evaluate.cpp
+  src/eval/mode_slope_fusion.cpp
   src/eval/recorded_answers.cpp
   src/eval/scores.cpp
   src/eval/standstill_timing.cpp

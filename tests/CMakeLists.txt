@@ -31,6 +31,7 @@ add_executable(gaitdds_core_tests
   unit/test_resample.cpp
   unit/test_hugadb_import.cpp
   unit/test_scores.cpp
+  unit/test_mode_slope_fusion.cpp
   unit/test_dataset.cpp
   unit/test_atomic_file.cpp
   unit/test_estimate_checks.cpp

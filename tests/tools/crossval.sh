@@ -122,6 +122,26 @@ for role in ("estimator", "classifier"):
 PY
 echo "PASS: each network scored as the mean of two fold models on request"
 
+# The modes decided with the slope too: reported beside the classifier's own, which stay as they were.
+"${crossval[@]}" --out first --keep-existing-models --mode-with-slope --json fused.json \
+  s1.csv s2.csv s3.csv s4.csv > fused.txt
+[ "$(grep -c "^Mode with the slope, accuracy %" fused.txt)" -eq 2 ] || fail "no steady and transition rows of the fused modes"
+grep -q "confusion, mode with the slope, steady" fused.txt || fail "no confusion matrix of the fused modes"
+grep -q "^Mode with the slope" first.txt && fail "the fused rows appear without --mode-with-slope"
+python3 - self.json fused.json <<'PY' || fail "the fused modes' JSON"
+import json, sys
+alone, fused = (json.load(open(p)) for p in sys.argv[1:])  # self.json: the fold models as they are
+assert "classifier_with_slope" not in alone["pooled"]
+assert alone["pooled"]["steady"]["classifier"] == fused["pooled"]["steady"]["classifier"]
+both = fused["pooled"]["classifier_with_slope"]
+assert both["steady"]["mode_samples"] == sum(f["classifier_with_slope"]["steady"]["mode_samples"] for f in fused["folds"])
+# every classifier answer after the estimator's first is scored; the estimator's window is the shorter here
+assert both["steady"]["mode_samples"] == fused["pooled"]["steady"]["classifier"]["mode_samples"]
+assert 0.5 < both["steady"]["accuracy"] <= 1.0
+assert any(r["model"] == "classifier_with_slope" and r["row"] == "balanced accuracy in %" for r in fused["over_folds"])
+PY
+echo "PASS: the modes decided with the slope are scored beside the classifier's"
+
 expect_exit2() {  # TEXT COMMAND...
   local text=$1
   shift
@@ -149,5 +169,7 @@ printf 'model: baseline\nmax_epochs: 1\npatience: 100\nseed: 1\nwindow_length_sa
 expect_exit2 "window2/fold-s1/baseline.model: features (window, sample rate, filters) differ from baseline.yaml's" \
   "$tools/gait-crossval/gait-crossval" --baseline-config baseline.yaml --out first --keep-existing-models \
   --ensemble-with window2 s1.csv s2.csv s3.csv s4.csv
+expect_exit2 "--mode-with-slope needs both --estimator-config and --classifier-config" \
+  "$tools/gait-crossval/gait-crossval" --classifier-config classifier.yaml --mode-with-slope --out x s1.csv s2.csv s3.csv
 expect_exit2 "give at least one of" "$tools/gait-crossval/gait-crossval" --out x s1.csv s2.csv s3.csv
 echo "crossval: all checks passed"

@@ -15,16 +15,21 @@ namespace {
 using offline::eval::ScoreAccumulator;
 using offline::eval::Scores;
 
-// One table row: which role's scores, and the figure taken from them.
+constexpr const char* kFusedName = "classifier_with_slope";
+
+// One table row: which role's scores (or, when `fused`, those of the modes
+// decided by the classifier and the estimator's slope together), and the
+// figure taken from them.
 struct Row {
   const char* label;
   Role role;
   bool transitions;
   std::function<double(const Scores&)> value;
   double scale;  // 100 for shares shown in %
+  bool fused = false;
 };
 
-const std::vector<Row>& rows() {
+const std::vector<Row>& network_rows() {
   static const std::vector<Row> table = {
       {"Gait phase  MAE in %", kEstimator, false, [](const Scores& s) { return s.phase_mae_percent; }, 1.0},
       {"Stair slope MAE in deg", kEstimator, false, [](const Scores& s) { return s.slope_mae_deg; }, 1.0},
@@ -59,17 +64,61 @@ const std::vector<Row>& rows() {
   return table;
 }
 
+const std::vector<Row>& fused_rows() {
+  static const std::vector<Row> table = {
+      {"Mode with the slope, accuracy %", kClassifier, false, [](const Scores& s) { return s.accuracy; }, 100.0, true},
+      {"  balanced accuracy in %", kClassifier, false, [](const Scores& s) { return s.balanced_accuracy; }, 100.0,
+       true},
+      {"  recall LW in %", kClassifier, false, [](const Scores& s) { return s.recall[0]; }, 100.0, true},
+      {"  recall SA in %", kClassifier, false, [](const Scores& s) { return s.recall[1]; }, 100.0, true},
+      {"  recall SD in %", kClassifier, false, [](const Scores& s) { return s.recall[2]; }, 100.0, true},
+      {"Mode with the slope, accuracy %", kClassifier, true, [](const Scores& s) { return s.accuracy; }, 100.0, true},
+      {"  delay at mode changes ms", kClassifier, true, [](const Scores& s) { return s.mode_change_delay_median_ms; },
+       1.0, true},
+  };
+  return table;
+}
+
+bool has_fused_scores(const std::vector<FoldResult>& folds) {
+  return !folds.empty() &&
+         std::all_of(folds.begin(), folds.end(), [](const FoldResult& f) { return f.fused_mode_scores.has_value(); });
+}
+
+// The networks' rows, with the fused ones among them when there are fused
+// scores: steady gait first, then transitions.
+std::vector<Row> rows(const std::vector<FoldResult>& folds) {
+  std::vector<Row> table = network_rows();
+  if (has_fused_scores(folds)) {
+    table.insert(table.end(), fused_rows().begin(), fused_rows().end());
+    std::stable_partition(table.begin(), table.end(), [](const Row& r) { return !r.transitions; });
+  }
+  return table;
+}
+
+const offline::eval::ModelScores& model_scores(const FoldResult& f, const Row& row) {
+  return row.fused ? *f.fused_mode_scores : f.scores[row.role];
+}
+
 Scores fold_scores(const FoldResult& f, const Row& row) {
-  const offline::eval::ModelScores& m = f.scores[row.role];
+  const offline::eval::ModelScores& m = model_scores(f, row);
   return (row.transitions ? m.transitions : m.steady).scores();
 }
 
-Scores pooled_scores(const std::vector<FoldResult>& folds, Role role, bool transitions) {
+Scores pooled_scores(const std::vector<FoldResult>& folds, const Row& row) {
   ScoreAccumulator pooled;
   for (const FoldResult& f : folds) {
-    pooled.merge(transitions ? f.scores[role].transitions : f.scores[role].steady);
+    const offline::eval::ModelScores& m = model_scores(f, row);
+    pooled.merge(row.transitions ? m.transitions : m.steady);
   }
   return pooled.scores();
+}
+
+Scores pooled_scores(const std::vector<FoldResult>& folds, Role role, bool transitions) {
+  return pooled_scores(folds, Row{"", role, transitions, {}, 1.0});
+}
+
+Scores pooled_fused_scores(const std::vector<FoldResult>& folds, bool transitions) {
+  return pooled_scores(folds, Row{"", kClassifier, transitions, {}, 1.0, true});
 }
 
 struct Spread {
@@ -193,7 +242,7 @@ void print_report(const std::vector<FoldResult>& folds, const FoldSettings& sett
     std::printf(" %8s", f.subject.c_str());
   }
   std::printf(" %8s %8s %8s\n", "pooled", "mean", "sd");
-  for (const Row& row : rows()) {
+  for (const Row& row : rows(folds)) {
     if (row.transitions && !transitions_started) {
       std::printf("Transitions (the samples left out above):\n");
       transitions_started = true;
@@ -203,11 +252,17 @@ void print_report(const std::vector<FoldResult>& folds, const FoldSettings& sett
       std::printf(" %8s", cell(row.value(fold_scores(f, row)), row).c_str());
     }
     const Spread s = spread(folds, row);
-    std::printf(" %8s %8s %8s\n", cell(row.value(pooled_scores(folds, row.role, row.transitions)), row).c_str(),
+    std::printf(" %8s %8s %8s\n", cell(row.value(pooled_scores(folds, row)), row).c_str(),
                 is_count(row) ? "" : cell(s.mean, row).c_str(), is_count(row) ? "" : cell(s.sd, row).c_str());
   }
   print_confusion("classifier, steady", pooled_scores(folds, kClassifier, false));
   print_confusion("no history, steady", pooled_scores(folds, kBaseline, false));
+  if (has_fused_scores(folds)) {
+    std::printf(
+        "\nMode with the slope: the classifier's probabilities times the likelihood of the estimator's slope in "
+        "each mode,\nmeasured on the other subjects' steady gait (Bayes' rule).");
+    print_confusion("mode with the slope, steady", pooled_fused_scores(folds, false));
+  }
   print_kept_epochs(folds, settings);
 }
 
@@ -222,6 +277,14 @@ void write_json(const std::vector<FoldResult>& folds, const FoldSettings& settin
         }
         out << "}";
       }
+    };
+    // The fused modes' scores, after a role's: `, "classifier_with_slope": {"steady": …, "transitions": …}`.
+    const auto fused_scores = [&](const std::function<Scores(bool)>& scores) {
+      out << ", \"" << kFusedName << "\": {\"steady\": ";
+      offline::eval::write_scores_json(out, scores(false));
+      out << ", \"transitions\": ";
+      offline::eval::write_scores_json(out, scores(true));
+      out << "}";
     };
     out << "{\"protocol\": \"leave-one-subject-out\", \"test_conditions\": \"" << settings.test_conditions.describe()
         << "\", \"mode_smoothing_ms\": " << settings.mode_smoothing_ms
@@ -246,6 +309,11 @@ void write_json(const std::vector<FoldResult>& folds, const FoldSettings& settin
       scores_by_role([&](Role r, bool transitions) {
         return (transitions ? f.scores[r].transitions : f.scores[r].steady).scores();
       });
+      if (f.fused_mode_scores) {
+        fused_scores([&](bool transitions) {
+          return (transitions ? f.fused_mode_scores->transitions : f.fused_mode_scores->steady).scores();
+        });
+      }
       out << "}";
     }
     out << "], \"median_kept_epoch\": {";
@@ -256,18 +324,21 @@ void write_json(const std::vector<FoldResult>& folds, const FoldSettings& settin
     }
     out << "}, \"pooled\": {";
     scores_by_role([&](Role r, bool transitions) { return pooled_scores(folds, r, transitions); });
+    if (has_fused_scores(folds)) {
+      fused_scores([&](bool transitions) { return pooled_fused_scores(folds, transitions); });
+    }
     out << "}, \"over_folds\": [";
     bool first = true;
-    for (const Row& row : rows()) {
+    for (const Row& row : rows(folds)) {
       if (is_count(row)) {
         continue;
       }
       const Spread s = spread(folds, row);
       const std::string label = std::string(row.label).substr(std::string(row.label).find_first_not_of(' '));
-      out << (first ? "" : ", ") << "{\"row\": \"" << label << "\", \"model\": \"" << kRoleNames[row.role]
-          << "\", \"part\": \"" << (row.transitions ? "transitions" : "steady")
-          << "\", \"mean\": " << json_number(s.mean * row.scale) << ", \"sd\": " << json_number(s.sd * row.scale)
-          << "}";
+      out << (first ? "" : ", ") << "{\"row\": \"" << label << "\", \"model\": \""
+          << (row.fused ? kFusedName : kRoleNames[row.role]) << "\", \"part\": \""
+          << (row.transitions ? "transitions" : "steady") << "\", \"mean\": " << json_number(s.mean * row.scale)
+          << ", \"sd\": " << json_number(s.sd * row.scale) << "}";
       first = false;
     }
     out << "]}\n";

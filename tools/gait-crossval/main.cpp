@@ -20,6 +20,7 @@
 #include "gaitdds/core/util/memory.hpp"
 #include "gaitdds/offline/eval/cross_validation.hpp"
 #include "gaitdds/offline/eval/evaluate.hpp"
+#include "gaitdds/offline/eval/mode_slope_fusion.hpp"
 #include "gaitdds/tools/command_line.hpp"
 #include "gaitdds/tools/fold_runner.hpp"
 
@@ -122,6 +123,25 @@ void load_configs(Request& request) {
   if (!any) {
     throw UsageError("give at least one of --estimator-config, --classifier-config, --baseline-config");
   }
+  if (request.settings.fuse_mode_with_slope &&
+      (!request.settings.configs[kEstimator] || !request.settings.configs[kClassifier])) {
+    throw UsageError("--mode-with-slope needs both --estimator-config and --classifier-config");
+  }
+}
+
+// Each fold's modes decided with the slope, the slope's likelihood from the
+// other folds' answers.
+void score_modes_with_slope(std::vector<FoldResult>& folds, const Request& request) {
+  std::vector<std::vector<offline::eval::ModeSlopeAnswer>> answers;
+  for (FoldResult& f : folds) {
+    answers.push_back(std::move(f.mode_slope_answers));
+  }
+  const double sample_period_ms = 1000.0 / request.settings.configs[kClassifier]->features.sample_rate_hz;
+  std::vector<offline::eval::ModelScores> scores =
+      offline::eval::score_fused_modes_by_subject(answers, sample_period_ms);
+  for (std::size_t i = 0; i < folds.size(); ++i) {
+    folds[i].fused_mode_scores = std::move(scores[i]);
+  }
 }
 
 // Every fold model an ensemble needs, with the features this run trains
@@ -171,12 +191,15 @@ int run(Request& request) {
   std::fflush(stdout);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  const std::vector<FoldResult> folds = run_folds(request, subjects);
+  std::vector<FoldResult> folds = run_folds(request, subjects);
   if (folds.empty()) {
     std::fprintf(stderr,
                  "gait-crossval: interrupted; finished models stay in %s (--keep-existing-models goes on from them)\n",
                  request.out_dir.c_str());
     return 130;
+  }
+  if (request.settings.fuse_mode_with_slope) {
+    score_modes_with_slope(folds, request);
   }
   print_report(folds, request.settings);
   const std::string json = request.json_path.empty() ? request.out_dir + "/crossval.json" : request.json_path;
@@ -234,6 +257,10 @@ int main(int argc, char** argv) {
                  "score each network as the mean of its fold model and the same fold's model in this earlier --out "
                  "folder (repeatable; e.g. runs with other seeds)")
       ->allow_extra_args(false);
+  app.add_flag(
+      "--mode-with-slope", request.settings.fuse_mode_with_slope,
+      "also score the modes decided by the classifier and the estimator's slope together (Bayes' rule, the slope's "
+      "spread in each mode measured on the other subjects)");
   app.add_flag("--keep-existing-models", request.settings.keep_existing_models,
                "a fold model that exists in OUT is scored, not trained again (to go on after an interruption)");
   if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {

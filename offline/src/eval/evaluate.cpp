@@ -10,7 +10,6 @@
 #include "gaitdds/core/online/output_smoother.hpp"
 #include "gaitdds/core/signal/gait_phase.hpp"
 #include "gaitdds/core/signal/preprocessor.hpp"
-#include "gaitdds/offline/training/dataset.hpp"
 
 namespace gaitdds::offline::eval {
 
@@ -101,9 +100,9 @@ ModelScores evaluate_model(const model::Model& model, const formats::Recording& 
   return evaluate_ensemble({&model, 1}, recording, stats, margin_samples, mode_smoothing_samples);
 }
 
-ModelScores evaluate_ensemble(std::span<const model::Model> members, const formats::Recording& recording,
-                              const signal::NormalizationStats& stats, std::size_t margin_samples,
-                              std::size_t mode_smoothing_samples) {
+LabelledPredictions predict_labelled(std::span<const model::Model> members, const formats::Recording& recording,
+                                     const signal::NormalizationStats& stats, std::size_t margin_samples,
+                                     std::size_t mode_smoothing_samples) {
   if (members.empty()) {
     throw std::invalid_argument("an ensemble needs at least one model");
   }
@@ -113,37 +112,61 @@ ModelScores evaluate_ensemble(std::span<const model::Model> members, const forma
       throw std::invalid_argument("the models of an ensemble must be of one kind with the same features");
     }
   }
-  const training::LabelledWindows labelled =
-      training::window_recording(recording, model.features, stats, margin_samples);
-  nn::MatrixX<float> outputs = predict_windows(model, labelled.windows);
+  LabelledPredictions result{training::window_recording(recording, model.features, stats, margin_samples), {}};
+  result.outputs = predict_windows(model, result.labelled.windows);
   for (const model::Model& member : members.subspan(1)) {
-    outputs += predict_windows(member, labelled.windows);
+    result.outputs += predict_windows(member, result.labelled.windows);
   }
   if (members.size() > 1) {
-    outputs /= static_cast<float>(members.size());
+    result.outputs /= static_cast<float>(members.size());
   }
+  if (model.kind == model::ModelKind::Classifier) {
+    const std::vector<std::size_t>& samples = result.labelled.windows.sample_indices;
+    smooth_consecutive_rows(result.outputs, mode_smoothing_samples,
+                            [&](std::size_t row) { return row > 0 && samples[row] == samples[row - 1] + 1; });
+  }
+  return result;
+}
+
+ModelScores score_mode_decisions(std::span<const ModeDecision> decisions, double sample_period_ms) {
+  ModelScores result;
+  ModeChangeTimer mode_changes(sample_period_ms);
+  for (const ModeDecision& d : decisions) {
+    if (formats::is_gait_mode(d.label)) {
+      (d.near_mode_change ? result.transitions : result.steady)
+          .add_mode(static_cast<std::size_t>(d.label), d.predicted);
+    }
+    mode_changes.step(d.follows_previous, d.label, d.predicted, result.transitions);
+  }
+  mode_changes.finish(result.transitions);
+  return result;
+}
+
+ModelScores evaluate_ensemble(std::span<const model::Model> members, const formats::Recording& recording,
+                              const signal::NormalizationStats& stats, std::size_t margin_samples,
+                              std::size_t mode_smoothing_samples) {
+  const LabelledPredictions predictions =
+      predict_labelled(members, recording, stats, margin_samples, mode_smoothing_samples);
+  const training::LabelledWindows& labelled = predictions.labelled;
+  const nn::MatrixX<float>& outputs = predictions.outputs;
   const std::vector<std::size_t>& samples = labelled.windows.sample_indices;
-  const auto follows_previous_row = [&](std::size_t row) { return row > 0 && samples[row] == samples[row - 1] + 1; };
-  const bool classifier = model.kind == model::ModelKind::Classifier;
-  if (classifier) {
-    smooth_consecutive_rows(outputs, mode_smoothing_samples, follows_previous_row);
+  if (members.front().kind == model::ModelKind::Classifier) {
+    std::vector<ModeDecision> decisions;
+    decisions.reserve(labelled.windows.rows());
+    for (std::size_t row = 0; row < labelled.windows.rows(); ++row) {
+      Eigen::Index predicted = 0;
+      outputs.col(static_cast<Eigen::Index>(row)).maxCoeff(&predicted);
+      decisions.push_back({labelled.mode[row], labelled.near_mode_change[row],
+                           row > 0 && samples[row] == samples[row - 1] + 1, static_cast<std::size_t>(predicted)});
+    }
+    return score_mode_decisions(decisions, 1000.0 / members.front().features.sample_rate_hz);
   }
 
   ModelScores result;
-  ModeChangeTimer mode_changes(1000.0 / model.features.sample_rate_hz);
   for (std::size_t row = 0; row < labelled.windows.rows(); ++row) {
     ScoreAccumulator& target = labelled.near_mode_change[row] ? result.transitions : result.steady;
     const auto c = static_cast<Eigen::Index>(row);
     const formats::ModeLabel mode = labelled.mode[row];
-    if (classifier) {
-      Eigen::Index predicted = 0;
-      outputs.col(c).maxCoeff(&predicted);
-      if (formats::is_gait_mode(mode)) {
-        target.add_mode(static_cast<std::size_t>(mode), static_cast<std::size_t>(predicted));
-      }
-      mode_changes.step(follows_previous_row(row), mode, static_cast<std::size_t>(predicted), result.transitions);
-      continue;
-    }
     if (!formats::is_gait_mode(mode) && mode != formats::ModeLabel::Unlabelled) {
       continue;
     }
@@ -154,7 +177,6 @@ ModelScores evaluate_ensemble(std::span<const model::Model> members, const forma
       target.add_slope(labelled.slope_deg[row], outputs(2, c));
     }
   }
-  mode_changes.finish(result.transitions);
   return result;
 }
 

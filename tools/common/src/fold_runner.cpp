@@ -6,6 +6,7 @@
 
 #include "gaitdds/core/model/model_file.hpp"
 #include "gaitdds/core/online/output_smoother.hpp"
+#include "gaitdds/offline/eval/mode_slope_fusion.hpp"
 #include "gaitdds/offline/formats/recording.hpp"
 #include "gaitdds/offline/training/dataset.hpp"
 #include "gaitdds/offline/training/train_model.hpp"
@@ -57,28 +58,58 @@ std::vector<formats::Recording> test_recordings(const eval::SubjectRecordings& s
   return recordings;
 }
 
-// The test recordings scored by the members' averaged outputs (one member:
-// the model as it is), normalised as the configuration trains (the level
-// walking under the same conditions: the calibration walk of a sensor
+// Each test recording's normalisation, as the configuration trains (the
+// level walking under the same conditions: the calibration walk of a sensor
 // mounted that way).
+std::vector<signal::NormalizationStats> test_normalization(const model::Model& model,
+                                                           const training::TrainConfig& config,
+                                                           const eval::SubjectRecordings& subject,
+                                                           const std::vector<formats::Recording>& recordings) {
+  const auto min_samples = static_cast<std::size_t>(config.min_level_walking_s * model.features.sample_rate_hz);
+  return training::set_normalization_of_files(recordings, subject.paths, model.features,
+                                              config.normalization_margin_samples, min_samples, config.normalization);
+}
+
+std::size_t smoothing_samples(double mode_smoothing_ms, const model::Model& model) {
+  return core::online::smoothing_window_samples(mode_smoothing_ms, model.features.sample_rate_hz);
+}
+
+// The test recordings scored by the members' averaged outputs (one member:
+// the model as it is).
 eval::ModelScores score_subject(std::span<const model::Model> members, const training::TrainConfig& config,
                                 const eval::SubjectRecordings& subject,
                                 const std::vector<formats::Recording>& recordings, std::size_t margin_samples,
                                 double mode_smoothing_ms) {
   const model::Model& m = members.front();
-  const auto min_samples = static_cast<std::size_t>(config.min_level_walking_s * m.features.sample_rate_hz);
-  const std::vector<signal::NormalizationStats> stats = training::set_normalization_of_files(
-      recordings, subject.paths, m.features, config.normalization_margin_samples, min_samples, config.normalization);
-  const std::size_t smoothing_samples =
-      core::online::smoothing_window_samples(mode_smoothing_ms, m.features.sample_rate_hz);
+  const std::vector<signal::NormalizationStats> stats = test_normalization(m, config, subject, recordings);
   eval::ModelScores total;
   for (std::size_t i = 0; i < recordings.size(); ++i) {
-    const eval::ModelScores s =
-        eval::evaluate_ensemble(members, recordings[i], stats[i], margin_samples, smoothing_samples);
+    const eval::ModelScores s = eval::evaluate_ensemble(members, recordings[i], stats[i], margin_samples,
+                                                        smoothing_samples(mode_smoothing_ms, m));
     total.steady.merge(s.steady);
     total.transitions.merge(s.transitions);
   }
   return total;
+}
+
+// What the classifier and the estimator both answered on the test recordings.
+std::vector<eval::ModeSlopeAnswer> answer_subject(const std::vector<model::Model>& classifiers,
+                                                  const training::TrainConfig& classifier_config,
+                                                  const std::vector<model::Model>& estimators,
+                                                  const training::TrainConfig& estimator_config,
+                                                  const eval::SubjectRecordings& subject,
+                                                  const std::vector<formats::Recording>& recordings,
+                                                  const FoldSettings& settings) {
+  const auto classifier_stats = test_normalization(classifiers.front(), classifier_config, subject, recordings);
+  const auto estimator_stats = test_normalization(estimators.front(), estimator_config, subject, recordings);
+  std::vector<eval::ModeSlopeAnswer> answers;
+  for (std::size_t i = 0; i < recordings.size(); ++i) {
+    const std::vector<eval::ModeSlopeAnswer> some = eval::answer_mode_and_slope(
+        classifiers, classifier_stats[i], estimators, estimator_stats[i], recordings[i], settings.margin_samples,
+        smoothing_samples(settings.mode_smoothing_ms, classifiers.front()));
+    answers.insert(answers.end(), some.begin(), some.end());
+  }
+  return answers;
 }
 
 }  // namespace
@@ -94,6 +125,8 @@ FoldResult run_fold(const FoldSettings& settings, const std::vector<eval::Subjec
   result.subject = subject.subject;
   std::filesystem::create_directories(settings.out_dir / ("fold-" + subject.subject));
   const std::vector<formats::Recording> tests = test_recordings(subject, settings.test_conditions);
+  std::array<std::vector<model::Model>, kRoles> members_of_role;
+  std::array<training::TrainConfig, kRoles> config_of_role;
   for (std::size_t r = 0; r < kRoles; ++r) {
     if (stop_requested) {
       result.interrupted = true;  // a role left out is not a score
@@ -129,6 +162,8 @@ FoldResult run_fold(const FoldSettings& settings, const std::vector<eval::Subjec
     }
     result.scores[r] =
         score_subject(members, config, subject, tests, settings.margin_samples, settings.mode_smoothing_ms);
+    members_of_role[r] = std::move(members);
+    config_of_role[r] = std::move(config);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     char line[200];
     std::snprintf(line, sizeof line, "fold %s: %s %s in %.0f s", subject.subject.c_str(), kRoleNames[r],
@@ -136,6 +171,11 @@ FoldResult run_fold(const FoldSettings& settings, const std::vector<eval::Subjec
                               : "kept from an earlier run",
                   seconds);
     progress(line);
+  }
+  if (settings.fuse_mode_with_slope && !result.interrupted) {
+    result.mode_slope_answers =
+        answer_subject(members_of_role[kClassifier], config_of_role[kClassifier], members_of_role[kEstimator],
+                       config_of_role[kEstimator], subject, tests, settings);
   }
   return result;
 }

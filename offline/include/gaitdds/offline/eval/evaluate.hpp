@@ -8,6 +8,7 @@
 #include "gaitdds/offline/eval/scores.hpp"
 #include "gaitdds/offline/formats/recording.hpp"
 #include "gaitdds/offline/realtime_names.hpp"
+#include "gaitdds/offline/training/dataset.hpp"
 
 namespace gaitdds::offline::eval {
 
@@ -31,6 +32,36 @@ struct RecordingPredictions {
 };
 [[nodiscard]] RecordingPredictions predict_recording(const model::Model& model, const formats::Recording& recording,
                                                      const signal::NormalizationStats& stats);
+
+// The members' outputs averaged per sample (one member: the model's own)
+// with the labels of each sample, for every sample whose window is ready; a
+// classifier's probabilities then averaged over `mode_smoothing_samples`
+// consecutive samples, as the classifier service's mode_smoothing_ms does (1:
+// as the network answers). Every member must be of one kind with the same
+// features; throws std::invalid_argument otherwise.
+struct LabelledPredictions {
+  training::LabelledWindows labelled;
+  nn::MatrixX<float> outputs;  // one column per row of `labelled`
+};
+[[nodiscard]] LabelledPredictions predict_labelled(std::span<const model::Model> members,
+                                                   const formats::Recording& recording,
+                                                   const signal::NormalizationStats& stats, std::size_t margin_samples,
+                                                   std::size_t mode_smoothing_samples);
+
+// One mode decision to score: the sample's label, whether it lies near a
+// labelled mode change, whether it directly follows the previous decision's
+// sample, and the mode decided (0 LW, 1 SA, 2 SD).
+struct ModeDecision {
+  formats::ModeLabel label;
+  bool near_mode_change;
+  bool follows_previous;
+  std::size_t predicted;
+};
+
+// Mode accuracy of a recording's decisions, in order, steady gait and
+// transitions apart; the transitions also time each labelled change of gait
+// mode (Scores::mode_change_delay_median_ms).
+[[nodiscard]] ModelScores score_mode_decisions(std::span<const ModeDecision> decisions, double sample_period_ms);
 
 // Runs `model` over the recording in batches, with the recording's own
 // normalisation `stats`, and scores every sample whose window is ready and

@@ -10,6 +10,7 @@
 
 #include "gaitdds/offline/eval/cross_validation.hpp"
 #include "gaitdds/offline/eval/evaluate.hpp"
+#include "gaitdds/offline/eval/mode_slope_fusion.hpp"
 #include "gaitdds/offline/eval/test_conditions.hpp"
 #include "gaitdds/offline/training/train_config.hpp"
 
@@ -30,6 +31,9 @@ struct FoldSettings {
   // Each network scored as the mean of this run's fold model and the same
   // fold's model in each of these earlier --out folders (an ensemble).
   std::vector<std::filesystem::path> ensemble_dirs;
+  // Also keep what the classifier and the estimator both answered on the
+  // left-out subject, to decide its modes with the slope too (needs both).
+  bool fuse_mode_with_slope = false;
 };
 
 // The model of a role for a fold, in a crossval --out folder.
@@ -42,6 +46,10 @@ struct FoldResult {
   std::array<offline::eval::ModelScores, kRoles> scores;
   std::array<std::vector<std::string>, kRoles> validation_subjects;
   std::array<std::size_t, kRoles> kept_epoch{};  // the epoch whose weights the model holds (0: role not trained)
+  std::vector<offline::eval::ModeSlopeAnswer> mode_slope_answers;  // with fuse_mode_with_slope
+  // The left-out subject's modes decided with the slope too, the slope's
+  // likelihood taken from the other folds' answers (filled after every fold).
+  std::optional<offline::eval::ModelScores> fused_mode_scores;
   bool interrupted = false;
 };
 
