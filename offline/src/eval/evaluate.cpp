@@ -21,6 +21,12 @@ nn::MatrixX<float> predict_windows(const model::Model& model, const signal::Wind
   return model::predict_batch(model, inputs);
 }
 
+// Whether a window row's sample directly follows the previous row's (no
+// window restart in between).
+bool follows_previous_row(const std::vector<std::size_t>& sample_indices, std::size_t row) {
+  return row > 0 && sample_indices[row] == sample_indices[row - 1] + 1;
+}
+
 // Each column replaced by the mean of the columns up to `window_samples`
 // back, as the classifier service averages them: the average starts afresh
 // where the rows stop being consecutive samples (a window restart).
@@ -123,7 +129,7 @@ LabelledPredictions predict_labelled(std::span<const model::Model> members, cons
   if (model.kind == model::ModelKind::Classifier) {
     const std::vector<std::size_t>& samples = result.labelled.windows.sample_indices;
     smooth_consecutive_rows(result.outputs, mode_smoothing_samples,
-                            [&](std::size_t row) { return row > 0 && samples[row] == samples[row - 1] + 1; });
+                            [&](std::size_t row) { return follows_previous_row(samples, row); });
   }
   return result;
 }
@@ -156,8 +162,8 @@ ModelScores evaluate_ensemble(std::span<const model::Model> members, const forma
     for (std::size_t row = 0; row < labelled.windows.rows(); ++row) {
       Eigen::Index predicted = 0;
       outputs.col(static_cast<Eigen::Index>(row)).maxCoeff(&predicted);
-      decisions.push_back({labelled.mode[row], labelled.near_mode_change[row],
-                           row > 0 && samples[row] == samples[row - 1] + 1, static_cast<std::size_t>(predicted)});
+      decisions.push_back({labelled.mode[row], labelled.near_mode_change[row], follows_previous_row(samples, row),
+                           static_cast<std::size_t>(predicted)});
     }
     return score_mode_decisions(decisions, 1000.0 / members.front().features.sample_rate_hz);
   }
