@@ -38,9 +38,12 @@ TEST(SlopeLikelihood, IsANormalisedHistogramWithNoImpossibleSlope) {
   EXPECT_DOUBLE_EQ(likelihood.log_likelihood(1, 20.0F), std::log(3.0 / (2.0 + kBins)));
   EXPECT_DOUBLE_EQ(likelihood.log_likelihood(1, -40.0F), std::log(1.0 / (2.0 + kBins)));
   EXPECT_DOUBLE_EQ(likelihood.log_likelihood(0, 0.0F), std::log(1.0 / kBins));
-  // Beyond the range and NaN land in bins, never outside the histogram.
+  // Beyond the range lands in the end bins; NaN is no evidence for any mode.
   EXPECT_DOUBLE_EQ(likelihood.log_likelihood(1, 500.0F), likelihood.log_likelihood(1, 60.0F));
-  EXPECT_TRUE(std::isfinite(likelihood.log_likelihood(1, std::nanf(""))));
+  EXPECT_DOUBLE_EQ(likelihood.log_likelihood(1, std::nanf("")), std::log(1.0 / kBins));
+  EXPECT_DOUBLE_EQ(likelihood.log_likelihood(0, std::nanf("")), likelihood.log_likelihood(1, std::nanf("")));
+  likelihood.add(ModeLabel::StairAscent, std::nanf(""));
+  EXPECT_EQ(likelihood.samples(1), 2U);
 
   double total = 0.0;
   for (int deg = -SlopeLikelihood::kRangeDeg; deg <= SlopeLikelihood::kRangeDeg; ++deg) {

@@ -41,15 +41,12 @@ std::vector<ModeSlopeAnswer> answer_mode_and_slope(std::span<const model::Model>
 }
 
 std::size_t SlopeLikelihood::bin(float slope_deg) {
-  const long rounded =
-      std::isfinite(slope_deg)
-          ? std::lround(std::clamp(slope_deg, -static_cast<float>(kRangeDeg), static_cast<float>(kRangeDeg)))
-          : 0L;
-  return static_cast<std::size_t>(rounded + kRangeDeg);
+  const float clamped = std::clamp(slope_deg, -static_cast<float>(kRangeDeg), static_cast<float>(kRangeDeg));
+  return static_cast<std::size_t>(std::lround(clamped) + kRangeDeg);
 }
 
 void SlopeLikelihood::add(formats::ModeLabel truth, float slope_deg) {
-  if (!formats::is_gait_mode(truth)) {
+  if (!formats::is_gait_mode(truth) || !std::isfinite(slope_deg)) {
     return;
   }
   const auto mode = static_cast<std::size_t>(truth);
@@ -67,6 +64,9 @@ void SlopeLikelihood::merge(const SlopeLikelihood& other) {
 }
 
 double SlopeLikelihood::log_likelihood(std::size_t mode, float slope_deg) const {
+  if (!std::isfinite(slope_deg)) {
+    return -std::log(static_cast<double>(kBins));  // the same for every mode: no evidence either way
+  }
   return std::log(static_cast<double>(counts_[mode][bin(slope_deg)] + 1) / static_cast<double>(totals_[mode] + kBins));
 }
 

@@ -37,12 +37,13 @@ struct ModeSlopeAnswer {
 // How the estimator's slope is distributed in each true gait mode: a
 // histogram with one bin per degree over ±kRangeDeg (steeper answers fall
 // in the end bins), each bin counted once more than observed so that no
-// slope is impossible in any mode.
+// slope is impossible in any mode. A slope that is not a number is no
+// evidence: it is not counted and is as likely in every mode.
 class SlopeLikelihood {
  public:
   static constexpr int kRangeDeg = 60;
 
-  void add(formats::ModeLabel truth, float slope_deg);  // anything but LW, SA, SD is ignored
+  void add(formats::ModeLabel truth, float slope_deg);  // anything but LW, SA, SD, or a NaN slope, is ignored
   void merge(const SlopeLikelihood& other);
   [[nodiscard]] double log_likelihood(std::size_t mode, float slope_deg) const;  // mode 0 LW, 1 SA, 2 SD
   [[nodiscard]] std::size_t samples(std::size_t mode) const { return totals_[mode]; }
