@@ -4,10 +4,10 @@
 # HuGaDB and the shipped models trained on these very labels answer for each
 # of them (the classifier's steady confusion row of the descents, the share
 # it takes for ascent, the estimator's slope sign), and the cross-validation
-# scored again without the two recordings all three contradict
-# (various_03_05, various_03_06; their models unchanged). Writes
+# scored again without the two recordings whose labels the models contradict
+# (various_03_05, various_03_06; the fold models unchanged). Writes
 # models/hugadb/contradicting-labels.txt. Run models/crossval-hugadb.sh
-# first. About 1 min on 2 cores.
+# first. About 20 s on 2 cores.
 # Usage: models/hugadb-contradicting-labels.sh [build-dir=build/release] [crossval-dir=build/hugadb-crossval]
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -12,8 +12,8 @@
 
 // The classifier's mode decided together with the estimator's slope
 // (docs/training.md#cross-validation): the two networks see the same
-// shank, and a slope of −25° argues for stair descent whatever the
-// classifier thinks. Bayes' rule combines them, with how the estimator's
+// shank, and a slope of −25° is evidence for stair descent whatever the
+// classifier answers. Bayes' rule combines them, with how the estimator's
 // slope is spread in each true mode measured on people it never trained on.
 namespace gaitdds::offline::eval {
 
