@@ -173,6 +173,41 @@ TEST(TopicTypes, ServiceStatusRoundTripsAndIsKeyedByServiceAndHost) {
       s, [](ServiceStatus& x) { x.state(SERVICE_RUNNING); }, [](ServiceStatus& x) { x.host_name("bridge-1"); });
 }
 
+// A full batch of the longest device ids fits the type's bound and one UDP
+// datagram (Fast DDS sends up to 64000 bytes unfragmented), and the batch
+// topics are keyless: the devices' instances are the samples inside.
+TEST(TopicTypes, AFullBatchRoundTripsInOneDatagramWithoutAKey) {
+  constexpr std::uint32_t kDatagramBytes = 64000;
+  ImuSampleBatch imu;
+  GaitPhaseEstimateBatch phase;
+  ModeEstimateBatch mode;
+  for (std::uint32_t k = 0; k < SAMPLE_BATCH_MAX_SAMPLES; ++k) {
+    ImuSample s = make_imu();
+    s.device_id(std::string(DEVICE_ID_MAX_LENGTH - 3, 'd') + std::to_string(100 + k % 900));
+    s.seq(k);
+    imu.samples().push_back(s);
+    GaitPhaseEstimate p;
+    p.device_id(s.device_id());
+    p.source_seq(k);
+    p.status(ESTIMATE_VALID);
+    phase.estimates().push_back(p);
+    ModeEstimate m;
+    m.device_id(s.device_id());
+    m.source_seq(k);
+    m.probabilities({0.2, 0.3, 0.5});
+    mode.estimates().push_back(m);
+  }
+  EXPECT_EQ((round_trip<ImuSampleBatchPubSubType>(imu)), imu);
+  EXPECT_EQ((round_trip<GaitPhaseEstimateBatchPubSubType>(phase)), phase);
+  EXPECT_EQ((round_trip<ModeEstimateBatchPubSubType>(mode)), mode);
+  EXPECT_LT(ImuSampleBatchPubSubType().getSerializedSizeProvider(&imu)(), kDatagramBytes);
+  EXPECT_LT(GaitPhaseEstimateBatchPubSubType().getSerializedSizeProvider(&phase)(), kDatagramBytes);
+  EXPECT_LT(ModeEstimateBatchPubSubType().getSerializedSizeProvider(&mode)(), kDatagramBytes);
+  EXPECT_FALSE(ImuSampleBatchPubSubType().m_isGetKeyDefined);
+  EXPECT_FALSE(GaitPhaseEstimateBatchPubSubType().m_isGetKeyDefined);
+  EXPECT_FALSE(ModeEstimateBatchPubSubType().m_isGetKeyDefined);
+}
+
 TEST(TopicTypes, EnumeratorsHaveTheDocumentedWireValues) {
   // Other DDS applications decode these as integers: they must never move.
   EXPECT_EQ(static_cast<int>(LEVEL_WALKING), 0);

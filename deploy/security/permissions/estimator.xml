@@ -15,12 +15,14 @@
           <topic>gait/calibration</topic>
           <topic>gait/status</topic>
           <topic>gait/imu_history_request</topic>
+          <topic>gait/phase_batch</topic>
         </topics></publish>
         <subscribe><topics>
           <topic>gait/imu</topic>
           <topic>gait/calibration</topic>
           <topic>gait/mode_label</topic>
           <topic>gait/imu_history</topic>
+          <topic>gait/imu_batch</topic>
         </topics></subscribe>
       </allow_rule>
       <default>DENY</default>

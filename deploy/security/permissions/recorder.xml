@@ -21,6 +21,9 @@
           <topic>gait/mode</topic>
           <topic>gait/calibration</topic>
           <topic>gait/status</topic>
+          <topic>gait/imu_batch</topic>
+          <topic>gait/phase_batch</topic>
+          <topic>gait/mode_batch</topic>
         </topics></subscribe>
       </allow_rule>
       <default>DENY</default>

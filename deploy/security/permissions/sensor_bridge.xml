@@ -16,11 +16,14 @@
           <topic>gait/mode_label</topic>
           <topic>gait/status</topic>
           <topic>gait/imu_history</topic>
+          <topic>gait/imu_batch</topic>
         </topics></publish>
         <subscribe><topics>
           <topic>gait/phase</topic>
           <topic>gait/mode</topic>
           <topic>gait/imu_history_request</topic>
+          <topic>gait/phase_batch</topic>
+          <topic>gait/mode_batch</topic>
         </topics></subscribe>
       </allow_rule>
       <default>DENY</default>

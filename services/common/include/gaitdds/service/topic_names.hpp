@@ -14,6 +14,10 @@ inline constexpr const char* kCalibration = "gait/calibration";
 inline constexpr const char* kStatus = "gait/status";
 inline constexpr const char* kImuHistoryRequest = "gait/imu_history_request";
 inline constexpr const char* kImuHistory = "gait/imu_history";
+// The batched forms, for a bridge that serves many devices (docs/topics.md#batches).
+inline constexpr const char* kImuBatch = "gait/imu_batch";
+inline constexpr const char* kPhaseBatch = "gait/phase_batch";
+inline constexpr const char* kModeBatch = "gait/mode_batch";
 }  // namespace topics
 
 namespace profiles {
@@ -34,6 +38,12 @@ inline constexpr const char* kHistoryRequestWriter = "history_request_writer";
 inline constexpr const char* kHistoryRequestReader = "history_request_reader";
 inline constexpr const char* kHistoryWriter = "history_writer";
 inline constexpr const char* kHistoryReader = "history_reader";
+inline constexpr const char* kImuBatchWriter = "imu_batch_writer";
+inline constexpr const char* kImuBatchReader = "imu_batch_reader";
+inline constexpr const char* kEstimateBatchWriter = "estimate_batch_writer";
+inline constexpr const char* kDownlinkBatchReader = "downlink_batch_reader";
+inline constexpr const char* kRecorderBatchReader = "recorder_batch_reader";
+inline constexpr const char* kLiveViewBatchReader = "live_view_batch_reader";
 }  // namespace profiles
 
 }  // namespace gaitdds::service
