@@ -172,7 +172,7 @@ target_link_libraries(check_recording PRIVATE gaitdds::service gaitdds::offline 
 gaitdds_set_warnings(check_recording)
 set(integration_tests streaming_equals_batch estimator_restart bridge_faults serial_reconnect udp_link
                       malformed_inputs online_calibration replay_record sample_rate security_identities
-                      real_data_models)
+                      real_data_models batch_topics)
 # The deployment tests (launcher, network namespaces, discovery server, other
 # vendors' DDS, attackers on the network, lossy and delaying networks, clock steps) run the same service code as those
 # above and add supervision, the network and its timing: the sanitizer build, whose services run 2-3x

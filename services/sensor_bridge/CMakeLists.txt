@@ -5,6 +5,7 @@ add_library(gaitdds_sensor_bridge
   src/downlink_gate.cpp
   src/estimate_writers.cpp
   src/imu_history_store.cpp
+  src/imu_publisher.cpp
   src/press_placement.cpp
   src/sensor_bridge.cpp
   src/uplink_checker.cpp)

@@ -1,5 +1,6 @@
 // An attacker on the gaitdds network, for the security tests: a Fast DDS
-// participant that reads gait/imu and answers each sample at once with a
+// participant that reads gait/imu (and gait/imu_batch, sample by sample) and
+// answers each sample at once, one by one, with a
 // forged, "valid" estimate (phase 50 %, slope +30°, stair ascent), and counts
 // what it could read. With --security-dir it uses one of the deployment's
 // identities (e.g. the read-only listener) instead of none.
@@ -102,6 +103,15 @@ class Forger {
                     {.on_sample = [this](const msg::ImuSample& s, const service::fdds::SampleInfo&) { on_imu(s); },
                      .on_deadline_missed = {},
                      .on_writer_change = {}}),
+        imu_batch_reader_(session_, topics::kImuBatch, profiles::kImuBatchReader,
+                          {.on_sample =
+                               [this](const msg::ImuSampleBatch& b, const service::fdds::SampleInfo&) {
+                                 for (const msg::ImuSample& s : b.samples()) {
+                                   on_imu(s);
+                                 }
+                               },
+                           .on_deadline_missed = {},
+                           .on_writer_change = {}}),
         phase_reader_(
             session_, topics::kPhase, profiles::kEstimateReader,
             {.on_sample =
@@ -191,6 +201,7 @@ class Forger {
   std::atomic<std::uint64_t> imu_read_{0};
   std::atomic<std::uint64_t> estimates_read_{0};
   service::TypedReader<msg::ImuSample, msg::ImuSamplePubSubType> imu_reader_;
+  service::TypedReader<msg::ImuSampleBatch, msg::ImuSampleBatchPubSubType> imu_batch_reader_;
   service::TypedReader<msg::GaitPhaseEstimate, msg::GaitPhaseEstimatePubSubType> phase_reader_;
 };
 

@@ -55,6 +55,15 @@ TEST_F(ServiceConfigTest, TheShippedConfigurationsLoad) {
   EXPECT_EQ(classifier.calibration_source_service, "estimator");
 }
 
+TEST_F(ServiceConfigTest, TheBridgeBatchesOnlyWhenAsked) {
+  const std::string serial = "link: {serial: {device: /dev/ttyACM0}}\n";
+  EXPECT_FALSE(sensor_bridge::load_bridge_config(write("one.yaml", serial + kDevices)).batch_topics);
+  EXPECT_TRUE(sensor_bridge::load_bridge_config(write("batches.yaml", serial + kDevices + "batch_topics: true\n"))
+                  .batch_topics);
+  expect_one_line_mentioning(bridge_error(*this, serial + kDevices + "batch_topics: sometimes\n"),
+                             "batch_topics: has the wrong type");
+}
+
 TEST_F(ServiceConfigTest, BridgeConfigurationErrorsNameFileAndField) {
   const std::string serial = "link: {serial: {device: /dev/ttyACM0}}\n";
   expect_one_line_mentioning(bridge_error(*this, kDevices), "link: missing");

@@ -43,17 +43,16 @@ InferenceEngine make_inference_engine(const InferenceServiceConfig& config, core
           std::move(calibration)};
 }
 
-StatusSnapshot inference_status(InferenceEngine& engine, std::uint64_t samples_in, const WriterCounters& estimates,
-                                std::uint64_t input_deadline_misses, LatencyWindow& latency,
-                                const EstimateVetting& vetting) {
+StatusSnapshot inference_status(InferenceEngine& engine, std::uint64_t samples_in, std::uint64_t estimates_written,
+                                std::uint64_t deadline_misses, LatencyWindow& latency, const EstimateVetting& vetting) {
   StatusSnapshot s;
   const LatencySummary summary = latency.take();
   const InferenceTotals totals = engine.totals();
   s.samples_in = samples_in;
-  s.samples_out = estimates.written;
+  s.samples_out = estimates_written;
   s.samples_rejected = totals.rejected_samples;
   s.sequence_gaps = totals.sequence_gaps;
-  s.deadline_misses = input_deadline_misses + estimates.deadline_misses;
+  s.deadline_misses = deadline_misses;
   s.latency_median_us = summary.median_us;
   s.latency_max_us = summary.max_us;
   const std::string& refused_calibration = engine.calibration().refused_file();

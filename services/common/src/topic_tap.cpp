@@ -2,6 +2,8 @@
 
 #include <gaitdds/msg/gaitddsPubSubTypes.h>
 
+#include <atomic>
+
 #include "gaitdds/service/cdr_codec.hpp"
 #include "gaitdds/service/host_clock.hpp"
 #include "gaitdds/service/topic_names.hpp"
@@ -40,6 +42,40 @@ class TopicReader {
   TypedReader<T, PubSubType> reader_;
 };
 
+// One batch topic into the sink: each of its samples on `channel`, as if it
+// had come alone on that channel's topic.
+template <typename Batch, typename BatchPubSubType, typename PubSubType>
+class BatchTopicReader {
+ public:
+  BatchTopicReader(DdsSession& session, const TapSink& sink, const TapDemand& demand, const char* topic,
+                   std::size_t channel, const std::string& profile)
+      : reader_(
+            session, topic, profile,
+            ReaderCallbacks<Batch>{[this, &sink, &demand, channel](const Batch& batch, const fdds::SampleInfo& info) {
+                                     const auto& samples = elements(batch);
+                                     received_ += samples.size();
+                                     if (demand && !demand(channel)) {
+                                       return;
+                                     }
+                                     for (const auto& sample : samples) {
+                                       sink(info, TappedSample{channel, monotonic_ns(), to_cdr<PubSubType>(sample)});
+                                     }
+                                   },
+                                   {},
+                                   {}}) {}
+
+  [[nodiscard]] std::uint64_t received() const { return received_; }
+  [[nodiscard]] std::uint64_t lost() const { return reader_.counters().samples_lost; }
+
+ private:
+  static const auto& elements(const msg::ImuSampleBatch& batch) { return batch.samples(); }
+  static const auto& elements(const msg::GaitPhaseEstimateBatch& batch) { return batch.estimates(); }
+  static const auto& elements(const msg::ModeEstimateBatch& batch) { return batch.estimates(); }
+
+  std::atomic<std::uint64_t> received_{0};
+  TypedReader<Batch, BatchPubSubType> reader_;
+};
+
 }  // namespace tap_detail
 
 using namespace tap_detail;
@@ -64,13 +100,16 @@ struct EveryTopicTap::Readers {
         phase(session, sink, demand, kPhase, profiles.stream),
         mode(session, sink, demand, kMode, profiles.stream),
         calibration(session, sink, demand, kCalibration, profiles.latched),
-        status(session, sink, demand, kStatus, profiles.latched) {}
+        status(session, sink, demand, kStatus, profiles.latched),
+        imu_batch(session, sink, demand, topics::kImuBatch, kImu, profiles.batch),
+        phase_batch(session, sink, demand, topics::kPhaseBatch, kPhase, profiles.batch),
+        mode_batch(session, sink, demand, topics::kModeBatch, kMode, profiles.batch) {}
 
-  // Sum of one counter over all seven readers.
+  // Sum of one counter over all ten readers.
   template <typename Counter>
   [[nodiscard]] std::uint64_t total(Counter counter) const {
     return counter(imu) + counter(contact) + counter(mode_label) + counter(phase) + counter(mode) +
-           counter(calibration) + counter(status);
+           counter(calibration) + counter(status) + counter(imu_batch) + counter(phase_batch) + counter(mode_batch);
   }
 
   TapSink sink;  // first: the readers call them until they are destroyed
@@ -82,6 +121,10 @@ struct EveryTopicTap::Readers {
   TopicReader<msg::ModeEstimate, msg::ModeEstimatePubSubType> mode;
   TopicReader<msg::Calibration, msg::CalibrationPubSubType> calibration;
   TopicReader<msg::ServiceStatus, msg::ServiceStatusPubSubType> status;
+  BatchTopicReader<msg::ImuSampleBatch, msg::ImuSampleBatchPubSubType, msg::ImuSamplePubSubType> imu_batch;
+  BatchTopicReader<msg::GaitPhaseEstimateBatch, msg::GaitPhaseEstimateBatchPubSubType, msg::GaitPhaseEstimatePubSubType>
+      phase_batch;
+  BatchTopicReader<msg::ModeEstimateBatch, msg::ModeEstimateBatchPubSubType, msg::ModeEstimatePubSubType> mode_batch;
 };
 
 EveryTopicTap::EveryTopicTap(DdsSession& session, const TapProfiles& profiles, TapSink sink, TapDemand demand)

@@ -32,7 +32,8 @@ LiveView::LiveView(const LiveViewConfig& config)
     spdlog::warn("the built-in page is incomplete (missing {}): run scripts/install-deps.sh; Foxglove still connects",
                  missing);
   }
-  const service::TapProfiles profiles{service::profiles::kLiveViewReader, service::profiles::kLatchedReader};
+  const service::TapProfiles profiles{service::profiles::kLiveViewReader, service::profiles::kLatchedReader,
+                                      service::profiles::kLiveViewBatchReader};
   tap_ = std::make_unique<service::EveryTopicTap>(
       session_, profiles,
       [this](const service::fdds::SampleInfo&, service::TappedSample sample) {

@@ -15,7 +15,8 @@ Recorder::Recorder(const RecorderConfig& config)
     : config_(config),
       session_(service::named_participant(config.common.dds, "recorder")),
       files_(config.files, recorded_topics(), msg::kIdlText) {
-  const service::TapProfiles profiles{service::profiles::kRecorderReader, service::profiles::kRecorderLatchedReader};
+  const service::TapProfiles profiles{service::profiles::kRecorderReader, service::profiles::kRecorderLatchedReader,
+                                      service::profiles::kRecorderBatchReader};
   subscriptions_ = std::make_unique<service::EveryTopicTap>(
       session_, profiles, [this](const service::fdds::SampleInfo& info, service::TappedSample sample) {
         files_.write(sample.channel, info.sample_identity.sequence_number().low,

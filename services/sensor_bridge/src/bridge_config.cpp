@@ -90,7 +90,7 @@ const DeviceConfig* BridgeConfig::device_by_id(const std::string& id) const {
 BridgeConfig load_bridge_config(const std::filesystem::path& path) {
   const auto root = YamlConfigReader::load_file(path);
   std::set<std::string> known = service::common_config_fields();
-  known.insert({"link", "devices", "downlink", "estimate_checks", "imu_history_s"});
+  known.insert({"link", "devices", "downlink", "estimate_checks", "imu_history_s", "batch_topics"});
   root.reject_unknown(known);
 
   BridgeConfig config;
@@ -164,6 +164,7 @@ BridgeConfig load_bridge_config(const std::filesystem::path& path) {
   if (config.imu_history_samples() > msg::IMU_HISTORY_MAX_SAMPLES) {
     root.fail("imu_history_s", "more than the 4000 samples gait/imu_history carries at downlink.sample_rate_hz");
   }
+  root.optional("batch_topics", config.batch_topics);
   return config;
 }
 

@@ -36,23 +36,24 @@ std::optional<std::string> lifespan_problem(const char* profile, const eprosima:
   return std::nullopt;
 }
 
-// Start-up check of the estimate profiles' lifespans against max_age.
+// Start-up check of one estimate writer profile's and downlink reader
+// profile's lifespans against max_age.
 void check_estimate_lifespans(service::DdsSession& session, const std::string& profiles_file,
+                              const char* writer_profile, const char* reader_profile,
                               std::chrono::milliseconds max_age) {
   service::fdds::DataWriterQos writer;
   service::fdds::DataReaderQos reader;
-  if (session.publisher().get_datawriter_qos_from_profile(profiles::kEstimateWriter, writer) !=
+  if (session.publisher().get_datawriter_qos_from_profile(writer_profile, writer) !=
           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK ||
-      session.subscriber().get_datareader_qos_from_profile(profiles::kDownlinkReader, reader) !=
+      session.subscriber().get_datareader_qos_from_profile(reader_profile, reader) !=
           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-    throw service::StartupError(profiles_file + ": no " + profiles::kEstimateWriter + " or " +
-                                profiles::kDownlinkReader + " profile");
+    throw service::StartupError(profiles_file + ": no " + writer_profile + " or " + reader_profile + " profile");
   }
-  if (const auto problem = lifespan_problem(profiles::kEstimateWriter, writer.lifespan().duration, max_age)) {
+  if (const auto problem = lifespan_problem(writer_profile, writer.lifespan().duration, max_age)) {
     throw service::StartupError(profiles_file + ": " + *problem);
   }
   if (reader.lifespan().duration != eprosima::fastrtps::c_TimeInfinite) {
-    throw service::StartupError(profiles_file + ": " + profiles::kDownlinkReader +
+    throw service::StartupError(profiles_file + ": " + reader_profile +
                                 " lifespan: must be infinite (a reader's lifespan compares the companion's wall "
                                 "clock with the bridge's; downlink.max_age_ms judges age on the bridge's own)");
   }
@@ -85,7 +86,13 @@ SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLi
       encoder_(mcu_link::FrameEncoder::starting_now(config_.link_key)),
       devices_(make_devices(config_)),
       session_(service::named_participant(config_.common.dds, "sensor_bridge")),
-      imu_writer_(session_, topics::kImu, profiles::kImuWriter),
+      imu_(session_, config_.batch_topics,
+           [this](const msg::ImuSample& sample) {
+             ++counters_.imu_published;
+             if (history_) {
+               history_->keep(sample);
+             }
+           }),
       contact_writer_(session_, topics::kContact, profiles::kLabelWriter),
       label_writer_(session_, topics::kModeLabel, profiles::kLabelWriter),
       phase_reader_(
@@ -101,8 +108,13 @@ SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLi
       status_(
           session_, "sensor_bridge", "", [this] { return snapshot(); }, config_.common.status_period) {
   const std::string& profiles_file = config_.common.dds.profiles_file;
-  check_estimate_lifespans(session_, profiles_file.empty() ? "FASTRTPS_DEFAULT_PROFILES_FILE" : profiles_file,
+  const std::string profiles_source = profiles_file.empty() ? "FASTRTPS_DEFAULT_PROFILES_FILE" : profiles_file;
+  check_estimate_lifespans(session_, profiles_source, profiles::kEstimateWriter, profiles::kDownlinkReader,
                            config_.downlink.max_age);
+  if (config_.batch_topics) {
+    check_estimate_lifespans(session_, profiles_source, profiles::kEstimateBatchWriter, profiles::kDownlinkBatchReader,
+                             config_.downlink.max_age);
+  }
   if (config_.imu_history_samples() > 0) {
     std::vector<std::string> ids;
     for (const DeviceConfig& d : config_.devices) {
@@ -117,6 +129,30 @@ SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLi
                                 const service::fdds::SampleInfo&) { on_history_request(r); },
             .on_deadline_missed = {},
             .on_writer_change = {}});
+  }
+  if (config_.batch_topics) {
+    phase_batch_reader_ = std::make_unique<PhaseBatchReader>(
+        session_, topics::kPhaseBatch, profiles::kDownlinkBatchReader,
+        service::ReaderCallbacks<msg::GaitPhaseEstimateBatch>{
+            .on_sample =
+                [this](const msg::GaitPhaseEstimateBatch& b, const service::fdds::SampleInfo& i) {
+                  for (const msg::GaitPhaseEstimate& e : b.estimates()) {
+                    on_phase(e, i);
+                  }
+                },
+            .on_deadline_missed = {},
+            .on_writer_change = [this](const service::WriterChange& c) { on_writer_change(EstimateTopic::Phase, c); }});
+    mode_batch_reader_ = std::make_unique<ModeBatchReader>(
+        session_, topics::kModeBatch, profiles::kDownlinkBatchReader,
+        service::ReaderCallbacks<msg::ModeEstimateBatch>{
+            .on_sample =
+                [this](const msg::ModeEstimateBatch& b, const service::fdds::SampleInfo& i) {
+                  for (const msg::ModeEstimate& e : b.estimates()) {
+                    on_mode(e, i);
+                  }
+                },
+            .on_deadline_missed = {},
+            .on_writer_change = [this](const service::WriterChange& c) { on_writer_change(EstimateTopic::Mode, c); }});
   }
   watchdog_ = std::thread([this] { watchdog_loop(); });
 }
@@ -146,6 +182,10 @@ void SensorBridge::run(service::ShutdownSignal& stop) {
   spdlog::info("link: {}, {}", link_->describe(),
                config_.link_key ? "frames authenticated (protocol version 2, link.auth_key_file)"
                                 : "frames not authenticated (protocol version 1)");
+  if (imu_.batching()) {
+    spdlog::info("gait/imu in batches (batch_topics): {} out, answers on {} and {}", topics::kImuBatch,
+                 topics::kPhaseBatch, topics::kModeBatch);
+  }
   if (config_.udp && !config_.link_key) {
     spdlog::warn(
         "link.auth_key_file is not set: whoever can send to {} can send samples for the MCU, if it knows its "
@@ -158,35 +198,43 @@ void SensorBridge::run(service::ShutdownSignal& stop) {
         "docs/security.md)");
   }
   std::array<std::uint8_t, 4096> buffer{};
-  bool was_up = false;
-  std::uint64_t rejected_before = 0;
-  std::uint64_t foreign_before = 0;
   while (!stop.requested()) {
-    const mcu_link::ReadResult result = link_->read(buffer, std::chrono::milliseconds(100));
-    if (result.link_up != was_up) {
-      was_up = result.link_up;
-      if (was_up) {
-        spdlog::info("link up: {} (reconnects so far: {})", link_->describe(), link_->reconnects());
-      } else {
-        std::lock_guard lock(mutex_);
-        warnings_.warn_now("link down: " + link_->describe() + "; reconnecting");
-      }
+    if (read_link(buffer, std::chrono::milliseconds(100)) == 0 || !imu_.batching()) {
+      continue;
     }
-    if (link_->foreign_datagrams() != foreign_before) {
-      foreign_before = link_->foreign_datagrams();
-      std::lock_guard lock(mutex_);
-      warnings_.warn(foreign_log_, "datagram from " + link_->last_foreign_sender() +
-                                       ", which is not the MCU (link.udp.mcu): dropped (" +
-                                       std::to_string(foreign_before) + " so far)");
+    // What the link already holds joins the batch before it leaves.
+    while (imu_.has_pending() && read_link(buffer, std::chrono::milliseconds(0)) > 0) {
     }
-    decoder_.feed(std::span<const std::uint8_t>(buffer.data(), result.bytes));
-    if (decoder_.counters().rejected_frames() != rejected_before) {
-      rejected_before = decoder_.counters().rejected_frames();
+    imu_.flush();
+  }
+}
+
+std::size_t SensorBridge::read_link(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout) {
+  const mcu_link::ReadResult result = link_->read(buffer, timeout);
+  if (result.link_up != link_was_up_) {
+    link_was_up_ = result.link_up;
+    if (link_was_up_) {
+      spdlog::info("link up: {} (reconnects so far: {})", link_->describe(), link_->reconnects());
+    } else {
       std::lock_guard lock(mutex_);
-      warnings_.warn(decode_log_, std::string("bad frame from the MCU: ") + decoder_.last_error() + " (" +
-                                      std::to_string(rejected_before) + " rejected so far)");
+      warnings_.warn_now("link down: " + link_->describe() + "; reconnecting");
     }
   }
+  if (link_->foreign_datagrams() != foreign_before_) {
+    foreign_before_ = link_->foreign_datagrams();
+    std::lock_guard lock(mutex_);
+    warnings_.warn(foreign_log_, "datagram from " + link_->last_foreign_sender() +
+                                     ", which is not the MCU (link.udp.mcu): dropped (" +
+                                     std::to_string(foreign_before_) + " so far)");
+  }
+  decoder_.feed(std::span<const std::uint8_t>(buffer.data(), result.bytes));
+  if (decoder_.counters().rejected_frames() != rejected_before_) {
+    rejected_before_ = decoder_.counters().rejected_frames();
+    std::lock_guard lock(mutex_);
+    warnings_.warn(decode_log_, std::string("bad frame from the MCU: ") + decoder_.last_error() + " (" +
+                                    std::to_string(rejected_before_) + " rejected so far)");
+  }
+  return result.bytes;
 }
 
 void SensorBridge::on_message(const mcu_link::Message& message) {
@@ -292,12 +340,7 @@ void SensorBridge::handle(const mcu_link::ImuSampleMessage& m) {
     sample.flags(checked->flags);
   }
   sample.host_time_ns(realtime_ns());
-  if (imu_writer_.write(sample)) {
-    ++counters_.imu_published;
-    if (history_) {
-      history_->keep(sample);
-    }
-  }
+  imu_.publish(sample);
 }
 
 void SensorBridge::on_history_request(const msg::ImuHistoryRequest& request) {
@@ -543,6 +586,10 @@ service::StatusSnapshot SensorBridge::snapshot() {
                        mode_writers_.intruder_samples() + link_->foreign_datagrams();
   s.sequence_gaps = counters_.sequence_gaps;
   s.deadline_misses = phase_reader_.counters().deadline_misses + mode_reader_.counters().deadline_misses;
+  if (phase_batch_reader_) {
+    s.deadline_misses +=
+        phase_batch_reader_->counters().deadline_misses + mode_batch_reader_->counters().deadline_misses;
+  }
   const service::LatencySummary round_trip = round_trip_.take();
   s.latency_median_us = round_trip.median_us;
   s.latency_max_us = round_trip.max_us;

@@ -16,8 +16,11 @@ namespace gaitdds::classifier {
 struct ModeOutput {
   using Message = msg::ModeEstimate;
   using PubSubType = msg::ModeEstimatePubSubType;
+  using BatchMessage = msg::ModeEstimateBatch;
+  using BatchPubSubType = msg::ModeEstimateBatchPubSubType;
   static constexpr const char* kServiceName = "classifier";
   static constexpr const char* kTopic = service::topics::kMode;
+  static constexpr const char* kBatchTopic = service::topics::kModeBatch;
   static constexpr core::model::ModelKind kModelKind = core::model::ModelKind::Classifier;
 
   static void fill(Message& message, std::span<const float> outputs);

@@ -40,7 +40,7 @@ inline constexpr std::int64_t kHistoryRequestRetryNs = 200'000'000;
 [[nodiscard]] InferenceEngine make_inference_engine(const InferenceServiceConfig& config, core::model::Model model);
 // gait/status of the estimator or the classifier; takes the latest warning.
 [[nodiscard]] StatusSnapshot inference_status(InferenceEngine& engine, std::uint64_t samples_in,
-                                              const WriterCounters& estimates, std::uint64_t input_deadline_misses,
+                                              std::uint64_t estimates_written, std::uint64_t deadline_misses,
                                               LatencyWindow& latency, const EstimateVetting& vetting);
 // Why a gait/calibration from a participant other than the source service was refused.
 [[nodiscard]] std::string refused_calibration_warning(const std::string& device_id,
@@ -74,7 +74,8 @@ void unregister_device(Writer& writer, const std::string& device_id) {
 // message is checked (PhaseOutput, ModeOutput); the status is decided last,
 // from the engine's readiness and those checks (EstimateVetting).
 // Everything runs on the gait/imu reader's listener thread, so an estimate is
-// published in the same call that received its sample.
+// published in the same call that received its sample. A sample that came in
+// a gait/imu_batch is answered in a batch on the batch topic.
 template <typename Output>
 class InferenceService {
  public:
@@ -86,6 +87,7 @@ class InferenceService {
         calibration_source_(config.calibration_source_service),
         session_(named_participant(config.common.dds, Output::kServiceName)),
         estimate_writer_(session_, Output::kTopic, profiles::kEstimateWriter),
+        estimate_batch_writer_(session_, Output::kBatchTopic, profiles::kEstimateBatchWriter),
         calibration_writer_(
             engine_.calibration().publishes()
                 ? std::make_unique<CalibrationWriter>(session_, topics::kCalibration, profiles::kLatchedWriter)
@@ -99,6 +101,11 @@ class InferenceService {
                     {.on_sample = [this](const msg::ImuSample& s, const fdds::SampleInfo&) { on_imu(s); },
                      .on_deadline_missed = [this](const fdds::InstanceHandle_t&) { ++input_deadline_misses_; },
                      .on_writer_change = {}}),
+        imu_batch_reader_(
+            session_, topics::kImuBatch, profiles::kImuBatchReader,
+            {.on_sample = [this](const msg::ImuSampleBatch& b, const fdds::SampleInfo&) { on_imu_batch(b); },
+             .on_deadline_missed = [this](const fdds::InstanceHandle_t&) { ++input_deadline_misses_; },
+             .on_writer_change = {}}),
         calibration_reader_(
             session_, topics::kCalibration, profiles::kLatchedReader,
             {.on_sample = [this](const msg::Calibration& c, const fdds::SampleInfo& info) { on_calibration(c, info); },
@@ -143,44 +150,101 @@ class InferenceService {
 
   StatusSnapshot snapshot() {
     std::lock_guard lock(mutex_);
-    StatusSnapshot status =
-        inference_status(engine_, samples_in_, estimate_writer_.counters(), input_deadline_misses_, latency_, vetting_);
+    StatusSnapshot status = inference_status(engine_, samples_in_, estimates_written_,
+                                             input_deadline_misses_ + estimate_writer_.counters().deadline_misses +
+                                                 estimate_batch_writer_.counters().deadline_misses,
+                                             latency_, vetting_);
     status.samples_rejected += calibrations_refused_;
     return status;
   }
 
  private:
+  // gait/imu: one answer on gait/phase or gait/mode.
   void on_imu(const msg::ImuSample& sample) {
     const std::int64_t received_ns = monotonic_ns();
+    std::lock_guard lock(mutex_);
+    Estimate estimate;
+    const std::optional<InferenceStep> step = answer(sample, received_ns, estimate);
+    if (!step) {
+      return;
+    }
+    if (estimate_writer_.write(estimate)) {
+      ++estimates_written_;
+    } else {
+      warn_refused_write(sample.device_id().to_string(),
+                         "the answer to sample " + std::to_string(sample.seq()) + " could not be written");
+    }
+    latency_.add(static_cast<double>(monotonic_ns() - received_ns) / 1000.0);
+    follow_up(*step, sample, received_ns);
+  }
+
+  // gait/imu_batch: the answers to all its samples in one batch, written
+  // once every sample of it has been answered.
+  void on_imu_batch(const msg::ImuSampleBatch& batch) {
+    const std::int64_t received_ns = monotonic_ns();
+    std::lock_guard lock(mutex_);
+    typename Output::BatchMessage answers;
+    answers.estimates().reserve(batch.samples().size());
+    std::vector<std::pair<const msg::ImuSample*, InferenceStep>> steps;
+    steps.reserve(batch.samples().size());
+    for (const msg::ImuSample& sample : batch.samples()) {
+      Estimate estimate;
+      if (std::optional<InferenceStep> step = answer(sample, received_ns, estimate)) {
+        answers.estimates().push_back(std::move(estimate));
+        steps.emplace_back(&sample, std::move(*step));
+      }
+    }
+    if (steps.empty()) {
+      return;
+    }
+    if (estimate_batch_writer_.write(answers)) {
+      estimates_written_ += answers.estimates().size();
+    } else {
+      warn_refused_write(steps.front().first->device_id().to_string(),
+                         "a batch of " + std::to_string(steps.size()) + " answers could not be written");
+    }
+    const double latency_us = static_cast<double>(monotonic_ns() - received_ns) / 1000.0;
+    for (const auto& [sample, step] : steps) {
+      latency_.add(latency_us);
+      follow_up(step, *sample, received_ns);
+    }
+  }
+
+  // Under mutex_: the engine's step for `sample` and, for a device it
+  // serves, `estimate` filled, judged and stamped; std::nullopt otherwise.
+  std::optional<InferenceStep> answer(const msg::ImuSample& sample, std::int64_t received_ns, Estimate& estimate) {
     ++samples_in_;
     InferenceInput input = to_inference_input(sample);
     input.wall_time_ns = realtime_ns();
     input.monotonic_ns = received_ns;
-    std::lock_guard lock(mutex_);
-    const InferenceStep step = engine_.step(input);
+    InferenceStep step = engine_.step(input);
     if (!step.known_device) {
-      return;
+      return std::nullopt;
     }
-    Estimate estimate;
     stamp_source(estimate, sample);
     const EstimateVerdict verdict = fill_and_judge<Output>(estimate, step, vetting_);
     if (verdict.failed_checks != 0) {
       warn_implausible(engine_, implausible_log_, input.device_id, sample.seq(), verdict.failed_checks);
     }
     estimate.publish_host_time_ns(realtime_ns());
-    if (!estimate_writer_.write(estimate)) {
-      engine_.warnings().warn(write_log_, input.device_id + ": the answer to sample " + std::to_string(sample.seq()) +
-                                              " could not be written (Fast DDS refused it; " +
-                                              std::to_string(estimate_writer_.counters().write_failures.load()) +
-                                              " so far)");
-    }
-    latency_.add(static_cast<double>(monotonic_ns() - received_ns) / 1000.0);
+    return step;
+  }
+
+  // Under mutex_: what an answered sample asks of the other topics.
+  void follow_up(const InferenceStep& step, const msg::ImuSample& sample, std::int64_t received_ns) {
+    const std::string device_id = sample.device_id().to_string();
     if (step.calibration_to_publish && calibration_writer_) {
-      calibration_writer_->write(to_message(input.device_id, *step.calibration_to_publish));
+      calibration_writer_->write(to_message(device_id, *step.calibration_to_publish));
     }
-    if (step.wants_history && history_requests_.due(input.device_id, received_ns)) {
+    if (step.wants_history && history_requests_.due(device_id, received_ns)) {
       history_request_writer_.write(history_request(sample, Output::kServiceName));
     }
+  }
+
+  void warn_refused_write(const std::string& device_id, const std::string& what) {
+    ++estimate_write_failures_;
+    engine_.warnings().warn(write_log_, device_id + ": " + what + " (Fast DDS refused it; " +
+                                            std::to_string(estimate_write_failures_) + " so far)");
   }
 
   // Devices silent for idle_release_s: their state goes, and so do their
@@ -246,6 +310,8 @@ class InferenceService {
   RateLimitedLog write_log_;
   std::atomic<std::uint64_t> samples_in_{0};
   std::atomic<std::uint64_t> input_deadline_misses_{0};
+  std::uint64_t estimates_written_ = 0;  // one by one and in batches
+  std::uint64_t estimate_write_failures_ = 0;
   LatencyWindow latency_;
   std::string calibration_source_;          // the service whose gait/calibration is followed
   std::uint64_t calibrations_refused_ = 0;  // from anyone else
@@ -253,6 +319,7 @@ class InferenceService {
 
   DdsSession session_;
   TypedWriter<Estimate, typename Output::PubSubType> estimate_writer_;
+  TypedWriter<typename Output::BatchMessage, typename Output::BatchPubSubType> estimate_batch_writer_;
   // Only a service that publishes calibrations has a writer: the classifier's
   // DDS Security permissions do not allow one.
   using CalibrationWriter = TypedWriter<msg::Calibration, msg::CalibrationPubSubType>;
@@ -261,6 +328,7 @@ class InferenceService {
   TypedWriter<msg::ImuHistoryRequest, msg::ImuHistoryRequestPubSubType> history_request_writer_;
   TypedReader<msg::ImuHistory, msg::ImuHistoryPubSubType> history_reader_;
   TypedReader<msg::ImuSample, msg::ImuSamplePubSubType> imu_reader_;
+  TypedReader<msg::ImuSampleBatch, msg::ImuSampleBatchPubSubType> imu_batch_reader_;
   TypedReader<msg::Calibration, msg::CalibrationPubSubType> calibration_reader_;
   TypedReader<msg::ModeLabel, msg::ModeLabelPubSubType> mode_label_reader_;
   StatusReporter status_;

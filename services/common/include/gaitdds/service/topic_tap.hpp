@@ -24,10 +24,12 @@ struct TopicType {
 [[nodiscard]] std::vector<TopicType> every_topic();
 
 // Which QoS profiles a tap reads with: one for the streams (imu, contact,
-// mode labels, estimates), one for the latched topics (calibration, status).
+// mode labels, estimates), one for the latched topics (calibration, status),
+// one for the batch topics (gait/imu_batch, gait/phase_batch, gait/mode_batch).
 struct TapProfiles {
   std::string stream;
   std::string latched;
+  std::string batch;
 };
 
 // One sample of any topic, re-serialised to the CDR bytes it travelled as
@@ -44,7 +46,10 @@ using TapSink = std::function<void(const fdds::SampleInfo& info, TappedSample sa
 using TapDemand = std::function<bool(std::size_t channel)>;
 
 // Readers on every gaitdds topic that hand each sample to one sink: what the
-// recorder writes to files and the live view serves to its clients.
+// recorder writes to files and the live view serves to its clients. A
+// batch's samples reach the sink one by one on their own topic's channel
+// (gait/imu_batch as gait/imu, …), so that recordings and clients see the
+// same topics whether the bridge batches or not.
 class EveryTopicTap {
  public:
   // Without a demand function every sample goes to the sink.
@@ -53,8 +58,8 @@ class EveryTopicTap {
   EveryTopicTap(const EveryTopicTap&) = delete;
   EveryTopicTap& operator=(const EveryTopicTap&) = delete;
 
-  [[nodiscard]] std::uint64_t received() const;  // samples, all topics together
-  [[nodiscard]] std::uint64_t lost() const;      // samples DDS reported lost, all topics together
+  [[nodiscard]] std::uint64_t received() const;  // samples, all topics together, those in batches too
+  [[nodiscard]] std::uint64_t lost() const;      // samples (or whole batches) DDS reported lost, all topics together
 
  private:
   struct Readers;

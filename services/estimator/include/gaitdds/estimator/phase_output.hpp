@@ -16,8 +16,11 @@ namespace gaitdds::estimator {
 struct PhaseOutput {
   using Message = msg::GaitPhaseEstimate;
   using PubSubType = msg::GaitPhaseEstimatePubSubType;
+  using BatchMessage = msg::GaitPhaseEstimateBatch;
+  using BatchPubSubType = msg::GaitPhaseEstimateBatchPubSubType;
   static constexpr const char* kServiceName = "estimator";
   static constexpr const char* kTopic = service::topics::kPhase;
+  static constexpr const char* kBatchTopic = service::topics::kPhaseBatch;
   static constexpr core::model::ModelKind kModelKind = core::model::ModelKind::Estimator;
 
   static void fill(Message& message, std::span<const float> outputs);

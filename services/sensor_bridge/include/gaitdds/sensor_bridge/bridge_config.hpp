@@ -70,6 +70,9 @@ struct BridgeConfig {
   core::online::EstimateBounds estimate_bounds;  // the gate's own check of every estimate marked valid
   // How much of each device's gait/imu is kept for gait/imu_history (0: none).
   double imu_history_s = kDefaultImuHistoryS;
+  // gait/imu_batch instead of gait/imu, answered on gait/phase_batch and
+  // gait/mode_batch: for a bridge that serves many devices (docs/topics.md#batches).
+  bool batch_topics = false;
 
   // imu_history_s in samples at the models' rate.
   [[nodiscard]] std::size_t imu_history_samples() const;

@@ -16,6 +16,7 @@
 #include "gaitdds/sensor_bridge/downlink_gate.hpp"
 #include "gaitdds/sensor_bridge/estimate_writers.hpp"
 #include "gaitdds/sensor_bridge/imu_history_store.hpp"
+#include "gaitdds/sensor_bridge/imu_publisher.hpp"
 #include "gaitdds/sensor_bridge/press_placement.hpp"
 #include "gaitdds/sensor_bridge/uplink_checker.hpp"
 #include "gaitdds/service/latency_window.hpp"
@@ -71,6 +72,8 @@ class SensorBridge {
 
   static std::map<std::uint8_t, Device> make_devices(const BridgeConfig& config);
   void on_message(const mcu_link::Message& message);
+  // One read of the link, fed to the decoder; the bytes it read.
+  std::size_t read_link(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout);
   void handle(const mcu_link::ImuSampleMessage& m);
   void handle(const mcu_link::FootForceMessage& m);
   void handle(const mcu_link::ModeButtonMessage& m);
@@ -103,6 +106,10 @@ class SensorBridge {
   BridgeConfig config_;
   std::unique_ptr<mcu_link::ByteLink> link_;
   mcu_link::FrameDecoder decoder_;
+  // What read_link last saw of the link, to report changes once.
+  bool link_was_up_ = false;
+  std::uint64_t foreign_before_ = 0;
+  std::uint64_t rejected_before_ = 0;
   std::mutex downlink_mutex_;  // encoder_ and writing to link_
   mcu_link::FrameEncoder encoder_;
   BridgeCounters counters_;
@@ -117,11 +124,16 @@ class SensorBridge {
       foreign_log_, history_log_;
 
   service::DdsSession session_;
-  service::TypedWriter<msg::ImuSample, msg::ImuSamplePubSubType> imu_writer_;
+  ImuPublisher imu_;
   service::TypedWriter<msg::ContactSample, msg::ContactSamplePubSubType> contact_writer_;
   service::TypedWriter<msg::ModeLabel, msg::ModeLabelPubSubType> label_writer_;
   service::TypedReader<msg::GaitPhaseEstimate, msg::GaitPhaseEstimatePubSubType> phase_reader_;
   service::TypedReader<msg::ModeEstimate, msg::ModeEstimatePubSubType> mode_reader_;
+  // With batch_topics only: the answers to gait/imu_batch.
+  using PhaseBatchReader = service::TypedReader<msg::GaitPhaseEstimateBatch, msg::GaitPhaseEstimateBatchPubSubType>;
+  using ModeBatchReader = service::TypedReader<msg::ModeEstimateBatch, msg::ModeEstimateBatchPubSubType>;
+  std::unique_ptr<PhaseBatchReader> phase_batch_reader_;
+  std::unique_ptr<ModeBatchReader> mode_batch_reader_;
   // Without a history (imu_history_s: 0) neither exists: requests go unanswered.
   std::unique_ptr<ImuHistoryStore> history_;
   using HistoryWriter = service::TypedWriter<msg::ImuHistory, msg::ImuHistoryPubSubType>;
