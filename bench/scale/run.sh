@@ -3,7 +3,7 @@
 # 200 Hz each (docs/reliability.md, "Many devices"):
 #
 #   bench/scale/run.sh [--build-dir DIR] [--devices "1 8 16 32 64 128"] [--seconds S]
-#                      [--realtime-priority P] [--work DIR]
+#                      [--realtime-priority P] [--batch-topics] [--work DIR]
 #
 # Per N: gait-mcu-sim --devices N streams the same walk for device indexes
 # 0..N-1 over UDP to a bridge configured with those N devices; after the
@@ -12,12 +12,15 @@
 # the age_us of the downlink frames of device 0, which the simulated MCU logs),
 # device 0's valid answers per sample sent (200 Hz), each service's CPU (share of
 # one core over the window) and resident memory at the end. One table row per N.
+# --batch-topics: the bridge publishes gait/imu_batch (batch_topics: true), and
+# the estimator and the classifier answer in batches (docs/topics.md#batches).
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD_DIR=$SOURCE_DIR/build/release
 DEVICE_COUNTS="1 8 16 32 64 128"
 SECONDS_TO_RUN=20
 REALTIME=()
+BATCH_TOPICS=false
 WORK=${TMPDIR:-/tmp}/gaitdds-scale
 while [[ $# -gt 0 ]]; do
   case $1 in
@@ -25,8 +28,9 @@ while [[ $# -gt 0 ]]; do
     --devices) DEVICE_COUNTS=$2; shift 2 ;;
     --seconds) SECONDS_TO_RUN=$2; shift 2 ;;
     --realtime-priority) REALTIME=(chrt -f "$2"); shift 2 ;;
+    --batch-topics) BATCH_TOPICS=true; shift ;;
     --work) WORK=$2; shift 2 ;;
-    *) echo "usage: $0 [--build-dir DIR] [--devices \"1 8 ...\"] [--seconds S] [--realtime-priority P] [--work DIR]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--build-dir DIR] [--devices \"1 8 ...\"] [--seconds S] [--realtime-priority P] [--batch-topics] [--work DIR]" >&2; exit 2 ;;
   esac
 done
 [[ $SECONDS_TO_RUN =~ ^[0-9]+$ && $SECONDS_TO_RUN -ge 5 ]] || { echo "run.sh: --seconds must be an integer >= 5" >&2; exit 2; }
@@ -65,6 +69,7 @@ configure() {  # N: sensor_bridge.yaml and calibration.yaml for N devices
   done
   {
     printf 'dds:\n  profiles_file: %s\n  domain_id: %d\nlog_level: info\nstatus_period_ms: 1000\n' "$PROFILES" "$DOMAIN"
+    printf 'batch_topics: %s\n' "$BATCH_TOPICS"
     printf 'link:\n  udp:\n    listen: 127.0.0.1:5610\ndevices:\n'
     for ((k = 0; k < n; k++)); do
       printf '  - {index: %d, device_id: %s}\n' "$k" "$(device_id "$k")"
