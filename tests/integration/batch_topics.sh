@@ -27,11 +27,8 @@ awk -v listen="127.0.0.1:$bridge_port" '
   !skip { print }
   END { print "batch_topics: true" }' "$WORK/sensor_bridge.yaml" > "$WORK/sensor_bridge_batches.yaml"
 
-start estimator "$ESTIMATOR" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml"
-start classifier "$CLASSIFIER" -c "$WORK/classifier.yaml"
+start_estimator_and_classifier
 start recorder "$RECORDER" -c "$WORK/recorder.yaml" -o "$WORK/recordings"
-wait_for_log estimator "running:"
-wait_for_log classifier "running:"
 wait_for_log recorder "recording to"
 start bridge "$BRIDGE" -c "$WORK/sensor_bridge_batches.yaml"
 wait_for_log bridge "gait/imu in batches"
@@ -70,11 +67,8 @@ done
 echo "PASS: the recorder filed every batched sample and answer on its own topic"
 
 # A forger answering the batched samples one by one on gait/phase: a second publisher for each device.
-start estimator "$ESTIMATOR" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml"
-start classifier "$CLASSIFIER" -c "$WORK/classifier.yaml"
+start_estimator_and_classifier
 start bridge "$BRIDGE" -c "$WORK/sensor_bridge_batches.yaml"
-wait_for_log estimator "running:"
-wait_for_log classifier "running:"
 wait_for_log bridge "gait/imu in batches"
 start forger "$FORGER" --domain "$DOMAIN_ID" --profiles-file "$SOURCE_DIR/deploy/qos/gaitdds_profiles.xml" \
   --publish phase --duration-s 8

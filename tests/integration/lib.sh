@@ -71,6 +71,14 @@ stop() {
   [[ $rc -eq 0 ]] || fail "$1 exited with $rc after SIGTERM"
 }
 
+# The estimator (with this test's calibration file) and the classifier, running.
+start_estimator_and_classifier() {
+  start estimator "$ESTIMATOR" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml"
+  start classifier "$CLASSIFIER" -c "$WORK/classifier.yaml"
+  wait_for_log estimator "running:"
+  wait_for_log classifier "running:"
+}
+
 start_services() {  # [extra estimator args...]
   start estimator "$ESTIMATOR" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml" "$@"
   start classifier "$CLASSIFIER" -c "$WORK/classifier.yaml"

@@ -19,12 +19,6 @@ awk -v listen="127.0.0.1:$bridge_port" -v mcu="127.0.0.1:$mcu_port" '
   !skip { print }' "$WORK/sensor_bridge.yaml" > "$WORK/sensor_bridge_udp.yaml"
 
 make_walk NW:2,LW:5,SA:4
-start_estimator_and_classifier() {
-  start estimator "$ESTIMATOR" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml"
-  start classifier "$CLASSIFIER" -c "$WORK/classifier.yaml"
-  wait_for_log estimator "running:"
-  wait_for_log classifier "running:"
-}
 start_estimator_and_classifier
 start bridge "$BRIDGE" -c "$WORK/sensor_bridge_udp.yaml"
 wait_for_log bridge "link: udp 127.0.0.1:$bridge_port"

@@ -126,9 +126,25 @@ TEST_F(QosProfiles, TheBridgesEstimateReadersHaveNoLifespanWhichWouldCompareTwoH
   EXPECT_LE(seconds(downlink.liveliness().lease_duration), 0.100);
 }
 
-// The batch topics carry the same samples and answers: what their one-by-one
-// profiles promise per device, they promise per topic, with memory as large
-// as each batch rather than 256 samples for every slot.
+namespace {
+
+// What a batch profile must promise as its one-by-one profile does: the
+// same QoS per topic as the other per device, and memory as large as each
+// batch rather than 256 samples for every slot. Writers and readers alike.
+template <typename Qos>
+void expect_same_promises(const Qos& batch, const Qos& one) {
+  EXPECT_EQ(batch.reliability().kind, one.reliability().kind);
+  EXPECT_EQ(batch.durability().kind, one.durability().kind);
+  EXPECT_EQ(batch.history().depth, one.history().depth);
+  EXPECT_EQ(batch.resource_limits().max_samples, batch.history().depth);
+  EXPECT_EQ(batch.deadline().period, one.deadline().period);
+  EXPECT_EQ(batch.lifespan().duration, one.lifespan().duration);
+  EXPECT_EQ(batch.liveliness().lease_duration, one.liveliness().lease_duration);
+  EXPECT_EQ(batch.endpoint().history_memory_policy, eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE);
+}
+
+}  // namespace
+
 TEST_F(QosProfiles, BatchProfilesPromiseWhatTheirOneByOneProfilesDo) {
   const std::pair<const char*, const char*> writers[] = {{profiles::kImuBatchWriter, profiles::kImuWriter},
                                                          {profiles::kEstimateBatchWriter, profiles::kEstimateWriter}};
@@ -136,17 +152,10 @@ TEST_F(QosProfiles, BatchProfilesPromiseWhatTheirOneByOneProfilesDo) {
     SCOPED_TRACE(batch_profile);
     const fdds::DataWriterQos batch = writer_qos(session_->publisher(), batch_profile);
     const fdds::DataWriterQos one = writer_qos(session_->publisher(), profile);
-    EXPECT_EQ(batch.reliability().kind, one.reliability().kind);
-    EXPECT_EQ(batch.durability().kind, one.durability().kind);
-    EXPECT_EQ(batch.history().depth, one.history().depth);
-    EXPECT_EQ(batch.resource_limits().max_samples, batch.history().depth);
-    EXPECT_EQ(batch.deadline().period, one.deadline().period);
-    EXPECT_EQ(batch.lifespan().duration, one.lifespan().duration);
-    EXPECT_EQ(batch.liveliness().lease_duration, one.liveliness().lease_duration);
+    expect_same_promises(batch, one);
     EXPECT_EQ(batch.liveliness().announcement_period, one.liveliness().announcement_period);
     EXPECT_EQ(batch.publish_mode().kind, one.publish_mode().kind);
     EXPECT_EQ(batch.reliable_writer_qos().times.heartbeatPeriod, one.reliable_writer_qos().times.heartbeatPeriod);
-    EXPECT_EQ(batch.endpoint().history_memory_policy, eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE);
   }
   const std::pair<const char*, const char*> readers[] = {{profiles::kImuBatchReader, profiles::kImuReader},
                                                          {profiles::kDownlinkBatchReader, profiles::kDownlinkReader},
@@ -154,16 +163,8 @@ TEST_F(QosProfiles, BatchProfilesPromiseWhatTheirOneByOneProfilesDo) {
                                                          {profiles::kLiveViewBatchReader, profiles::kLiveViewReader}};
   for (const auto& [batch_profile, profile] : readers) {
     SCOPED_TRACE(batch_profile);
-    const fdds::DataReaderQos batch = reader_qos(session_->subscriber(), batch_profile);
-    const fdds::DataReaderQos one = reader_qos(session_->subscriber(), profile);
-    EXPECT_EQ(batch.reliability().kind, one.reliability().kind);
-    EXPECT_EQ(batch.durability().kind, one.durability().kind);
-    EXPECT_EQ(batch.history().depth, one.history().depth);
-    EXPECT_EQ(batch.resource_limits().max_samples, batch.history().depth);
-    EXPECT_EQ(batch.deadline().period, one.deadline().period);
-    EXPECT_EQ(batch.lifespan().duration, one.lifespan().duration);
-    EXPECT_EQ(batch.liveliness().lease_duration, one.liveliness().lease_duration);
-    EXPECT_EQ(batch.endpoint().history_memory_policy, eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE);
+    expect_same_promises(reader_qos(session_->subscriber(), batch_profile),
+                         reader_qos(session_->subscriber(), profile));
   }
 }
 

@@ -131,30 +131,29 @@ SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLi
             .on_writer_change = {}});
   }
   if (config_.batch_topics) {
-    phase_batch_reader_ = std::make_unique<PhaseBatchReader>(
-        session_, topics::kPhaseBatch, profiles::kDownlinkBatchReader,
-        service::ReaderCallbacks<msg::GaitPhaseEstimateBatch>{
-            .on_sample =
-                [this](const msg::GaitPhaseEstimateBatch& b, const service::fdds::SampleInfo& i) {
-                  for (const msg::GaitPhaseEstimate& e : b.estimates()) {
-                    on_phase(e, i);
-                  }
-                },
-            .on_deadline_missed = {},
-            .on_writer_change = [this](const service::WriterChange& c) { on_writer_change(EstimateTopic::Phase, c); }});
-    mode_batch_reader_ = std::make_unique<ModeBatchReader>(
-        session_, topics::kModeBatch, profiles::kDownlinkBatchReader,
-        service::ReaderCallbacks<msg::ModeEstimateBatch>{
-            .on_sample =
-                [this](const msg::ModeEstimateBatch& b, const service::fdds::SampleInfo& i) {
-                  for (const msg::ModeEstimate& e : b.estimates()) {
-                    on_mode(e, i);
-                  }
-                },
-            .on_deadline_missed = {},
-            .on_writer_change = [this](const service::WriterChange& c) { on_writer_change(EstimateTopic::Mode, c); }});
+    phase_batch_reader_ = batch_reader<msg::GaitPhaseEstimateBatch, PhaseBatchReader>(
+        topics::kPhaseBatch, EstimateTopic::Phase, &SensorBridge::on_phase);
+    mode_batch_reader_ = batch_reader<msg::ModeEstimateBatch, ModeBatchReader>(topics::kModeBatch, EstimateTopic::Mode,
+                                                                               &SensorBridge::on_mode);
   }
   watchdog_ = std::thread([this] { watchdog_loop(); });
+}
+
+template <typename Batch, typename Reader, typename Estimate>
+std::unique_ptr<Reader> SensorBridge::batch_reader(const char* topic, EstimateTopic estimate_topic,
+                                                   OnEstimate<Estimate> on_estimate) {
+  return std::make_unique<Reader>(
+      session_, topic, profiles::kDownlinkBatchReader,
+      service::ReaderCallbacks<Batch>{
+          .on_sample =
+              [this, on_estimate](const Batch& batch, const service::fdds::SampleInfo& info) {
+                for (const Estimate& estimate : batch.estimates()) {
+                  (this->*on_estimate)(estimate, info);
+                }
+              },
+          .on_deadline_missed = {},
+          .on_writer_change =
+              [this, estimate_topic](const service::WriterChange& c) { on_writer_change(estimate_topic, c); }});
 }
 
 // The gates exist before the estimate readers do: a liveliness event may

@@ -92,6 +92,13 @@ class SensorBridge {
   // Under mutex_: whether a sample from `info`'s writer may reach the gate.
   bool from_followed_writer(EstimateTopic topic, const std::string& device_id, const service::fdds::SampleInfo& info);
   void on_writer_change(EstimateTopic topic, const service::WriterChange& change);
+  template <typename Estimate>
+  using OnEstimate = void (SensorBridge::*)(const Estimate&, const service::fdds::SampleInfo&);
+  // With batch_topics: a reader of gait/phase_batch or gait/mode_batch that
+  // hands each answer of a batch to `on_estimate`, as if it had come alone.
+  template <typename Batch, typename Reader, typename Estimate>
+  std::unique_ptr<Reader> batch_reader(const char* topic, EstimateTopic estimate_topic,
+                                       OnEstimate<Estimate> on_estimate);
   // Under mutex_: both followed writers of the device alive / a second writer of either alive.
   [[nodiscard]] bool followed_alive(const std::string& device_id) const;
   [[nodiscard]] bool intruded(const std::string& device_id) const;
