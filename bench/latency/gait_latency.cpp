@@ -1,6 +1,6 @@
 // gait-latency: the bare Fast DDS reference for the end-to-end latency
 // benchmark (bench/latency/run.sh), and the status watcher that counts the
-// services' deadline misses during it.
+// services' deadline misses and sequence gaps during it.
 //
 //   gait-latency echo --reply phase|mode   stands in for the estimator or the
 //       classifier: answers every gait/imu sample at once with an empty
@@ -9,7 +9,8 @@
 //   gait-latency ping --seconds S          stands in for the bridge: publishes
 //       gait/imu at 200 Hz and times each sample until both answers are back.
 //   gait-latency status --seconds S        reads gait/status and prints how
-//       many deadline misses each service counted in those S seconds.
+//       many deadline misses and sequence gaps each service counted in those
+//       S seconds.
 //
 // Times are CLOCK_MONOTONIC of the pinging host; ping prints one line
 //   reference: N samples, median X us, p99 X us, p99.9 X us, max X us, lost N
@@ -165,26 +166,33 @@ int run_ping(const DdsArgs& args, double seconds, service::ShutdownSignal& shutd
 
 int run_status(const DdsArgs& args, double seconds, service::ShutdownSignal& shutdown) {
   service::DdsSession session = make_session(args, "status", "listener");
+  // Per service, the first and the last status of the window.
+  struct Counts {
+    std::uint64_t deadline_misses = 0;
+    std::uint64_t sequence_gaps = 0;
+  };
   std::mutex mutex;
-  std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> misses;  // service → first, last
+  std::map<std::string, std::pair<Counts, Counts>> counts;
   service::TypedReader<msg::ServiceStatus, msg::ServiceStatusPubSubType> status_reader(
       session, topics::kStatus, profiles::kLatchedReader,
       {.on_sample =
            [&](const msg::ServiceStatus& s, const fdds::SampleInfo&) {
              std::lock_guard lock(mutex);
              const std::string name = s.service_name().to_string() + "@" + s.host_name().to_string();
-             auto [it, inserted] = misses.try_emplace(name, s.deadline_misses(), s.deadline_misses());
-             it->second.second = s.deadline_misses();
+             const Counts now{s.deadline_misses(), s.sequence_gaps()};
+             counts.try_emplace(name, now, now).first->second.second = now;
            },
        .on_deadline_missed = {},
        .on_writer_change = {}});
   shutdown.wait_for(std::chrono::milliseconds(static_cast<long>(seconds * 1000.0)));
   std::lock_guard lock(mutex);
-  for (const auto& [name, counts] : misses) {
+  for (const auto& [name, window] : counts) {
     std::printf("deadline misses: %s %llu\n", name.c_str(),
-                static_cast<unsigned long long>(counts.second - counts.first));
+                static_cast<unsigned long long>(window.second.deadline_misses - window.first.deadline_misses));
+    std::printf("sequence gaps: %s %llu\n", name.c_str(),
+                static_cast<unsigned long long>(window.second.sequence_gaps - window.first.sequence_gaps));
   }
-  return misses.empty() ? 1 : 0;
+  return counts.empty() ? 1 : 0;
 }
 
 }  // namespace
@@ -204,7 +212,7 @@ int main(int argc, char** argv) {
   echo->add_option("--reply", reply, "which answer")->required()->check(CLI::IsMember({"phase", "mode"}));
   auto* ping = app.add_subcommand("ping", "publish gait/imu at 200 Hz and time both answers");
   ping->add_option("--seconds", seconds, "how long")->check(CLI::Range(1.0, 3600.0));
-  auto* status = app.add_subcommand("status", "count the services' deadline misses on gait/status");
+  auto* status = app.add_subcommand("status", "count the services' deadline misses and sequence gaps on gait/status");
   status->add_option("--seconds", seconds, "how long")->check(CLI::Range(1.0, 3600.0));
   app.require_subcommand(1);
   if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {

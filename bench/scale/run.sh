@@ -8,7 +8,8 @@
 # Per N: gait-mcu-sim --devices N streams the same walk for device indexes
 # 0..N-1 over UDP to a bridge configured with those N devices; after the
 # standing start and the window filling, for S seconds: the services' deadline
-# misses (gait/status), the valid answers' age at the bridge (median, p99;
+# misses and the bridge's sequence gaps (samples the MCU sent that never reached
+# it; gait/status), the valid answers' age at the bridge (median, p99;
 # the age_us of the downlink frames of device 0, which the simulated MCU logs),
 # device 0's valid answers per sample sent (200 Hz), each service's CPU (share of
 # one core over the window) and resident memory at the end. One table row per N.
@@ -78,8 +79,9 @@ configure() {  # N: sensor_bridge.yaml and calibration.yaml for N devices
   } > "$WORK/sensor_bridge.yaml"
 }
 
-printf '%-8s %-28s %-24s %-10s %-32s %s\n' devices "deadline misses (est/cls/bridge)" "answer age median / p99" "dev0 valid" \
-  "CPU % of a core (bridge/est/cls)" "RSS MiB (bridge/est/cls)" | tee "$WORK/table.txt"
+printf '%-8s %-28s %-12s %-24s %-10s %-32s %s\n' devices "deadline misses (est/cls/bridge)" "input gaps" \
+  "answer age median / p99" "dev0 valid" "CPU % of a core (bridge/est/cls)" "RSS MiB (bridge/est/cls)" |
+  tee "$WORK/table.txt"
 for n in $DEVICE_COUNTS; do
   configure "$n"
   start estimator "$BUILD_DIR/services/estimator/estimator" -c "$WORK/estimator.yaml" --calibration-file "$WORK/calibration.yaml"
@@ -94,15 +96,20 @@ for n in $DEVICE_COUNTS; do
   declare -A ticks_before
   for service in bridge estimator classifier; do
     pid_var=PID_$service
-    ticks_before[$service]=$(cpu_ticks "${!pid_var}")
+    ticks_before[$service]=$(cpu_ticks "${!pid_var}" 2> /dev/null || echo 0)
   done
   window_start_ns=$(python3 -c 'import time; print(time.monotonic_ns())')
   "$BUILD_DIR/bench/gait-latency" --profiles-file "$PROFILES" --domain "$DOMAIN" status --seconds "$SECONDS_TO_RUN" \
     > "$WORK/status-$n.log" 2>&1 || true
   window_end_ns=$(python3 -c 'import time; print(time.monotonic_ns())')
-  cpu="" rss=""
+  cpu="" rss="" stopped=""
   for service in bridge estimator classifier; do
     pid_var=PID_$service
+    if ! kill -0 "${!pid_var}" 2> /dev/null; then  # overloaded or crashed: its log says why
+      stopped+=" $service"
+      cpu+=-/ rss+=-/
+      continue
+    fi
     ticks=$(($(cpu_ticks "${!pid_var}") - ticks_before[$service]))
     cpu+=$(awk -v t="$ticks" -v hz="$(getconf CLK_TCK)" -v s="$SECONDS_TO_RUN" 'BEGIN { printf "%.0f", 100 * t / hz / s }')/
     rss+=$(rss_mib "${!pid_var}")/
@@ -111,7 +118,7 @@ for n in $DEVICE_COUNTS; do
   wait "$PID_mcu" 2> /dev/null || true
   for service in bridge estimator classifier; do
     pid_var=PID_$service
-    kill -TERM "${!pid_var}"
+    kill -TERM "${!pid_var}" 2> /dev/null || true
     wait "${!pid_var}" 2> /dev/null || true
   done
   PIDS=()
@@ -125,6 +132,8 @@ for n in $DEVICE_COUNTS; do
       p99 = int(NR * 0.99); if (p99 < 1) p99 = 1
       printf "%.0f/%.0fus %.1f%%\n", NR ? v[int((NR + 1) / 2)] : -1, NR ? v[p99] : -1, 100 * NR / expected
     }' "$WORK/age-$n.txt")"
-  printf '%-8s %-28s %-24s %-10s %-32s %s\n' "$n" "$misses" "$age" "$valid" "${cpu%/}" "${rss%/}" | tee -a "$WORK/table.txt"
+  gaps=$(awk '/^sequence gaps: sensor_bridge@/ { print $4 }' "$WORK/status-$n.log")
+  printf '%-8s %-28s %-12s %-24s %-10s %-32s %s%s\n' "$n" "$misses" "${gaps:-?}" "$age" "$valid" "${cpu%/}" "${rss%/}" \
+    "${stopped:+   stopped during the row:$stopped (see their logs in $WORK)}" | tee -a "$WORK/table.txt"
 done
 echo "setup: one host (loopback), $(nproc) cores, scheduling: ${REALTIME[*]:-default}, ${SECONDS_TO_RUN} s per row; logs in $WORK"
