@@ -52,6 +52,12 @@ stop classifier
 sleep 0.5
 stop recorder
 
+# The bridge sent both devices' samples of a period together, at least some of the time.
+read -r published batches < <(sed -n 's/.*gait\/imu_batch: \([0-9]*\) samples in \([0-9]*\) batches.*/\1 \2/p' \
+  "$WORK/bridge.log") || true
+echo "gait/imu_batch: ${published:-0} samples in ${batches:-0} batches"
+[[ ${batches:-0} -gt 0 && ${published:-0} -gt ${batches:-0} ]] || fail "no batch held more than one sample"
+
 # The recording: one message per sample and device on gait/imu, gait/phase and gait/mode.
 recording=$(ls "$WORK"/recordings/*.mcap | head -1)
 "$EXPORT" "$recording" --summary | tee "$WORK/summary.txt"

@@ -85,6 +85,7 @@ SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLi
       decoder_([this](const mcu_link::Message& m) { on_message(m); }, config_.link_key),
       encoder_(mcu_link::FrameEncoder::starting_now(config_.link_key)),
       devices_(make_devices(config_)),
+      devices_by_id_(index_by_id(devices_)),
       session_(service::named_participant(config_.common.dds, "sensor_bridge")),
       imu_(session_, config_.batch_topics,
            [this](const msg::ImuSample& sample) {
@@ -206,6 +207,9 @@ void SensorBridge::run(service::ShutdownSignal& stop) {
     }
     imu_.flush();
   }
+  if (imu_.batching()) {
+    spdlog::info("gait/imu_batch: {} samples in {} batches", counters_.imu_published.load(), imu_.batches_written());
+  }
 }
 
 std::size_t SensorBridge::read_link(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout) {
@@ -251,12 +255,17 @@ SensorBridge::Device* SensorBridge::device_by_index(std::uint8_t index) {
 }
 
 SensorBridge::Device* SensorBridge::device_by_id(const std::string& id) {
-  for (auto& [index, device] : devices_) {
-    if (device.config->device_id == id) {
-      return &device;
-    }
+  const auto found = devices_by_id_.find(id);
+  return found != devices_by_id_.end() ? found->second : nullptr;
+}
+
+std::unordered_map<std::string, SensorBridge::Device*> SensorBridge::index_by_id(
+    std::map<std::uint8_t, Device>& devices) {
+  std::unordered_map<std::string, Device*> by_id;
+  for (auto& [index, device] : devices) {
+    by_id.emplace(device.config->device_id, &device);
   }
-  return nullptr;
+  return by_id;
 }
 
 // A warning (rate-limited) while a device's measured rate is off; only once
@@ -601,9 +610,11 @@ service::StatusSnapshot SensorBridge::snapshot() {
   s.refused_by_reason = invalid.counts();
   const std::string warning = warnings_.take();
   const std::uint64_t histories = counters_.histories_sent.load();
+  const std::uint64_t batches = imu_.batches_written();
   s.message = warning.empty() ? "downlink valid " + std::to_string(counters_.downlink_valid.load()) + ", invalid " +
                                     std::to_string(counters_.downlink_invalid.load()) +
-                                    (histories > 0 ? ", " + std::to_string(histories) + " histories sent" : "")
+                                    (histories > 0 ? ", " + std::to_string(histories) + " histories sent" : "") +
+                                    (batches > 0 ? ", samples in " + std::to_string(batches) + " batches" : "")
                               : warning;
   return s;
 }

@@ -29,6 +29,10 @@ class ImuPublisher {
 
   [[nodiscard]] bool batching() const { return batch_writer_ != nullptr; }
   [[nodiscard]] bool has_pending() const { return !pending_.samples().empty(); }
+  // gait/imu_batch messages written (0 unless batching).
+  [[nodiscard]] std::uint64_t batches_written() const {
+    return batching() ? batch_writer_->counters().written.load() : 0;
+  }
 
  private:
   using SampleWriter = service::TypedWriter<msg::ImuSample, msg::ImuSamplePubSubType>;

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <unordered_map>
 
 #include "gaitdds/core/online/sample_rate_monitor.hpp"
 #include "gaitdds/mcu_link/byte_link.hpp"
@@ -71,6 +72,9 @@ class SensorBridge {
   };
 
   static std::map<std::uint8_t, Device> make_devices(const BridgeConfig& config);
+  // Every answer names its device by id: a hash lookup, not a walk through
+  // all the devices (which, at 256 devices, took a fifth of the bridge's time).
+  static std::unordered_map<std::string, Device*> index_by_id(std::map<std::uint8_t, Device>& devices);
   void on_message(const mcu_link::Message& message);
   // One read of the link, fed to the decoder; the bytes it read.
   std::size_t read_link(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout);
@@ -124,6 +128,7 @@ class SensorBridge {
 
   std::mutex mutex_;  // devices_ (gates), liveliness, warnings_
   std::map<std::uint8_t, Device> devices_;
+  std::unordered_map<std::string, Device*> devices_by_id_;  // into devices_, which never changes after construction
   EstimateWriters phase_writers_;
   EstimateWriters mode_writers_;
   service::ServiceWarnings warnings_;
