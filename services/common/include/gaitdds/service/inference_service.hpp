@@ -164,8 +164,8 @@ class InferenceService {
     const std::int64_t received_ns = monotonic_ns();
     std::lock_guard lock(mutex_);
     Estimate estimate;
-    const std::optional<InferenceStep> step = answer(sample, received_ns, estimate);
-    if (!step) {
+    const std::optional<FollowUp> follow_up = answer(sample, received_ns, estimate);
+    if (!follow_up) {
       return;
     }
     if (estimate_writer_.write(estimate)) {
@@ -175,7 +175,7 @@ class InferenceService {
                          "the answer to sample " + std::to_string(sample.seq()) + " could not be written");
     }
     latency_.add(static_cast<double>(monotonic_ns() - received_ns) / 1000.0);
-    follow_up(*step, sample, received_ns);
+    act_on(*follow_up, sample, received_ns);
   }
 
   // gait/imu_batch: the answers to all its samples in one batch, written
@@ -185,39 +185,45 @@ class InferenceService {
     std::lock_guard lock(mutex_);
     typename Output::BatchMessage answers;
     answers.estimates().reserve(batch.samples().size());
-    std::vector<std::pair<const msg::ImuSample*, InferenceStep>> steps;
-    steps.reserve(batch.samples().size());
+    std::vector<std::pair<const msg::ImuSample*, FollowUp>> follow_ups;
+    follow_ups.reserve(batch.samples().size());
     for (const msg::ImuSample& sample : batch.samples()) {
       Estimate estimate;
-      if (std::optional<InferenceStep> step = answer(sample, received_ns, estimate)) {
+      if (std::optional<FollowUp> follow_up = answer(sample, received_ns, estimate)) {
         answers.estimates().push_back(std::move(estimate));
-        steps.emplace_back(&sample, std::move(*step));
+        follow_ups.emplace_back(&sample, std::move(*follow_up));
       }
     }
-    if (steps.empty()) {
+    if (follow_ups.empty()) {
       return;
     }
     if (estimate_batch_writer_.write(answers)) {
       estimates_written_ += answers.estimates().size();
     } else {
-      warn_refused_write(steps.front().first->device_id().to_string(),
-                         "a batch of " + std::to_string(steps.size()) + " answers could not be written");
+      warn_refused_write(follow_ups.front().first->device_id().to_string(),
+                         "a batch of " + std::to_string(follow_ups.size()) + " answers could not be written");
     }
     const double latency_us = static_cast<double>(monotonic_ns() - received_ns) / 1000.0;
-    for (const auto& [sample, step] : steps) {
+    for (const auto& [sample, follow_up] : follow_ups) {
       latency_.add(latency_us);
-      follow_up(step, *sample, received_ns);
+      act_on(follow_up, *sample, received_ns);
     }
   }
 
-  // Under mutex_: the engine's step for `sample` and, for a device it
-  // serves, `estimate` filled, judged and stamped; std::nullopt otherwise.
-  std::optional<InferenceStep> answer(const msg::ImuSample& sample, std::int64_t received_ns, Estimate& estimate) {
+  // What an answered sample asks of the other topics, once its answer is out.
+  struct FollowUp {
+    std::optional<core::io::DeviceCalibration> calibration_to_publish;
+    bool wants_history = false;
+  };
+
+  // Under mutex_: for a device the engine serves, `estimate` filled, judged
+  // and stamped from the engine's step for `sample`; std::nullopt otherwise.
+  std::optional<FollowUp> answer(const msg::ImuSample& sample, std::int64_t received_ns, Estimate& estimate) {
     ++samples_in_;
     InferenceInput input = to_inference_input(sample);
     input.wall_time_ns = realtime_ns();
     input.monotonic_ns = received_ns;
-    InferenceStep step = engine_.step(input);
+    const InferenceStep step = engine_.step(input);
     if (!step.known_device) {
       return std::nullopt;
     }
@@ -227,16 +233,16 @@ class InferenceService {
       warn_implausible(engine_, implausible_log_, input.device_id, sample.seq(), verdict.failed_checks);
     }
     estimate.publish_host_time_ns(realtime_ns());
-    return step;
+    return FollowUp{step.calibration_to_publish, step.wants_history};
   }
 
-  // Under mutex_: what an answered sample asks of the other topics.
-  void follow_up(const InferenceStep& step, const msg::ImuSample& sample, std::int64_t received_ns) {
+  // Under mutex_: publishes the calibration and asks for the history `follow_up` wants.
+  void act_on(const FollowUp& follow_up, const msg::ImuSample& sample, std::int64_t received_ns) {
     const std::string device_id = sample.device_id().to_string();
-    if (step.calibration_to_publish && calibration_writer_) {
-      calibration_writer_->write(to_message(device_id, *step.calibration_to_publish));
+    if (follow_up.calibration_to_publish && calibration_writer_) {
+      calibration_writer_->write(to_message(device_id, *follow_up.calibration_to_publish));
     }
-    if (step.wants_history && history_requests_.due(device_id, received_ns)) {
+    if (follow_up.wants_history && history_requests_.due(device_id, received_ns)) {
       history_request_writer_.write(history_request(sample, Output::kServiceName));
     }
   }
