@@ -27,6 +27,10 @@ devices:
 # waiting 3 s of walking (docs/reliability.md). 0 = keep none; at most 20.
 imu_history_s: 4
 
+# A bridge that serves many devices: the samples the link held together go out
+# as one gait/imu_batch and are answered in batches (docs/topics.md#batches).
+batch_topics: false
+
 downlink:
   deadline_ms: 10          # two sample periods without a new estimate → invalid
   max_age_ms: 30           # an estimate whose sample is older than this is never valid

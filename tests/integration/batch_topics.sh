@@ -23,9 +23,10 @@ awk -v listen="127.0.0.1:$bridge_port" '
   /^link:/ { print "link:\n  udp:\n    listen: " listen; skip = 1; next }
   /^devices:/ { skip = 0; print; print "  - {index: 1, device_id: left_shank, mounting: {anterior: +x, proximal: +y, right: +z}," \
                               " acc_range_g: 16, gyro_range_dps: 2000}"; next }
+  /^batch_topics:/ { print "batch_topics: true"; next }
   skip && /^[a-z]/ { skip = 0 }
-  !skip { print }
-  END { print "batch_topics: true" }' "$WORK/sensor_bridge.yaml" > "$WORK/sensor_bridge_batches.yaml"
+  !skip { print }' "$WORK/sensor_bridge.yaml" > "$WORK/sensor_bridge_batches.yaml"
+grep -q '^batch_topics: true' "$WORK/sensor_bridge_batches.yaml" || fail "no batch_topics in the shipped sensor_bridge.yaml"
 
 start_estimator_and_classifier
 start recorder "$RECORDER" -c "$WORK/recorder.yaml" -o "$WORK/recordings"
