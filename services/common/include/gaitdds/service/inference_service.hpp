@@ -248,9 +248,10 @@ class InferenceService {
   }
 
   void warn_refused_write(const std::string& device_id, const std::string& what) {
-    ++estimate_write_failures_;
-    engine_.warnings().warn(write_log_, device_id + ": " + what + " (Fast DDS refused it; " +
-                                            std::to_string(estimate_write_failures_) + " so far)");
+    const std::uint64_t refused =
+        estimate_writer_.counters().write_failures + estimate_batch_writer_.counters().write_failures;
+    engine_.warnings().warn(write_log_,
+                            device_id + ": " + what + " (Fast DDS refused it; " + std::to_string(refused) + " so far)");
   }
 
   // Devices silent for idle_release_s: their state goes, and so do their
@@ -317,7 +318,6 @@ class InferenceService {
   std::atomic<std::uint64_t> samples_in_{0};
   std::atomic<std::uint64_t> input_deadline_misses_{0};
   std::uint64_t estimates_written_ = 0;  // one by one and in batches
-  std::uint64_t estimate_write_failures_ = 0;
   LatencyWindow latency_;
   std::string calibration_source_;          // the service whose gait/calibration is followed
   std::uint64_t calibrations_refused_ = 0;  // from anyone else
