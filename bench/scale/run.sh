@@ -8,8 +8,8 @@
 # Per N: gait-mcu-sim --devices N streams the same walk for device indexes
 # 0..N-1 over UDP to a bridge configured with those N devices; after the
 # standing start and the window filling, for S seconds: the services' deadline
-# misses and the bridge's sequence gaps (samples the MCU sent that never reached
-# it; gait/status), the valid answers' age at the bridge (median, p99;
+# misses and the bridge's sequence gaps (each a run of samples the MCU sent that
+# never reached it; gait/status), the valid answers' age at the bridge (median, p99;
 # the age_us of the downlink frames of device 0, which the simulated MCU logs),
 # device 0's valid answers per sample sent (200 Hz), each service's CPU (share of
 # one core over the window) and resident memory at the end. One table row per N.
