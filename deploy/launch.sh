@@ -36,11 +36,13 @@
 #                             (development only) and each says so at start
 #   --no-live-view            leave the live view out (companion and all)
 #   --max-backoff-s S         longest wait before a restart (default 8)
-#   --realtime-priority P     run the services under SCHED_FIFO at priority P (1-99; needs
-#                             root or CAP_SYS_NICE): on a loaded computer it is what keeps
-#                             the 10 ms deadlines (README, "End-to-end latency"). Not the
-#                             live view: it serves people and must never take the CPU
-#                             from the pipeline
+#   --realtime-priority P     run the control path (sensor_bridge, estimator, classifier)
+#                             under SCHED_FIFO at priority P (2-99; needs root or
+#                             CAP_SYS_NICE): on a loaded computer it is what keeps the
+#                             10 ms deadlines (README, "End-to-end latency"). The recorder
+#                             runs at P-1: it only watches the path, and must never hold a
+#                             core an answer is waiting for. The live view runs at normal
+#                             priority: it serves people
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/.." && pwd)
 
@@ -80,7 +82,7 @@ profiles_file=$SOURCE_DIR/deploy/qos/gaitdds_profiles.xml
 run_discovery_server=false
 security_dir=
 max_backoff_s=8
-realtime=()
+realtime_priority=
 while [[ $# -gt 0 ]]; do
   case $1 in
     --config-dir) config_dir=${2:?--config-dir needs a folder}; shift 2 ;;
@@ -94,7 +96,7 @@ while [[ $# -gt 0 ]]; do
     --secure) security_dir=${2:?--secure needs the folder of make-identities.sh}; shift 2 ;;
     --no-live-view) services=("${services[@]/live_view}"); read -ra services <<< "${services[*]}"; shift ;;
     --max-backoff-s) max_backoff_s=${2:?--max-backoff-s needs seconds}; shift 2 ;;
-    --realtime-priority) realtime=(chrt -f "${2:?--realtime-priority needs a priority}"); shift 2 ;;
+    --realtime-priority) realtime_priority=${2:?--realtime-priority needs a priority}; shift 2 ;;
     -h | --help) usage 0 ;;
     *) die "unknown option '$1' (--help lists them)" ;;
   esac
@@ -118,11 +120,21 @@ for service in "${services[@]}"; do
   [[ -f $config_dir/$service.yaml ]] || die "$config_dir/$service.yaml: no configuration for $service"
   [[ -x $(binary_of "$service") ]] || die "$(binary_of "$service"): not an executable"
 done
-if [[ ${#realtime[@]} -gt 0 ]]; then
-  [[ ${realtime[2]} =~ ^[0-9]+$ && ${realtime[2]} -ge 1 && ${realtime[2]} -le 99 ]] ||
-    die "--realtime-priority must be 1-99, got '${realtime[2]}'"
-  "${realtime[@]}" true 2> /dev/null || die "--realtime-priority: SCHED_FIFO not permitted (needs root or CAP_SYS_NICE)"
+if [[ -n $realtime_priority ]]; then
+  [[ $realtime_priority =~ ^[0-9]+$ && $realtime_priority -ge 2 && $realtime_priority -le 99 ]] ||
+    die "--realtime-priority must be 2-99 (the recorder runs one below), got '$realtime_priority'"
+  chrt -f "$realtime_priority" true 2> /dev/null ||
+    die "--realtime-priority: SCHED_FIFO not permitted (needs root or CAP_SYS_NICE)"
 fi
+# scheduling_of SERVICE → the command prefix that sets its scheduling (none without --realtime-priority).
+scheduling_of() {
+  [[ -n $realtime_priority ]] || return 0
+  case $1 in
+    sensor_bridge | estimator | classifier) echo chrt -f "$realtime_priority" ;;
+    recorder) echo chrt -f "$((realtime_priority - 1))" ;;
+    live_view) ;;
+  esac
+}
 mkdir -p "$log_dir"
 log_dir=$(cd "$log_dir" && pwd)
 run_dir=$(mktemp -d "${TMPDIR:-/tmp}/gaitdds-launch.XXXXXX")
@@ -240,8 +252,7 @@ for service in "${services[@]}"; do
   args=(-c "$config_dir/$service.yaml" "${dds_args[@]}")
   [[ $service == sensor_bridge && -n $serial_device ]] && args+=(--serial-device "$serial_device")
   [[ $service == estimator && -n $calibration_file ]] && args+=(--calibration-file "$calibration_file")
-  priority=("${realtime[@]}")
-  [[ $service != live_view ]] || priority=()
+  read -ra priority <<< "$(scheduling_of "$service")"
   supervise "$service" "${priority[@]}" "$(binary_of "$service")" "${args[@]}" &
   supervisors+=($!)
 done

@@ -179,7 +179,7 @@ set(integration_tests streaming_equals_batch estimator_restart bridge_faults ser
 # slower, leaves them out (it would test the VM's timing, not more code; and ASan must be the first
 # preloaded library, which libfaketime would not let it be).
 if(NOT GAITDDS_SANITIZE)
-  list(APPEND integration_tests launch_supervision link_cut discovery_server other_dds_apps security_forgery
+  list(APPEND integration_tests launch_supervision launch_priorities link_cut discovery_server other_dds_apps security_forgery
                                 bridge_second_line security_capture security_interop lossy_network network_jitter clock_steps
                                 personalize device_churn)
 endif()
