@@ -3,8 +3,8 @@
 # round trip measured in the same run (docs: README "End-to-end latency").
 #
 #   bench/latency/run.sh [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P]
-#                        [--secure [--protection KIND] | --live-view [--no-page] | --against-profiles FILE]
-#                        [--work DIR]
+#                        [--secure [--protection KIND] | --live-view [--no-page] | --against-profiles FILE
+#                         | --recorder-on-the-path | --without-recorder] [--work DIR]
 #
 # 0. Floor: gait-udp-floor ping (bridge side) sends a 64-byte UDP datagram
 #    every 5 ms to gait-udp-floor echo (companion side), which sends it back
@@ -24,7 +24,8 @@
 # --two-hosts puts the bridge side (ping, bridge, MCUs) and the companion side
 # (echoes, estimator, classifier, recorder) in two network namespaces joined by
 # a veth pair (needs root). --realtime-priority runs every process of both
-# parts under SCHED_FIFO at priority P (chrt; needs root). --secure measures
+# parts under SCHED_FIFO at priority P (chrt; needs root), except the
+# recorder, which runs at P-1 as deploy/launch.sh runs it. --secure measures
 # 1.-2. twice in the same run, open and then with DDS Security (identities
 # made in --work with the governance of --protection KIND, default payload-origin;
 # each process with the identity of the service it is or stands for), and
@@ -36,7 +37,10 @@
 # ratios and the live view's CPU and memory. --against-profiles FILE measures
 # 0.-2. twice in the same run, with the shipped deploy/qos/gaitdds_profiles.xml
 # and then with every process on FILE (another QoS choice), and prints the
-# ratios. Prints one table per mode; the
+# ratios. --recorder-on-the-path measures 0.-2. twice in the same run, with the
+# recorder at P-1 and then at P, the priority of the control path (needs
+# --realtime-priority); --without-recorder, with the recorder and then without
+# it: what the recorder costs the pipeline. Prints one table per mode; the
 # raw logs stay in --work.
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/../.." && pwd)
@@ -44,6 +48,7 @@ BUILD_DIR=$SOURCE_DIR/build/release
 SECONDS_TO_RUN=60
 TWO_HOSTS=0
 REALTIME=()
+RECORDER_REALTIME=()
 WORK=/tmp/gaitdds-latency
 MODES=(open)
 PROTECTION=payload-origin
@@ -53,17 +58,21 @@ while [[ $# -gt 0 ]]; do
     --build-dir) BUILD_DIR=$(cd "$2" && pwd); shift 2 ;;
     --seconds) SECONDS_TO_RUN=$2; shift 2 ;;
     --two-hosts) TWO_HOSTS=1; shift ;;
-    --realtime-priority) REALTIME=(chrt -f "$2"); shift 2 ;;
+    --realtime-priority) REALTIME=(chrt -f "$2"); RECORDER_REALTIME=(chrt -f "$(($2 - 1))"); shift 2 ;;
     --secure) MODES=(open secure); shift ;;
     --protection) PROTECTION=$2; shift 2 ;;
     --live-view) MODES=(open watched); shift ;;
     --no-page) WATCH_ARGS=(--no-page); shift ;;
     --against-profiles) MODES=(open profiles); AGAINST_PROFILES=$(realpath "$2"); shift 2 ;;
+    --recorder-on-the-path) MODES=(open recorder-on-the-path); shift ;;
+    --without-recorder) MODES=(open without-recorder); shift ;;
     --work) WORK=$2; shift 2 ;;
-    *) echo "usage: $0 [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--secure [--protection KIND] | --live-view [--no-page] | --against-profiles FILE] [--work DIR]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--secure [--protection KIND] | --live-view [--no-page] | --against-profiles FILE | --recorder-on-the-path | --without-recorder] [--work DIR]" >&2; exit 2 ;;
   esac
 done
 [[ $SECONDS_TO_RUN =~ ^[0-9]+$ && $SECONDS_TO_RUN -ge 10 ]] || { echo "run.sh: --seconds must be an integer >= 10" >&2; exit 2; }
+[[ ${#REALTIME[@]} -eq 0 || ${REALTIME[2]} -ge 2 ]] || { echo "run.sh: --realtime-priority must be 2-99 (the recorder runs one below)" >&2; exit 2; }
+[[ ${MODES[1]:-} != recorder-on-the-path || ${#REALTIME[@]} -gt 0 ]] || { echo "run.sh: --recorder-on-the-path needs --realtime-priority" >&2; exit 2; }
 LATENCY=$BUILD_DIR/bench/gait-latency
 UDP_FLOOR=$BUILD_DIR/bench/gait-udp-floor
 for program in "$LATENCY" "$UDP_FLOOR" "$BUILD_DIR/bench/bench_inference" "$BUILD_DIR/services/estimator/estimator"; do
@@ -85,6 +94,7 @@ trap cleanup EXIT
 # program, so a background job's pid is the service's own (for its memory).
 bridge_side=("${REALTIME[@]}")
 companion_side=("${REALTIME[@]}")
+recorder_side=("${RECORDER_REALTIME[@]}")
 # The live view and its watchers: on the companion, never real-time (as the launcher runs it).
 viewer_side=()
 if [[ $TWO_HOSTS -eq 1 ]]; then
@@ -92,9 +102,10 @@ if [[ $TWO_HOSTS -eq 1 ]]; then
   two_hosts_up "gaitdds-latency-$$"
   bridge_side=(ip netns exec "$NS_BRIDGE" "${REALTIME[@]}")
   companion_side=(ip netns exec "$NS_COMPANION" "${REALTIME[@]}")
+  recorder_side=(ip netns exec "$NS_COMPANION" "${RECORDER_REALTIME[@]}")
   viewer_side=(ip netns exec "$NS_COMPANION")
 fi
-start() {  # NAME bridge|companion|viewer COMMAND...
+start() {  # NAME bridge|companion|recorder|viewer COMMAND...
   local name=$1 side=$2
   shift 2
   local -n prefix=${side}_side
@@ -176,14 +187,19 @@ measure() {
   start estimator companion "$BUILD_DIR/services/estimator/estimator" -c "$WORK/estimator.yaml" \
     --calibration-file "$WORK/calibration.yaml" "${security[@]}"
   start classifier companion "$BUILD_DIR/services/classifier/classifier" -c "$WORK/classifier.yaml" "${security[@]}"
-  start recorder companion "$BUILD_DIR/services/recorder/recorder" -c "$WORK/recorder.yaml" "${security[@]}"
+  local services=(bridge estimator classifier recorder) recorder_runs_as=recorder
+  [[ $mode != recorder-on-the-path ]] || recorder_runs_as=companion
+  if [[ $mode == without-recorder ]]; then
+    services=(bridge estimator classifier)
+  else
+    start recorder "$recorder_runs_as" "$BUILD_DIR/services/recorder/recorder" -c "$WORK/recorder.yaml" "${security[@]}"
+  fi
   start bridge bridge "$BUILD_DIR/services/sensor_bridge/sensor_bridge" -c "$WORK/sensor_bridge.yaml" "${security[@]}"
-  local services=(bridge estimator classifier recorder)
   if [[ $mode == watched ]]; then
     start live_view viewer "$BUILD_DIR/services/live_view/live_view" -c "$WORK/live_view.yaml" --port 18765
     wait_for_log live_view "serving the page"
   fi
-  for service in estimator classifier recorder; do wait_for_log "$service" "running"; done
+  for service in "${services[@]:1}"; do wait_for_log "$service" "running"; done
   wait_for_log bridge "link"
   start_delay_s=3
   for device in 0 1; do
