@@ -99,7 +99,6 @@ wait_mcu() {
   local pid_var="PID_mcu$session"
   wait "${!pid_var}" || fail "gait-mcu-sim session $session failed"
 }
-service_pid() { pgrep -f "services/$1/$1 -c $WORK/$1.yaml" || true; }
 # Windows: NAME FROM_NS TO_NS (CLOCK_MONOTONIC), the samples a fault may cost.
 windows=$WORK/windows.txt
 : > "$windows"
@@ -112,7 +111,7 @@ mark_window() {  # NAME FROM_NS SECONDS_AFTER_NOW
   while true; do
     now=$(monotonic_ns)
     for s in sensor_bridge estimator classifier recorder; do
-      for pid in $(service_pid "$s"); do
+      for pid in $(service_pids "$s"); do
         read -r rss threads < <(awk '/^VmRSS:/ { r = $2 } /^Threads:/ { t = $2 } END { print r, t }' \
           "/proc/$pid/status" 2> /dev/null || true)
         fds=$(find "/proc/$pid/fd" -mindepth 1 -maxdepth 1 2> /dev/null | wc -l)

@@ -29,15 +29,13 @@ launcher=$!
 PIDS+=("$launcher")
 wait_until_serving 20 "$WORK"/launch/{estimator,classifier,sensor_bridge,recorder,live_view}.log
 
-service_pid() {  # SERVICE → the pid of its process started from this test's YAML
-  pgrep -f "services/$1/$1 -c $WORK/$1.yaml" || fail "no $1 process"
-}
 # expect_scheduling SERVICE CLASS PRIORITY: every thread of the service has
 # that scheduling class (ps: FF = SCHED_FIFO, TS = normal) and real-time
 # priority ("-" for none).
 expect_scheduling() {
   local service=$1 class=$2 priority=$3 pid threads
-  pid=$(service_pid "$service")
+  pid=$(service_pids "$service")
+  [[ -n $pid ]] || fail "no $service process"
   threads=$(ps -L -o cls=,rtprio= -p "$pid" | awk '{ print $1, $2 }' | sort | uniq -c)
   [[ $(wc -l <<< "$threads") -eq 1 && $(awk '{ print $2, $3 }' <<< "$threads") == "$class $priority" ]] ||
     fail "$service (pid $pid): expected every thread $class $priority, got: $(tr '\n' ';' <<< "$threads")"

@@ -101,10 +101,17 @@ wait_until_serving() {
     done
   done
 }
-# kill_service NAME: SIGKILL its process (the one started from this run's YAML).
+# service_pids NAME: the pids of the service's processes started from this
+# run's YAML (none: empty). The pattern starts at the first word of the command
+# line, so that another pgrep looking for the same service, whose own command
+# line holds the pattern, is never taken for it.
+service_pids() {
+  pgrep -f "^[^ ]*services/$1/$1 -c $WORK/$1.yaml" || true
+}
+# kill_service NAME: SIGKILL its process.
 kill_service() {
   local pid
-  pid=$(pgrep -f "services/$1/$1 -c $WORK/$1.yaml")
+  pid=$(service_pids "$1")
   [[ -n $pid ]] || fail "no $1 process"
   kill -KILL "$pid"
 }
