@@ -126,15 +126,7 @@ if [[ -n $realtime_priority ]]; then
   chrt -f "$realtime_priority" true 2> /dev/null ||
     die "--realtime-priority: SCHED_FIFO not permitted (needs root or CAP_SYS_NICE)"
 fi
-# scheduling_of SERVICE → the command prefix that sets its scheduling (none without --realtime-priority).
-scheduling_of() {
-  [[ -n $realtime_priority ]] || return 0
-  case $1 in
-    sensor_bridge | estimator | classifier) echo chrt -f "$realtime_priority" ;;
-    recorder) echo chrt -f "$((realtime_priority - 1))" ;;
-    live_view) ;;
-  esac
-}
+source "$SOURCE_DIR/deploy/lib/scheduling.sh"
 mkdir -p "$log_dir"
 log_dir=$(cd "$log_dir" && pwd)
 run_dir=$(mktemp -d "${TMPDIR:-/tmp}/gaitdds-launch.XXXXXX")
@@ -252,7 +244,7 @@ for service in "${services[@]}"; do
   args=(-c "$config_dir/$service.yaml" "${dds_args[@]}")
   [[ $service == sensor_bridge && -n $serial_device ]] && args+=(--serial-device "$serial_device")
   [[ $service == estimator && -n $calibration_file ]] && args+=(--calibration-file "$calibration_file")
-  read -ra priority <<< "$(scheduling_of "$service")"
+  read -ra priority <<< "$(scheduling_of "$service" "$realtime_priority")"
   supervise "$service" "${priority[@]}" "$(binary_of "$service")" "${args[@]}" &
   supervisors+=($!)
 done

@@ -48,7 +48,7 @@ BUILD_DIR=$SOURCE_DIR/build/release
 SECONDS_TO_RUN=60
 TWO_HOSTS=0
 REALTIME=()
-RECORDER_REALTIME=()
+REALTIME_PRIORITY=
 WORK=/tmp/gaitdds-latency
 MODES=(open)
 PROTECTION=payload-origin
@@ -58,7 +58,7 @@ while [[ $# -gt 0 ]]; do
     --build-dir) BUILD_DIR=$(cd "$2" && pwd); shift 2 ;;
     --seconds) SECONDS_TO_RUN=$2; shift 2 ;;
     --two-hosts) TWO_HOSTS=1; shift ;;
-    --realtime-priority) REALTIME=(chrt -f "$2"); RECORDER_REALTIME=(chrt -f "$(($2 - 1))"); shift 2 ;;
+    --realtime-priority) REALTIME=(chrt -f "$2"); REALTIME_PRIORITY=$2; shift 2 ;;
     --secure) MODES=(open secure); shift ;;
     --protection) PROTECTION=$2; shift 2 ;;
     --live-view) MODES=(open watched); shift ;;
@@ -71,8 +71,9 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 [[ $SECONDS_TO_RUN =~ ^[0-9]+$ && $SECONDS_TO_RUN -ge 10 ]] || { echo "run.sh: --seconds must be an integer >= 10" >&2; exit 2; }
-[[ ${#REALTIME[@]} -eq 0 || ${REALTIME[2]} -ge 2 ]] || { echo "run.sh: --realtime-priority must be 2-99 (the recorder runs one below)" >&2; exit 2; }
-[[ ${MODES[1]:-} != recorder-on-the-path || ${#REALTIME[@]} -gt 0 ]] || { echo "run.sh: --recorder-on-the-path needs --realtime-priority" >&2; exit 2; }
+[[ -z $REALTIME_PRIORITY || ($REALTIME_PRIORITY =~ ^[0-9]+$ && $REALTIME_PRIORITY -ge 2 && $REALTIME_PRIORITY -le 99) ]] ||
+  { echo "run.sh: --realtime-priority must be 2-99 (the recorder runs one below)" >&2; exit 2; }
+[[ ${MODES[1]:-} != recorder-on-the-path || -n $REALTIME_PRIORITY ]] || { echo "run.sh: --recorder-on-the-path needs --realtime-priority" >&2; exit 2; }
 LATENCY=$BUILD_DIR/bench/gait-latency
 UDP_FLOOR=$BUILD_DIR/bench/gait-udp-floor
 for program in "$LATENCY" "$UDP_FLOOR" "$BUILD_DIR/bench/bench_inference" "$BUILD_DIR/services/estimator/estimator"; do
@@ -92,6 +93,8 @@ cleanup() {
 trap cleanup EXIT
 # Commands run directly, or in their namespace: `ip netns exec` execs the
 # program, so a background job's pid is the service's own (for its memory).
+source "$SOURCE_DIR/deploy/lib/scheduling.sh"
+read -ra RECORDER_REALTIME <<< "$(scheduling_of recorder "$REALTIME_PRIORITY")"
 bridge_side=("${REALTIME[@]}")
 companion_side=("${REALTIME[@]}")
 recorder_side=("${RECORDER_REALTIME[@]}")
