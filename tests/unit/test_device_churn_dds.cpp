@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 
+#include "dds_suite.hpp"
 #include "gaitdds/service/dds_session.hpp"
 #include "gaitdds/service/typed_reader.hpp"
 #include "gaitdds/service/typed_writer.hpp"
@@ -23,7 +24,6 @@ using namespace gaitdds::service;
 
 namespace {
 
-const std::string kProfiles = std::string(GAITDDS_DEPLOY_DIR) + "/qos/gaitdds_profiles.xml";
 constexpr int kMaxInstances = 4;
 constexpr int kSamplesPerDevice = 20;
 
@@ -98,24 +98,13 @@ class FourDeviceTopic {
   TypedWriter<msg::ImuSample, msg::ImuSamplePubSubType> writer_;
 };
 
-class DeviceChurn : public ::testing::Test {
+class DeviceChurn : public gaitdds::test::DdsSuite<86> {
  protected:
   static void SetUpTestSuite() {
-    load_qos_profiles(kProfiles);
     load_qos_profiles(write_small_profiles());
-    DdsOptions options;
-    options.profiles_file = kProfiles;
-    options.domain_id = 86;
-    options.participant_name = "churn-test";
-    session_ = new DdsSession(options);
+    DdsSuite::SetUpTestSuite();
   }
-  static void TearDownTestSuite() {
-    delete session_;
-    session_ = nullptr;
-  }
-  static DdsSession* session_;
 };
-DdsSession* DeviceChurn::session_ = nullptr;
 
 }  // namespace
 

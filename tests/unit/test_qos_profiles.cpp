@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "dds_suite.hpp"
 #include "gaitdds/service/dds_session.hpp"
 #include "gaitdds/service/topic_names.hpp"
 #include "test_support.hpp"
@@ -15,8 +16,6 @@ namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
-
-const std::string kProfiles = std::string(GAITDDS_DEPLOY_DIR) + "/qos/gaitdds_profiles.xml";
 
 double seconds(const eprosima::fastrtps::Duration_t& d) { return d.seconds + d.nanosec * 1e-9; }
 
@@ -31,27 +30,12 @@ fdds::DataReaderQos reader_qos(fdds::Subscriber& subscriber, const char* profile
   return qos;
 }
 
-class QosProfiles : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    DdsOptions options;
-    options.profiles_file = kProfiles;
-    options.domain_id = 77;
-    options.participant_name = "test";
-    session_ = new DdsSession(options);
-  }
-  static void TearDownTestSuite() {
-    delete session_;
-    session_ = nullptr;
-  }
-  static DdsSession* session_;
-};
-DdsSession* QosProfiles::session_ = nullptr;
+class QosProfiles : public gaitdds::test::DdsSuite<77> {};
 
 }  // namespace
 
 TEST_F(QosProfiles, TheShippedFileLoads) {
-  EXPECT_EQ(fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(kProfiles),
+  EXPECT_EQ(fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(gaitdds::test::kShippedProfiles),
             ReturnCode_t::RETCODE_OK);
 }
 
