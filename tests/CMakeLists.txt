@@ -129,6 +129,7 @@ add_executable(gaitdds_service_tests unit/test_downlink_gate.cpp unit/test_estim
                                      unit/test_inference_engine.cpp unit/test_service_config.cpp
                                      unit/test_participant_directory.cpp
                                      unit/test_qos_profiles.cpp unit/test_recorder.cpp unit/test_device_churn_dds.cpp
+                                     unit/test_bundle_writer.cpp
                                      unit/test_estimate_path_property.cpp
                                      # the services' outputs, as they run in the estimator and the classifier
                                      ${PROJECT_SOURCE_DIR}/services/estimator/src/phase_output.cpp

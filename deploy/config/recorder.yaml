@@ -4,6 +4,10 @@ dds:
   domain_id: 0
 log_level: info
 status_period_ms: 1000
+# gait/imu, gait/contact, gait/phase and gait/mode from their bundles (every
+# sample, ~50 ms late, a tenth of a message per sample for their writers), or
+# "samples": from the topics themselves, for writers without bundles.
+streams_from: bundles
 files:
   output_dir: ../../recordings   # relative to this file; created if missing
   file_prefix: gaitdds            # gaitdds-20261213T150102Z-000.mcap, -001, ...

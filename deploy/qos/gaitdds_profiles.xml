@@ -300,8 +300,25 @@
       </qos>
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
-    <!-- The recorder's and the live view's readers of the batch topics: recorder_reader's and
-         live_view_reader's depth, in batches. -->
+    <!-- gait/imu_bundle, gait/contact_bundle, gait/phase_bundle, gait/mode_bundle: every sample of the per-sample
+         streams again, a bundle per 50 ms, for the recorder (docs/topics.md#bundles). Reliable,
+         3.2 s of bundles kept for repairs (64 x at most 41 kB), heartbeats every 100 ms; no
+         deadline: a bundle comes only while samples do. Synchronous: written by the path's own
+         thread right after the sample's own write, once every ten samples. -->
+    <data_writer profile_name="bundle_writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <resourceLimitsQos><max_samples>64</max_samples><max_instances>1</max_instances><max_samples_per_instance>64</max_samples_per_instance></resourceLimitsQos></topic>
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+      </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_writer>
+    <!-- The recorder's readers of the bundle topics (or of the batch topics) and the live view's
+         of the batch topics: recorder_reader's and live_view_reader's depth, in batches. -->
     <data_reader profile_name="recorder_batch_reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>2000</depth></historyQos>
         <resourceLimitsQos><max_samples>2000</max_samples><max_instances>1</max_instances><max_samples_per_instance>2000</max_samples_per_instance></resourceLimitsQos></topic>

@@ -199,9 +199,13 @@ TEST_F(RecorderFiles, ConfigurationErrorsNameFileAndField) {
   expect_error("files: {rotate_mb: 0}\n", "files.rotate_mb: must be >= 0.01");
   expect_error("files: {file_prefix: a/b}\n", "files.file_prefix");
   expect_error("files: {outptu_dir: x}\n", "files.outptu_dir: unknown field");
+  expect_error("streams_from: sample\n", "recorder.yaml: streams_from: must be bundles or samples, not 'sample'");
   const recorder::RecorderConfig ok = recorder::load_recorder_config(write_config("files: {output_dir: rec}\n"));
   EXPECT_EQ(ok.files.output_dir, dir_ / "rec") << "relative to the configuration file";
   EXPECT_EQ(ok.files.flush_period, std::chrono::milliseconds(50));
+  EXPECT_EQ(ok.streams, service::StreamSource::kBundles);
+  EXPECT_EQ(recorder::load_recorder_config(write_config("streams_from: samples\n")).streams,
+            service::StreamSource::kSamples);
 }
 
 TEST(RecordedTopics, AreEveryGaitddsTopic) {

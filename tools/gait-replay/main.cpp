@@ -11,6 +11,7 @@
 
 #include <gaitdds/msg/gaitddsPubSubTypes.h>
 
+#include "gaitdds/service/bundle_writer.hpp"
 #include "gaitdds/service/dds_session.hpp"
 #include "gaitdds/service/host_clock.hpp"
 #include "gaitdds/service/shutdown_signal.hpp"
@@ -24,11 +25,14 @@ namespace {
 using namespace gaitdds;
 using Clock = std::chrono::steady_clock;
 
-// The three input topics, written as the sensor bridge writes them.
+// The three input topics, written as the sensor bridge writes them (gait/imu
+// and gait/contact in bundles too, for the recorder).
 struct InputWriters {
   explicit InputWriters(service::DdsSession& session)
       : imu(session, service::topics::kImu, service::profiles::kReplayWriter),
+        imu_bundle(session, service::topics::kImuBundle),
         contact(session, service::topics::kContact, service::profiles::kReplayWriter),
+        contact_bundle(session, service::topics::kContactBundle),
         mode_label(session, service::topics::kModeLabel, service::profiles::kReplayWriter) {}
 
   // Stamps the host time now, as the bridge does when a frame arrives.
@@ -38,26 +42,70 @@ struct InputWriters {
           sample.host_time_ns(service::realtime_ns());
           using T = std::decay_t<decltype(sample)>;
           if constexpr (std::is_same_v<T, msg::ImuSample>) {
-            return imu.write(sample);
+            return write_and_bundle(imu, imu_bundle, sample);
           } else if constexpr (std::is_same_v<T, msg::ContactSample>) {
-            return contact.write(sample);
+            return write_and_bundle(contact, contact_bundle, sample);
           } else {
             return mode_label.write(sample);
           }
         },
         event.sample);
   }
-  // Blocks until every matched reader has acknowledged what was written.
+  template <typename Writer, typename Bundle, typename Sample>
+  static bool write_and_bundle(Writer& writer, Bundle& bundle, const Sample& sample) {
+    if (!writer.write(sample)) {
+      return false;
+    }
+    bundle.add(sample);
+    return true;
+  }
+  // Readers of gait/imu, one by one or in bundles.
+  [[nodiscard]] std::int32_t imu_readers() const {
+    return imu.counters().matched_readers + imu_bundle.counters().matched_readers;
+  }
+  // Blocks until every matched reader has acknowledged what was written:
+  // the pace of a replay "as fast as the readers acknowledge". A bundle's
+  // reader acknowledges at the writer's next heartbeat (within 100 ms), so
+  // the bundles are waited for once every kBundlesPerWait bundles: often
+  // enough that none is unacknowledged when the writer's history (64) drops it.
   void wait_for_readers(std::chrono::milliseconds timeout) {
-    const eprosima::fastrtps::Duration_t limit(static_cast<double>(timeout.count()) / 1000.0);
+    const eprosima::fastrtps::Duration_t limit = fastdds_duration(timeout);
     imu.writer().wait_for_acknowledgments(limit);
     contact.writer().wait_for_acknowledgments(limit);
     mode_label.writer().wait_for_acknowledgments(limit);
+    wait_every_few_bundles(imu_bundle, imu_bundles_waited_for_, limit);
+    wait_every_few_bundles(contact_bundle, contact_bundles_waited_for_, limit);
+  }
+  // At the end: every bundle too.
+  void flush_and_wait_for_readers(std::chrono::milliseconds timeout) {
+    imu_bundle.flush();
+    contact_bundle.flush();
+    wait_for_readers(timeout);
+    imu_bundle.writer().wait_for_acknowledgments(fastdds_duration(timeout));
+    contact_bundle.writer().wait_for_acknowledgments(fastdds_duration(timeout));
   }
 
   service::TypedWriter<msg::ImuSample, msg::ImuSamplePubSubType> imu;
+  service::ImuBundleWriter imu_bundle;
   service::TypedWriter<msg::ContactSample, msg::ContactSamplePubSubType> contact;
+  service::ContactBundleWriter contact_bundle;
   service::TypedWriter<msg::ModeLabel, msg::ModeLabelPubSubType> mode_label;
+
+ private:
+  static eprosima::fastrtps::Duration_t fastdds_duration(std::chrono::milliseconds timeout) {
+    return eprosima::fastrtps::Duration_t(static_cast<double>(timeout.count()) / 1000.0);
+  }
+  template <typename Bundle>
+  static void wait_every_few_bundles(Bundle& bundle, std::uint64_t& waited_for, eprosima::fastrtps::Duration_t limit) {
+    const std::uint64_t written = bundle.counters().written;
+    if (written - waited_for >= kBundlesPerWait) {
+      bundle.writer().wait_for_acknowledgments(limit);
+      waited_for = written;
+    }
+  }
+  static constexpr std::uint64_t kBundlesPerWait = 16;
+  std::uint64_t imu_bundles_waited_for_ = 0;
+  std::uint64_t contact_bundles_waited_for_ = 0;
 };
 
 struct Request {
@@ -79,7 +127,8 @@ void add_options(CLI::App& app, Request& r) {
   app.add_option("--speed", r.speed, "1 = real time, 4 = four times faster, 0 = as fast as the readers acknowledge")
       ->capture_default_str();
   app.add_option("--device-id", r.device_id, "CSV only: publish as this device (default: the recording's)");
-  app.add_option("--wait-readers", r.wait_readers, "wait until this many gait/imu readers have matched")
+  app.add_option("--wait-readers", r.wait_readers,
+                 "wait until this many gait/imu readers (one by one or in bundles) have matched")
       ->capture_default_str();
   app.add_option("--wait-readers-s", r.wait_readers_s, "give up waiting for readers after this long (exit 1)")
       ->capture_default_str();
@@ -91,10 +140,10 @@ void add_options(CLI::App& app, Request& r) {
 // False if fewer gait/imu readers than asked for matched in time (or a stop came first).
 bool wait_for_readers(const Request& request, InputWriters& writers, service::ShutdownSignal& shutdown) {
   const auto wait_until = Clock::now() + std::chrono::duration<double>(request.wait_readers_s);
-  while (writers.imu.counters().matched_readers < request.wait_readers) {
+  while (writers.imu_readers() < request.wait_readers) {
     if (Clock::now() > wait_until || shutdown.wait_for(std::chrono::milliseconds(20))) {
-      std::fprintf(stderr, "gait-replay: %d of %d gait/imu readers matched after %.0f s\n",
-                   writers.imu.counters().matched_readers.load(), request.wait_readers, request.wait_readers_s);
+      std::fprintf(stderr, "gait-replay: %d of %d gait/imu readers matched after %.0f s\n", writers.imu_readers(),
+                   request.wait_readers, request.wait_readers_s);
       return false;
     }
   }
@@ -122,7 +171,7 @@ int publish_all(const Request& request, tools::ReplaySource& source, InputWriter
     }
     (writers.publish(event) ? published : failed) += 1;
   }
-  writers.wait_for_readers(std::chrono::milliseconds(2000));
+  writers.flush_and_wait_for_readers(std::chrono::milliseconds(2000));
   shutdown.wait_for(std::chrono::milliseconds(static_cast<long>(request.linger_s * 1000)));
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
   std::printf("gait-replay: published %zu samples in %.2f s (%zu failed, %zu skipped in the recording)\n", published,

@@ -15,6 +15,7 @@
           <topic>gait/status</topic>
           <topic>gait/imu_history_request</topic>
           <topic>gait/mode_batch</topic>
+          <topic>gait/mode_bundle</topic>
         </topics></publish>
         <subscribe><topics>
           <topic>gait/imu</topic>

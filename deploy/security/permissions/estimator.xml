@@ -16,6 +16,7 @@
           <topic>gait/status</topic>
           <topic>gait/imu_history_request</topic>
           <topic>gait/phase_batch</topic>
+          <topic>gait/phase_bundle</topic>
         </topics></publish>
         <subscribe><topics>
           <topic>gait/imu</topic>

@@ -21,6 +21,10 @@
           <topic>gait/imu_batch</topic>
           <topic>gait/phase_batch</topic>
           <topic>gait/mode_batch</topic>
+          <topic>gait/imu_bundle</topic>
+          <topic>gait/contact_bundle</topic>
+          <topic>gait/phase_bundle</topic>
+          <topic>gait/mode_bundle</topic>
         </topics></subscribe>
       </allow_rule>
       <default>DENY</default>

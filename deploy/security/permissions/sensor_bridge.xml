@@ -17,6 +17,8 @@
           <topic>gait/status</topic>
           <topic>gait/imu_history</topic>
           <topic>gait/imu_batch</topic>
+          <topic>gait/imu_bundle</topic>
+          <topic>gait/contact_bundle</topic>
         </topics></publish>
         <subscribe><topics>
           <topic>gait/phase</topic>

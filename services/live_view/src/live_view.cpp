@@ -35,7 +35,7 @@ LiveView::LiveView(const LiveViewConfig& config)
   const service::TapProfiles profiles{service::profiles::kLiveViewReader, service::profiles::kLatchedReader,
                                       service::profiles::kLiveViewBatchReader};
   tap_ = std::make_unique<service::EveryTopicTap>(
-      session_, profiles,
+      session_, profiles, service::StreamSource::kSamples,
       [this](const service::fdds::SampleInfo&, service::TappedSample sample) {
         server_.publish(channel_id_of(sample.channel), static_cast<std::uint64_t>(service::realtime_ns()),
                         sample.taken_monotonic_ns, std::move(sample.cdr));

@@ -17,11 +17,14 @@ Recorder::Recorder(const RecorderConfig& config)
       files_(config.files, recorded_topics(), msg::kIdlText) {
   const service::TapProfiles profiles{service::profiles::kRecorderReader, service::profiles::kRecorderLatchedReader,
                                       service::profiles::kRecorderBatchReader};
+  // A sample that came in a bundle is logged as if it had come alone: as
+  // much earlier than its bundle as it is older than the bundle's newest.
   subscriptions_ = std::make_unique<service::EveryTopicTap>(
-      session_, profiles, [this](const service::fdds::SampleInfo& info, service::TappedSample sample) {
+      session_, profiles, config.streams, [this](const service::fdds::SampleInfo& info, service::TappedSample sample) {
         files_.write(sample.channel, info.sample_identity.sequence_number().low,
-                     static_cast<std::uint64_t>(service::realtime_ns()),
-                     static_cast<std::uint64_t>(info.source_timestamp.to_ns()), std::move(sample.cdr));
+                     static_cast<std::uint64_t>(service::realtime_ns() - sample.older_than_message_ns),
+                     static_cast<std::uint64_t>(info.source_timestamp.to_ns() - sample.older_than_message_ns),
+                     std::move(sample.cdr));
         write_latency_.add(static_cast<double>(service::monotonic_ns() - sample.taken_monotonic_ns) / 1000.0);
       });
 }

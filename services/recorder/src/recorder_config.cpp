@@ -8,9 +8,17 @@ RecorderConfig load_recorder_config(const std::filesystem::path& path) {
   const auto root = core::io::YamlConfigReader::load_file(path);
   std::set<std::string> known = service::common_config_fields();
   known.insert("files");
+  known.insert("streams_from");
   root.reject_unknown(known);
   RecorderConfig config;
   config.common = service::read_common_config(root);
+  std::string streams_from = "bundles";
+  root.optional("streams_from", streams_from);
+  if (streams_from == "samples") {
+    config.streams = service::StreamSource::kSamples;
+  } else if (streams_from != "bundles") {
+    root.fail("streams_from", "must be bundles or samples, not '" + streams_from + "'");
+  }
   if (const auto files = root.optional_section("files")) {
     files->reject_unknown(
         {"output_dir", "file_prefix", "rotate_mb", "rotate_after_s", "flush_period_ms", "retry_period_ms"});

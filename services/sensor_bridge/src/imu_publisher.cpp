@@ -8,7 +8,7 @@ namespace topics = service::topics;
 namespace profiles = service::profiles;
 
 ImuPublisher::ImuPublisher(service::DdsSession& session, bool batch_topics, Published on_published)
-    : on_published_(std::move(on_published)) {
+    : bundle_writer_(session, topics::kImuBundle), on_published_(std::move(on_published)) {
   if (batch_topics) {
     batch_writer_ = std::make_unique<BatchWriter>(session, topics::kImuBatch, profiles::kImuBatchWriter);
     pending_.samples().reserve(msg::SAMPLE_BATCH_MAX_SAMPLES);
@@ -20,6 +20,7 @@ ImuPublisher::ImuPublisher(service::DdsSession& session, bool batch_topics, Publ
 void ImuPublisher::publish(const msg::ImuSample& sample) {
   if (!batching()) {
     if (sample_writer_->write(sample)) {
+      bundle_writer_.add(sample);
       on_published_(sample);
     }
     return;
@@ -36,6 +37,7 @@ void ImuPublisher::flush() {
   }
   if (batch_writer_->write(pending_)) {
     for (const msg::ImuSample& sample : pending_.samples()) {
+      bundle_writer_.add(sample);
       on_published_(sample);
     }
   }

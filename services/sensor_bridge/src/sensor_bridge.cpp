@@ -95,6 +95,7 @@ SensorBridge::SensorBridge(BridgeConfig config, std::unique_ptr<mcu_link::ByteLi
              }
            }),
       contact_writer_(session_, topics::kContact, profiles::kLabelWriter),
+      contact_bundle_writer_(session_, topics::kContactBundle),
       label_writer_(session_, topics::kModeLabel, profiles::kLabelWriter),
       phase_reader_(
           session_, topics::kPhase, profiles::kDownlinkReader,
@@ -386,7 +387,9 @@ void SensorBridge::handle(const mcu_link::FootForceMessage& m) {
   sample.mcu_time_us(m.mcu_time_us);
   sample.host_time_ns(realtime_ns());
   sample.flags(m.status != 0 ? msg::SAMPLE_FLAG_VALUE_INVALID : 0U);
-  contact_writer_.write(sample);
+  if (contact_writer_.write(sample)) {
+    contact_bundle_writer_.add(sample);
+  }
 }
 
 void SensorBridge::handle(const mcu_link::ModeButtonMessage& m) {

@@ -21,6 +21,7 @@ struct ModeOutput {
   static constexpr const char* kServiceName = "classifier";
   static constexpr const char* kTopic = service::topics::kMode;
   static constexpr const char* kBatchTopic = service::topics::kModeBatch;
+  static constexpr const char* kBundleTopic = service::topics::kModeBundle;
   static constexpr core::model::ModelKind kModelKind = core::model::ModelKind::Classifier;
 
   static void fill(Message& message, std::span<const float> outputs);

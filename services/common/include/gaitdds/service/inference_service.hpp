@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitdds/service/bundle_writer.hpp"
 #include "gaitdds/service/calibration_sync.hpp"
 #include "gaitdds/service/dds_session.hpp"
 #include "gaitdds/service/estimate_vetting.hpp"
@@ -75,7 +76,8 @@ void unregister_device(Writer& writer, const std::string& device_id) {
 // from the engine's readiness and those checks (EstimateVetting).
 // Everything runs on the gait/imu reader's listener thread, so an estimate is
 // published in the same call that received its sample. A sample that came in
-// a gait/imu_batch is answered in a batch on the batch topic.
+// a gait/imu_batch is answered in a batch on the batch topic. Every answer
+// written goes into the bundle topic too, for the recorder.
 template <typename Output>
 class InferenceService {
  public:
@@ -88,6 +90,7 @@ class InferenceService {
         session_(named_participant(config.common.dds, Output::kServiceName)),
         estimate_writer_(session_, Output::kTopic, profiles::kEstimateWriter),
         estimate_batch_writer_(session_, Output::kBatchTopic, profiles::kEstimateBatchWriter),
+        estimate_bundle_writer_(session_, Output::kBundleTopic),
         calibration_writer_(
             engine_.calibration().publishes()
                 ? std::make_unique<CalibrationWriter>(session_, topics::kCalibration, profiles::kLatchedWriter)
@@ -170,6 +173,7 @@ class InferenceService {
     }
     if (estimate_writer_.write(estimate)) {
       ++estimates_written_;
+      estimate_bundle_writer_.add(estimate);
     } else {
       warn_refused_write(sample.device_id().to_string(),
                          "the answer to sample " + std::to_string(sample.seq()) + " could not be written");
@@ -199,6 +203,9 @@ class InferenceService {
     }
     if (estimate_batch_writer_.write(answers)) {
       estimates_written_ += answers.estimates().size();
+      for (const Estimate& estimate : answers.estimates()) {
+        estimate_bundle_writer_.add(estimate);
+      }
     } else {
       warn_refused_write(follow_ups.front().first->device_id().to_string(),
                          "a batch of " + std::to_string(follow_ups.size()) + " answers could not be written");
@@ -326,6 +333,7 @@ class InferenceService {
   DdsSession session_;
   TypedWriter<Estimate, typename Output::PubSubType> estimate_writer_;
   TypedWriter<typename Output::BatchMessage, typename Output::BatchPubSubType> estimate_batch_writer_;
+  BundleWriter<typename Output::BatchMessage, typename Output::BatchPubSubType> estimate_bundle_writer_;
   // Only a service that publishes calibrations has a writer: the classifier's
   // DDS Security permissions do not allow one.
   using CalibrationWriter = TypedWriter<msg::Calibration, msg::CalibrationPubSubType>;

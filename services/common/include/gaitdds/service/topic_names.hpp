@@ -18,6 +18,11 @@ inline constexpr const char* kImuHistory = "gait/imu_history";
 inline constexpr const char* kImuBatch = "gait/imu_batch";
 inline constexpr const char* kPhaseBatch = "gait/phase_batch";
 inline constexpr const char* kModeBatch = "gait/mode_batch";
+// Every sample of the per-sample streams again, in bundles, for the recorder (docs/topics.md#bundles).
+inline constexpr const char* kImuBundle = "gait/imu_bundle";
+inline constexpr const char* kContactBundle = "gait/contact_bundle";
+inline constexpr const char* kPhaseBundle = "gait/phase_bundle";
+inline constexpr const char* kModeBundle = "gait/mode_bundle";
 }  // namespace topics
 
 namespace profiles {
@@ -44,6 +49,7 @@ inline constexpr const char* kEstimateBatchWriter = "estimate_batch_writer";
 inline constexpr const char* kDownlinkBatchReader = "downlink_batch_reader";
 inline constexpr const char* kRecorderBatchReader = "recorder_batch_reader";
 inline constexpr const char* kLiveViewBatchReader = "live_view_batch_reader";
+inline constexpr const char* kBundleWriter = "bundle_writer";
 }  // namespace profiles
 
 }  // namespace gaitdds::service

@@ -32,11 +32,20 @@ struct TapProfiles {
   std::string batch;
 };
 
+// Where a tap takes the per-sample streams (gait/imu, gait/contact, gait/phase, gait/mode) from.
+enum class StreamSource {
+  kSamples,  // as the control path gets them: each sample alone, or in the bridge's batches
+  kBundles,  // from their bundle topics, ~50 ms late, at a tenth of a message per sample (docs/topics.md#bundles)
+};
+
 // One sample of any topic, re-serialised to the CDR bytes it travelled as
 // (with the encapsulation header).
 struct TappedSample {
   std::size_t channel = 0;              // index in every_topic()
   std::int64_t taken_monotonic_ns = 0;  // when the reader handed it over, before serialising
+  // For a sample that came in a batch or a bundle: how much earlier than
+  // the newest sample in it its writer's host stamped it (0 if it came alone).
+  std::int64_t older_than_message_ns = 0;
   std::vector<std::uint8_t> cdr;
 };
 // Runs on the readers' listener threads, so it must not block.
@@ -47,13 +56,15 @@ using TapDemand = std::function<bool(std::size_t channel)>;
 
 // Readers on every gaitdds topic that hand each sample to one sink: what the
 // recorder writes to files and the live view serves to its clients. A
-// batch's samples reach the sink one by one on their own topic's channel
-// (gait/imu_batch as gait/imu, …), so that recordings and clients see the
-// same topics whether the bridge batches or not.
+// batch's or a bundle's samples reach the sink one by one on their own
+// topic's channel (gait/imu_batch and gait/imu_bundle as gait/imu, ...), so
+// that recordings and clients see the same topics however they travelled.
 class EveryTopicTap {
  public:
-  // Without a demand function every sample goes to the sink.
-  EveryTopicTap(DdsSession& session, const TapProfiles& profiles, TapSink sink, TapDemand demand = {});
+  // Without a demand function every sample goes to the sink. With bundles,
+  // `profiles.batch` reads the bundle topics.
+  EveryTopicTap(DdsSession& session, const TapProfiles& profiles, StreamSource streams, TapSink sink,
+                TapDemand demand = {});
   ~EveryTopicTap();
   EveryTopicTap(const EveryTopicTap&) = delete;
   EveryTopicTap& operator=(const EveryTopicTap&) = delete;

@@ -21,6 +21,7 @@ struct PhaseOutput {
   static constexpr const char* kServiceName = "estimator";
   static constexpr const char* kTopic = service::topics::kPhase;
   static constexpr const char* kBatchTopic = service::topics::kPhaseBatch;
+  static constexpr const char* kBundleTopic = service::topics::kPhaseBundle;
   static constexpr core::model::ModelKind kModelKind = core::model::ModelKind::Estimator;
 
   static void fill(Message& message, std::span<const float> outputs);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gaitdds/service/service_config.hpp"
+#include "gaitdds/service/topic_tap.hpp"
 
 namespace gaitdds::recorder {
 
@@ -22,6 +23,10 @@ struct FileOptions {
 struct RecorderConfig {
   service::CommonServiceConfig common;
   FileOptions files;
+  // streams_from: bundles (gait/imu_bundle, ...: a tenth of a message per
+  // sample for the writers) or samples (gait/imu, ... and their batches: for
+  // writers that publish no bundles, e.g. another DDS application's).
+  service::StreamSource streams = service::StreamSource::kBundles;
 };
 
 // Throws core::io::ConfigError "<file>: <field>: <problem>".

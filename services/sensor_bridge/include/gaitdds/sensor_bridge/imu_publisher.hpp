@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 
+#include "gaitdds/service/bundle_writer.hpp"
 #include "gaitdds/service/dds_session.hpp"
 #include "gaitdds/service/typed_writer.hpp"
 
@@ -15,7 +16,8 @@ namespace gaitdds::sensor_bridge {
 // written as it comes. With batch_topics, samples are collected until the
 // link has nothing more to read (the caller's flush()) or the batch is full,
 // and written as one gait/imu_batch: under load one DDS message carries many
-// devices' samples, and a lone sample still leaves at once.
+// devices' samples, and a lone sample still leaves at once. Either way every
+// published sample goes into gait/imu_bundle too, for the recorder.
 class ImuPublisher {
  public:
   // Called for every sample DDS accepted, in the order they were published.
@@ -40,6 +42,7 @@ class ImuPublisher {
   std::unique_ptr<SampleWriter> sample_writer_;
   std::unique_ptr<BatchWriter> batch_writer_;
   msg::ImuSampleBatch pending_;
+  service::ImuBundleWriter bundle_writer_;
   Published on_published_;
 };
 

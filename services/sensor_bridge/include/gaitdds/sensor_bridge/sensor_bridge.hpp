@@ -20,6 +20,7 @@
 #include "gaitdds/sensor_bridge/imu_publisher.hpp"
 #include "gaitdds/sensor_bridge/press_placement.hpp"
 #include "gaitdds/sensor_bridge/uplink_checker.hpp"
+#include "gaitdds/service/bundle_writer.hpp"
 #include "gaitdds/service/latency_window.hpp"
 #include "gaitdds/service/service_warnings.hpp"
 #include "gaitdds/service/shutdown_signal.hpp"
@@ -138,6 +139,7 @@ class SensorBridge {
   service::DdsSession session_;
   ImuPublisher imu_;
   service::TypedWriter<msg::ContactSample, msg::ContactSamplePubSubType> contact_writer_;
+  service::ContactBundleWriter contact_bundle_writer_;
   service::TypedWriter<msg::ModeLabel, msg::ModeLabelPubSubType> label_writer_;
   service::TypedReader<msg::GaitPhaseEstimate, msg::GaitPhaseEstimatePubSubType> phase_reader_;
   service::TypedReader<msg::ModeEstimate, msg::ModeEstimatePubSubType> mode_reader_;
