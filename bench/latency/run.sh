@@ -4,7 +4,7 @@
 #
 #   bench/latency/run.sh [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P]
 #                        [--secure [--protection KIND] | --live-view [--no-page] | --against-profiles FILE
-#                         | --recorder-on-the-path | --without-recorder] [--work DIR]
+#                         | --recorder-on-the-path | --without-recorder | --recorder-from-samples] [--work DIR]
 #
 # 0. Floor: gait-udp-floor ping (bridge side) sends a 64-byte UDP datagram
 #    every 5 ms to gait-udp-floor echo (companion side), which sends it back
@@ -40,7 +40,9 @@
 # ratios. --recorder-on-the-path measures 0.-2. twice in the same run, with the
 # recorder at P-1 and then at P, the priority of the control path (needs
 # --realtime-priority); --without-recorder, with the recorder and then without
-# it: what the recorder costs the pipeline. Prints one table per mode; the
+# it: what the recorder costs the pipeline; --recorder-from-samples, with the
+# recorder reading the bundle topics (as shipped) and then the per-sample
+# topics themselves, as the control path does. Prints one table per mode; the
 # raw logs stay in --work.
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/../.." && pwd)
@@ -66,8 +68,9 @@ while [[ $# -gt 0 ]]; do
     --against-profiles) MODES=(open profiles); AGAINST_PROFILES=$(realpath "$2"); shift 2 ;;
     --recorder-on-the-path) MODES=(open recorder-on-the-path); shift ;;
     --without-recorder) MODES=(open without-recorder); shift ;;
+    --recorder-from-samples) MODES=(open recorder-from-samples); shift ;;
     --work) WORK=$2; shift 2 ;;
-    *) echo "usage: $0 [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--secure [--protection KIND] | --live-view [--no-page] | --against-profiles FILE | --recorder-on-the-path | --without-recorder] [--work DIR]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--secure [--protection KIND] | --live-view [--no-page] | --against-profiles FILE | --recorder-on-the-path | --without-recorder | --recorder-from-samples] [--work DIR]" >&2; exit 2 ;;
   esac
 done
 [[ $SECONDS_TO_RUN =~ ^[0-9]+$ && $SECONDS_TO_RUN -ge 10 ]] || { echo "run.sh: --seconds must be an integer >= 10" >&2; exit 2; }
@@ -84,6 +87,9 @@ mkdir -p -m 700 "$WORK"
 DOMAIN=71
 PROFILES=$SOURCE_DIR/deploy/qos/gaitdds_profiles.xml
 "$SOURCE_DIR/deploy/copy-configs.sh" "$WORK" "$DOMAIN"
+sed 's/^streams_from: bundles$/streams_from: samples/' "$WORK/recorder.yaml" > "$WORK/recorder-from-samples.yaml"
+grep -q '^streams_from: samples$' "$WORK/recorder-from-samples.yaml" ||
+  { echo "run.sh: $WORK/recorder.yaml: no 'streams_from: bundles' line to change" >&2; exit 2; }
 
 source "$SOURCE_DIR/bench/lib/processes.sh"
 cleanup() {
@@ -190,12 +196,13 @@ measure() {
   start estimator companion "$BUILD_DIR/services/estimator/estimator" -c "$WORK/estimator.yaml" \
     --calibration-file "$WORK/calibration.yaml" "${security[@]}"
   start classifier companion "$BUILD_DIR/services/classifier/classifier" -c "$WORK/classifier.yaml" "${security[@]}"
-  local services=(bridge estimator classifier recorder) recorder_runs_as=recorder
+  local services=(bridge estimator classifier recorder) recorder_runs_as=recorder recorder_config=$WORK/recorder.yaml
+  [[ $mode != recorder-from-samples ]] || recorder_config=$WORK/recorder-from-samples.yaml
   [[ $mode != recorder-on-the-path ]] || recorder_runs_as=companion
   if [[ $mode == without-recorder ]]; then
     services=(bridge estimator classifier)
   else
-    start recorder "$recorder_runs_as" "$BUILD_DIR/services/recorder/recorder" -c "$WORK/recorder.yaml" "${security[@]}"
+    start recorder "$recorder_runs_as" "$BUILD_DIR/services/recorder/recorder" -c "$recorder_config" "${security[@]}"
   fi
   start bridge bridge "$BUILD_DIR/services/sensor_bridge/sensor_bridge" -c "$WORK/sensor_bridge.yaml" "${security[@]}"
   if [[ $mode == watched ]]; then

@@ -150,9 +150,11 @@ while true; do
   ((next_ns + TAIL_NS < end_ns)) || break
   sleep "$(awk -v d=$((next_ns - $(monotonic_ns))) 'BEGIN { print (d > 0 ? d / 1e9 : 0) }')"
   name=${faults[$((fault % ${#faults[@]}))]}
-  from=$(monotonic_ns)
+  # A window opens 300 ms before its fault: the samples sent just before it
+  # may still be in a bundle (50 ms) or in the recorder's unflushed chunk
+  # (50 ms) when the fault strikes, and the VM adds its scheduling delays.
+  from=$(($(monotonic_ns) - 300000000))
   case $name in
-    kill_recorder) kill_service recorder; mark_window "$name" $((from - 200000000)) 5 ;;  # its last 50 ms flush
     kill_*) kill_service "${name#kill_}"; mark_window "$name" "$from" 5 ;;
     link_cut) cut_link; sleep 2; restore_link; mark_window "$name" "$from" 3 ;;
     mcu_reset) wait_mcu; start_mcu "$(until_next_reset_s $((fault + 1)))"; mark_window "$name" "$from" 8 ;;
