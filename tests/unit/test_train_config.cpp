@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "gaitdds/offline/training/train_config.hpp"
+#include "gaitdds/offline/training/train_model.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -65,6 +66,37 @@ TEST_F(TrainConfigFile, BadHiddenLayerFieldsAreOneLineNamingFileAndField) {
   gaitdds::test::expect_one_line_mentioning(error("model: classifier\nweight_decay: -0.1\n"), "weight_decay");
   gaitdds::test::expect_one_line_mentioning(error("model: classifier\ninitial_model: base.model\nhidden_units: 64\n"),
                                             "config.yaml: hidden_units: fine-tuning keeps the initial_model's layers");
+}
+
+TEST_F(TrainConfigFile, SlopeLossWeightIsTheEstimatorsAndBoundedAndNotForFineTuning) {
+  EXPECT_EQ(load("model: estimator\n").slope_loss_weight, 1.0);
+  EXPECT_EQ(load("model: estimator\nslope_loss_weight: 4\n").slope_loss_weight, 4.0);
+  gaitdds::test::expect_one_line_mentioning(error("model: classifier\nslope_loss_weight: 2\n"),
+                                            "config.yaml: slope_loss_weight: only the estimator has a slope output");
+  gaitdds::test::expect_one_line_mentioning(error("model: estimator\nslope_loss_weight: 0\n"),
+                                            "config.yaml: slope_loss_weight: must be in (0, 100]");
+  gaitdds::test::expect_one_line_mentioning(error("model: estimator\nslope_loss_weight: 101\n"),
+                                            "config.yaml: slope_loss_weight: must be in (0, 100]");
+  gaitdds::test::expect_one_line_mentioning(
+      error("model: estimator\ninitial_model: base.model\nslope_loss_weight: 2\n"),
+      "config.yaml: slope_loss_weight: fine-tuning keeps the initial_model's");
+}
+
+TEST_F(TrainConfigFile, SlopeLossWeightNarrowsOnlyTheSlopesOutputScaling) {
+  Dataset train;
+  constexpr Eigen::Index kSamples = 64;
+  train.inputs = MatrixX<float>::Random(360, kSamples);
+  train.targets = MatrixX<float>::Random(3, kSamples);
+  train.targets.row(2) *= 30.0F;  // degrees
+  const auto trained_with = [&](const std::string& weight) {
+    return train_model(load("model: estimator\npatience: 0\nmax_epochs: 1\n" + weight), train, Dataset{}).model.scaling;
+  };
+  const auto plain = trained_with("");
+  const auto weighted = trained_with("slope_loss_weight: 4\n");
+  EXPECT_EQ(weighted.mean, plain.mean);
+  EXPECT_EQ(weighted.std[0], plain.std[0]);
+  EXPECT_EQ(weighted.std[1], plain.std[1]);
+  EXPECT_DOUBLE_EQ(weighted.std[2], plain.std[2] / 2.0);
 }
 
 }  // namespace

@@ -66,6 +66,7 @@ const std::set<std::string> kFields = {"model",
                                        "balance_modes",
                                        "weight_modes",
                                        "augmentation",
+                                       "slope_loss_weight",
                                        "initial_model"};
 
 void read_training_options(const io::YamlConfigReader& reader, nn::TrainingOptions& o) {
@@ -154,6 +155,19 @@ void read_hidden_layers(const io::YamlConfigReader& reader, TrainConfig& config)
   }
 }
 
+void read_slope_loss_weight(const io::YamlConfigReader& reader, TrainConfig& config) {
+  if (!reader.has("slope_loss_weight")) {
+    return;
+  }
+  if (config.role != NetworkRole::Estimator) {
+    reader.fail("slope_loss_weight", "only the estimator has a slope output: leave it out");
+  }
+  config.slope_loss_weight = reader.required<double>("slope_loss_weight");
+  if (!(config.slope_loss_weight > 0.0 && config.slope_loss_weight <= 100.0)) {
+    reader.fail("slope_loss_weight", "must be in (0, 100]");
+  }
+}
+
 }  // namespace
 
 TrainConfig load_train_config(const std::filesystem::path& path, DataChoice data) {
@@ -205,12 +219,17 @@ TrainConfig load_train_config(const std::filesystem::path& path, DataChoice data
   read_data_options(reader, config);
   read_augmentation(reader, config.features.sample_rate_hz, config.augmentation);
   read_hidden_layers(reader, config);
+  read_slope_loss_weight(reader, config);
   if (reader.has("initial_model")) {
     config.initial_model = reader.path_field("initial_model");
     for (const char* field : {"hidden_layers", "hidden_units", "hidden_activation"}) {
       if (reader.has(field)) {
         reader.fail(field, "fine-tuning keeps the initial_model's layers: leave it out");
       }
+    }
+    if (reader.has("slope_loss_weight")) {
+      reader.fail("slope_loss_weight",
+                  "fine-tuning keeps the initial_model's output scaling, which carries its weight: leave it out");
     }
   }
   try {

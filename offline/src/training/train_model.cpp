@@ -1,5 +1,6 @@
 #include "gaitdds/offline/training/train_model.hpp"
 
+#include <cmath>
 #include <ctime>
 #include <string>
 
@@ -7,6 +8,8 @@
 
 namespace gaitdds::offline::training {
 namespace {
+
+constexpr std::size_t kSlopeOutput = 2;  // phase_x, phase_y, slope_deg
 
 std::string utc_now() {
   const std::time_t now = std::time(nullptr);
@@ -17,12 +20,22 @@ std::string utc_now() {
   return text;
 }
 
+// The targets are z-scored, so the three squared errors count alike. Scaling
+// the slope's σ by 1/√w multiplies its normalised error by √w and so its
+// squared error, and its share of every gradient the hidden layers get, by w;
+// inference undoes the scaling as always.
+model::OutputScaling estimator_scaling(const TrainConfig& config, const Dataset& train) {
+  model::OutputScaling scaling = model::OutputScaling::fit(train.targets, train.mask);
+  scaling.std[kSlopeOutput] /= std::sqrt(config.slope_loss_weight);
+  return scaling;
+}
+
 model::Model new_model(const TrainConfig& config, const Dataset& train) {
   model::Model model;
   model.kind = config.kind();
   model.features = config.features;
   model.output_names = model::required_output_names(config.kind());
-  model.scaling = config.kind() == model::ModelKind::Estimator ? model::OutputScaling::fit(train.targets, train.mask)
+  model.scaling = config.kind() == model::ModelKind::Estimator ? estimator_scaling(config, train)
                                                                : model::OutputScaling::identity(3);
   model.network = nn::Mlp<float>(config.architecture());
   model.network.initialize_glorot_uniform(config.options.seed);

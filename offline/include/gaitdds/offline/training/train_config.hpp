@@ -41,6 +41,9 @@ struct TrainConfig {
   bool balance_modes = false;          // classifier: thin LW/SA/SD rows to the rarest mode's count
   bool weight_modes = false;           // classifier: keep every row, weight each mode the same in the loss
   AugmentationOptions augmentation;    // altered copies of the training recordings (not of validation)
+  // Estimator: how much the slope's squared error counts against each of the
+  // phase vector's two, all three z-scored. 1 weighs the three alike.
+  double slope_loss_weight = 1.0;
   // Fine-tuning: start from this model's weights, output scaling and features
   // instead of random weights (empty: train from scratch).
   std::filesystem::path initial_model;

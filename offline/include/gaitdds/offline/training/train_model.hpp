@@ -22,7 +22,8 @@ struct TrainedModel {
 
 // The rules every training follows, whoever starts it:
 // - from scratch: Glorot-uniform weights from options.seed; an estimator's
-//   output scaling is fit to the training targets, a classifier's is the identity;
+//   output scaling is fit to the training targets (the slope's σ divided by
+//   √slope_loss_weight), a classifier's is the identity;
 // - fine-tuning (config.initial_model set): that model's weights and output
 //   scaling, so its weights mean what they meant; its kind and features must be
 //   the configuration's (TrainConfigError naming the file otherwise);
