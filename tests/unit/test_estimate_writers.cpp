@@ -72,3 +72,25 @@ TEST(EstimateWriters, AWriterThatIsNotMatchedIsNotAlive) {
   writers.matched(kEstimator);
   EXPECT_TRUE(writers.followed_alive("right"));
 }
+
+TEST(EstimateWriters, ASampleOfAWriterReportedLostShowsItIsAlive) {
+  EstimateWriters writers;
+  writers.matched(kEstimator);
+  ASSERT_EQ(writers.on_sample("right", kEstimator), Sample::kAdopted);
+  // Lost and regained reported in the other order: "lost" is the last word.
+  writers.liveliness_regained(kEstimator);
+  writers.liveliness_lost(kEstimator);
+  EXPECT_FALSE(writers.followed_alive("right"));
+  EXPECT_EQ(writers.on_sample("right", kEstimator), Sample::kRevived);
+  EXPECT_TRUE(writers.followed_alive("right"));
+  EXPECT_EQ(writers.on_sample("right", kEstimator), Sample::kFollowed);
+  // A second writer that publishes is alive too, whatever its last liveliness report said.
+  writers.matched(kForger);
+  writers.liveliness_lost(kForger);
+  EXPECT_EQ(writers.on_sample("right", kForger), Sample::kIntruder);
+  EXPECT_TRUE(writers.intruded("right"));
+  // Only matched writers: a sample does not stand in for discovery.
+  writers.unmatched(kEstimator);
+  EXPECT_EQ(writers.on_sample("left", kEstimator), Sample::kAdopted);
+  EXPECT_FALSE(writers.followed_alive("left"));
+}

@@ -24,8 +24,9 @@ bool EstimateWriters::alive(const WriterId& writer) const {
 
 EstimateWriters::Sample EstimateWriters::on_sample(const std::string& device, const WriterId& writer) {
   PerDevice& state = devices_[device];
+  const bool revived = matched_.contains(writer) && not_alive_.erase(writer) > 0;
   if (state.followed == writer) {
-    return Sample::kFollowed;
+    return revived ? Sample::kRevived : Sample::kFollowed;
   }
   if (!state.followed || !alive(*state.followed)) {
     state.followed = writer;

@@ -476,6 +476,11 @@ bool SensorBridge::from_followed_writer(EstimateTopic topic, const std::string& 
     return true;
   }
   update_publisher_state();
+  if (sample == EstimateWriters::Sample::kRevived) {
+    spdlog::info("{}: the {} publisher is back: a sample of it arrived after its liveliness was reported lost",
+                 device_id, topic_name(topic));
+    return true;
+  }
   if (sample == EstimateWriters::Sample::kAdopted) {
     spdlog::info("{}: following the {} publisher {}", device_id, topic_name(topic),
                  service::guid_text(info.publication_handle));

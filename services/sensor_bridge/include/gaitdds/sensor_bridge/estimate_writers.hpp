@@ -24,6 +24,12 @@ using WriterId = std::array<std::uint8_t, 16>;
 // lost), as after a restart. Without DDS Security a forger that appears
 // after the real service died cannot be told from its restart: that is what
 // the security layer is for (docs/security.md).
+//
+// A sample is its writer's proof of life, as writing is in DDS: a writer
+// whose liveliness was reported lost is alive again when a sample of it
+// arrives. Fast DDS reports liveliness lost and regained from two threads,
+// so the two reports can arrive in the other order, and a writer that
+// publishes on would otherwise stay "lost" until it is unmatched.
 class EstimateWriters {
  public:
   void matched(const WriterId& writer);
@@ -31,9 +37,10 @@ class EstimateWriters {
   void liveliness_lost(const WriterId& writer);
   void liveliness_regained(const WriterId& writer);
 
-  enum class Sample { kFollowed, kAdopted, kIntruder };
-  // A sample for `device` from `writer`: only kFollowed and kAdopted ones
-  // may reach the downlink gate.
+  // kRevived: from the followed writer, whose liveliness had been reported lost.
+  enum class Sample { kFollowed, kRevived, kAdopted, kIntruder };
+  // A sample for `device` from `writer`: only kFollowed, kRevived and
+  // kAdopted ones may reach the downlink gate.
   Sample on_sample(const std::string& device, const WriterId& writer);
 
   // The followed writer of `device` is alive (false before any sample).
