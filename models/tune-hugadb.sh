@@ -46,7 +46,7 @@ crossval() {  # CONFIG SEED OUT [options]: the network's folds with that seed, t
   shift 3
   sed "s/^seed: .*/seed: $seed/" "$config" > "$out.yaml"
   "$tools/gait-crossval/gait-crossval" "--$role-config" "$out.yaml" --validation-subjects 0 --out "$out" "$@" \
-    "$work"/recordings/*.csv | sed -n '/^Leave-one-subject-out/,/^changes/p'
+    "$work"/recordings/*.csv | sed -n '/^Leave-one-subject-out/,/^changes (classifier)/p'
 }
 {
   sed -n '/^gait-tune: [0-9]* trials/,$p' "$work/tune.log" | sed -e "s|$work/|work-dir/|g"

@@ -86,6 +86,25 @@ assert per_sample["pooled"]["steady"]["classifier"]["confusion"] != smoothed["po
 PY
 echo "PASS: mode changes timed; probabilities averaged over 100 ms on request"
 
+"${crossval[@]}" --out first --keep-existing-models --slope-smoothing-ms 200 --json slope.json \
+  s1.csv s2.csv s3.csv s4.csv > slope.txt
+grep -q "slope averaged over 200 ms" slope.txt || fail "the report does not say the slope was averaged"
+python3 - first/crossval.json slope.json <<'PY' || fail "the slope's changes are not timed, or smoothing averaged the wrong outputs"
+import json, sys
+per_sample, smoothed = (json.load(open(p)) for p in sys.argv[1:])
+assert per_sample["slope_smoothing_ms"] == 0 and smoothed["slope_smoothing_ms"] == 200
+for d in (per_sample, smoothed):
+    e = d["pooled"]["transitions"]["estimator"]
+    # every walk: LW->SA and LW->SD, timed until the slope takes the stairs' sign
+    assert e["mode_changes"] == 8, e["mode_changes"]
+    assert e["mode_change_delay_median_ms"] is not None
+before, after = per_sample["pooled"]["steady"]["estimator"], smoothed["pooled"]["steady"]["estimator"]
+assert before["phase_mae_percent"] == after["phase_mae_percent"]  # the phase is never averaged
+assert before["slope_mae_deg"] != after["slope_mae_deg"]
+assert per_sample["pooled"]["steady"]["classifier"] == smoothed["pooled"]["steady"]["classifier"]
+PY
+echo "PASS: the estimator's slope averaged over 200 ms on request, its phase and the modes untouched"
+
 # Robustness: the same fold models on the left-out subjects with the sensor turned and sampled slower, or walking slower.
 "${crossval[@]}" --out first --keep-existing-models --test-rotation proximal:10 --test-source-rate-hz 40 \
   --json robust.json s1.csv s2.csv s3.csv s4.csv > robust.txt

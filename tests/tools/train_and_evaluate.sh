@@ -117,6 +117,11 @@ python3 -c "import json,sys; d=json.load(open('scores.json')); c=[x['name'] for 
 sys.exit(0 if c[:3]==['Train','Val','Test'] and d['columns'][2]['steady']['estimator']['phase_samples'] > 0 else 1)" ||
   fail "scores.json is not valid, or lacks the Train/Val/Test columns"
 echo "PASS: evaluated all three models"
+"$evaluate" --estimator estimator.model --classifier classifier.model --mode-smoothing-ms 100 \
+  --slope-smoothing-ms 200 synthetic-3.csv > smoothed.out
+grep -qE "^mode changes, classifier, Test \(probabilities averaged over 100 ms" smoothed.out &&
+  grep -qE "^changes into stairs, estimator, Test \(slope averaged over 200 ms; 0: per sample\): [1-9]" smoothed.out ||
+  fail "gait-eval does not time the changes with the outputs averaged as asked"
 "$evaluate" --estimator estimator.model --normalization device --columns-by-subject synthetic-2.csv synthetic-3.csv \
   > device.out
 grep -q "Gait phase  300 ms  MAE in %" device.out || fail "gait-eval --normalization device printed no Table II"

@@ -48,9 +48,19 @@ TEST(OutputSmoother, AtACleanChangeTheMostProbableModeFollowsHalfAWindowLater) {
   EXPECT_EQ(samples_until_ascent, kWindow / 2);
 }
 
+TEST(OutputSmoother, OutputsBeforeTheFirstAveragedOnePassUnchanged) {
+  using gaitdds::core::model::ModelKind;
+  using gaitdds::core::online::first_averaged_output;
+  OutputSmoother slope_only(2, 3, first_averaged_output(ModelKind::Estimator));  // phase_x, phase_y, slope_deg
+  EXPECT_EQ(add(slope_only, {1.0F, 0.0F, 10.0F}), (std::vector<float>{1.0F, 0.0F, 10.0F}));
+  EXPECT_EQ(add(slope_only, {0.0F, 1.0F, -4.0F}), (std::vector<float>{0.0F, 1.0F, 3.0F}));
+  EXPECT_EQ(first_averaged_output(ModelKind::Classifier), 0U);
+}
+
 TEST(OutputSmoother, RefusesAnEmptyWindowAndOutputsOfAnotherSize) {
   EXPECT_THROW(OutputSmoother(0, 3), std::invalid_argument);
   EXPECT_THROW(OutputSmoother(5, 0), std::invalid_argument);
+  EXPECT_THROW(OutputSmoother(5, 3, 3), std::invalid_argument);
   OutputSmoother smoother(5, 3);
   EXPECT_THROW((void)smoother.add(std::array<float, 2>{0.5F, 0.5F}), std::invalid_argument);
 }

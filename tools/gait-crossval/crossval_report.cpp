@@ -29,6 +29,11 @@ struct Row {
   bool fused = false;
 };
 
+double share_of_changes_missed(const Scores& s) {
+  return s.mode_changes == 0 ? std::nan("")
+                             : static_cast<double>(s.mode_changes_missed) / static_cast<double>(s.mode_changes);
+}
+
 const std::vector<Row>& network_rows() {
   static const std::vector<Row> table = {
       {"Gait phase  MAE in %", kEstimator, false, [](const Scores& s) { return s.phase_mae_percent; }, 1.0},
@@ -46,18 +51,21 @@ const std::vector<Row>& network_rows() {
       {"samples (classifier)", kClassifier, false, [](const Scores& s) { return static_cast<double>(s.mode_samples); },
        1.0},
       {"Gait phase  MAE in %", kEstimator, true, [](const Scores& s) { return s.phase_mae_percent; }, 1.0},
+      {"Slope sign on stairs in %", kEstimator, true, [](const Scores& s) { return s.slope_sign_accuracy; }, 100.0},
+      {"Into stairs, slope halfway: ms", kEstimator, true,
+       [](const Scores& s) { return s.mode_change_delay_median_ms; }, 1.0},
+      {"  90th percentile of delay ms", kEstimator, true, [](const Scores& s) { return s.mode_change_delay_p90_ms; },
+       1.0},
+      {"  share missed in %", kEstimator, true, share_of_changes_missed, 100.0},
+      {"changes into stairs (estimator)", kEstimator, true,
+       [](const Scores& s) { return static_cast<double>(s.mode_changes); }, 1.0},
       {"Loc. mode 300 ms accuracy in %", kClassifier, true, [](const Scores& s) { return s.accuracy; }, 100.0},
       {"Loc. mode no history accuracy %", kBaseline, true, [](const Scores& s) { return s.accuracy; }, 100.0},
       {"Mode changes, 300 ms: delay ms", kClassifier, true,
        [](const Scores& s) { return s.mode_change_delay_median_ms; }, 1.0},
       {"  90th percentile of delay ms", kClassifier, true, [](const Scores& s) { return s.mode_change_delay_p90_ms; },
        1.0},
-      {"  share missed in %", kClassifier, true,
-       [](const Scores& s) {
-         return s.mode_changes == 0 ? std::nan("")
-                                    : static_cast<double>(s.mode_changes_missed) / static_cast<double>(s.mode_changes);
-       },
-       100.0},
+      {"  share missed in %", kClassifier, true, share_of_changes_missed, 100.0},
       {"changes (classifier)", kClassifier, true, [](const Scores& s) { return static_cast<double>(s.mode_changes); },
        1.0},
   };
@@ -177,12 +185,12 @@ void print_confusion(const char* title, const Scores& s) {
   }
 }
 
-std::string smoothing(const FoldSettings& settings) {
-  if (settings.mode_smoothing_ms <= 0.0) {
+std::string smoothing(double smoothing_ms) {
+  if (smoothing_ms <= 0.0) {
     return "per sample";
   }
   char text[48];
-  std::snprintf(text, sizeof text, "averaged over %g ms", settings.mode_smoothing_ms);
+  std::snprintf(text, sizeof text, "averaged over %g ms", smoothing_ms);
   return text;
 }
 
@@ -234,10 +242,11 @@ void print_kept_epochs(const std::vector<FoldResult>& folds, const FoldSettings&
 void print_report(const std::vector<FoldResult>& folds, const FoldSettings& settings) {
   bool transitions_started = false;
   std::printf(
-      "\nLeave-one-subject-out, test recordings %s, mode probabilities %s%s, steady gait (more than %zu samples "
-      "from a labelled mode change):\n%-33s",
-      settings.test_conditions.describe().c_str(), smoothing(settings).c_str(), ensemble(settings).c_str(),
-      settings.margin_samples, "left-out subject");
+      "\nLeave-one-subject-out, test recordings %s, mode probabilities %s, slope %s%s, steady gait (more than %zu "
+      "samples from a labelled mode change):\n%-33s",
+      settings.test_conditions.describe().c_str(), smoothing(settings.mode_smoothing_ms).c_str(),
+      smoothing(settings.slope_smoothing_ms).c_str(), ensemble(settings).c_str(), settings.margin_samples,
+      "left-out subject");
   for (const FoldResult& f : folds) {
     std::printf(" %8s", f.subject.c_str());
   }
@@ -288,6 +297,7 @@ void write_json(const std::vector<FoldResult>& folds, const FoldSettings& settin
     };
     out << "{\"protocol\": \"leave-one-subject-out\", \"test_conditions\": \"" << settings.test_conditions.describe()
         << "\", \"mode_smoothing_ms\": " << settings.mode_smoothing_ms
+        << ", \"slope_smoothing_ms\": " << settings.slope_smoothing_ms
         << ", \"ensemble_members\": " << settings.ensemble_dirs.size() + 1
         << ", \"margin_samples\": " << settings.margin_samples
         << ", \"validation_subjects_per_fold\": " << settings.validation_subjects << ", \"folds\": [";

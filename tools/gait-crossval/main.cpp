@@ -253,6 +253,11 @@ int main(int argc, char** argv) {
                  "mode_smoothing_ms does (0: per sample)")
       ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
+  app.add_option("--slope-smoothing-ms", request.settings.slope_smoothing_ms,
+                 "score the estimator's slope averaged over this long, as the estimator service's "
+                 "slope_smoothing_ms does (0: per sample)")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
   app.add_option("--ensemble-with", request.ensemble_dirs,
                  "score each network as the mean of its fold model and the same fold's model in this earlier --out "
                  "folder (repeatable; e.g. runs with other seeds)")

@@ -53,7 +53,12 @@ struct Settings {
   double min_level_walking_s;
   bool columns_by_subject = false;
   training::NormalizationScope scope = training::NormalizationScope::Recording;
-  double mode_smoothing_ms = 0.0;  // the classifiers' probabilities averaged over this long (0: per sample)
+  double mode_smoothing_ms = 0.0;   // the classifiers' probabilities averaged over this long (0: per sample)
+  double slope_smoothing_ms = 0.0;  // the estimator's slope averaged over this long (0: per sample)
+
+  [[nodiscard]] double smoothing_ms_of(const model::Model& m) const {
+    return m.kind == model::ModelKind::Estimator ? slope_smoothing_ms : mode_smoothing_ms;
+  }
 };
 
 // The loaded models by role; a role without a model is empty.
@@ -85,9 +90,9 @@ std::vector<Column> evaluate_set(const std::vector<std::string>& paths, const Mo
     const std::vector<signal::NormalizationStats> stats =
         normalizations(recordings, paths, m, settings, settings.scope);
     for (std::size_t i = 0; i < recordings.size(); ++i) {
-      const eval::ModelScores scores =
-          eval::evaluate_model(m, recordings[i], stats[i], settings.margin_samples,
-                               online::smoothing_window_samples(settings.mode_smoothing_ms, m.features.sample_rate_hz));
+      const eval::ModelScores scores = eval::evaluate_model(
+          m, recordings[i], stats[i], settings.margin_samples,
+          online::smoothing_window_samples(settings.smoothing_ms_of(m), m.features.sample_rate_hz));
       columns[i].steady[r] = scores.steady;
       columns[i].transitions[r] = scores.transitions;
     }
@@ -236,6 +241,11 @@ void add_options(CLI::App& app, Request& r) {
                  "mode_smoothing_ms does (0: per sample)")
       ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
+  app.add_option("--slope-smoothing-ms", r.settings.slope_smoothing_ms,
+                 "score the estimator's slope averaged over this long, as the estimator service's "
+                 "slope_smoothing_ms does (0: per sample)")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
   app.add_option("--json", r.json_path, "also write every score as JSON");
   app.add_option("--recorded-estimates", r.recorded_estimates,
                  "score (and draw) the answers the services gave in a live session (gait-export --estimates) "
@@ -377,6 +387,17 @@ Columns evaluate_all(const Request& request, const Models& models) {
   return columns;
 }
 
+// One line on the test set's labelled changes: how many, how long until
+// `followed_when` (median, 90th percentile), how many never.
+void print_changes(const char* changes_of, const char* averaged, double smoothing_ms, const char* followed_when,
+                   const eval::Scores& changes) {
+  std::printf(
+      "%s, Test (%s averaged over %.0f ms; 0: per sample): %zu, %s after a median of %.0f ms (90th percentile "
+      "%.0f ms), %zu never\n",
+      changes_of, averaged, smoothing_ms, changes.mode_changes, followed_when, changes.mode_change_delay_median_ms,
+      changes.mode_change_delay_p90_ms, changes.mode_changes_missed);
+}
+
 void print_report(const Columns& columns, const Models& models, const Settings& settings) {
   char steady_title[160];
   std::snprintf(steady_title, sizeof steady_title,
@@ -387,12 +408,12 @@ void print_report(const Columns& columns, const Models& models, const Settings& 
   const Column& test_set = columns.sets.back();
   if (models[kClassifier]) {
     print_confusion("classifier, Test, steady", test_set.steady[kClassifier].scores());
-    const eval::Scores changes = test_set.transitions[kClassifier].scores();
-    std::printf(
-        "mode changes, classifier, Test (probabilities averaged over %.0f ms; 0: per sample): %zu, the new "
-        "mode predicted after a median of %.0f ms (90th percentile %.0f ms), %zu never\n",
-        settings.mode_smoothing_ms, changes.mode_changes, changes.mode_change_delay_median_ms,
-        changes.mode_change_delay_p90_ms, changes.mode_changes_missed);
+    print_changes("mode changes, classifier", "probabilities", settings.mode_smoothing_ms, "the new mode predicted",
+                  test_set.transitions[kClassifier].scores());
+  }
+  if (models[kEstimator]) {
+    print_changes("changes into stairs, estimator", "slope", settings.slope_smoothing_ms,
+                  "the slope halfway to the stairs'", test_set.transitions[kEstimator].scores());
   }
   if (models[kBaseline]) {
     print_confusion("baseline, Test, steady", test_set.steady[kBaseline].scores());

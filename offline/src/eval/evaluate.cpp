@@ -27,15 +27,16 @@ bool follows_previous_row(const std::vector<std::size_t>& sample_indices, std::s
   return row > 0 && sample_indices[row] == sample_indices[row - 1] + 1;
 }
 
-// Each column replaced by the mean of the columns up to `window_samples`
-// back, as the classifier service averages them: the average starts afresh
-// where the rows stop being consecutive samples (a window restart).
-void smooth_consecutive_rows(nn::MatrixX<float>& outputs, std::size_t window_samples,
+// Each column's outputs from `first_averaged_output` on replaced by their
+// mean over the columns up to `window_samples` back, as the services average
+// them: the average starts afresh where the rows stop being consecutive
+// samples (a window restart).
+void smooth_consecutive_rows(nn::MatrixX<float>& outputs, std::size_t window_samples, std::size_t first_averaged_output,
                              const std::function<bool(std::size_t)>& follows_previous_row) {
   if (window_samples <= 1) {
     return;
   }
-  online::OutputSmoother smoother(window_samples, static_cast<std::size_t>(outputs.rows()));
+  online::OutputSmoother smoother(window_samples, static_cast<std::size_t>(outputs.rows()), first_averaged_output);
   for (Eigen::Index c = 0; c < outputs.cols(); ++c) {
     if (!follows_previous_row(static_cast<std::size_t>(c))) {
       smoother.reset();
@@ -45,15 +46,38 @@ void smooth_consecutive_rows(nn::MatrixX<float>& outputs, std::size_t window_sam
   }
 }
 
+// The row of an estimator's outputs that holds its slope (phase_x, phase_y, slope_deg).
+constexpr Eigen::Index kSlopeRow = 2;
+
+// Whether an estimated slope has come at least halfway from level to the
+// labelled slope of a stair mode (for stairs labelled without a slope: has
+// the mode's sign): when a change into stairs counts as followed. Half the
+// step is the usual rise time of a step response; the sign alone is right by
+// chance on about half the samples of level walking.
+bool halfway_to_stair_slope(formats::ModeLabel mode, double truth_deg, float estimate_deg) {
+  if (mode != formats::ModeLabel::StairAscent && mode != formats::ModeLabel::StairDescent) {
+    return false;
+  }
+  const double target_deg = std::isnan(truth_deg) ? 0.0 : 0.5 * truth_deg;
+  return mode == formats::ModeLabel::StairAscent ? estimate_deg > target_deg : estimate_deg < target_deg;
+}
+
+// Which labelled changes of gait mode a timer times.
+enum class TimedChanges {
+  Any,         // a classifier's: into every gait mode
+  IntoStairs,  // an estimator's slope sign: into SA or SD (level walking has no sign)
+};
+
 // Times each labelled change from one gait mode to another: from the first
 // sample of the new label to the first sample predicted as it.
 class ModeChangeTimer {
  public:
-  explicit ModeChangeTimer(double sample_period_ms) : sample_period_ms_(sample_period_ms) {}
+  ModeChangeTimer(double sample_period_ms, TimedChanges timed) : sample_period_ms_(sample_period_ms), timed_(timed) {}
 
   void step(bool consecutive, formats::ModeLabel label, std::size_t predicted, ScoreAccumulator& scores) {
+    const bool timed = timed_ == TimedChanges::Any || label != formats::ModeLabel::LevelWalking;
     const bool changed = consecutive && formats::is_gait_mode(label) && formats::is_gait_mode(previous_label_) &&
-                         label != previous_label_;
+                         label != previous_label_ && timed;
     if (pending_ && (!consecutive || label != pending_->label)) {
       scores.add_mode_change(std::nullopt);  // the label moved on (or the rows broke off) first
       pending_.reset();
@@ -85,6 +109,7 @@ class ModeChangeTimer {
     std::size_t samples_since;
   };
   double sample_period_ms_;
+  TimedChanges timed_;
   formats::ModeLabel previous_label_ = formats::ModeLabel::Unlabelled;
   std::optional<Pending> pending_;
 };
@@ -108,7 +133,7 @@ ModelScores evaluate_model(const model::Model& model, const formats::Recording& 
 
 LabelledPredictions predict_labelled(std::span<const model::Model> members, const formats::Recording& recording,
                                      const signal::NormalizationStats& stats, std::size_t margin_samples,
-                                     std::size_t mode_smoothing_samples) {
+                                     std::size_t smoothing_samples) {
   if (members.empty()) {
     throw std::invalid_argument("an ensemble needs at least one model");
   }
@@ -126,17 +151,15 @@ LabelledPredictions predict_labelled(std::span<const model::Model> members, cons
   if (members.size() > 1) {
     result.outputs /= static_cast<float>(members.size());
   }
-  if (model.kind == model::ModelKind::Classifier) {
-    const std::vector<std::size_t>& samples = result.labelled.windows.sample_indices;
-    smooth_consecutive_rows(result.outputs, mode_smoothing_samples,
-                            [&](std::size_t row) { return follows_previous_row(samples, row); });
-  }
+  const std::vector<std::size_t>& samples = result.labelled.windows.sample_indices;
+  const auto follows = [&](std::size_t row) { return follows_previous_row(samples, row); };
+  smooth_consecutive_rows(result.outputs, smoothing_samples, online::first_averaged_output(model.kind), follows);
   return result;
 }
 
 ModelScores score_mode_decisions(std::span<const ModeDecision> decisions, double sample_period_ms) {
   ModelScores result;
-  ModeChangeTimer mode_changes(sample_period_ms);
+  ModeChangeTimer mode_changes(sample_period_ms, TimedChanges::Any);
   for (const ModeDecision& d : decisions) {
     if (formats::is_gait_mode(d.label)) {
       (d.near_mode_change ? result.transitions : result.steady)
@@ -150,9 +173,9 @@ ModelScores score_mode_decisions(std::span<const ModeDecision> decisions, double
 
 ModelScores evaluate_ensemble(std::span<const model::Model> members, const formats::Recording& recording,
                               const signal::NormalizationStats& stats, std::size_t margin_samples,
-                              std::size_t mode_smoothing_samples) {
+                              std::size_t smoothing_samples) {
   const LabelledPredictions predictions =
-      predict_labelled(members, recording, stats, margin_samples, mode_smoothing_samples);
+      predict_labelled(members, recording, stats, margin_samples, smoothing_samples);
   const training::LabelledWindows& labelled = predictions.labelled;
   const nn::MatrixX<float>& outputs = predictions.outputs;
   const std::vector<std::size_t>& samples = labelled.windows.sample_indices;
@@ -169,10 +192,16 @@ ModelScores evaluate_ensemble(std::span<const model::Model> members, const forma
   }
 
   ModelScores result;
+  ModeChangeTimer stair_changes(1000.0 / members.front().features.sample_rate_hz, TimedChanges::IntoStairs);
   for (std::size_t row = 0; row < labelled.windows.rows(); ++row) {
     ScoreAccumulator& target = labelled.near_mode_change[row] ? result.transitions : result.steady;
     const auto c = static_cast<Eigen::Index>(row);
     const formats::ModeLabel mode = labelled.mode[row];
+    const formats::ModeLabel followed = halfway_to_stair_slope(mode, labelled.slope_deg[row], outputs(kSlopeRow, c))
+                                            ? mode
+                                            : formats::ModeLabel::LevelWalking;
+    stair_changes.step(follows_previous_row(samples, row), mode, static_cast<std::size_t>(followed),
+                       result.transitions);
     if (!formats::is_gait_mode(mode) && mode != formats::ModeLabel::Unlabelled) {
       continue;
     }
@@ -180,9 +209,10 @@ ModelScores evaluate_ensemble(std::span<const model::Model> members, const forma
       target.add_phase(labelled.phase_percent[row], signal::vector_to_phase({outputs(0, c), outputs(1, c)}));
     }
     if (!std::isnan(labelled.slope_deg[row])) {
-      target.add_slope(labelled.slope_deg[row], outputs(2, c));
+      target.add_slope(labelled.slope_deg[row], outputs(kSlopeRow, c));
     }
   }
+  stair_changes.finish(result.transitions);
   return result;
 }
 

@@ -70,8 +70,14 @@ std::vector<signal::NormalizationStats> test_normalization(const model::Model& m
                                               config.normalization_margin_samples, min_samples, config.normalization);
 }
 
-std::size_t smoothing_samples(double mode_smoothing_ms, const model::Model& model) {
-  return core::online::smoothing_window_samples(mode_smoothing_ms, model.features.sample_rate_hz);
+std::size_t smoothing_samples(double smoothing_ms, const model::Model& model) {
+  return core::online::smoothing_window_samples(smoothing_ms, model.features.sample_rate_hz);
+}
+
+// What a role's outputs are averaged over before scoring: the classifiers'
+// probabilities, the estimator's slope.
+double smoothing_ms_of(const FoldSettings& settings, Role role) {
+  return role == kEstimator ? settings.slope_smoothing_ms : settings.mode_smoothing_ms;
 }
 
 // The test recordings scored by the members' averaged outputs (one member:
@@ -79,13 +85,13 @@ std::size_t smoothing_samples(double mode_smoothing_ms, const model::Model& mode
 eval::ModelScores score_subject(std::span<const model::Model> members, const training::TrainConfig& config,
                                 const eval::SubjectRecordings& subject,
                                 const std::vector<formats::Recording>& recordings, std::size_t margin_samples,
-                                double mode_smoothing_ms) {
+                                double smoothing_ms) {
   const model::Model& m = members.front();
   const std::vector<signal::NormalizationStats> stats = test_normalization(m, config, subject, recordings);
   eval::ModelScores total;
   for (std::size_t i = 0; i < recordings.size(); ++i) {
-    const eval::ModelScores s = eval::evaluate_ensemble(members, recordings[i], stats[i], margin_samples,
-                                                        smoothing_samples(mode_smoothing_ms, m));
+    const eval::ModelScores s =
+        eval::evaluate_ensemble(members, recordings[i], stats[i], margin_samples, smoothing_samples(smoothing_ms, m));
     total.steady.merge(s.steady);
     total.transitions.merge(s.transitions);
   }
@@ -135,12 +141,13 @@ FoldResult run_fold(const FoldSettings& settings, const std::vector<eval::Subjec
     if (!settings.configs[r]) {
       continue;
     }
+    const auto role = static_cast<Role>(r);
     training::TrainConfig config = *settings.configs[r];
     const eval::FoldSplit split =
         eval::leave_one_subject_out(subjects, test_index, config.kind(), settings.validation_subjects);
     config.train = split.train;
     config.validation = split.validation;
-    config.output = fold_model_path(settings.out_dir, subject.subject, static_cast<Role>(r));
+    config.output = fold_model_path(settings.out_dir, subject.subject, role);
     config.log = config.output.string() + ".train.csv";
     config.model_id += "-without-" + subject.subject;
     config.options.threads = 1;
@@ -158,10 +165,10 @@ FoldResult run_fold(const FoldSettings& settings, const std::vector<eval::Subjec
     const bool trained_now = model.trained_now;
     std::vector<model::Model> members{std::move(model.model)};
     for (const std::filesystem::path& other : settings.ensemble_dirs) {
-      members.push_back(model::load_model(fold_model_path(other, subject.subject, static_cast<Role>(r))));
+      members.push_back(model::load_model(fold_model_path(other, subject.subject, role)));
     }
     result.scores[r] =
-        score_subject(members, config, subject, tests, settings.margin_samples, settings.mode_smoothing_ms);
+        score_subject(members, config, subject, tests, settings.margin_samples, smoothing_ms_of(settings, role));
     members_of_role[r] = std::move(members);
     config_of_role[r] = std::move(config);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

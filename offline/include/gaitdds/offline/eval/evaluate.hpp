@@ -34,11 +34,12 @@ struct RecordingPredictions {
                                                      const signal::NormalizationStats& stats);
 
 // The members' outputs averaged per sample (one member: the model's own)
-// with the labels of each sample, for every sample whose window is ready; a
-// classifier's probabilities then averaged over `mode_smoothing_samples`
-// consecutive samples, as the classifier service's mode_smoothing_ms does (1:
-// as the network answers). Every member must be of one kind with the same
-// features; throws std::invalid_argument otherwise.
+// with the labels of each sample, for every sample whose window is ready;
+// then averaged over `smoothing_samples` consecutive samples (1: as the
+// network answers): a classifier's probabilities, as the classifier service's
+// mode_smoothing_ms does, or an estimator's slope alone, as the estimator
+// service's slope_smoothing_ms does. Every member must be of one kind with
+// the same features; throws std::invalid_argument otherwise.
 struct LabelledPredictions {
   training::LabelledWindows labelled;
   nn::MatrixX<float> outputs;  // one column per row of `labelled`
@@ -46,7 +47,7 @@ struct LabelledPredictions {
 [[nodiscard]] LabelledPredictions predict_labelled(std::span<const model::Model> members,
                                                    const formats::Recording& recording,
                                                    const signal::NormalizationStats& stats, std::size_t margin_samples,
-                                                   std::size_t mode_smoothing_samples);
+                                                   std::size_t smoothing_samples);
 
 // One mode decision to score: the sample's label, whether it lies near a
 // labelled mode change, whether it directly follows the previous decision's
@@ -67,13 +68,15 @@ struct ModeDecision {
 // normalisation `stats`, and scores every sample whose window is ready and
 // whose label is known: phase and slope for an estimator (in a gait mode),
 // mode for a classifier (labelled LW, SA or SD).
-// A classifier's probabilities are first averaged over `mode_smoothing_samples`
-// consecutive samples, as the classifier service's mode_smoothing_ms does (1:
-// as the network answers). A classifier's transitions also time each
-// labelled change of gait mode (Scores::mode_change_delay_median_ms).
+// The outputs are first averaged over `smoothing_samples` consecutive samples
+// as predict_labelled does. The transitions also time each labelled change of
+// gait mode (Scores::mode_change_delay_median_ms): a classifier's, to the
+// first sample decided as the new mode; an estimator's, only the changes into
+// SA or SD, to the first sample whose slope has come halfway to the stairs'
+// labelled slope.
 [[nodiscard]] ModelScores evaluate_model(const model::Model& model, const formats::Recording& recording,
                                          const signal::NormalizationStats& stats, std::size_t margin_samples,
-                                         std::size_t mode_smoothing_samples = 1);
+                                         std::size_t smoothing_samples = 1);
 
 // The same for an ensemble: the members' outputs averaged per sample (a
 // classifier's probabilities, an estimator's phase vector and slope) before
@@ -81,6 +84,6 @@ struct ModeDecision {
 // features; throws std::invalid_argument otherwise.
 [[nodiscard]] ModelScores evaluate_ensemble(std::span<const model::Model> members, const formats::Recording& recording,
                                             const signal::NormalizationStats& stats, std::size_t margin_samples,
-                                            std::size_t mode_smoothing_samples = 1);
+                                            std::size_t smoothing_samples = 1);
 
 }  // namespace gaitdds::offline::eval

@@ -31,7 +31,9 @@ struct Scores {
   // Labelled changes from one gait mode to another, and how long after each
   // the predicted mode first was the new one (median and 90th percentile;
   // NaN without changes). A change never followed before the label changed
-  // again or the recording ended is counted as missed, not timed.
+  // again or the recording ended is counted as missed, not timed. An
+  // estimator's count only the changes into SA or SD, followed when its slope
+  // has come halfway to the stairs' labelled slope.
   std::size_t mode_changes = 0;
   std::size_t mode_changes_missed = 0;
   double mode_change_delay_median_ms = 0.0;

@@ -26,7 +26,8 @@ struct FoldSettings {
   std::size_t margin_samples = 258;
   std::size_t max_epochs = 0;  // 0: the configuration's
   bool keep_existing_models = false;
-  double mode_smoothing_ms = 0.0;  // the classifiers' probabilities averaged over this long before scoring (0: not)
+  double mode_smoothing_ms = 0.0;   // the classifiers' probabilities averaged over this long before scoring (0: not)
+  double slope_smoothing_ms = 0.0;  // the estimator's slope averaged over this long before scoring (0: not)
   offline::eval::TestConditions test_conditions;  // applied to the left-out subject's recordings only
   // Each network scored as the mean of this run's fold model and the same
   // fold's model in each of these earlier --out folders (an ensemble).
