@@ -2,6 +2,7 @@
 // and the inference engine, driven directly.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -172,48 +173,76 @@ TEST(InferenceEngine, AnswersAsThePipelineAndTheNetworkDoTogether) {
   EXPECT_GT(valid, walk.size() / 2);
 }
 
-TEST(InferenceEngine, AveragesTheClassifiersProbabilitiesOverItsSmoothingWindowAndAfreshAfterEachPause) {
-  const auto walk = offline::sim::GaitSimulator(offline::sim::named_scenario("demo", 5)).simulate();
-  const core::model::Model model =
-      core::model::load_model(std::filesystem::path(GAITDDS_MODELS_DIR) / "classifier.model");
-  const core::io::DeviceCalibration calibration = test::plausible_device_calibration();
-  constexpr std::size_t kWindow = 20;  // 100 ms
+namespace {
 
-  InferenceEngine engine({{}, {}, 0, kWindow}, model,
+// The engine fed a demo walk with a smoothing window, against a reference
+// pipeline, predictor and smoother fed the same: every answer must be the
+// reference's average. Counts, per output, the answers that differ from the
+// sample's own, and the restarts of the average after a pause.
+struct SmoothingSeen {
+  std::size_t samples = 0;
+  std::array<std::size_t, 3> differing_from_own{};
+  std::size_t restarts = 0;
+};
+
+SmoothingSeen run_against_reference_smoothing(const core::model::Model& model, std::size_t window_samples) {
+  const auto walk = offline::sim::GaitSimulator(offline::sim::named_scenario("demo", 5)).simulate();
+  const core::io::DeviceCalibration calibration = test::plausible_device_calibration();
+  InferenceEngine engine({{}, {}, 0, window_samples}, model,
                          CalibrationPolicy({std::nullopt, false, true, true, false}, model.features));
-  ASSERT_TRUE(engine.adopt_published_calibration("left_shank", calibration));
+  EXPECT_TRUE(engine.adopt_published_calibration("left_shank", calibration));
   core::online::DevicePipeline reference(core::online::DevicePipelineConfig{});
   reference.set_calibration(calibration.stats);
   core::model::SingleSamplePredictor predictor(model);
-  core::online::OutputSmoother smoother(kWindow, 3);
+  core::online::OutputSmoother smoother(window_samples, 3, core::online::first_averaged_output(model.kind));
   std::vector<float> window(model.features.network_input_size());
 
-  std::size_t averaged = 0, restarts = 0;
+  SmoothingSeen seen;
+  seen.samples = walk.size();
   bool was_valid = false;
   for (std::size_t i = 0; i < walk.size(); ++i) {
     const service::InferenceInput input = input_at(walk, i);
     const service::InferenceStep step = engine.step(input);
     const core::online::DeviceStepResult expected = reference.step({input.seq, input.sample, false});
-    ASSERT_EQ(step.device.readiness, expected.readiness) << "sample " << i;
+    EXPECT_EQ(step.device.readiness, expected.readiness) << "sample " << i;
     if (expected.readiness != Readiness::Valid) {
       smoother.reset();
-      restarts += was_valid ? 1U : 0U;
+      seen.restarts += was_valid ? 1U : 0U;
       was_valid = false;
       continue;
     }
     was_valid = true;
     reference.window().copy_flattened(window);
-    const std::span<const float> own = predictor.predict(window);
-    const float own_level_walking = own[0];
+    const std::span<const float> own_span = predictor.predict(window);
+    const std::vector<float> own(own_span.begin(), own_span.end());
     const std::span<const float> mean = smoother.add(own);
-    ASSERT_EQ(step.outputs.size(), 3U);
-    for (std::size_t k = 0; k < 3; ++k) {
-      ASSERT_EQ(step.outputs[k], mean[k]) << "sample " << i << " output " << k;
+    if (step.outputs.size() != 3U) {
+      ADD_FAILURE() << "sample " << i << ": " << step.outputs.size() << " outputs";
+      return seen;
     }
-    averaged += std::abs(mean[0] - own_level_walking) > 1e-6F ? 1U : 0U;
+    for (std::size_t k = 0; k < 3; ++k) {
+      EXPECT_EQ(step.outputs[k], mean[k]) << "sample " << i << " output " << k;
+      seen.differing_from_own[k] += std::abs(step.outputs[k] - own[k]) > 1e-6F ? 1U : 0U;
+    }
   }
-  EXPECT_GT(averaged, walk.size() / 4);  // the average is not the sample's own answer
-  EXPECT_GE(restarts, 1U);               // the demo walk pauses: the average started afresh
+  return seen;
+}
+
+}  // namespace
+
+TEST(InferenceEngine, AveragesTheClassifiersProbabilitiesOverItsSmoothingWindowAndAfreshAfterEachPause) {
+  const SmoothingSeen seen = run_against_reference_smoothing(
+      core::model::load_model(std::filesystem::path(GAITDDS_MODELS_DIR) / "classifier.model"), 20);  // 100 ms
+  EXPECT_GT(seen.differing_from_own[0], seen.samples / 4);  // the average is not the sample's own answer
+  EXPECT_GE(seen.restarts, 1U);                             // the demo walk pauses: the average started afresh
+}
+
+TEST(InferenceEngine, AveragesOnlyTheEstimatorsSlopeNeverItsPhase) {
+  const SmoothingSeen seen = run_against_reference_smoothing(estimator_model(), 40);  // 200 ms
+  EXPECT_EQ(seen.differing_from_own[0], 0U);
+  EXPECT_EQ(seen.differing_from_own[1], 0U);
+  EXPECT_GT(seen.differing_from_own[2], seen.samples / 4);
+  EXPECT_GE(seen.restarts, 1U);
 }
 
 // A reload (SIGHUP) changes the network, not the devices: the next sample is
@@ -417,14 +446,23 @@ TEST(ModelContract, AClassifierWithAnotherClassOrderIsRefusedNamingTheFile) {
       (dir / "swapped.model").string() + ": outputs: [SA, LW, SD], this service reads [LW, SA, SD] in this order");
 }
 
-TEST(ModelContract, OnlyTheClassifierAveragesItsOutputs) {
-  service::InferenceServiceConfig config = config_for(std::filesystem::path(GAITDDS_MODELS_DIR) / "estimator.model");
+TEST(ModelContract, EachServiceAveragesOnlyItsOwnOutputs) {
+  const std::filesystem::path models(GAITDDS_MODELS_DIR);
+  service::InferenceServiceConfig config = config_for(models / "estimator.model");
   config.mode_smoothing_ms = 100;
   EXPECT_EQ(startup_error(config, core::model::ModelKind::Estimator),
-            "mode_smoothing_ms: only the classifier averages its outputs; the estimator answers per sample (set 0 or "
-            "leave it out)");
-  config.model_path = std::filesystem::path(GAITDDS_MODELS_DIR) / "classifier.model";
+            "mode_smoothing_ms: only the classifier averages mode probabilities; the estimator's slope is averaged by "
+            "slope_smoothing_ms (set 0 or leave it out)");
+  config.model_path = models / "classifier.model";
   EXPECT_EQ(startup_error(config, core::model::ModelKind::Classifier), "");
+
+  config.mode_smoothing_ms = 0;
+  config.slope_smoothing_ms = 200;
+  EXPECT_EQ(startup_error(config, core::model::ModelKind::Classifier),
+            "slope_smoothing_ms: only the estimator averages its slope; the classifier's probabilities are averaged by "
+            "mode_smoothing_ms (set 0 or leave it out)");
+  config.model_path = models / "estimator.model";
+  EXPECT_EQ(startup_error(config, core::model::ModelKind::Estimator), "");
 }
 
 TEST(ModelContract, AnEstimatorWithTwoOutputsIsRefused) {

@@ -119,6 +119,8 @@ TEST_F(ServiceConfigTest, InferenceConfigurationErrorsNameFileAndField) {
                              "idle_release_s: given twice");
   expect_one_line_mentioning(inference_error(*this, "model: m.model\nmode_smoothing_ms: -5\n"),
                              "mode_smoothing_ms: must be 0 (per sample) to 1000 ms");
+  expect_one_line_mentioning(inference_error(*this, "model: m.model\nslope_smoothing_ms: 1500\n"),
+                             "slope_smoothing_ms: must be 0 (per sample) to 1000 ms");
 }
 
 TEST_F(ServiceConfigTest, AModelThatDoesNotFitTheServiceIsAStartupError) {

@@ -7,8 +7,8 @@ namespace gaitdds::service {
 InferenceServiceConfig load_inference_config(const std::filesystem::path& path) {
   const auto root = core::io::YamlConfigReader::load_file(path);
   std::set<std::string> known = common_config_fields();
-  known.insert({"model", "devices", "idle_release_s", "mode_smoothing_ms", "features", "calibration", "gaps",
-                "standstill", "estimate_checks", "input_limits"});
+  known.insert({"model", "devices", "idle_release_s", "mode_smoothing_ms", "slope_smoothing_ms", "features",
+                "calibration", "gaps", "standstill", "estimate_checks", "input_limits"});
   root.reject_unknown(known);
 
   InferenceServiceConfig config;
@@ -28,10 +28,12 @@ InferenceServiceConfig load_inference_config(const std::filesystem::path& path) 
     root.fail("idle_release_s",
               "must be 0 (never release) or 5..86400 s, got " + std::to_string(config.idle_release_s));
   }
-  root.optional("mode_smoothing_ms", config.mode_smoothing_ms);
-  if (!(config.mode_smoothing_ms >= 0.0 && config.mode_smoothing_ms <= 1000.0)) {
-    root.fail("mode_smoothing_ms",
-              "must be 0 (per sample) to 1000 ms, got " + std::to_string(config.mode_smoothing_ms));
+  for (const auto& [field, value] : {std::pair{"mode_smoothing_ms", &config.mode_smoothing_ms},
+                                     std::pair{"slope_smoothing_ms", &config.slope_smoothing_ms}}) {
+    root.optional(field, *value);
+    if (!(*value >= 0.0 && *value <= 1000.0)) {
+      root.fail(field, "must be 0 (per sample) to 1000 ms, got " + std::to_string(*value));
+    }
   }
   core::signal::FeatureConfig& features = config.pipeline.features;
   if (const auto section = root.optional_section("features")) {
@@ -104,9 +106,15 @@ core::model::Model load_checked_model(const InferenceServiceConfig& config, core
     throw StartupError(config.model_path.string() + ": kind: the model is '" + core::model::to_string(model.kind) +
                        "', this service needs '" + core::model::to_string(expected_kind) + "'");
   }
-  if (expected_kind != core::model::ModelKind::Classifier && config.mode_smoothing_ms != 0.0) {
-    throw StartupError("mode_smoothing_ms: only the classifier averages its outputs; the " +
-                       core::model::to_string(expected_kind) + " answers per sample (set 0 or leave it out)");
+  if (expected_kind == core::model::ModelKind::Estimator && config.mode_smoothing_ms != 0.0) {
+    throw StartupError(
+        "mode_smoothing_ms: only the classifier averages mode probabilities; the estimator's slope is averaged by "
+        "slope_smoothing_ms (set 0 or leave it out)");
+  }
+  if (expected_kind == core::model::ModelKind::Classifier && config.slope_smoothing_ms != 0.0) {
+    throw StartupError(
+        "slope_smoothing_ms: only the estimator averages its slope; the classifier's probabilities are averaged by "
+        "mode_smoothing_ms (set 0 or leave it out)");
   }
   const std::vector<std::string>& required = core::model::required_output_names(expected_kind);
   if (model.output_names != required) {

@@ -41,11 +41,13 @@ InferenceEngine::ServedDevice* InferenceEngine::device_for(const std::string& id
   if (!settings_.devices.empty() && !settings_.devices.contains(id)) {
     return nullptr;
   }
-  ServedDevice& served = devices_
-                             .emplace(id, ServedDevice{DevicePipeline(settings_.pipeline),
-                                                       core::online::OutputSmoother(settings_.output_smoothing_samples,
-                                                                                    model_.output_names.size())})
-                             .first->second;
+  ServedDevice& served =
+      devices_
+          .emplace(id, ServedDevice{DevicePipeline(settings_.pipeline),
+                                    core::online::OutputSmoother(settings_.output_smoothing_samples,
+                                                                 model_.output_names.size(),
+                                                                 core::online::first_averaged_output(model_.kind))})
+          .first->second;
   DevicePipeline& device = served.pipeline;
   const DeviceStart start = calibration_.start_for(id);
   switch (start.kind) {

@@ -38,7 +38,9 @@ InferenceEngine make_inference_engine(const InferenceServiceConfig& config, core
     spdlog::error("calibration file refused: {}", calibration.refused_file());
   }
   return {{config.devices, config.pipeline, static_cast<std::int64_t>(config.idle_release_s * 1e9),
-           core::online::smoothing_window_samples(config.mode_smoothing_ms, model.features.sample_rate_hz)},
+           core::online::smoothing_window_samples(
+               model.kind == core::model::ModelKind::Classifier ? config.mode_smoothing_ms : config.slope_smoothing_ms,
+               model.features.sample_rate_hz)},
           std::move(model),
           std::move(calibration)};
 }

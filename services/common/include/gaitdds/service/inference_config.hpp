@@ -22,6 +22,9 @@ struct InferenceServiceConfig {
   // The classifier's mode probabilities averaged over this long (0: per
   // sample). The estimator refuses anything but 0.
   double mode_smoothing_ms = 0.0;
+  // The estimator's slope averaged over this long (0: per sample); its phase
+  // is never averaged. The classifier refuses anything but 0.
+  double slope_smoothing_ms = 0.0;
   core::online::DevicePipelineConfig pipeline;
   core::online::EstimateBounds estimate_bounds;  // what a VALID estimate must satisfy
 

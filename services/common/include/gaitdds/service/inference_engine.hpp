@@ -67,8 +67,9 @@ class InferenceEngine {
     // window and counters); 0: never. Its calibration is remembered.
     std::int64_t idle_release_ns = 0;
     // The network's outputs averaged over this many consecutive valid
-    // samples of a device (1: as the network answers); any sample that is
-    // not Valid starts the average afresh.
+    // samples of a device (1: as the network answers): a classifier's
+    // probabilities, an estimator's slope alone. Any sample that is not
+    // Valid starts the average afresh.
     std::size_t output_smoothing_samples = 1;
   };
 
