@@ -65,7 +65,7 @@ bool halfway_to_stair_slope(formats::ModeLabel mode, double truth_deg, float est
 // Which labelled changes of gait mode a timer times.
 enum class TimedChanges {
   Any,         // a classifier's: into every gait mode
-  IntoStairs,  // an estimator's slope sign: into SA or SD (level walking has no sign)
+  IntoStairs,  // an estimator's slope: into SA or SD (level walking has no stair slope to reach)
 };
 
 // Times each labelled change from one gait mode to another: from the first
