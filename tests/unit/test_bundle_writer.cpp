@@ -68,13 +68,19 @@ msg::ImuSample imu_sample(std::uint32_t seq, std::int64_t host_time_ns) {
   return sample;
 }
 
-template <typename Counters>
-bool matched_within(const Counters& counters, std::chrono::seconds limit) {
+// Whether `holds()` becomes true within `limit`, polled every 10 ms.
+template <typename Condition>
+bool within(std::chrono::seconds limit, Condition holds) {
   const auto until = std::chrono::steady_clock::now() + limit;
-  while (counters.matched_readers < 1 && std::chrono::steady_clock::now() < until) {
+  while (!holds() && std::chrono::steady_clock::now() < until) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  return counters.matched_readers >= 1;
+  return holds();
+}
+
+template <typename Counters>
+bool matched_within(const Counters& counters, std::chrono::seconds limit) {
+  return within(limit, [&] { return counters.matched_readers >= 1; });
 }
 
 class Bundles : public gaitdds::test::DdsSuite<91> {};
@@ -120,7 +126,9 @@ TEST_F(Bundles, AFullBundleLeavesAtOnceAndTheRestOnceTheStreamStops) {
   EXPECT_EQ(writer.counters().written.load(), 1U) << "the full bundle, written inside add()";
   const auto received = tap.wait_for(samples);
   ASSERT_EQ(received.size(), samples) << "the 44 left over come from the timer, with no further add()";
-  EXPECT_EQ(writer.counters().written.load(), 2U);
+  // The timer counts its write once write() has returned: the tap may have the bundle first.
+  EXPECT_TRUE(within(std::chrono::seconds(1), [&] { return writer.counters().written.load() == 2U; }))
+      << "written " << writer.counters().written.load() << ", expected 2";
   EXPECT_EQ(received.back().seq, samples - 1);
 }
 
