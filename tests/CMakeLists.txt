@@ -140,7 +140,8 @@ target_link_libraries(gaitdds_service_tests PRIVATE gaitdds::sensor_bridge gaitd
 target_compile_definitions(gaitdds_service_tests PRIVATE GAITDDS_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy"
                                                          GAITDDS_MODELS_DIR="${PROJECT_SOURCE_DIR}/models/sim")
 gaitdds_set_warnings(gaitdds_service_tests)
-gtest_discover_tests(gaitdds_service_tests DISCOVERY_MODE PRE_TEST)
+# The tests of one DdsSuite share its DDS domain: two at once would read each other's samples.
+gtest_discover_tests(gaitdds_service_tests DISCOVERY_MODE PRE_TEST PROPERTIES RESOURCE_LOCK gaitdds_service_tests_domains)
 
 # The live view's protocol, client queues, files and configuration, and its
 # server end to end over real sockets (HTTP, the WebSocket handshake, frames).
