@@ -24,9 +24,10 @@ start bridge "$BRIDGE" -c "$WORK/sensor_bridge_udp.yaml"
 wait_for_log bridge "link: udp 127.0.0.1:$bridge_port"
 spoofer_port=$((mcu_port + 1))
 start spoofer "$MCU_SIM" --udp-bridge "127.0.0.1:$bridge_port" --udp-listen "127.0.0.1:$spoofer_port" \
-  --recording "$WORK/walk.csv" --start-delay-s 3 --linger-s 0.3 --print-every-s 0
+  --recording "$WORK/walk.csv" --start-delay-s 3 --linger-s 0.3 --print-every-s 0 --period-offset-us 1000 \
+  --uplink-log "$WORK/spoofer-uplink.csv"
 "$MCU_SIM" --udp-bridge "127.0.0.1:$bridge_port" --udp-listen "127.0.0.1:$mcu_port" --recording "$WORK/walk.csv" \
-  --start-delay-s 1.5 --linger-s 0.3 --print-every-s 0 --uplink-log "$WORK/uplink.csv" \
+  --start-delay-s 1.5 --linger-s 0.3 --print-every-s 0 --uplink-log "$WORK/uplink.csv" --period-offset-us 3500 \
   --downlink-log "$WORK/downlink.csv" > "$WORK/mcu-sim.log" 2>&1 || fail "gait-mcu-sim failed"
 cat "$WORK/mcu-sim.log"
 wait "$PID_spoofer" || fail "the spoofing gait-mcu-sim failed"
@@ -35,6 +36,12 @@ grep -q "datagram from 127.0.0.1:$spoofer_port, which is not the MCU (link.udp.m
 grep -q "^downlink: 0 valid answers, 0 invalid answers" "$WORK/spoofer.log" ||
   fail "the bridge answered the spoofer: $(grep '^downlink:' "$WORK/spoofer.log")"
 echo "spoofer on port $spoofer_port: $(grep '^uplink:' "$WORK/spoofer.log"); $(grep '^downlink:' "$WORK/spoofer.log")"
+# Both started at their own time, on the same grid of 5 ms periods: 2.5 ms apart.
+period_phase_us() { awk -F, 'NR > 1 { print ($10 % 5000000) / 1000 }' "$1" | sort -n | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
+apart_us=$(awk -v a="$(period_phase_us "$WORK/spoofer-uplink.csv")" -v b="$(period_phase_us "$WORK/uplink.csv")" \
+  'BEGIN { printf "%.0f", b - a }')
+echo "--period-offset-us 1000 and 3500: the two send a median ${apart_us} us apart in each period"
+awk -v d="$apart_us" 'BEGIN { exit !(d >= 2200 && d <= 2800) }' || fail "--period-offset-us: ${apart_us} us apart, not 2500"
 stop bridge
 stop estimator
 stop classifier

@@ -53,6 +53,17 @@ timespec add_ns(timespec t, std::int64_t ns) {
   return t;
 }
 
+// The first instant after `now` that lies offset_ns into a period of CLOCK_MONOTONIC's grid of
+// period_ns: simulated MCUs started together then send in a known phase to each other.
+timespec next_on_period_grid(const timespec& now, std::int64_t period_ns, std::int64_t offset_ns) {
+  const std::int64_t now_ns = static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
+  std::int64_t at_ns = now_ns - now_ns % period_ns + offset_ns % period_ns;
+  while (at_ns <= now_ns) {
+    at_ns += period_ns;
+  }
+  return add_ns(timespec{}, at_ns);
+}
+
 void print_summary(const mcu_sim::DownlinkStats& s, const mcu_sim::UplinkStreamer& uplink) {
   std::vector<double> ages = s.valid_age_us;
   std::sort(ages.begin(), ages.end());
@@ -167,6 +178,10 @@ void add_options(CLI::App& app, Options& o) {
       ->capture_default_str();
   app.add_option("--start-delay-s", o.start_delay_s, "wait before streaming (bridge and services start)")
       ->capture_default_str();
+  app.add_option("--period-offset-us", o.period_offset_us,
+                 "send the first sample this far into a sample period of CLOCK_MONOTONIC's grid of periods, so that "
+                 "MCUs started together send in a known phase to each other (default: when the start delay ends)")
+      ->check(CLI::Range(0, 1'000'000));
   app.add_option("--linger-s", o.linger_s, "keep listening to the downlink after the last sample")
       ->capture_default_str();
   app.add_option("--speed", o.speed, "playback speed (1 = real time)")->capture_default_str();
@@ -214,6 +229,10 @@ void stream(const Options& o, const offline::formats::Recording& walk, mcu_sim::
   const auto print_every = static_cast<std::size_t>(std::max(1.0, o.print_every_s * walk.metadata.sample_rate_hz));
   timespec next{};
   clock_gettime(CLOCK_MONOTONIC, &next);
+  if (o.period_offset_us >= 0) {
+    next = next_on_period_grid(next, period_ns, o.period_offset_us * 1000);
+    sleep_until(next);
+  }
   for (std::size_t i = 0; i < walk.size(); ++i) {
     streamer.send_sample(i);
     if (o.print_every_s > 0 && i % print_every == 0) {

@@ -20,6 +20,7 @@ struct Options {
   mcu_link::SensorRanges ranges;
   std::string mounting = "+x,+y,+z";
   double start_delay_s = 2.0;
+  std::int64_t period_offset_us = -1;  // < 0: the first sample when the start delay ends
   double linger_s = 1.0;
   double speed = 1.0;
   std::uint32_t first_seq = 0;
