@@ -2,9 +2,9 @@
 # End-to-end latency and memory of the live pipeline, against a bare Fast DDS
 # round trip measured in the same run (docs: README "End-to-end latency").
 #
-#   bench/latency/run.sh [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P]
+#   bench/latency/run.sh [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--mcu-offset-us US]
 #                        [--secure [--protection KIND] | --live-view [--no-page] | --against-profiles FILE
-#                         | --recorder-on-the-path | --without-recorder | --recorder-from-samples] [--work DIR]
+#                         | --recorder-on-the-path | --without-recorder | --recorder-from-samples | --idle-polling] [--work DIR]
 #
 # 0. Floor: gait-udp-floor ping (bridge side) sends a 64-byte UDP datagram
 #    every 5 ms to gait-udp-floor echo (companion side), which sends it back
@@ -17,7 +17,10 @@
 # 2. Pipeline: two simulated MCUs (two devices, 200 Hz each, over UDP) →
 #    sensor_bridge → estimator + classifier (+ recorder) → back. Per valid
 #    answer: the bridge's own age of it, from the IMU frame's arrival to the
-#    second of the two estimates (gait-mcu-sim logs it as age_us).
+#    second of the two estimates (gait-mcu-sim logs it as age_us). The two
+#    MCUs send half a sample period apart, as two MCUs with clocks of their
+#    own mostly do (--mcu-offset-us US: that far apart; 0: in step, so that
+#    each sample of one device waits behind the other's at every stage).
 #    Meanwhile: deadline misses counted by every service (gait/status) over
 #    the walking window, and each service's resident memory at its end.
 # 3. The compute per sample (features + both networks, bench_inference).
@@ -42,12 +45,16 @@
 # --realtime-priority); --without-recorder, with the recorder and then without
 # it: what the recorder costs the pipeline; --recorder-from-samples, with the
 # recorder reading the bundle topics (as shipped) and then the per-sample
-# topics themselves, as the control path does. Prints one table per mode; the
-# raw logs stay in --work.
+# topics themselves, as the control path does; --idle-polling, as the machine
+# idles by default and then with its CPUs kept awake (a process holds
+# /dev/cpu_dma_latency at 0 µs, so an idle CPU polls instead of halting and a
+# wake-up costs no exit to the hypervisor or deep sleep state; needs root).
+# Prints one table per mode; the raw logs stay in --work.
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD_DIR=$SOURCE_DIR/build/release
 SECONDS_TO_RUN=60
+MCU_OFFSET_US=2500
 TWO_HOSTS=0
 REALTIME=()
 REALTIME_PRIORITY=
@@ -59,6 +66,7 @@ while [[ $# -gt 0 ]]; do
   case $1 in
     --build-dir) BUILD_DIR=$(cd "$2" && pwd); shift 2 ;;
     --seconds) SECONDS_TO_RUN=$2; shift 2 ;;
+    --mcu-offset-us) MCU_OFFSET_US=$2; shift 2 ;;
     --two-hosts) TWO_HOSTS=1; shift ;;
     --realtime-priority) REALTIME=(chrt -f "$2"); REALTIME_PRIORITY=$2; shift 2 ;;
     --secure) MODES=(open secure); shift ;;
@@ -69,14 +77,17 @@ while [[ $# -gt 0 ]]; do
     --recorder-on-the-path) MODES=(open recorder-on-the-path); shift ;;
     --without-recorder) MODES=(open without-recorder); shift ;;
     --recorder-from-samples) MODES=(open recorder-from-samples); shift ;;
+    --idle-polling) MODES=(open idle-polling); shift ;;
     --work) WORK=$2; shift 2 ;;
-    *) echo "usage: $0 [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--secure [--protection KIND] | --live-view [--no-page] | --against-profiles FILE | --recorder-on-the-path | --without-recorder | --recorder-from-samples] [--work DIR]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--build-dir DIR] [--seconds S] [--two-hosts] [--realtime-priority P] [--mcu-offset-us US] [--secure [--protection KIND] | --live-view [--no-page] | --against-profiles FILE | --recorder-on-the-path | --without-recorder | --recorder-from-samples | --idle-polling] [--work DIR]" >&2; exit 2 ;;
   esac
 done
 [[ $SECONDS_TO_RUN =~ ^[0-9]+$ && $SECONDS_TO_RUN -ge 10 ]] || { echo "run.sh: --seconds must be an integer >= 10" >&2; exit 2; }
+[[ $MCU_OFFSET_US =~ ^[0-9]+$ && $MCU_OFFSET_US -lt 5000 ]] || { echo "run.sh: --mcu-offset-us must be an integer 0-4999 (within the 5 ms period)" >&2; exit 2; }
 [[ -z $REALTIME_PRIORITY || ($REALTIME_PRIORITY =~ ^[0-9]+$ && $REALTIME_PRIORITY -ge 2 && $REALTIME_PRIORITY -le 99) ]] ||
   { echo "run.sh: --realtime-priority must be 2-99 (the recorder runs one below)" >&2; exit 2; }
 [[ ${MODES[1]:-} != recorder-on-the-path || -n $REALTIME_PRIORITY ]] || { echo "run.sh: --recorder-on-the-path needs --realtime-priority" >&2; exit 2; }
+[[ ${MODES[1]:-} != idle-polling || -w /dev/cpu_dma_latency ]] || { echo "run.sh: --idle-polling: cannot write /dev/cpu_dma_latency (needs root)" >&2; exit 2; }
 LATENCY=$BUILD_DIR/bench/gait-latency
 UDP_FLOOR=$BUILD_DIR/bench/gait-udp-floor
 for program in "$LATENCY" "$UDP_FLOOR" "$BUILD_DIR/bench/bench_inference" "$BUILD_DIR/services/estimator/estimator"; do
@@ -171,6 +182,11 @@ measure() {
     security+=(--security-dir "$WORK/identities" --participant-profile gaitdds_participant_secure)
     latency_security=(--security-dir "$WORK/identities")
   fi
+  if [[ $mode == idle-polling ]]; then
+    # The request holds while the file stays open: a process of its own keeps it.
+    run_logged idle_polling bash -c 'exec 3> /dev/cpu_dma_latency && printf 0x00000000 >&3 && echo holding && exec sleep infinity'
+    wait_for_log idle_polling holding
+  fi
   echo "== $mode: floor, plain UDP round trip, ${SECONDS_TO_RUN} s at 200 Hz"
   start udp_echo companion "$UDP_FLOOR" echo --listen "$companion_address:5700"
   wait_for_log udp_echo answering
@@ -214,7 +230,8 @@ measure() {
   start_delay_s=3
   for device in 0 1; do
     start "mcu$device" bridge "$BUILD_DIR/tools/gait-mcu-sim/gait-mcu-sim" --udp-bridge "$bridge_address:5600" \
-      --recording "$WORK/walk.csv" --device-index "$device" --start-delay-s "$start_delay_s" --linger-s 0.5 \
+      --recording "$WORK/walk.csv" --device-index "$device" --start-delay-s "$start_delay_s" \
+      --period-offset-us $((device * MCU_OFFSET_US)) --linger-s 0.5 \
       --print-every-s 0 --uplink-log "$WORK/uplink$device.csv" --downlink-log "$WORK/downlink$device.csv"
   done
   # The walking window: from 4 s into the walk (standing, window filling) for S s.
@@ -259,6 +276,15 @@ measure() {
     function at(q) { i = int(NR * q); if (i < NR * q) i++; return v[i < 1 ? 1 : i] }
     END { printf "%d valid answers, median %d us, p99 %d us, p99.9 %d us, max %d us; invalid answers %d",
             NR, at(0.5), at(0.99), at(0.999), v[NR], invalid }' "$WORK/pipeline-age-us.txt")
+  # Each device's own median, and how far apart in the period the two MCUs
+  # sent: within one answer's time of each other, the later device's sample
+  # waits behind the other's at every stage.
+  per_device=$(awk -F, -v from="$window_start_ns" -v to="$window_end_ns" 'FNR > 1 && $1 >= from && $1 < to && $3 == 1 { print $2, $12 }' \
+    "$WORK/downlink0.csv" "$WORK/downlink1.csv" | sort -k1,1n -k2,2n | awk '
+      { age[$1, ++n[$1]] = $2 }
+      END { for (d = 0; d in n; d++) printf "%sdevice %d median %d us", d ? ", " : "", d, age[d, int((n[d] + 1) / 2)] }')
+  mcus_apart_us=$(paste -d, <(awk -F, 'FNR > 1 { print $10 }' "$WORK/uplink0.csv") <(awk -F, 'FNR > 1 { print $10 }' "$WORK/uplink1.csv") |
+    awk -F, '$1 != "" && $2 != "" { d = ($2 - $1) % 5000000 / 1000; if (d < 0) d = -d; print (d > 2500 ? 5000 - d : d) }' | sort -n | awk '{ v[NR] = $1 } END { printf "%d", v[int((NR + 1) / 2)] }')
   # The simulated MCUs are processes on the same VM: when one of them is
   # descheduled, samples stop and every deadline downstream trips, correctly.
   mcu_stalls=$(awk -F, -v from="$window_start_ns" -v to="$window_end_ns" 'FNR == 1 { prev = 0 }
@@ -273,6 +299,7 @@ measure() {
   echo "plain UDP round trip $floor"
   echo "bare Fast DDS two-hop $reference"
   echo "pipeline: $pipeline"
+  echo "pipeline per device: $per_device (the two MCUs' samples a median $mcus_apart_us us apart, of the 5000 us period)"
   echo "compute per sample (features + both networks): ${compute_us} us"
   echo "deadline misses in the ${SECONDS_TO_RUN} s window: $misses"
   echo "simulated MCUs in the window: $mcu_stalls"
@@ -292,6 +319,7 @@ measure() {
     printf "against the UDP floor: pipeline median %d / %d = %.2f (target <= 2.5), p99 %d / %d = %.2f; bare two-hop median %.2f\n",
       p, f, p / f, pp, fp, pp / fp, r / f
   }'
+  [[ $mode != idle-polling ]] || stop PID_idle_polling
   printf '%s\n' "$floor" > "$WORK/$mode-floor.txt"
   printf '%s\n' "$reference" > "$WORK/$mode-reference.txt"
   printf '%s\n' "$pipeline" > "$WORK/$mode-pipeline.txt"
