@@ -43,6 +43,11 @@
 #                             runs at P-1: it only watches the path, and must never hold a
 #                             core an answer is waiting for. The live view runs at normal
 #                             priority: it serves people
+#   --keep-cpus-awake         hold the CPUs' wake-up latency at 0 µs while running
+#                             (/dev/cpu_dma_latency; needs root): an idle CPU polls
+#                             instead of sleeping, so an answer is not kept waiting for a
+#                             CPU to wake. It costs power: each idle CPU runs flat out
+#                             (docs/performance.md, "Sleeping CPUs")
 set -euo pipefail
 SOURCE_DIR=$(cd "$(dirname "$0")/.." && pwd)
 
@@ -83,6 +88,7 @@ run_discovery_server=false
 security_dir=
 max_backoff_s=8
 realtime_priority=
+keep_cpus_awake=false
 while [[ $# -gt 0 ]]; do
   case $1 in
     --config-dir) config_dir=${2:?--config-dir needs a folder}; shift 2 ;;
@@ -97,6 +103,7 @@ while [[ $# -gt 0 ]]; do
     --no-live-view) services=("${services[@]/live_view}"); read -ra services <<< "${services[*]}"; shift ;;
     --max-backoff-s) max_backoff_s=${2:?--max-backoff-s needs seconds}; shift 2 ;;
     --realtime-priority) realtime_priority=${2:?--realtime-priority needs a priority}; shift 2 ;;
+    --keep-cpus-awake) keep_cpus_awake=true; shift ;;
     -h | --help) usage 0 ;;
     *) die "unknown option '$1' (--help lists them)" ;;
   esac
@@ -125,6 +132,9 @@ if [[ -n $realtime_priority ]]; then
     die "--realtime-priority must be 2-99 (the recorder runs one below), got '$realtime_priority'"
   chrt -f "$realtime_priority" true 2> /dev/null ||
     die "--realtime-priority: SCHED_FIFO not permitted (needs root or CAP_SYS_NICE)"
+fi
+if $keep_cpus_awake; then
+  [[ -w /dev/cpu_dma_latency ]] || die "--keep-cpus-awake: cannot write /dev/cpu_dma_latency (needs root)"
 fi
 source "$SOURCE_DIR/deploy/lib/scheduling.sh"
 mkdir -p "$log_dir"
@@ -239,6 +249,13 @@ if $run_discovery_server; then
   command -v fast-discovery-server > /dev/null || die "fast-discovery-server not found (Debian: fastdds-tools)"
   supervise discovery_server fast-discovery-server -i 0 -l "$server_address" -p "$server_port" &
   supervisors+=($!)
+fi
+if $keep_cpus_awake; then
+  # The request holds while the file stays open: a process of its own keeps it
+  # (stopped with the services), so that no service inherits it.
+  bash -c 'exec 3> /dev/cpu_dma_latency && printf 0x00000000 >&3 && exec sleep infinity' &
+  echo "$!" > "$run_dir/cpu_latency_request.pid"
+  say "CPUs kept awake: wake-up latency held at 0 us (/dev/cpu_dma_latency)"
 fi
 for service in "${services[@]}"; do
   args=(-c "$config_dir/$service.yaml" "${dds_args[@]}")

@@ -10,7 +10,8 @@
 #    the restarted recorder writes a new file;
 #  - live view: restarted like the others.
 # SIGTERM to the launcher stops every service and exits 0; a runtime failure
-# (exit 1, injected) is restarted; a role with a broken configuration exits 2.
+# (exit 1, injected) is restarted; --keep-cpus-awake holds the CPUs' wake-up
+# latency at 0 while the role runs; a role with a broken configuration exits 2.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 49
 LAUNCH=$SOURCE_DIR/deploy/launch.sh
 LOG=$WORK/launch/launch.log
@@ -93,16 +94,33 @@ echo "button presses in the walk: $(echo $expected); in the recording: $(echo $r
 echo "PASS: button presses land on their samples"
 
 # A runtime failure (exit 1) of each service, injected 3 s after each start:
-# restarted every time, never taken for a configuration error.
+# restarted every time, never taken for a configuration error. With
+# --keep-cpus-awake: the CPUs' wake-up latency is held at 0 while the role
+# runs, and released when it stops.
+keep_awake=()
+[[ -w /dev/cpu_dma_latency ]] && keep_awake=(--keep-cpus-awake) ||
+  echo "SKIP part: --keep-cpus-awake needs a writable /dev/cpu_dma_latency (root)"
+cpu_latency_us() { [[ ${#keep_awake[@]} -eq 0 ]] || od -An -t d4 /dev/cpu_dma_latency | tr -d ' '; }
+cpu_latency_before=$(cpu_latency_us)
 GAITDDS_INJECT_RUNTIME_FAILURE_AFTER_S=3 "$LAUNCH" companion --config-dir "$WORK" --bin-dir "$BUILD_DIR" \
-  --log-dir "$WORK/failing" --calibration-file "$WORK/calibration.yaml" > "$WORK/failing.log" 2>&1 &
+  --log-dir "$WORK/failing" --calibration-file "$WORK/calibration.yaml" "${keep_awake[@]}" > "$WORK/failing.log" 2>&1 &
 launcher=$!
 PIDS+=("$launcher")
 sleep 9
+cpu_latency_running=$(cpu_latency_us)
 kill -TERM "$launcher"
 rc=0
 wait "$launcher" || rc=$?
+cpu_latency_after=$(cpu_latency_us)
 cat "$WORK/failing/launch.log"
+if [[ ${#keep_awake[@]} -gt 0 ]]; then
+  echo "CPU wake-up latency request: ${cpu_latency_before} us before, ${cpu_latency_running} us while running," \
+    "${cpu_latency_after} us after"
+  [[ $cpu_latency_running -eq 0 ]] || fail "--keep-cpus-awake: /dev/cpu_dma_latency is $cpu_latency_running while running"
+  [[ $cpu_latency_after -eq $cpu_latency_before ]] ||
+    fail "--keep-cpus-awake: /dev/cpu_dma_latency is $cpu_latency_after after the launcher stopped, $cpu_latency_before before"
+  echo "PASS: --keep-cpus-awake held the CPUs' wake-up latency at 0 while the role ran, and released it"
+fi
 [[ $rc -eq 0 ]] || fail "the launcher exited $rc after SIGTERM (runtime failures)"
 for service in estimator classifier recorder; do
   grep -q "$service died (exit 1); restart in 0.5 s" "$WORK/failing/launch.log" ||
