@@ -46,8 +46,7 @@ void OutputSmoother::reset() {
 }
 
 std::size_t first_averaged_output(model::ModelKind kind) {
-  constexpr std::size_t kEstimatorSlopeOutput = 2;  // phase_x, phase_y, slope_deg
-  return kind == model::ModelKind::Estimator ? kEstimatorSlopeOutput : 0;
+  return kind == model::ModelKind::Estimator ? model::kEstimatorSlopeOutput : 0;
 }
 
 std::size_t smoothing_window_samples(double smoothing_ms, double sample_rate_hz) {

@@ -46,8 +46,8 @@ void smooth_consecutive_rows(nn::MatrixX<float>& outputs, std::size_t window_sam
   }
 }
 
-// The row of an estimator's outputs that holds its slope (phase_x, phase_y, slope_deg).
-constexpr Eigen::Index kSlopeRow = 2;
+// The row of an estimator's outputs that holds its slope.
+constexpr auto kSlopeRow = static_cast<Eigen::Index>(model::kEstimatorSlopeOutput);
 
 // Whether an estimated slope has come at least halfway from level to the
 // labelled slope of a stair mode (for stairs labelled without a slope: has

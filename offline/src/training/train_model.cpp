@@ -9,8 +9,6 @@
 namespace gaitdds::offline::training {
 namespace {
 
-constexpr std::size_t kSlopeOutput = 2;  // phase_x, phase_y, slope_deg
-
 std::string utc_now() {
   const std::time_t now = std::time(nullptr);
   std::tm utc{};
@@ -26,7 +24,7 @@ std::string utc_now() {
 // inference undoes the scaling as always.
 model::OutputScaling estimator_scaling(const TrainConfig& config, const Dataset& train) {
   model::OutputScaling scaling = model::OutputScaling::fit(train.targets, train.mask);
-  scaling.std[kSlopeOutput] /= std::sqrt(config.slope_loss_weight);
+  scaling.std[model::kEstimatorSlopeOutput] /= std::sqrt(config.slope_loss_weight);
   return scaling;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -21,6 +22,8 @@ enum class ModelKind {
 // read them as (estimator: phase_x, phase_y, slope_deg; classifier: the
 // probabilities of LW, SA, SD, indexed like LocomotionMode).
 [[nodiscard]] const std::vector<std::string>& required_output_names(ModelKind kind);
+// Where an estimator's slope_deg stands among its outputs.
+inline constexpr std::size_t kEstimatorSlopeOutput = 2;
 
 // Per-output z-scoring of the training targets, stored with the model and
 // undone at inference: y = y_net · std + mean. Identity for classifiers.
