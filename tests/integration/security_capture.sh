@@ -18,6 +18,9 @@ capture() {  # NAME [service args...]: one walk between the hosts, captured
   local name=$1
   shift
   start tcpdump ip netns exec "$NS_BRIDGE" tcpdump -i veth-bridge -U -s 0 -w "$WORK/$name.pcap" udp
+  # Endpoint discovery is sent once, right after the participants meet: a
+  # capture that opens late misses the type names.
+  wait_for_log tcpdump "listening on veth-bridge"
   start estimator ip netns exec "$NS_COMPANION" "$ESTIMATOR" -c "$WORK/estimator.yaml" \
     --calibration-file "$WORK/calibration.yaml" "$@"
   start classifier ip netns exec "$NS_COMPANION" "$CLASSIFIER" -c "$WORK/classifier.yaml" "$@"
