@@ -13,9 +13,13 @@
 # work-dir/search/tune-state.yaml; a larger TRIALS extends a finished search.
 # With MAX_WEIGHTS, no network with more weights is tried (gait-tune
 # --max-weights: a bound on the cost per sample), and the report is
-# models/hugadb/tune-ROLE-max-MAX_WEIGHTS.txt.
+# models/hugadb/tune-ROLE-max-MAX_WEIGHTS.txt. With MAX_PHASE_MAE_RISE (the
+# estimator), no trial whose phase MAE is more than that many points above the
+# base configuration's can be the best (gait-tune --max-phase-mae-rise), and
+# the report's name ends in -phase-MAX_PHASE_MAE_RISE.
 # Usage: models/tune-hugadb.sh classifier|estimator [hugadb-dir=../shared/data/hugadb] [build-dir=build/release]
-#                              [work-dir=build/hugadb-tune-ROLE[-max-MAX_WEIGHTS]] [trials=14] [max-weights=0]
+#                              [work-dir=build/hugadb-tune-ROLE[-max-MAX_WEIGHTS][-phase-RISE]] [trials=14]
+#                              [max-weights=0] [max-phase-mae-rise]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -23,7 +27,8 @@ role=${1:?usage: models/tune-hugadb.sh classifier|estimator [hugadb-dir] [build-
 hugadb=${2:-../shared/data/hugadb}
 build=${3:-build/release}
 max_weights=${6:-0}
-suffix=$([[ $max_weights == 0 ]] || echo "-max-$max_weights")
+max_phase_mae_rise=${7:-}
+suffix=$([[ $max_weights == 0 ]] || echo "-max-$max_weights")$([[ -z $max_phase_mae_rise ]] || echo "-phase-$max_phase_mae_rise")
 work=${4:-build/hugadb-tune-$role$suffix}
 trials=${5:-14}
 case $role in
@@ -38,7 +43,8 @@ work=$(cd "$work" && pwd)
 hugadb_crossval_config "$role" "$role-hugadb" fixed 1 paper > "$work/$role.yaml"
 "$tools/gait-tune/gait-tune" --config "$work/$role.yaml" --space "$root/models/hugadb/tune-space-$role.yaml" \
   --objective "$objective" --out "$work/search" --trials "$trials" --first-rung-folds 3 --reduction 3 \
-  --startup-trials 5 --seed 1 --max-weights "$max_weights" "$work"/recordings/*.csv | tee "$work/tune.log"
+  --startup-trials 5 --seed 1 --max-weights "$max_weights" ${max_phase_mae_rise:+--max-phase-mae-rise "$max_phase_mae_rise"} \
+  "$work"/recordings/*.csv | tee "$work/tune.log"
 best_trial=$(sed -n 's/^best: trial \([0-9]*\),.*/\1/p' "$work/tune.log")
 
 crossval() {  # CONFIG SEED OUT [options]: the network's folds with that seed, trained or kept

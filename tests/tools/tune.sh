@@ -89,6 +89,21 @@ grep -qE "^best: trial [0-9]+, slope-sign [0-9.]+ over all 4 folds" estimator.tx
 [ -s estimator/best-estimator.yaml ] || fail "no best-estimator.yaml"
 echo "PASS: an estimator search by the slope's sign"
 
+# Bounded by the phase MAE: every trial's is reported against the base's, and
+# the best is within the bound.
+"$tools/gait-tune/gait-tune" --config estimator.yaml --space space.yaml --first-rung-folds 2 --startup-trials 2 \
+  --jobs 2 --objective slope-sign --max-phase-mae-rise 0.5 --out bounded --trials 4 s1.csv s2.csv s3.csv s4.csv \
+  > bounded.txt
+[ "$(grep -cE '^trial +[0-9]+ .* phase MAE [0-9.]+ % \([+-][0-9.]+' bounded.txt)" -eq 4 ] ||
+  fail "the bounded search does not report each trial's phase MAE against the base's"
+grep -qE '^trial +0 \(base\) .* phase MAE [0-9.]+ % \(\+0\.00\)$' bounded.txt || fail "the base is not its own reference"
+best_line=$(grep -E "^best: trial [0-9]+, slope-sign [0-9.]+ over all 4 folds  phase MAE" bounded.txt) ||
+  fail "no bounded best estimator"
+rise=$(sed -E 's/.*phase MAE [0-9.]+ % \(([+-][0-9.]+).*/\1/' <<< "$best_line")
+awk -v r="$rise" 'BEGIN { exit !(r <= 0.5) }' || fail "the best trial's phase MAE rose $rise, past the bound 0.5"
+if grep -q "past the bound" <<< "$best_line"; then fail "the best trial is past the bound"; fi
+echo "PASS: a search by the slope's sign bounded by the phase MAE ($best_line)"
+
 expect_refusal() {  # NAME TEXT gait-tune options...: exit 2 and a one-line message with TEXT
   local name=$1 text=$2
   shift 2
@@ -108,6 +123,8 @@ expect_refusal other-search "description: seed differs" "${tune[@]:1}" --out fir
 expect_refusal two-subjects "at least 3 subjects" --config classifier.yaml --out few s1.csv s2.csv
 expect_refusal objective "does not score a classifier" --config classifier.yaml --objective phase-mae --out obj \
   s1.csv s2.csv s3.csv s4.csv
+expect_refusal phase-bound "this search's objective is balanced-accuracy" --config classifier.yaml \
+  --max-phase-mae-rise 0.1 --out bound s1.csv s2.csv s3.csv s4.csv
 expect_refusal too-big "more than --max-weights 1000" --config small.yaml --max-weights 1000 --out big \
   s1.csv s2.csv s3.csv s4.csv
 echo "PASS: bad requests are one line and exit code 2"

@@ -117,6 +117,32 @@ TEST(FoldTotals, PooledFiguresWeighEverySampleOnce) {
   EXPECT_LT(loss_of(Objective::PhaseMae, 1.0), loss_of(Objective::PhaseMae, 2.0));
 }
 
+namespace {
+FoldTotals estimator_totals(double phase_mae_percent, std::size_t slope_sign_correct_of_100) {
+  FoldTotals t;
+  t.phase_samples = 1000;
+  t.phase_abs_error_sum_percent = phase_mae_percent * 1000.0;
+  t.slope_sign_samples = 100;
+  t.slope_sign_correct = slope_sign_correct_of_100;
+  return t;
+}
+}  // namespace
+
+TEST(Objective, APhaseBoundRanksTrialsPastItBelowEveryTrialWithinIt) {
+  const FoldTotals base = estimator_totals(1.30, 96);
+  const FoldTotals within = estimator_totals(1.34, 97);
+  const FoldTotals past = estimator_totals(1.40, 99);
+  const FoldTotals further_past = estimator_totals(1.60, 100);
+  const auto loss = [&base](const FoldTotals& t) {
+    return loss_within_phase_bound(Objective::SlopeSign, t, base, 0.05);
+  };
+  EXPECT_DOUBLE_EQ(loss(base), loss_of(Objective::SlopeSign, 96.0));
+  EXPECT_DOUBLE_EQ(loss(within), loss_of(Objective::SlopeSign, 97.0));
+  EXPECT_GT(loss(past), loss_of(Objective::SlopeSign, 0.0));       // worse than any sign within the bound
+  EXPECT_GT(loss(further_past), loss(past));                       // drawn back towards the bound
+  EXPECT_DOUBLE_EQ(loss(estimator_totals(1.20, 96)), loss(base));  // nor a bonus for a smaller phase error
+}
+
 TEST(Objective, NamesRoundTrip) {
   for (const Objective o :
        {Objective::BalancedAccuracy, Objective::Accuracy, Objective::PhaseMae, Objective::SlopeSign}) {

@@ -87,6 +87,13 @@ int run(Request& request) {
     std::erase_if(request.settings.space, [](const auto& d) { return d.field == "window_length_samples"; });
   }
   request.settings.objective = choose_objective(request, *configs);
+  if (request.settings.max_phase_mae_rise_points &&
+      request.settings.objective != offline::tuning::Objective::SlopeSign) {
+    throw UsageError(
+        "--max-phase-mae-rise bounds what a search by the slope's sign (--objective slope-sign) may "
+        "spend of the phase MAE; this search's objective is " +
+        std::string(offline::tuning::to_string(request.settings.objective)));
+  }
   std::vector<offline::eval::SubjectRecordings> subjects = labelled_subjects(request, *configs);
   std::printf("gait-tune: %s, %zu subjects, up to %zu trials, %u fold(s) at a time, searching",
               configs->role_name().c_str(), subjects.size(), request.settings.trials, request.settings.jobs);
@@ -167,6 +174,10 @@ int main(int argc, char** argv) {
   app.add_option("--max-weights", request.settings.max_weights,
                  "try no network with more weights and biases than this (its cost per sample; 0: any size)")
       ->capture_default_str();
+  app.add_option("--max-phase-mae-rise", request.settings.max_phase_mae_rise_points,
+                 "slope-sign searches: points of pooled phase MAE a trial may lose against the base configuration "
+                 "on the same folds; past them it ranks below every trial within them (default: no bound)")
+      ->check(CLI::Range(0.0, 100.0));
   if (const std::optional<int> exit_code = gaitdds::tools::parse_command_line(app, argc, argv)) {
     return *exit_code;
   }

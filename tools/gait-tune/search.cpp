@@ -128,6 +128,11 @@ std::vector<std::pair<std::string, std::string>> HyperparameterSearch::descripti
   if (settings_.max_weights > 0) {
     entries.emplace_back("max_weights", std::to_string(settings_.max_weights));
   }
+  if (settings_.max_phase_mae_rise_points) {
+    char bound[32];
+    std::snprintf(bound, sizeof bound, "%g", *settings_.max_phase_mae_rise_points);
+    entries.emplace_back("max_phase_mae_rise", bound);
+  }
   return entries;
 }
 
@@ -258,7 +263,8 @@ void HyperparameterSearch::add_round() {
   save_state();
 }
 
-std::optional<double> HyperparameterSearch::value_at(const TrialRecord& trial, std::size_t folds) const {
+std::optional<offline::tuning::FoldTotals> HyperparameterSearch::pooled_at(const TrialRecord& trial,
+                                                                           std::size_t folds) const {
   offline::tuning::FoldTotals pooled;
   for (std::size_t i = 0; i < folds; ++i) {
     const auto it = trial.folds.find(subjects_[fold_order_[i]].subject);
@@ -267,15 +273,54 @@ std::optional<double> HyperparameterSearch::value_at(const TrialRecord& trial, s
     }
     pooled.merge(it->second);
   }
-  return pooled.value(settings_.objective);
+  return pooled;
+}
+
+std::optional<double> HyperparameterSearch::value_at(const TrialRecord& trial, std::size_t folds) const {
+  const auto pooled = pooled_at(trial, folds);
+  return pooled ? std::optional(pooled->value(settings_.objective)) : std::nullopt;
+}
+
+const TrialRecord& HyperparameterSearch::base_trial() const {
+  const auto base =
+      std::find_if(state_.trials.begin(), state_.trials.end(), [](const TrialRecord& t) { return t.reference; });
+  if (base == state_.trials.end()) {
+    throw std::logic_error("gait-tune: a search state without its base configuration");
+  }
+  return *base;
 }
 
 std::optional<double> HyperparameterSearch::loss_at(const TrialRecord& trial, std::size_t folds) const {
-  const auto value = value_at(trial, folds);
-  if (!value) {
+  const auto pooled = pooled_at(trial, folds);
+  if (!pooled) {
     return std::nullopt;
   }
-  return std::isnan(*value) ? HUGE_VAL : offline::tuning::loss_of(settings_.objective, *value);
+  if (!settings_.max_phase_mae_rise_points) {
+    return offline::tuning::loss_of(settings_.objective, pooled->value(settings_.objective));
+  }
+  // The base is trial 0, scored on every rung its round's trials are.
+  const auto base = pooled_at(base_trial(), folds);
+  if (!base) {
+    return std::nullopt;
+  }
+  return offline::tuning::loss_within_phase_bound(settings_.objective, *pooled, *base,
+                                                  *settings_.max_phase_mae_rise_points);
+}
+
+// "  phase MAE 1.31 % (+0.04)" against the base on the same folds, and
+// whether that is past the bound; empty without a bound.
+std::string HyperparameterSearch::phase_bound_note(const TrialRecord& trial, std::size_t folds) const {
+  const auto pooled = pooled_at(trial, folds);
+  const auto base = pooled_at(base_trial(), folds);
+  if (!settings_.max_phase_mae_rise_points || !pooled || !base) {
+    return "";
+  }
+  const double mae = pooled->value(offline::tuning::Objective::PhaseMae);
+  const double rise = mae - base->value(offline::tuning::Objective::PhaseMae);
+  char text[96];
+  std::snprintf(text, sizeof text, "  phase MAE %.2f %% (%+.2f%s)", mae, rise,
+                rise > *settings_.max_phase_mae_rise_points ? ", past the bound" : "");
+  return text;
 }
 
 std::vector<std::size_t> HyperparameterSearch::trials_deserving(std::size_t rung) const {
@@ -321,8 +366,9 @@ bool HyperparameterSearch::complete_rungs() {
       const bool scored_now =
           std::any_of(tasks.begin(), tasks.end(), [trial](const FoldTask& t) { return t.trial == trial; });
       if (const auto value = value_at(state_.trials[trial], rung_folds_[rung]); value && scored_now) {
-        std::printf("trial %zu: %s %.2f %% over %zu folds\n", trial,
-                    std::string(offline::tuning::to_string(settings_.objective)).c_str(), *value, rung_folds_[rung]);
+        std::printf("trial %zu: %s %.2f %% over %zu folds%s\n", trial,
+                    std::string(offline::tuning::to_string(settings_.objective)).c_str(), *value, rung_folds_[rung],
+                    phase_bound_note(state_.trials[trial], rung_folds_[rung]).c_str());
       }
     }
     std::fflush(stdout);
@@ -426,10 +472,12 @@ void HyperparameterSearch::print_report() const {
   std::printf(" folds of %zu\n", subjects_.size());
   for (const TrialRecord& t : state_.trials) {
     std::printf("trial %3zu%s", t.id, t.reference ? " (base)" : "       ");
+    std::size_t deepest_folds = 0;
     for (std::size_t r = 0; r < rung_folds_.size(); ++r) {
       const auto v = value_at(t, rung_folds_[r]);
       if (v) {
         std::printf("  %zu folds %6.2f", rung_folds_[r], *v);
+        deepest_folds = rung_folds_[r];
       } else {
         std::printf("  %zu folds   —   ", rung_folds_[r]);
       }
@@ -439,15 +487,16 @@ void HyperparameterSearch::print_report() const {
     for (std::size_t d = 0; d < settings_.space.size(); ++d) {
       std::printf(" %s=%s", settings_.space[d].field.c_str(), t.values[d].c_str());
     }
-    std::printf("\n");
+    std::printf("%s\n", phase_bound_note(t, deepest_folds).c_str());
   }
   const auto best = best_trial();
   if (!best) {
     std::printf("no trial has been scored on every fold yet\n");
     return;
   }
-  std::printf("best: trial %zu, %s %.2f over all %zu folds", *best, objective.c_str(),
-              *value_at(state_.trials[*best], subjects_.size()), subjects_.size());
+  std::printf("best: trial %zu, %s %.2f over all %zu folds%s", *best, objective.c_str(),
+              *value_at(state_.trials[*best], subjects_.size()), subjects_.size(),
+              phase_bound_note(state_.trials[*best], subjects_.size()).c_str());
   for (const TrialRecord& t : state_.trials) {
     if (t.reference && t.id != *best) {
       if (const auto v = value_at(t, subjects_.size())) {

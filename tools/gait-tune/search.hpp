@@ -28,6 +28,9 @@ struct SearchSettings {
   std::size_t startup_trials = 5;    // drawn at random before the Parzen model proposes
   std::size_t margin_samples = 258;
   std::size_t max_weights = 0;  // networks with more weights and biases are not tried (0: any size)
+  // Estimator searches: the pooled phase MAE a trial may lose against the
+  // base configuration's on the same folds (points); past it, it ranks last.
+  std::optional<double> max_phase_mae_rise_points;
   std::uint64_t seed = 1;
   unsigned jobs = 1;  // folds trained at the same time
 };
@@ -73,6 +76,10 @@ class HyperparameterSearch {
   [[nodiscard]] std::vector<std::size_t> trials_deserving(std::size_t rung) const;
   [[nodiscard]] std::optional<double> loss_at(const offline::tuning::TrialRecord& trial, std::size_t folds) const;
   [[nodiscard]] std::optional<double> value_at(const offline::tuning::TrialRecord& trial, std::size_t folds) const;
+  [[nodiscard]] std::optional<offline::tuning::FoldTotals> pooled_at(const offline::tuning::TrialRecord& trial,
+                                                                     std::size_t folds) const;
+  [[nodiscard]] const offline::tuning::TrialRecord& base_trial() const;
+  [[nodiscard]] std::string phase_bound_note(const offline::tuning::TrialRecord& trial, std::size_t folds) const;
   [[nodiscard]] std::optional<std::size_t> best_trial() const;
   [[nodiscard]] std::filesystem::path trial_dir(std::size_t trial) const;
   void save_state();

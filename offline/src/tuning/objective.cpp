@@ -90,6 +90,21 @@ double FoldTotals::value(Objective objective) const {
                                           : 100.0 * recall_sum / static_cast<double>(modes_present);
 }
 
-double loss_of(Objective objective, double value) { return objective == Objective::PhaseMae ? value : -value; }
+double loss_of(Objective objective, double value) {
+  if (std::isnan(value)) {
+    return HUGE_VAL;
+  }
+  return objective == Objective::PhaseMae ? value : -value;
+}
+
+double loss_within_phase_bound(Objective objective, const FoldTotals& trial, const FoldTotals& base,
+                               double max_rise_points) {
+  constexpr double kPastTheBound = 1000.0;
+  const double rise_points = trial.value(Objective::PhaseMae) - base.value(Objective::PhaseMae);
+  if (rise_points > max_rise_points) {
+    return kPastTheBound + (rise_points - max_rise_points);
+  }
+  return loss_of(objective, trial.value(objective));
+}
 
 }  // namespace gaitdds::offline::tuning

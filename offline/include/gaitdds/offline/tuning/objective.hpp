@@ -32,7 +32,16 @@ struct FoldTotals {
   friend bool operator==(const FoldTotals&, const FoldTotals&) = default;
 };
 
-// Lower is better: the phase error as it is, the accuracies negated.
+// Lower is better: the phase error as it is, the accuracies negated; NaN
+// (no samples of the objective) worst of all.
 [[nodiscard]] double loss_of(Objective objective, double value);
+
+// The loss of a search that may spend at most max_rise_points of pooled
+// phase MAE over the base configuration's, on the same folds, for its
+// objective: within the bound the objective's loss, past it a loss worse
+// than any within it (those lie within ±100) that grows with the excess, so
+// the proposals are drawn back towards the bound.
+[[nodiscard]] double loss_within_phase_bound(Objective objective, const FoldTotals& trial, const FoldTotals& base,
+                                             double max_rise_points);
 
 }  // namespace gaitdds::offline::tuning
