@@ -308,11 +308,14 @@ std::optional<double> HyperparameterSearch::loss_at(const TrialRecord& trial, st
 }
 
 // "  phase MAE 1.31 % (+0.04)" against the base on the same folds, and
-// whether that is past the bound; empty without a bound.
+// whether that is past the bound; empty without a bound or a score.
 std::string HyperparameterSearch::phase_bound_note(const TrialRecord& trial, std::size_t folds) const {
+  if (!settings_.max_phase_mae_rise_points || folds == 0) {
+    return "";
+  }
   const auto pooled = pooled_at(trial, folds);
   const auto base = pooled_at(base_trial(), folds);
-  if (!settings_.max_phase_mae_rise_points || !pooled || !base) {
+  if (!pooled || !base) {
     return "";
   }
   const double mae = pooled->value(offline::tuning::Objective::PhaseMae);
