@@ -110,9 +110,11 @@ TEST_F(Bundles, EverySampleArrivesOnceInOrderInAFewMessagesEachStampedAsIfItHadC
       ++newest_of_a_bundle;
     }
   }
+  // The flusher counts a bundle once its write returns, which can be after
+  // the reader has it.
+  EXPECT_TRUE(within(std::chrono::seconds(2), [&] { return writer.samples_written() == kSamples; }));
   EXPECT_EQ(newest_of_a_bundle, writer.counters().written.load()) << "one newest sample per bundle";
   EXPECT_LE(writer.counters().written.load(), kSamples / 4) << "a message per period, not per sample";
-  EXPECT_EQ(writer.samples_written(), kSamples);
 }
 
 TEST_F(Bundles, AFullBundleLeavesAtOnceAndTheRestOnceTheStreamStops) {
