@@ -285,7 +285,7 @@ const TrialRecord& HyperparameterSearch::base_trial() const {
   const auto base =
       std::find_if(state_.trials.begin(), state_.trials.end(), [](const TrialRecord& t) { return t.reference; });
   if (base == state_.trials.end()) {
-    throw std::logic_error("gait-tune: a search state without its base configuration");
+    throw std::logic_error("a search state without its base configuration");
   }
   return *base;
 }
@@ -319,7 +319,7 @@ std::string HyperparameterSearch::phase_bound_note(const TrialRecord& trial, std
     return "";
   }
   const double mae = pooled->value(offline::tuning::Objective::PhaseMae);
-  const double rise = mae - base->value(offline::tuning::Objective::PhaseMae);
+  const double rise = offline::tuning::phase_mae_rise_points(*pooled, *base);
   char text[96];
   std::snprintf(text, sizeof text, "  phase MAE %.2f %% (%+.2f%s)", mae, rise,
                 rise > *settings_.max_phase_mae_rise_points ? ", past the bound" : "");

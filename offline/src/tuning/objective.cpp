@@ -97,10 +97,14 @@ double loss_of(Objective objective, double value) {
   return objective == Objective::PhaseMae ? value : -value;
 }
 
+double phase_mae_rise_points(const FoldTotals& trial, const FoldTotals& base) {
+  return trial.value(Objective::PhaseMae) - base.value(Objective::PhaseMae);
+}
+
 double loss_within_phase_bound(Objective objective, const FoldTotals& trial, const FoldTotals& base,
                                double max_rise_points) {
   constexpr double kPastTheBound = 1000.0;
-  const double rise_points = trial.value(Objective::PhaseMae) - base.value(Objective::PhaseMae);
+  const double rise_points = phase_mae_rise_points(trial, base);
   if (rise_points > max_rise_points) {
     return kPastTheBound + (rise_points - max_rise_points);
   }

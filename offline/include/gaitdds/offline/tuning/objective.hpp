@@ -41,6 +41,7 @@ struct FoldTotals {
 // objective: within the bound the objective's loss, past it a loss worse
 // than any within it (those lie within ±100) that grows with the excess, so
 // the proposals are drawn back towards the bound.
+[[nodiscard]] double phase_mae_rise_points(const FoldTotals& trial, const FoldTotals& base);
 [[nodiscard]] double loss_within_phase_bound(Objective objective, const FoldTotals& trial, const FoldTotals& base,
                                              double max_rise_points);
 
