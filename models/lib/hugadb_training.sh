@@ -7,26 +7,46 @@
 # same bit for bit each run.
 #
 # The real-data models train a fixed number of epochs on every subject they
-# are given, with no subject held back for early stopping: the median over the
-# eight folds of the epoch early stopping kept (gait-crossval with one
-# validation subject per fold, "Epoch kept" in its report: 7, 3.5, 10).
-hugadb_epochs() {  # ROLE
+# are given, with no subject held back for early stopping. With the paper's
+# networks (SETTINGS paper), the median over the eight folds of the epoch
+# early stopping kept (gait-crossval with one validation subject per fold,
+# "Epoch kept" in its report: 7, 3.5, 10); the searched networks below train
+# for the epochs their search chose (estimator 5, classifier 4).
+hugadb_epochs() {  # ROLE [SETTINGS=shipped|paper]
   case $1 in
-    estimator) echo 7 ;;
+    estimator) [[ ${2:-shipped} == shipped ]] && echo 5 || echo 7 ;;
     classifier) echo 4 ;;
     baseline) echo 10 ;;
   esac
 }
 
-# The classifier's network and training settings that a hyper-parameter
-# search bounded to 150 000 weights found (models/tune-hugadb.sh classifier
-# ... 150000: trial 1 of models/hugadb/tune-classifier-max-150000.txt, with
-# the 4 epochs above), better than the paper's with each of three seeds and
-# smaller. The estimator and the baseline keep the paper's. SETTINGS paper
-# leaves the classifier's too (the searches start from it).
+# The estimator's and the classifier's networks and training settings that
+# hyper-parameter searches bounded to 150 000 weights found, each better than
+# the paper's with each of three seeds: the classifier's searched for
+# balanced accuracy (models/tune-hugadb.sh classifier ... 150000: trial 1 of
+# models/hugadb/tune-classifier-max-150000.txt), the estimator's for the
+# slope's sign with its phase MAE bounded to 0.1 point above the paper's
+# network's (models/tune-hugadb.sh estimator ... 14 150000 0.1: trial 11 of
+# models/hugadb/tune-estimator-max-150000-phase-0.1.txt). The baseline keeps
+# the paper's. SETTINGS paper leaves the paper's networks (the searches start
+# from them).
 hugadb_network_settings() {  # ROLE [SETTINGS=shipped|paper]
-  [[ $1 == classifier && ${2:-shipped} == shipped ]] || return 0
-  cat <<YAML
+  [[ ${2:-shipped} == shipped ]] || return 0
+  case $1 in
+    estimator)
+      cat <<YAML
+window_length_samples: 57
+hidden_layers: 2
+hidden_units: 238
+hidden_activation: tanh
+learning_rate: 0.000443
+batch_size: 790
+dropout_rate: 0.1283
+weight_decay: 0.0008939
+YAML
+      ;;
+    classifier)
+      cat <<YAML
 window_length_samples: 105
 hidden_layers: 1
 hidden_units: 92
@@ -36,6 +56,8 @@ batch_size: 1017
 dropout_rate: 0.1993
 weight_decay: 0.007604
 YAML
+      ;;
+  esac
 }
 
 # The shipped estimator and classifier also learn each training device at
@@ -94,7 +116,7 @@ hugadb_crossval_config() {
   echo "model_id: $model_id"
   if [[ $epochs == fixed ]]; then
     echo "patience: 0"
-    echo "max_epochs: $(hugadb_epochs "$role")"
+    echo "max_epochs: $(hugadb_epochs "$role" "$settings")"
   fi
   hugadb_network_settings "$role" "$settings"
   hugadb_augmentation "$role" "$settings"

@@ -3,9 +3,9 @@
 # both services start with them, and every answer to a walk streamed through
 # the bridge equals the offline batch pipeline with those models. Then a
 # classifier with another window than the estimator's (40 samples, trained
-# here for one epoch): copy-configs writes its window into the classifier's
-# features: section, the services run it and still answer as the batch
-# pipeline does, each network with its own window; without that section the
+# here for one epoch): copy-configs writes each model's window into its
+# service's features: section, the services run them and still answer as the
+# batch pipeline does, each network with its own window; without that section the
 # classifier refuses to start, naming the field and both values.
 source "$(dirname "$0")/lib.sh" "$1" "$2" 85
 GAIT_TRAIN=$BUILD_DIR/tools/gait-train/gait-train
@@ -43,10 +43,10 @@ printf 'model: classifier\noutput: %s\ntrain: [%s]\npatience: 0\nmax_epochs: 1\n
 "$GAIT_TRAIN" "$WORK/window40.yaml" > "$WORK/train.log" 2>&1 || fail "gait-train: $(tail -2 "$WORK/train.log")"
 stream_and_check "$MODELS/estimator.model" "$WORK/window40.model"
 grep -q "^  window_length_samples: 40" "$WORK/classifier.yaml" || fail "copy-configs did not write the classifier's window"
-if grep -q "^features:" "$WORK/estimator.yaml"; then
-  fail "copy-configs wrote a features: section for the estimator, whose window is the paper's"
-fi
-echo "PASS: a 40-sample classifier beside a 60-sample estimator answers as the batch pipeline does"
+# The estimator, too, refuses a model whose window its configuration does not
+# state: that it answered at all shows copy-configs wrote whatever it needed.
+estimator_window=$(grep -a -m1 '^  window_length_samples:' "$MODELS/estimator.model" | awk '{ print $2 }')
+echo "PASS: a 40-sample classifier beside a $estimator_window-sample estimator answers as the batch pipeline does"
 
 sed '/^features:/,$d' "$WORK/classifier.yaml" > "$WORK/classifier-without-window.yaml"
 rc=0
