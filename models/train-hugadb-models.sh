@@ -47,7 +47,7 @@ all_subjects=(1 2 3 5 6 7 8 9)
 train=$(subjects , "${all_subjects[@]}")
 
 source "$root/models/lib/hugadb_training.sh"
-declare -A model_ids=([estimator]=estimator-hugadb-v3 [classifier]=classifier-hugadb-v4 [baseline]=baseline-hugadb-v2)
+declare -A model_ids=([estimator]=estimator-hugadb-v4 [classifier]=classifier-hugadb-v4 [baseline]=baseline-hugadb-v2)
 for role in estimator classifier baseline; do
   hugadb_train_config "$role" "${model_ids[$role]}" "$train" "" > "$work/$role.yaml"
   "$tools/gait-train/gait-train" "$work/$role.yaml" | tail -2
