@@ -12,7 +12,7 @@
 # (models/hugadb/crossval-mode-smoothing.txt), and with the modes decided by
 # the classifier and the estimator's slope together
 # (models/hugadb/crossval-mode-with-slope.txt).
-# About 14 min on 2 cores.
+# About 22 min on 2 cores, and up to 22 GB of memory with two folds at a time (--jobs 1: one).
 #
 # --early-stopping instead holds the next subject of each fold back for early
 # stopping, as the epoch counts were chosen: its report lists the epoch each

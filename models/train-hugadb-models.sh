@@ -7,7 +7,7 @@
 # their quality on people they never saw is the cross-validation,
 # models/crossval-hugadb.sh). Also writes the simulator-trained models' Table
 # II on HuGaDB subjects 8 and 9 to models/hugadb/sim-models-on-hugadb.txt.
-# About 4 min on 2 cores.
+# About 5 min on 2 cores.
 # Usage: models/train-hugadb-models.sh [hugadb-dir=../shared/data/hugadb] [build-dir=build/release]
 #                                      [work-dir=build/hugadb-models]
 set -euo pipefail
