@@ -22,7 +22,7 @@ hugadb_epochs() {  # ROLE [SETTINGS=shipped|paper]
 
 # The estimator's and the classifier's networks and training settings that
 # hyper-parameter searches bounded to 150 000 weights found, each better than
-# the paper's with each of three seeds: the classifier's searched for
+# the paper's over three seeds: the classifier's searched for
 # balanced accuracy (models/tune-hugadb.sh classifier ... 150000: trial 1 of
 # models/hugadb/tune-classifier-max-150000.txt), the estimator's for the
 # slope's sign with its phase MAE bounded to 0.1 point above the paper's
